@@ -1,0 +1,167 @@
+// The backend interface: the contract a renderer implements to execute Tyndall's work.
+//
+// The core (API-agnostic) validates descriptors and turns each per-frame call into a list of
+// passes: what to draw or dispatch, with which constants, reading and writing which textures. A
+// backend records each pass into the engine's command list. Tyndall ships a Vulkan backend
+// (backends/vulkan); docs/backend-contract.md says what another one must do, pass by pass.
+//
+// Lifetime: every pointer inside a PassDesc is valid only during the recordPass call; a backend
+// copies what it keeps. Handles (CommandList, TextureHandle) are the backend's own types, passed
+// through the core untouched.
+#pragma once
+
+#include <cstdint>
+
+#include "tyndall/shadow_map.h"
+#include "tyndall/status.h"
+#include "tyndall/version.h"
+
+namespace tyndall {
+
+// The engine's command list, as the backend defines it (VkCommandBuffer for Vulkan).
+using CommandList = void*;
+// An engine texture, as the backend defines it (a tyndall::vk::Texture* for Vulkan).
+using TextureHandle = const void*;
+
+constexpr uint32_t kBackendInterfaceVersion = 1;
+
+// ---- GPU constant blocks ------------------------------------------------------------------------
+// Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
+// mirror them (backends/vulkan/shaders/constants.glsl). Matrices column-major.
+
+// Per frame: the viewer and the medium.
+struct GpuViewConstants {
+    float viewProjection[16];        // world → clip
+    float inverseViewProjection[16]; // clip → world
+    float eyePosition[4];            // xyz metres, w = 0
+    float viewport[4];               // x, y, width, height in pixels of the scene target
+    float depthParams[4];            // zNear, zFar (metres), reversedZ (0 or 1), 0
+    float extinction[4];             // σt per channel, m⁻¹, w = 0
+    float phaseScattering[4][4];     // per phase term: σs rgb (m⁻¹), w = PhaseFunction as float
+    float phaseParams[4][4];         // per phase term: x = g (Henyey-Greenstein), yzw = 0
+    float mediumParams[4];           // x = phaseTermCount, yzw = 0
+};
+
+// Per light (one renderVolume call).
+struct GpuLightConstants {
+    float intensity[4];                    // rgb (see LightDesc::intensity), w = LightType
+    float direction[4];                    // normalized propagation direction (or spot axis), w = 0
+    float position[4];                     // local lights: xyz metres, w = zFar
+    float shadowViewProjection[16];        // world → clip of the shadow element
+    float shadowInverseViewProjection[16]; // clip → world of the shadow element
+    // x = depth bias, y = orientation (+1 or -1: sign that makes the generated mesh's
+    // normals point out of the shadowed region), z = reversed shadow depth (0 or 1), w = 0
+    float shadowParams[4];
+    // Texel rectangle of the element: x = offsetX, y = offsetY, z = width, w = height
+    float shadowRect[4];
+    // Grid of the volume mesh: x = cells along u, y = cells along v, zw = 0
+    float meshParams[4];
+};
+
+// Filter and composite.
+struct GpuCompositeConstants {
+    float fogLight[4];     // rgb ambient radiance for fog (0 when fog is off), w = 0
+    float blend[4];        // x = blendFactor, y = temporalFactor, z = filterThreshold, w = 0
+    float accumulation[4]; // accumulation size: width, height, 1/width, 1/height
+};
+
+// ---- Passes -------------------------------------------------------------------------------------
+
+enum class PassKind : uint32_t {
+    // Start of a frame: clear the accumulation target (rgb = in-scattered radiance, same unit as
+    // the output). Reads: nothing. A backend that keeps per-frame state (timestamp rings) advances
+    // it here.
+    BeginAccumulation,
+    // Full-screen: add +F(d) per pixel, d = distance to the scene depth (or zFar for sky pixels).
+    // Reads: sceneDepth. Writes: accumulation (additive). Uses view + light constants.
+    ScatteringToSceneDepth,
+    // Rasterize the closed mesh of a light's shadowed region; each fragment adds +F(min(t, d))
+    // where the ray enters the region and -F(min(t, d)) where it leaves (facing decided by the
+    // outward normal, not the rasterizer's winding). Reads: sceneDepth, shadowMap (texelFetch at
+    // texel centres). Writes: accumulation (additive). Uses view + light constants and mesh.
+    ShadowVolumeMesh,
+    // End of the accumulation: make it readable by the filter and composite passes (later also
+    // the MSAA resolve). Draws nothing.
+    EndAccumulation,
+    // Full-screen over the scene target: out = scene · T + L with dual-source blending, T =
+    // e^{-σt d}. Reads: accumulation, sceneDepth. Writes: sceneTarget.
+    Composite,
+};
+
+// Which column of FrameTimings a pass is counted in.
+enum class TimingStage : uint32_t { Begin, RenderVolume, FilterComposite };
+
+// The light-volume mesh a ShadowVolumeMesh pass draws. The backend generates it (from the vertex
+// index) or builds it, but its shape is fixed here so every backend draws the same surface.
+enum class VolumeMesh : uint32_t {
+    None,
+    // A (cellsU + 1) × (cellsV + 1) vertex grid over the shadow element in its clip space. Columns
+    // 0 and cellsU lie on the element's border (u = 0, 1); the cellsU - 1 interior columns are
+    // evenly spaced from the first to the last texel centre (likewise for v). Each vertex sits at
+    // the canonical (bilinear, edge-clamped) stored depth at its position; with cellsU = texels + 1
+    // the interior vertices are exactly the texel centres. Two triangles per cell; plus the four
+    // side walls down to the far plane and the far plane itself: a closed surface around the
+    // shadowed part of the element's volume, un-projected with shadowInverseViewProjection.
+    ShadowHeightfield,
+};
+
+struct MeshPlan {
+    VolumeMesh mesh = VolumeMesh::None;
+    uint32_t cellsU = 0, cellsV = 0; // grid cells along u and v, each in [2, texels + 1]
+    uint32_t vertexCount = 0;        // non-indexed vertices to draw (triangle list)
+};
+
+constexpr uint32_t kNoTimestamp = ~0u;
+// Timestamp slots written during a frame: frame start, after Begin, after RenderVolume, after
+// FilterComposite.
+constexpr uint32_t kTimestampSlots = 4;
+
+struct PassDesc {
+    PassKind kind = PassKind::BeginAccumulation;
+    TimingStage stage = TimingStage::Begin;
+    // Write a timestamp into this slot before / after recording the pass, or kNoTimestamp.
+    uint32_t timestampBefore = kNoTimestamp;
+    uint32_t timestampAfter = kNoTimestamp;
+
+    const GpuViewConstants* view = nullptr;           // all passes but BeginAccumulation
+    const GpuLightConstants* light = nullptr;         // ScatteringToSceneDepth, ShadowVolumeMesh
+    const GpuCompositeConstants* composite = nullptr; // Composite
+    MeshPlan mesh;                                    // ShadowVolumeMesh
+
+    TextureHandle sceneDepth = nullptr;  // ScatteringToSceneDepth, ShadowVolumeMesh, Composite
+    TextureHandle shadowMap = nullptr;   // ShadowVolumeMesh
+    ShadowMapLayout shadowLayout = ShadowMapLayout::Single;
+    uint32_t shadowArrayLayer = 0;
+    TextureHandle sceneTarget = nullptr; // Composite
+};
+
+// What the backend must allocate for a context (accumulation target, later MSAA and history).
+struct BackendResourceDesc {
+    uint32_t framebufferWidth = 0, framebufferHeight = 0;
+    uint32_t accumulationWidth = 0, accumulationHeight = 0;
+    uint32_t msaaSamples = 1;
+    bool temporalHistory = false;
+    // Where the backend reports details of a failure (the context's callback).
+    MessageCallback messageCallback = nullptr;
+    void* messageUserData = nullptr;
+};
+
+struct FrameTimings; // context.h
+
+// A function table, filled by the backend's factory (e.g. tyndall::vk::createBackend). Context
+// creation rejects a table with another version or a missing required entry.
+struct BackendInterface {
+    uint32_t version = 0; // kBackendInterfaceVersion
+    const char* name = nullptr;
+    void* userData = nullptr;
+    // Required. Called once by createContext.
+    Status (*createResources)(void* userData, const BackendResourceDesc& desc) = nullptr;
+    // Required. Called once by destroyContext.
+    void (*destroyResources)(void* userData) = nullptr;
+    // Required. Records one pass into cmd.
+    Status (*recordPass)(void* userData, CommandList cmd, const PassDesc& pass) = nullptr;
+    // Optional: the GPU times of the newest completed frame (from the timestamp slots).
+    Status (*readTimings)(void* userData, FrameTimings* outTimings) = nullptr;
+};
+
+} // namespace tyndall

@@ -1,0 +1,82 @@
+// The Tyndall context and the per-frame calls (ARCHITECTURE.md §3, after the talk's workflow):
+//
+//     beginAccumulation(ctx, cmd, sceneDepth, viewer, medium)
+//     renderVolume(ctx, cmd, shadowMap, shadowMapDesc, light, volume)   // once per light
+//     endAccumulation(ctx, cmd)
+//     applyLighting(ctx, cmd, sceneTarget, sceneDepth, postprocess)
+//
+// Threading: a context is used by one thread at a time. Calls only record work into the engine's
+// command list; nothing runs on the GPU until the engine submits it.
+#pragma once
+
+#include <cstddef>
+
+#include "tyndall/backend.h"
+#include "tyndall/light.h"
+#include "tyndall/medium.h"
+#include "tyndall/postprocess.h"
+#include "tyndall/shadow_map.h"
+#include "tyndall/status.h"
+#include "tyndall/viewer.h"
+#include "tyndall/volume.h"
+
+namespace tyndall {
+
+// Host memory. All three null: the C runtime. Otherwise all three must be set. alignment is a
+// power of two <= alignof(std::max_align_t) * 4.
+struct AllocationCallbacks {
+    void* userData = nullptr;
+    void* (*allocate)(size_t size, size_t alignment, void* userData) = nullptr;
+    void (*free)(void* memory, void* userData) = nullptr;
+};
+
+// Resolution at which the scattering is accumulated, relative to the framebuffer.
+enum class DownsampleMode : uint32_t { Full, Half, Quarter };
+
+struct ContextDesc {
+    uint32_t headerVersion = TYNDALL_VERSION; // leave as is: checked against the library
+    uint32_t framebufferWidth = 0;            // pixels of the scene target, [1, 16384]
+    uint32_t framebufferHeight = 0;           // pixels of the scene target, [1, 16384]
+    DownsampleMode downsample = DownsampleMode::Full;
+    uint32_t msaaSamples = 1;                 // accumulation samples: 1, 2, 4 or 8
+    bool temporalFilter = false;              // keep history buffers for the temporal filter
+    // The backend that executes the plans (e.g. from tyndall::vk::createBackend). Copied; the
+    // backend's userData must outlive the context.
+    BackendInterface backend;
+    MessageCallback messageCallback = nullptr;
+    void* messageUserData = nullptr;
+    AllocationCallbacks allocator;
+};
+
+struct Context; // opaque
+
+// Creates a context; on failure *outContext is null and the message callback says why.
+Status createContext(const ContextDesc& desc, Context** outContext);
+// Frees the context and the backend resources it created. Null is ignored. The engine must have
+// waited for every command list that used the context to finish on the GPU.
+void destroyContext(Context* context);
+
+Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneDepth,
+                         const ViewerDesc& viewer, const MediumDesc& medium);
+Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
+                    const ShadowMapDesc& shadowMapDesc, const LightDesc& light,
+                    const VolumeDesc& volume);
+Status endAccumulation(Context* context, CommandList cmd);
+// Composites scene · T + L into sceneTarget (dual-source blending), where sceneTarget holds the
+// lit scene in linear HDR.
+Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarget,
+                     TextureHandle sceneDepth, const PostprocessDesc& postprocess);
+
+// GPU time of the stages of the last frame whose timings the backend could read back, in
+// milliseconds (the talk's performance table). Status::Unsupported when the backend measures none;
+// valid == false until a first frame has completed.
+struct FrameTimings {
+    bool valid = false;
+    double beginMs = 0.0;
+    double renderVolumeMs = 0.0;
+    double filterCompositeMs = 0.0;
+    double totalMs = 0.0;
+};
+Status getFrameTimings(Context* context, FrameTimings* outTimings);
+
+} // namespace tyndall

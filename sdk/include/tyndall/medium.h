@@ -1,0 +1,40 @@
+// The participating medium: a homogeneous mix of up to kMaxPhaseTerms scattering terms plus
+// absorption, all per RGB channel (ARCHITECTURE.md §2).
+#pragma once
+
+#include "tyndall/types.h"
+
+namespace tyndall {
+
+constexpr uint32_t kMaxPhaseTerms = 4;
+
+// Each phase function p(cos θ) integrates to 1 over the sphere; θ is the angle between the light's
+// propagation direction and the direction toward the eye (cos θ = 1: looking into the light).
+enum class PhaseFunction : uint32_t {
+    Isotropic,        // 1 / (4π)
+    Rayleigh,         // 3 / (16π) · (1 + cos²θ)
+    HenyeyGreenstein, // (1 - g²) / (4π (1 + g² - 2 g cos θ)^{3/2}); g = eccentricity
+    MieHazy,          // 1/(4π) · (1/2 + 9/2 · c⁸),   c = (1 + cos θ) / 2
+    MieMurky,         // 1/(4π) · (1/2 + 33/2 · c³²), c = (1 + cos θ) / 2
+};
+
+struct PhaseTerm {
+    PhaseFunction function = PhaseFunction::Isotropic;
+    // Scattering coefficient σs of this term, m⁻¹ per channel, each >= 0 and finite.
+    Float3 density;
+    // Henyey-Greenstein g, in (-1, 1); g > 0 scatters forward. Ignored by the other functions.
+    float eccentricity = 0.0f;
+};
+
+struct MediumDesc {
+    // Absorption coefficient σa, m⁻¹ per channel, each >= 0 and finite.
+    Float3 absorption;
+    // Number of used entries in phaseTerms, [0, kMaxPhaseTerms]. Extinction σt = σa + Σ σs,i.
+    uint32_t phaseTermCount = 0;
+    PhaseTerm phaseTerms[kMaxPhaseTerms];
+};
+
+// Rayleigh scattering of air at sea level, m⁻¹ (CIE RGB, from the talk).
+constexpr Float3 kRayleighSeaLevel = {0.596e-5f, 1.324e-5f, 3.310e-5f};
+
+} // namespace tyndall

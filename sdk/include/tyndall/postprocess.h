@@ -1,0 +1,23 @@
+// How the accumulated scattering is filtered and composited onto the scene.
+#pragma once
+
+#include "tyndall/types.h"
+
+namespace tyndall {
+
+enum class UpsampleQuality : uint32_t { Point, Bilinear, Bilateral };
+
+struct PostprocessDesc {
+    // Weight of the history in the temporal filter, [0, 1): 0 disables the filter.
+    float temporalFactor = 0.0f;
+    // Relative change above which the history sample is rejected, > 0.
+    float filterThreshold = 0.2f;
+    UpsampleQuality upsampleQuality = UpsampleQuality::Bilateral;
+    // Fog: in-scattering of a uniform ambient light (no shadows) added on top, W·m⁻²·sr⁻¹.
+    bool fog = false;
+    Float3 fogLight;
+    // Blend of the result with the unlit scene, [0, 1]: 1 applies the full scattering.
+    float blendFactor = 1.0f;
+};
+
+} // namespace tyndall

@@ -1,0 +1,27 @@
+// Plain value types shared by every Tyndall descriptor.
+//
+// Contract: matrices are column-major (element (row r, column c) at m[c * 4 + r]), they multiply
+// column vectors (clip = M * world), and clip space follows Vulkan: x, y in [-1, 1], depth z/w in
+// [0, 1] (or [1, 0] with reversed Z). This matches GLSL and GLM, so engines on those conventions
+// can copy matrices verbatim.
+#pragma once
+
+#include <cstdint>
+
+namespace tyndall {
+
+struct Float3 {
+    float x = 0.0f, y = 0.0f, z = 0.0f;
+};
+
+struct Float4x4 {
+    float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // identity by default
+};
+
+// A rectangle in pixels of the render target, origin top-left.
+struct Viewport {
+    uint32_t x = 0, y = 0;
+    uint32_t width = 0, height = 0; // pixels, > 0
+};
+
+} // namespace tyndall

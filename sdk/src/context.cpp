@@ -1,0 +1,259 @@
+// The context: validates each per-frame call, plans its passes and hands them to the backend.
+#include "tyndall/context.h"
+
+#include <cstdlib>
+#include <new>
+
+#include "frame_plan.h"
+#include "validation.h"
+
+namespace tyndall {
+
+// Calls must come in the order of the talk's workflow; the state says what may come next.
+enum class FrameState { Idle, Accumulating, Accumulated };
+
+struct Context {
+    ContextDesc desc;
+    detail::Diagnostics diagnostics;
+    uint32_t accumulationWidth = 0, accumulationHeight = 0;
+    FrameState state = FrameState::Idle;
+    uint32_t lightsThisFrame = 0;
+    GpuViewConstants view{};
+    TextureHandle sceneDepth = nullptr;
+};
+
+namespace {
+
+using detail::Validator;
+
+uint32_t downsampled(uint32_t size, DownsampleMode mode) {
+    const uint32_t divisor = mode == DownsampleMode::Quarter ? 4 : mode == DownsampleMode::Half ? 2 : 1;
+    return (size + divisor - 1) / divisor;
+}
+
+void* allocateHost(const AllocationCallbacks& a, size_t size, size_t alignment) {
+    if (a.allocate) return a.allocate(size, alignment, a.userData);
+    return std::malloc(size);
+}
+
+void freeHost(const AllocationCallbacks& a, void* memory) {
+    if (a.free) a.free(memory, a.userData);
+    else std::free(memory);
+}
+
+Status checkState(const Context* context, FrameState expected, const char* call) {
+    if (!context) return Status::InvalidArgument;
+    if (context->state == expected) return Status::Ok;
+    static const char* names[] = {"idle (after applyLighting or before the first frame)",
+                                  "accumulating (after beginAccumulation)",
+                                  "accumulated (after endAccumulation)"};
+    context->diagnostics.report(Severity::Error,
+                                std::string(call) + ": called while the context is " +
+                                    names[int(context->state)] + ", but it needs it " +
+                                    names[int(expected)]);
+    return Status::InvalidState;
+}
+
+Status record(Context* context, CommandList cmd, const PassDesc& pass) {
+    const Status status = context->desc.backend.recordPass(context->desc.backend.userData, cmd, pass);
+    if (status != Status::Ok)
+        context->diagnostics.report(Severity::Error, std::string("backend '") +
+                                                         context->desc.backend.name +
+                                                         "' failed to record a pass: " +
+                                                         toString(status));
+    return status;
+}
+
+bool checkHandle(const Context* context, const void* handle, const char* name) {
+    if (handle) return true;
+    context->diagnostics.report(Severity::Error, std::string(name) + ": must not be null");
+    return false;
+}
+
+} // namespace
+
+Status createContext(const ContextDesc& desc, Context** outContext) {
+    if (!outContext) return Status::InvalidArgument;
+    *outContext = nullptr;
+    detail::Diagnostics diagnostics{desc.messageCallback, desc.messageUserData};
+    Validator v(diagnostics);
+    detail::validate(v, desc);
+    if (desc.headerVersion >> 22 != TYNDALL_VERSION_MAJOR) return Status::VersionMismatch;
+    const BackendInterface& b = desc.backend;
+    if (b.version != kBackendInterfaceVersion) {
+        diagnostics.report(Severity::Error,
+                           "ContextDesc.backend.version: = " + std::to_string(b.version) +
+                               ", this library needs backend interface version " +
+                               std::to_string(kBackendInterfaceVersion));
+        return v.ok() ? Status::VersionMismatch : Status::InvalidArgument;
+    }
+    if (!b.name) v.fail("ContextDesc.backend.name", "must not be null");
+    if (!b.createResources) v.fail("ContextDesc.backend.createResources", "must not be null");
+    if (!b.destroyResources) v.fail("ContextDesc.backend.destroyResources", "must not be null");
+    if (!b.recordPass) v.fail("ContextDesc.backend.recordPass", "must not be null");
+    if (!v.ok()) return Status::InvalidArgument;
+
+    void* memory = allocateHost(desc.allocator, sizeof(Context), alignof(Context));
+    if (!memory) {
+        diagnostics.report(Severity::Error, "createContext: host allocation failed");
+        return Status::OutOfMemory;
+    }
+    Context* context = new (memory) Context;
+    context->desc = desc;
+    context->diagnostics = diagnostics;
+    context->accumulationWidth = downsampled(desc.framebufferWidth, desc.downsample);
+    context->accumulationHeight = downsampled(desc.framebufferHeight, desc.downsample);
+
+    BackendResourceDesc resources;
+    resources.framebufferWidth = desc.framebufferWidth;
+    resources.framebufferHeight = desc.framebufferHeight;
+    resources.accumulationWidth = context->accumulationWidth;
+    resources.accumulationHeight = context->accumulationHeight;
+    resources.msaaSamples = desc.msaaSamples;
+    resources.temporalHistory = desc.temporalFilter;
+    resources.messageCallback = desc.messageCallback;
+    resources.messageUserData = desc.messageUserData;
+    const Status status = b.createResources(b.userData, resources);
+    if (status != Status::Ok) {
+        diagnostics.report(Severity::Error, std::string("backend '") + b.name +
+                                                "' could not create its resources: " +
+                                                toString(status));
+        context->~Context();
+        freeHost(desc.allocator, memory);
+        return status;
+    }
+    *outContext = context;
+    return Status::Ok;
+}
+
+void destroyContext(Context* context) {
+    if (!context) return;
+    context->desc.backend.destroyResources(context->desc.backend.userData);
+    const AllocationCallbacks allocator = context->desc.allocator;
+    context->~Context();
+    freeHost(allocator, context);
+}
+
+Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneDepth,
+                         const ViewerDesc& viewer, const MediumDesc& medium) {
+    if (Status s = checkState(context, FrameState::Idle, "beginAccumulation"); s != Status::Ok)
+        return s;
+    Validator v(context->diagnostics);
+    detail::validate(v, viewer);
+    detail::validate(v, medium);
+    if (!checkHandle(context, cmd, "beginAccumulation.cmd") ||
+        !checkHandle(context, sceneDepth, "beginAccumulation.sceneDepth") || !v.ok())
+        return Status::InvalidArgument;
+
+    context->view = detail::makeViewConstants(viewer, medium);
+    context->sceneDepth = sceneDepth;
+    PassDesc pass;
+    pass.kind = PassKind::BeginAccumulation;
+    pass.stage = TimingStage::Begin;
+    pass.timestampBefore = 0;
+    pass.timestampAfter = 1;
+    pass.view = &context->view;
+    pass.sceneDepth = sceneDepth;
+    if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    context->state = FrameState::Accumulating;
+    context->lightsThisFrame = 0;
+    return Status::Ok;
+}
+
+Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
+                    const ShadowMapDesc& shadowMapDesc, const LightDesc& light,
+                    const VolumeDesc& volume) {
+    if (Status s = checkState(context, FrameState::Accumulating, "renderVolume"); s != Status::Ok)
+        return s;
+    Validator v(context->diagnostics);
+    detail::validate(v, light);
+    detail::validate(v, volume);
+    // A null shadow map means an unshadowed light; its descriptor is then ignored.
+    if (shadowMap) detail::validate(v, shadowMapDesc);
+    if (!checkHandle(context, cmd, "renderVolume.cmd") || !v.ok()) return Status::InvalidArgument;
+
+    if (light.type != LightType::Directional) {
+        context->diagnostics.report(Severity::Error,
+                                    "LightDesc.type: spot and omni lights are not implemented yet "
+                                    "(directional only)");
+        return Status::Unsupported;
+    }
+    if (shadowMap && shadowMapDesc.layout != ShadowMapLayout::Single) {
+        context->diagnostics.report(Severity::Error,
+                                    "ShadowMapDesc.layout: only Single shadow maps are implemented "
+                                    "for directional lights so far");
+        return Status::Unsupported;
+    }
+
+    const GpuLightConstants constants =
+        detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume);
+    PassDesc pass;
+    pass.stage = TimingStage::RenderVolume;
+    pass.view = &context->view;
+    pass.light = &constants;
+    pass.sceneDepth = context->sceneDepth;
+
+    // The scattering up to the scene depth counts every ray as lit; the shadow volume's faces then
+    // subtract what its shadowed intervals would have added.
+    pass.kind = PassKind::ScatteringToSceneDepth;
+    if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    if (shadowMap) {
+        pass.kind = PassKind::ShadowVolumeMesh;
+        pass.mesh = detail::planShadowHeightfield(shadowMapDesc.elements[0], volume);
+        pass.shadowMap = shadowMap;
+        pass.shadowLayout = shadowMapDesc.layout;
+        pass.shadowArrayLayer = shadowMapDesc.elements[0].arrayLayer;
+        if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    }
+    ++context->lightsThisFrame;
+    return Status::Ok;
+}
+
+Status endAccumulation(Context* context, CommandList cmd) {
+    if (Status s = checkState(context, FrameState::Accumulating, "endAccumulation"); s != Status::Ok)
+        return s;
+    if (!checkHandle(context, cmd, "endAccumulation.cmd")) return Status::InvalidArgument;
+    PassDesc pass;
+    pass.kind = PassKind::EndAccumulation;
+    pass.stage = TimingStage::RenderVolume;
+    pass.timestampAfter = 2;
+    pass.view = &context->view;
+    if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    context->state = FrameState::Accumulated;
+    return Status::Ok;
+}
+
+Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarget,
+                     TextureHandle sceneDepth, const PostprocessDesc& postprocess) {
+    if (Status s = checkState(context, FrameState::Accumulated, "applyLighting"); s != Status::Ok)
+        return s;
+    Validator v(context->diagnostics);
+    detail::validate(v, postprocess);
+    if (!checkHandle(context, cmd, "applyLighting.cmd") ||
+        !checkHandle(context, sceneTarget, "applyLighting.sceneTarget") ||
+        !checkHandle(context, sceneDepth, "applyLighting.sceneDepth") || !v.ok())
+        return Status::InvalidArgument;
+
+    const GpuCompositeConstants constants = detail::makeCompositeConstants(
+        postprocess, context->accumulationWidth, context->accumulationHeight);
+    PassDesc pass;
+    pass.kind = PassKind::Composite;
+    pass.stage = TimingStage::FilterComposite;
+    pass.timestampAfter = 3;
+    pass.view = &context->view;
+    pass.composite = &constants;
+    pass.sceneDepth = sceneDepth;
+    pass.sceneTarget = sceneTarget;
+    if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    context->state = FrameState::Idle;
+    return Status::Ok;
+}
+
+Status getFrameTimings(Context* context, FrameTimings* outTimings) {
+    if (!context || !outTimings) return Status::InvalidArgument;
+    *outTimings = FrameTimings{};
+    if (!context->desc.backend.readTimings) return Status::Unsupported;
+    return context->desc.backend.readTimings(context->desc.backend.userData, outTimings);
+}
+
+} // namespace tyndall

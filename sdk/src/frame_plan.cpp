@@ -1,0 +1,126 @@
+#include "frame_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glm/glm.hpp>
+
+namespace tyndall::detail {
+namespace {
+
+glm::dmat4 toGlm(const Float4x4& m) {
+    glm::dmat4 out;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) out[c][r] = m.m[c * 4 + r];
+    return out;
+}
+
+Float4x4 fromGlm(const glm::dmat4& m) {
+    Float4x4 out;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) out.m[c * 4 + r] = float(m[c][r]);
+    return out;
+}
+
+void copy(float (&dst)[16], const Float4x4& src) { std::memcpy(dst, src.m, sizeof dst); }
+void set(float (&dst)[4], float x, float y, float z, float w) {
+    dst[0] = x, dst[1] = y, dst[2] = z, dst[3] = w;
+}
+
+glm::dvec3 normalized(const Float3& v) {
+    return glm::normalize(glm::dvec3(double(v.x), double(v.y), double(v.z)));
+}
+
+} // namespace
+
+Float4x4 inverse(const Float4x4& matrix) { return fromGlm(glm::inverse(toGlm(matrix))); }
+
+GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& medium) {
+    GpuViewConstants c{};
+    copy(c.viewProjection, viewer.viewProjection);
+    copy(c.inverseViewProjection, inverse(viewer.viewProjection));
+    const Float3& e = viewer.eyePosition;
+    set(c.eyePosition, e.x, e.y, e.z, 0.0f);
+    set(c.viewport, float(viewer.viewport.x), float(viewer.viewport.y), float(viewer.viewport.width),
+        float(viewer.viewport.height));
+    set(c.depthParams, viewer.zNear, viewer.zFar, viewer.reversedZ ? 1.0f : 0.0f, 0.0f);
+    Float3 sigmaT = medium.absorption;
+    for (uint32_t i = 0; i < medium.phaseTermCount; ++i) {
+        const PhaseTerm& t = medium.phaseTerms[i];
+        sigmaT.x += t.density.x, sigmaT.y += t.density.y, sigmaT.z += t.density.z;
+        set(c.phaseScattering[i], t.density.x, t.density.y, t.density.z, float(t.function));
+        set(c.phaseParams[i], t.eccentricity, 0.0f, 0.0f, 0.0f);
+    }
+    set(c.extinction, sigmaT.x, sigmaT.y, sigmaT.z, 0.0f);
+    set(c.mediumParams, float(medium.phaseTermCount), 0.0f, 0.0f, 0.0f);
+    return c;
+}
+
+float shadowOrientation(const Float4x4& inverseViewProjection) {
+    // Orthographic elements map clip space to world affinely, so the sign of the 3×3 linear part's
+    // determinant is the orientation everywhere. (Perspective elements need the Jacobian of the
+    // projective map; they arrive with local lights.)
+    const glm::dmat4 m = toGlm(inverseViewProjection);
+    return glm::determinant(glm::dmat3(m)) * m[3][3] >= 0.0 ? 1.0f : -1.0f;
+}
+
+uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
+    const uint32_t grid = cellsU * cellsV;
+    const uint32_t walls = 2 * (cellsU + cellsV);
+    const uint32_t farPlane = 1;
+    return (grid + walls + farPlane) * 6;
+}
+
+MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume) {
+    // Cells per side: texels + 1 puts an interior vertex on every texel centre; fewer cells sample
+    // the canonical surface at evenly spaced points between the outermost centres.
+    auto cells = [&](uint32_t texels) {
+        return std::clamp<uint32_t>(texels + 1, 2, std::max<uint32_t>(volume.maxMeshResolution, 2));
+    };
+    MeshPlan plan;
+    plan.mesh = VolumeMesh::ShadowHeightfield;
+    plan.cellsU = cells(element.width);
+    plan.cellsV = cells(element.height);
+    plan.vertexCount = shadowHeightfieldVertexCount(plan.cellsU, plan.cellsV);
+    return plan;
+}
+
+GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
+                                     uint32_t element, const VolumeDesc& volume) {
+    GpuLightConstants c{};
+    set(c.intensity, light.intensity.x, light.intensity.y, light.intensity.z, float(light.type));
+    const Float3& axis =
+        light.type == LightType::Directional ? light.directional.direction : light.spot.direction;
+    const glm::dvec3 dir = normalized(axis);
+    set(c.direction, float(dir.x), float(dir.y), float(dir.z), 0.0f);
+    const Float3& p = light.local.position;
+    set(c.position, p.x, p.y, p.z, light.type == LightType::Directional ? 0.0f : light.local.zFar);
+    if (shadowDesc) {
+        const ShadowMapElement& e = shadowDesc->elements[element];
+        const Float4x4 inv = inverse(e.viewProjection);
+        copy(c.shadowViewProjection, e.viewProjection);
+        copy(c.shadowInverseViewProjection, inv);
+        set(c.shadowParams, volume.depthBias, shadowOrientation(inv),
+            shadowDesc->depth == ShadowDepth::Reversed ? 1.0f : 0.0f, 0.0f);
+        set(c.shadowRect, float(e.offsetX), float(e.offsetY), float(e.width), float(e.height));
+        const MeshPlan plan = planShadowHeightfield(e, volume);
+        set(c.meshParams, float(plan.cellsU), float(plan.cellsV), 0.0f, 0.0f);
+    }
+    return c;
+}
+
+GpuCompositeConstants makeCompositeConstants(const PostprocessDesc& postprocess,
+                                             uint32_t accumulationWidth,
+                                             uint32_t accumulationHeight) {
+    GpuCompositeConstants c{};
+    if (postprocess.fog)
+        set(c.fogLight, postprocess.fogLight.x, postprocess.fogLight.y, postprocess.fogLight.z, 0.0f);
+    set(c.blend, postprocess.blendFactor, postprocess.temporalFactor, postprocess.filterThreshold,
+        0.0f);
+    set(c.accumulation, float(accumulationWidth), float(accumulationHeight),
+        1.0f / float(accumulationWidth), 1.0f / float(accumulationHeight));
+    return c;
+}
+
+} // namespace tyndall::detail

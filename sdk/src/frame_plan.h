@@ -1,0 +1,38 @@
+// Turns validated descriptors into what a backend executes: GPU constant blocks and mesh plans.
+// Pure functions of their inputs, so every number a backend receives is testable on the CPU.
+#pragma once
+
+#include "tyndall/backend.h"
+#include "tyndall/light.h"
+#include "tyndall/medium.h"
+#include "tyndall/postprocess.h"
+#include "tyndall/shadow_map.h"
+#include "tyndall/viewer.h"
+#include "tyndall/volume.h"
+
+namespace tyndall::detail {
+
+GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& medium);
+
+// `element` indexes shadowDesc.elements; shadowDesc may be null (unshadowed light).
+GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
+                                     uint32_t element, const VolumeDesc& volume);
+
+// The closed heightfield mesh over one shadow element: one cell per texel (which reproduces
+// canonical visibility) unless VolumeDesc::maxMeshResolution caps it.
+MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume);
+// Vertices the generated heightfield mesh has: grid cells, four walls and the far-plane quad,
+// two triangles each.
+uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV);
+
+// +1 or -1: the sign that turns the generated mesh's element-space winding into outward world
+// normals (the sign of the Jacobian determinant of the element's clip → world map).
+float shadowOrientation(const Float4x4& inverseViewProjection);
+
+GpuCompositeConstants makeCompositeConstants(const PostprocessDesc& postprocess,
+                                             uint32_t accumulationWidth,
+                                             uint32_t accumulationHeight);
+
+Float4x4 inverse(const Float4x4& matrix);
+
+} // namespace tyndall::detail

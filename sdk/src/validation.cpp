@@ -1,0 +1,245 @@
+#include "validation.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <glm/glm.hpp>
+
+namespace tyndall::detail {
+namespace {
+
+std::string show(double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.9g", value);
+    return buffer;
+}
+
+std::string show(const Float3& v) {
+    return "(" + show(v.x) + ", " + show(v.y) + ", " + show(v.z) + ")";
+}
+
+std::string indexed(const std::string& field, uint32_t index) {
+    return field + "[" + std::to_string(index) + "]";
+}
+
+bool isFinite(const Float3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+} // namespace
+
+void Validator::fail(const std::string& field, const std::string& problem) {
+    ok_ = false;
+    diagnostics_.report(Severity::Error, field + ": " + problem);
+}
+
+void Validator::finite(const std::string& field, float value) {
+    if (!std::isfinite(value)) fail(field, "= " + show(value) + ", must be finite");
+}
+
+void Validator::nonNegative(const std::string& field, float value) {
+    if (!std::isfinite(value) || value < 0.0f)
+        fail(field, "= " + show(value) + ", must be finite and >= 0");
+}
+
+void Validator::positive(const std::string& field, float value) {
+    if (!std::isfinite(value) || value <= 0.0f)
+        fail(field, "= " + show(value) + ", must be finite and > 0");
+}
+
+void Validator::range(const std::string& field, float value, float lo, float hi, bool loOpen,
+                      bool hiOpen) {
+    const bool inside = std::isfinite(value) && (loOpen ? value > lo : value >= lo) &&
+                        (hiOpen ? value < hi : value <= hi);
+    if (!inside)
+        fail(field, "= " + show(value) + ", must be in " + (loOpen ? "(" : "[") + show(lo) + ", " +
+                        show(hi) + (hiOpen ? ")" : "]"));
+}
+
+void Validator::finite(const std::string& field, const Float3& value) {
+    if (!isFinite(value)) fail(field, "= " + show(value) + ", must be finite");
+}
+
+void Validator::nonNegative(const std::string& field, const Float3& value) {
+    if (!isFinite(value) || value.x < 0.0f || value.y < 0.0f || value.z < 0.0f)
+        fail(field, "= " + show(value) + ", each channel must be finite and >= 0");
+}
+
+void Validator::nonZeroDirection(const std::string& field, const Float3& value) {
+    const double length2 = double(value.x) * value.x + double(value.y) * value.y +
+                           double(value.z) * value.z;
+    if (!isFinite(value) || !(length2 > 1e-20))
+        fail(field, "= " + show(value) + ", must be a finite non-zero direction");
+}
+
+double determinantRatio(const Float4x4& matrix) {
+    glm::dmat4 m;
+    double columnProduct = 1.0;
+    for (int c = 0; c < 4; ++c) {
+        double norm2 = 0.0;
+        for (int r = 0; r < 4; ++r) {
+            m[c][r] = matrix.m[c * 4 + r];
+            norm2 += m[c][r] * m[c][r];
+        }
+        columnProduct *= std::sqrt(norm2);
+    }
+    if (!(columnProduct > 0.0) || !std::isfinite(columnProduct)) return 0.0;
+    return std::abs(glm::determinant(m)) / columnProduct;
+}
+
+void Validator::invertible(const std::string& field, const Float4x4& matrix) {
+    for (float value : matrix.m)
+        if (!std::isfinite(value)) {
+            fail(field, "has a non-finite element (" + show(value) + ")");
+            return;
+        }
+    if (!(determinantRatio(matrix) > kSingularRatio)) fail(field, "is singular (not invertible)");
+}
+
+void validate(Validator& v, const ContextDesc& d) {
+    if (d.headerVersion >> 22 != TYNDALL_VERSION_MAJOR)
+        v.fail("ContextDesc.headerVersion", "major version " + std::to_string(d.headerVersion >> 22) +
+                                                " does not match the library's " +
+                                                std::to_string(TYNDALL_VERSION_MAJOR));
+    if (d.framebufferWidth < 1 || d.framebufferWidth > 16384)
+        v.fail("ContextDesc.framebufferWidth",
+               "= " + std::to_string(d.framebufferWidth) + ", must be in [1, 16384]");
+    if (d.framebufferHeight < 1 || d.framebufferHeight > 16384)
+        v.fail("ContextDesc.framebufferHeight",
+               "= " + std::to_string(d.framebufferHeight) + ", must be in [1, 16384]");
+    if (uint32_t(d.downsample) > uint32_t(DownsampleMode::Quarter))
+        v.fail("ContextDesc.downsample", "is not a DownsampleMode");
+    if (d.msaaSamples != 1 && d.msaaSamples != 2 && d.msaaSamples != 4 && d.msaaSamples != 8)
+        v.fail("ContextDesc.msaaSamples",
+               "= " + std::to_string(d.msaaSamples) + ", must be 1, 2, 4 or 8");
+    const AllocationCallbacks& a = d.allocator;
+    const bool none = !a.allocate && !a.free;
+    const bool all = a.allocate && a.free;
+    if (!none && !all) v.fail("ContextDesc.allocator", "must set both allocate and free, or neither");
+}
+
+void validate(Validator& v, const ViewerDesc& d) {
+    v.invertible("ViewerDesc.projection", d.projection);
+    v.invertible("ViewerDesc.viewProjection", d.viewProjection);
+    v.finite("ViewerDesc.eyePosition", d.eyePosition);
+    if (d.viewport.width == 0) v.fail("ViewerDesc.viewport.width", "= 0, must be > 0");
+    if (d.viewport.height == 0) v.fail("ViewerDesc.viewport.height", "= 0, must be > 0");
+    v.positive("ViewerDesc.zNear", d.zNear);
+    v.positive("ViewerDesc.zFar", d.zFar);
+    if (std::isfinite(d.zNear) && std::isfinite(d.zFar) && d.zFar <= d.zNear)
+        v.fail("ViewerDesc.zFar", "= " + show(d.zFar) + ", must be > zNear (" + show(d.zNear) + ")");
+}
+
+void validate(Validator& v, const MediumDesc& d) {
+    v.nonNegative("MediumDesc.absorption", d.absorption);
+    if (d.phaseTermCount > kMaxPhaseTerms) {
+        v.fail("MediumDesc.phaseTermCount", "= " + std::to_string(d.phaseTermCount) +
+                                                ", must be in [0, " +
+                                                std::to_string(kMaxPhaseTerms) + "]");
+        return;
+    }
+    for (uint32_t i = 0; i < d.phaseTermCount; ++i) {
+        const std::string term = indexed("MediumDesc.phaseTerms", i);
+        const PhaseTerm& t = d.phaseTerms[i];
+        if (uint32_t(t.function) > uint32_t(PhaseFunction::MieMurky))
+            v.fail(term + ".function", "is not a PhaseFunction");
+        v.nonNegative(term + ".density", t.density);
+        if (t.function == PhaseFunction::HenyeyGreenstein)
+            v.range(term + ".eccentricity", t.eccentricity, -1.0f, 1.0f, true, true);
+    }
+}
+
+void validate(Validator& v, const LightDesc& d) {
+    if (uint32_t(d.type) > uint32_t(LightType::Omni)) {
+        v.fail("LightDesc.type", "is not a LightType");
+        return;
+    }
+    v.nonNegative("LightDesc.intensity", d.intensity);
+    if (d.type == LightType::Directional) {
+        v.nonZeroDirection("LightDesc.directional.direction", d.directional.direction);
+        return;
+    }
+    const LocalLight& l = d.local;
+    v.finite("LightDesc.local.position", l.position);
+    v.positive("LightDesc.local.zNear", l.zNear);
+    v.positive("LightDesc.local.zFar", l.zFar);
+    if (std::isfinite(l.zNear) && std::isfinite(l.zFar) && l.zFar <= l.zNear)
+        v.fail("LightDesc.local.zFar", "= " + show(l.zFar) + ", must be > zNear (" + show(l.zNear) + ")");
+    if (uint32_t(l.attenuation) > uint32_t(AttenuationMode::Polynomial))
+        v.fail("LightDesc.local.attenuation", "is not an AttenuationMode");
+    for (uint32_t i = 0; i < 3; ++i)
+        v.finite(indexed("LightDesc.local.attenuationFactors", i), l.attenuationFactors[i]);
+    if (d.type == LightType::Spot) {
+        v.nonZeroDirection("LightDesc.spot.direction", d.spot.direction);
+        v.range("LightDesc.spot.cosOuter", d.spot.cosOuter, 0.0f, 1.0f, true, true);
+        if (uint32_t(d.spot.falloff) > uint32_t(SpotFalloffMode::Variable))
+            v.fail("LightDesc.spot.falloff", "is not a SpotFalloffMode");
+        if (d.spot.falloff == SpotFalloffMode::Variable)
+            v.positive("LightDesc.spot.falloffPower", d.spot.falloffPower);
+    }
+}
+
+void validate(Validator& v, const ShadowMapDesc& d) {
+    if (uint32_t(d.layout) > uint32_t(ShadowMapLayout::Cube)) {
+        v.fail("ShadowMapDesc.layout", "is not a ShadowMapLayout");
+        return;
+    }
+    if (uint32_t(d.depth) > uint32_t(ShadowDepth::Reversed))
+        v.fail("ShadowMapDesc.depth", "is not a ShadowDepth");
+    if (d.width == 0) v.fail("ShadowMapDesc.width", "= 0, must be > 0");
+    if (d.height == 0) v.fail("ShadowMapDesc.height", "= 0, must be > 0");
+
+    uint32_t lo = 1, hi = 1;
+    switch (d.layout) {
+    case ShadowMapLayout::Single: break;
+    case ShadowMapLayout::CascadedAtlas:
+    case ShadowMapLayout::CascadedArray: hi = kMaxShadowCascades; break;
+    case ShadowMapLayout::DualParaboloid: lo = hi = 2; break;
+    case ShadowMapLayout::Cube: lo = hi = 6; break;
+    }
+    if (d.elementCount < lo || d.elementCount > hi) {
+        v.fail("ShadowMapDesc.elementCount",
+               "= " + std::to_string(d.elementCount) + ", this layout takes " +
+                   (lo == hi ? std::to_string(lo)
+                             : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]"));
+        return;
+    }
+    const bool layered = d.layout == ShadowMapLayout::CascadedArray || d.layout == ShadowMapLayout::Cube;
+    for (uint32_t i = 0; i < d.elementCount; ++i) {
+        const std::string element = indexed("ShadowMapDesc.elements", i);
+        const ShadowMapElement& e = d.elements[i];
+        v.invertible(element + ".viewProjection", e.viewProjection);
+        if (e.width == 0) v.fail(element + ".width", "= 0, must be > 0");
+        if (e.height == 0) v.fail(element + ".height", "= 0, must be > 0");
+        if (uint64_t(e.offsetX) + e.width > d.width)
+            v.fail(element + ".offsetX", "offsetX + width = " + std::to_string(uint64_t(e.offsetX) + e.width) +
+                                             " exceeds ShadowMapDesc.width " + std::to_string(d.width));
+        if (uint64_t(e.offsetY) + e.height > d.height)
+            v.fail(element + ".offsetY", "offsetY + height = " + std::to_string(uint64_t(e.offsetY) + e.height) +
+                                             " exceeds ShadowMapDesc.height " + std::to_string(d.height));
+        if (!layered && e.arrayLayer != 0)
+            v.fail(element + ".arrayLayer", "= " + std::to_string(e.arrayLayer) +
+                                                ", must be 0 for this layout");
+    }
+}
+
+void validate(Validator& v, const VolumeDesc& d) {
+    v.range("VolumeDesc.targetRayResolution", d.targetRayResolution, 1.0f, 64.0f, false, false);
+    if (d.maxMeshResolution < 1 || d.maxMeshResolution > 4096)
+        v.fail("VolumeDesc.maxMeshResolution",
+               "= " + std::to_string(d.maxMeshResolution) + ", must be in [1, 4096]");
+    v.range("VolumeDesc.depthBias", d.depthBias, 0.0f, 1.0f, false, true);
+    if (uint32_t(d.tessellationQuality) > uint32_t(TessellationQuality::High))
+        v.fail("VolumeDesc.tessellationQuality", "is not a TessellationQuality");
+}
+
+void validate(Validator& v, const PostprocessDesc& d) {
+    v.range("PostprocessDesc.temporalFactor", d.temporalFactor, 0.0f, 1.0f, false, true);
+    v.positive("PostprocessDesc.filterThreshold", d.filterThreshold);
+    if (uint32_t(d.upsampleQuality) > uint32_t(UpsampleQuality::Bilateral))
+        v.fail("PostprocessDesc.upsampleQuality", "is not an UpsampleQuality");
+    if (d.fog) v.nonNegative("PostprocessDesc.fogLight", d.fogLight);
+    v.range("PostprocessDesc.blendFactor", d.blendFactor, 0.0f, 1.0f, false, false);
+}
+
+} // namespace tyndall::detail

@@ -1,0 +1,15 @@
+# Fails when any file under sdk/ includes a graphics-API header: the core is API-agnostic, and
+# this keeps it so however it is built.
+file(GLOB_RECURSE files "${SDK_DIR}/*.h" "${SDK_DIR}/*.hpp" "${SDK_DIR}/*.cpp")
+set(offenders "")
+foreach(f IN LISTS files)
+  file(STRINGS "${f}" hits REGEX "#[ \t]*include[ \t]*[<\"](vulkan/|vulkan\\.h|d3d1|dxgi|GL/|GLFW/|Metal/)")
+  if(hits)
+    list(APPEND offenders "${f}: ${hits}")
+  endif()
+endforeach()
+if(offenders)
+  message(FATAL_ERROR "graphics-API headers under sdk/:\n${offenders}")
+endif()
+list(LENGTH files count)
+message(STATUS "${count} files under sdk/ include no graphics-API header")

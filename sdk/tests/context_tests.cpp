@@ -1,0 +1,175 @@
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "recording_backend.h"
+#include "tyndall/presets.h"
+
+using namespace tyndall;
+using tyndall::testing::MessageLog;
+using tyndall::testing::RecordingBackend;
+
+namespace {
+
+struct CountingAllocator {
+    int allocations = 0, frees = 0;
+    AllocationCallbacks callbacks() {
+        AllocationCallbacks a;
+        a.userData = this;
+        a.allocate = [](size_t size, size_t, void* user) {
+            ++static_cast<CountingAllocator*>(user)->allocations;
+            return std::malloc(size);
+        };
+        a.free = [](void* memory, void* user) {
+            ++static_cast<CountingAllocator*>(user)->frees;
+            std::free(memory);
+        };
+        return a;
+    }
+};
+
+ViewerDesc viewer() {
+    ViewerDesc v;
+    v.viewport = {0, 0, 64, 32};
+    return v;
+}
+
+ShadowMapDesc shadow(uint32_t texels) {
+    ShadowMapDesc s;
+    s.width = s.height = texels;
+    s.elements[0].width = s.elements[0].height = texels;
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("a frame records the talk's workflow as passes with the timestamp slots") {
+    RecordingBackend backend;
+    CountingAllocator allocator;
+    ContextDesc desc = presetContext(Quality::Ultra, 64, 32);
+    desc.backend = backend.table();
+    desc.allocator = allocator.callbacks();
+    Context* ctx = nullptr;
+    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    REQUIRE(backend.created);
+    CHECK(allocator.allocations == 1);
+    CHECK(backend.resources.accumulationWidth == 64);
+    CHECK(backend.resources.accumulationHeight == 32);
+
+    int depth = 0, shadowTexture = 0, target = 0, cmdStorage = 0;
+    MediumDesc medium;
+    LightDesc light;
+    const ShadowMapDesc shadowDesc = shadow(16);
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
+    REQUIRE(renderVolume(ctx, &cmdStorage, &shadowTexture, shadowDesc, light, presetVolume(Quality::Ultra)) ==
+            Status::Ok);
+    REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, shadowDesc, light, presetVolume(Quality::Ultra)) ==
+            Status::Ok); // an unshadowed second light
+    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+    REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, presetPostprocess(Quality::Ultra)) ==
+            Status::Ok);
+
+    const PassKind expected[] = {PassKind::BeginAccumulation, PassKind::ScatteringToSceneDepth,
+                                 PassKind::ShadowVolumeMesh,  PassKind::ScatteringToSceneDepth,
+                                 PassKind::EndAccumulation,   PassKind::Composite};
+    REQUIRE(backend.passes.size() == std::size(expected));
+    for (size_t i = 0; i < std::size(expected); ++i) CHECK(backend.passes[i].pass.kind == expected[i]);
+    CHECK(backend.passes[0].pass.timestampBefore == 0);
+    CHECK(backend.passes[0].pass.timestampAfter == 1);
+    CHECK(backend.passes[4].pass.timestampAfter == 2);
+    CHECK(backend.passes[5].pass.timestampAfter == 3);
+    CHECK(backend.passes[5].pass.stage == TimingStage::FilterComposite);
+    CHECK(backend.passes[2].pass.shadowMap == &shadowTexture);
+    CHECK(backend.passes[2].pass.mesh.cellsU == 17); // one cell per texel + the border band
+    CHECK(backend.passes[5].pass.sceneTarget == &target);
+
+    destroyContext(ctx);
+    CHECK(backend.destroyed);
+    CHECK(allocator.frees == 1);
+}
+
+TEST_CASE("calls out of order are rejected and leave the frame usable") {
+    RecordingBackend backend;
+    MessageLog log;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.backend = backend.table();
+    desc.messageCallback = &MessageLog::callback;
+    desc.messageUserData = &log;
+    Context* ctx = nullptr;
+    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    int depth = 0, target = 0, cmdStorage = 0;
+    MediumDesc medium;
+    LightDesc light;
+    CHECK(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), light, VolumeDesc{}) == Status::InvalidState);
+    CHECK(log.mentions("renderVolume"));
+    CHECK(endAccumulation(ctx, &cmdStorage) == Status::InvalidState);
+    CHECK(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::InvalidState);
+    CHECK(backend.passes.empty());
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
+    CHECK(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::InvalidState);
+    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+    REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
+    destroyContext(ctx);
+}
+
+TEST_CASE("null handles are rejected by name") {
+    RecordingBackend backend;
+    MessageLog log;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.backend = backend.table();
+    desc.messageCallback = &MessageLog::callback;
+    desc.messageUserData = &log;
+    Context* ctx = nullptr;
+    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    int cmdStorage = 0;
+    CHECK(beginAccumulation(ctx, &cmdStorage, nullptr, viewer(), MediumDesc{}) == Status::InvalidArgument);
+    CHECK(log.mentions("beginAccumulation.sceneDepth"));
+    CHECK(beginAccumulation(ctx, nullptr, &cmdStorage, viewer(), MediumDesc{}) == Status::InvalidArgument);
+    CHECK(log.mentions("beginAccumulation.cmd"));
+    destroyContext(ctx);
+    destroyContext(nullptr); // ignored
+}
+
+TEST_CASE("a backend failing to create its resources fails context creation cleanly") {
+    RecordingBackend backend;
+    backend.createStatus = Status::OutOfMemory;
+    CountingAllocator allocator;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.backend = backend.table();
+    desc.allocator = allocator.callbacks();
+    Context* ctx = nullptr;
+    CHECK(createContext(desc, &ctx) == Status::OutOfMemory);
+    CHECK(ctx == nullptr);
+    CHECK(allocator.allocations == allocator.frees);
+}
+
+TEST_CASE("light types and layouts not implemented yet say so") {
+    RecordingBackend backend;
+    MessageLog log;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.backend = backend.table();
+    desc.messageCallback = &MessageLog::callback;
+    desc.messageUserData = &log;
+    Context* ctx = nullptr;
+    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    int depth = 0, shadowTexture = 0, cmdStorage = 0;
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
+    LightDesc omni;
+    omni.type = LightType::Omni;
+    CHECK(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), omni, VolumeDesc{}) == Status::Unsupported);
+    CHECK(log.mentions("LightDesc.type"));
+    ShadowMapDesc atlas = shadow(8);
+    atlas.layout = ShadowMapLayout::CascadedAtlas;
+    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, atlas, LightDesc{}, VolumeDesc{}) ==
+          Status::Unsupported);
+    CHECK(log.mentions("ShadowMapDesc.layout"));
+    destroyContext(ctx);
+}
+
+TEST_CASE("presets trade mesh resolution monotonically") {
+    const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
+    for (size_t i = 1; i < std::size(order); ++i) {
+        CHECK(presetVolume(order[i]).maxMeshResolution > presetVolume(order[i - 1]).maxMeshResolution);
+        CHECK(presetVolume(order[i]).targetRayResolution <= presetVolume(order[i - 1]).targetRayResolution);
+    }
+}

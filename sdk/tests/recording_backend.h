@@ -1,0 +1,63 @@
+// A backend that records what the core asks of it: lets the core's planning be tested without a
+// GPU.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tyndall/context.h"
+
+namespace tyndall::testing {
+
+struct RecordedPass {
+    PassDesc pass;
+    GpuViewConstants view{};
+    GpuLightConstants light{};
+    bool hasLight = false;
+};
+
+struct RecordingBackend {
+    BackendResourceDesc resources;
+    bool created = false, destroyed = false;
+    Status createStatus = Status::Ok;
+    std::vector<RecordedPass> passes;
+
+    BackendInterface table() {
+        BackendInterface b;
+        b.version = kBackendInterfaceVersion;
+        b.name = "recording";
+        b.userData = this;
+        b.createResources = [](void* user, const BackendResourceDesc& desc) {
+            auto* self = static_cast<RecordingBackend*>(user);
+            self->resources = desc;
+            self->created = true;
+            return self->createStatus;
+        };
+        b.destroyResources = [](void* user) { static_cast<RecordingBackend*>(user)->destroyed = true; };
+        b.recordPass = [](void* user, CommandList, const PassDesc& pass) {
+            RecordedPass r;
+            r.pass = pass;
+            if (pass.view) r.view = *pass.view;
+            if (pass.light) r.light = *pass.light, r.hasLight = true;
+            // Pointers are only valid during the call: keep copies, never the pointers.
+            r.pass.view = nullptr, r.pass.light = nullptr, r.pass.composite = nullptr;
+            static_cast<RecordingBackend*>(user)->passes.push_back(r);
+            return Status::Ok;
+        };
+        return b;
+    }
+};
+
+struct MessageLog {
+    std::vector<std::string> errors;
+    static void callback(Severity severity, const char* text, void* user) {
+        if (severity == Severity::Error) static_cast<MessageLog*>(user)->errors.emplace_back(text);
+    }
+    bool mentions(const std::string& needle) const {
+        for (const auto& e : errors)
+            if (e.find(needle) != std::string::npos) return true;
+        return false;
+    }
+};
+
+} // namespace tyndall::testing
