@@ -1,0 +1,43 @@
+// Float images and their files: EXR (OpenEXR, ZIP-compressed half or float) and PNG previews.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tyndall::image {
+
+// Row-major, top row first, `channels` interleaved floats per pixel.
+struct Image {
+    uint32_t width = 0, height = 0, channels = 0;
+    std::vector<float> data;
+
+    Image() = default;
+    Image(uint32_t w, uint32_t h, uint32_t c, float fill = 0.0f)
+        : width(w), height(h), channels(c), data(size_t(w) * h * c, fill) {}
+    float& at(uint32_t x, uint32_t y, uint32_t c = 0) {
+        return data[(size_t(y) * width + x) * channels + c];
+    }
+    float at(uint32_t x, uint32_t y, uint32_t c = 0) const {
+        return data[(size_t(y) * width + x) * channels + c];
+    }
+};
+
+enum class ExrPixel { Half, Float };
+
+// Channels are named Y (1), RGB (3) or RGBA (4); 2-channel images are written as "R","G".
+// Returns false and sets *error (naming the file) on failure. Never throws.
+bool writeExr(const std::string& path, const Image& image, ExrPixel pixel, std::string* error);
+// Reads Y, RGB or RGBA channels (whichever the file has, in that preference) as float.
+bool readExr(const std::string& path, Image* image, std::string* error);
+
+// 8-bit sRGB PNG of an HDR image: x · exposure, then the tone curve x / (1 + x) per channel, then
+// the sRGB transfer. 1-channel images are written grey, 2-channel ones as RGB with blue 0, and an
+// RGBA image's alpha is dropped (a transparent preview would hide the radiance). NaN shows black.
+bool writePngPreview(const std::string& path, const Image& image, float exposure,
+                     std::string* error);
+// 8-bit PNG of already display-ready values in [0, 1] (clamped), no tone mapping, sRGB as given.
+// Grey, RGB (2 channels: blue 0) or RGBA.
+bool writePng8(const std::string& path, const Image& image, std::string* error);
+
+} // namespace tyndall::image

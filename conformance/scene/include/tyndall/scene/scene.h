@@ -1,0 +1,133 @@
+// Analytic test scenes: the data format, the types it parses into, and what the SDK descriptors
+// derived from them are. A scene file is line-based text (docs/scene-format.md); every parse error
+// names the file, the line and the field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tyndall/light.h"
+#include "tyndall/medium.h"
+#include "tyndall/shadow_map.h"
+#include "tyndall/viewer.h"
+
+namespace tyndall::scene {
+
+struct Camera {
+    Float3 eye = {0, 2, -10};
+    Float3 target = {0, 2, 0};
+    Float3 up = {0, 1, 0};
+    float fovYDegrees = 60.0f; // (0, 180)
+    float zNear = 0.1f;        // metres, > 0
+    float zFar = 500.0f;       // metres, > zNear
+    uint32_t width = 320, height = 180;
+    bool reversedZ = false;
+};
+
+// Surfaces are grey-diffuse with this albedo in the scene colour.
+struct Plane {
+    Float3 normal = {0, 1, 0}; // points p with dot(normal, p) == offset; normal non-zero
+    float offset = 0.0f;
+    Float3 albedo = {0.5f, 0.5f, 0.5f};
+};
+
+struct Box { // axis-aligned
+    Float3 min, max;
+    Float3 albedo = {0.5f, 0.5f, 0.5f};
+};
+
+struct Sphere {
+    Float3 centre;
+    float radius = 1.0f; // metres, > 0
+    Float3 albedo = {0.5f, 0.5f, 0.5f};
+};
+
+// A parallelogram origin + a·edgeU + b·edgeV, (a, b) in [0, 1]², opaque where its procedural
+// "leaves" alpha pattern is (alpha-tested foliage): `cells` × `cells` jittered discs, seeded.
+// Two-sided; the discs live in (a, b) space (ellipses in the world when the edges differ).
+struct AlphaQuad {
+    Float3 origin, edgeU = {1, 0, 0}, edgeV = {0, 1, 0};
+    uint32_t cells = 8;    // [1, 4096]
+    float coverage = 0.5f; // approximate opaque fraction, (0, 1]
+    uint32_t seed = 1;
+    Float3 albedo = {0.2f, 0.4f, 0.1f};
+};
+
+// How the baker renders one light's shadow map.
+struct ShadowSetup {
+    uint32_t resolution = 512; // texels per side, [2, 8192]
+    ShadowDepth depth = ShadowDepth::Standard;
+    // Directional: an orthographic box around `centre`, `halfExtent` metres across in the light's
+    // u and v, depth from centre - depthRange/2 to centre + depthRange/2 along the light.
+    Float3 centre;
+    float halfExtent = 50.0f;  // metres, > 0
+    float depthRange = 200.0f; // metres, > 0
+    bool enabled = true;       // false: the light casts no shadow (no shadow map)
+};
+
+struct SceneLight {
+    LightDesc light;
+    ShadowSetup shadow;
+};
+
+struct Scene {
+    std::string name;
+    Camera camera;
+    MediumDesc medium;
+    std::vector<SceneLight> lights;
+    // Scene colour: diffuse albedo · (Σ lights' irradiance · cos · visibility / π + ambient), and
+    // `sky` where the view ray hits nothing. Linear radiance.
+    Float3 ambient = {0.02f, 0.02f, 0.025f};
+    Float3 sky = {0.1f, 0.15f, 0.25f};
+    std::vector<Plane> planes;
+    std::vector<Box> boxes;
+    std::vector<Sphere> spheres;
+    std::vector<AlphaQuad> quads;
+};
+
+// Parses a scene file. On failure returns false and sets *error to "<path>:<line>: <what>",
+// naming the keyword or field that was wrong. Never throws.
+bool loadScene(const std::string& path, Scene* scene, std::string* error);
+bool parseScene(const std::string& text, const std::string& sourceName, Scene* scene,
+                std::string* error);
+// Writes a scene that parseScene reads back identically (floats in their shortest exact form).
+std::string formatScene(const Scene& scene);
+
+// Equal when every field that affects the scene is equal. Fields the light's type or a phase
+// term's function ignores (a directional light's LocalLight, a Rayleigh term's eccentricity) are
+// not compared: the file format has no place for them.
+bool operator==(const Scene& a, const Scene& b);
+bool operator!=(const Scene& a, const Scene& b);
+
+// The SDK descriptors a scene implies. Camera: right-handed view, Vulkan clip (y down, z in
+// [0, 1], or reversed), the full image as viewport.
+ViewerDesc viewerDesc(const Camera& camera);
+// Directional lights: an orthographic element over ShadowSetup's box (Single layout): the view
+// looks along the light from centre - direction·depthRange/2, its up vector is world +y (world +z
+// when the light is within about 8° of vertical), and its depth runs over [0, depthRange].
+// Lights without a shadow (shadow.enabled false) get elementCount 0. Spot and omni lights also get
+// elementCount 0 for now: their perspective, cube and paraboloid layouts are not derived yet.
+ShadowMapDesc shadowMapDesc(const SceneLight& light);
+
+// Nearest intersection of the ray origin + t·dir, t in (tMin, tMax), with any primitive. `dir`
+// need not be unit length: t is in units of |dir|. Computed in double precision.
+struct Hit {
+    float t = 0.0f;
+    Float3 normal; // unit, on the side the ray came from (surfaces are two-sided)
+    Float3 albedo;
+};
+bool intersect(const Scene& scene, const Float3& origin, const Float3& dir, float tMin, float tMax,
+               Hit* hit);
+// True iff nothing blocks `point` from the light (directional: toward -direction, unbounded;
+// local: up to the light's position). Ignores shadow maps: this is analytic visibility.
+bool analyticallyLit(const Scene& scene, const SceneLight& light, const Float3& point);
+
+// The leaves pattern at quad coordinates (a, b) in [0, 1]²: cell (floor(a·cells), floor(b·cells))
+// holds one disc; its radius r (in cell widths) makes the disc's area inside the cell exactly
+// `coverage`. For r <= 1/2 the centre is jittered by a hash of (seed, cell) within the cell so the
+// disc stays inside it; above that the disc is centred and clipped by the cell's sides.
+// Deterministic; O(1).
+bool alphaQuadOpaque(const AlphaQuad& quad, float a, float b);
+
+} // namespace tyndall::scene

@@ -1,0 +1,532 @@
+// The scene file parser. Statements are validated field by field as they are read, so every
+// message can name the line and the field (docs/scene-format.md lists the ranges).
+#include <charconv>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scene_names.h"
+#include "tyndall/scene/scene.h"
+
+namespace tyndall::scene {
+namespace {
+
+constexpr uint32_t kMaxImageSize = 16384;
+
+std::string quoted(const std::string& text) {
+    return "'" + text + "'";
+}
+
+// One statement: its tokens, where it came from, and the fields read so far.
+class Statement {
+  public:
+    Statement(const std::string& source, size_t line, std::vector<std::string> tokens,
+              std::string* error)
+        : source_(source), line_(line), tokens_(std::move(tokens)), error_(error) {}
+
+    const std::string& keyword() const { return tokens_[0]; }
+    size_t line() const { return line_; }
+    bool atEnd() const { return next_ >= tokens_.size(); }
+
+    // "<file>:<line>: <keyword>: <what>"; returns false so callers can `return st.fail(...)`.
+    bool fail(const std::string& what) const {
+        if (error_)
+            *error_ = source_ + ":" + std::to_string(line_) + ": " + keyword() + ": " + what;
+        return false;
+    }
+    bool fieldFail(const std::string& key, const std::string& what) const {
+        return fail("field " + quoted(key) + " " + what);
+    }
+
+    // A word that is not a key: the phase function of `phase`, the type of `light`.
+    bool positional(const std::string& what, std::string* word) {
+        if (atEnd()) return fail("missing " + what);
+        *word = tokens_[next_++];
+        return true;
+    }
+
+    bool nextKey(std::string* key) {
+        *key = tokens_[next_++];
+        if (!seen_.insert(*key).second) return fieldFail(*key, "given twice");
+        return true;
+    }
+    bool has(const std::string& key) const { return seen_.count(key) != 0; }
+    bool require(const char* key) const { return has(key) || fail("missing field " + quoted(key)); }
+    bool unknownField(const std::string& key) const { return fail("unknown field " + quoted(key)); }
+
+    bool floats(const std::string& key, float* values, size_t count) {
+        for (size_t i = 0; i < count; ++i) {
+            const std::string what =
+                count == 1 ? "needs a number" : "needs " + std::to_string(count) + " numbers";
+            if (atEnd()) return fieldFail(key, what + ", the line ends after " + std::to_string(i));
+            const std::string& token = tokens_[next_++];
+            float value = 0.0f;
+            const char* end = token.data() + token.size();
+            const std::from_chars_result result = std::from_chars(token.data(), end, value);
+            if (result.ec == std::errc::result_out_of_range)
+                return fieldFail(key, quoted(token) + " is out of float range");
+            if (result.ec != std::errc() || result.ptr != end)
+                return fieldFail(key, what + ": " + quoted(token) + " is not a number");
+            if (!std::isfinite(value)) return fieldFail(key, quoted(token) + " is not finite");
+            values[i] = value;
+        }
+        return true;
+    }
+    bool number(const std::string& key, float* value) { return floats(key, value, 1); }
+    bool float3(const std::string& key, Float3* value) {
+        float v[3];
+        if (!floats(key, v, 3)) return false;
+        *value = {v[0], v[1], v[2]};
+        return true;
+    }
+    bool integer(const std::string& key, uint32_t* value) {
+        if (atEnd()) return fieldFail(key, "needs an integer, the line ends");
+        const std::string& token = tokens_[next_++];
+        const char* end = token.data() + token.size();
+        const std::from_chars_result result = std::from_chars(token.data(), end, *value);
+        if (result.ec == std::errc::result_out_of_range)
+            return fieldFail(key, quoted(token) + " is too large");
+        if (result.ec != std::errc() || result.ptr != end)
+            return fieldFail(key, quoted(token) + " is not a non-negative integer");
+        return true;
+    }
+    template <class Enum, size_t N>
+    bool named(const std::string& key, const NamedValue<Enum> (&table)[N], Enum* value) {
+        if (atEnd()) return fieldFail(key, "needs one of " + namesOf(table));
+        const std::string& token = tokens_[next_++];
+        if (!valueOf(table, token, value))
+            return fieldFail(key, quoted(token) + " is not one of " + namesOf(table));
+        return true;
+    }
+
+  private:
+    const std::string& source_;
+    size_t line_;
+    std::vector<std::string> tokens_;
+    size_t next_ = 1;
+    std::set<std::string> seen_;
+    std::string* error_;
+};
+
+// Range checks: each returns false with a message naming the field.
+bool positive(const Statement& st, const std::string& key, float value) {
+    return value > 0.0f || st.fieldFail(key, "must be > 0, got " + formatFloat(value));
+}
+bool nonNegative(const Statement& st, const std::string& key, const Float3& v) {
+    return (v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f) ||
+           st.fieldFail(key, "must be >= 0 in every channel");
+}
+bool unitInterval(const Statement& st, const std::string& key, const Float3& v) {
+    return (v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x <= 1.0f && v.y <= 1.0f &&
+            v.z <= 1.0f) ||
+           st.fieldFail(key, "must lie in [0, 1] in every channel");
+}
+bool nonZero(const Statement& st, const std::string& key, const Float3& v) {
+    return (v.x != 0.0f || v.y != 0.0f || v.z != 0.0f) || st.fieldFail(key, "must not be zero");
+}
+bool inRange(const Statement& st, const std::string& key, uint32_t value, uint32_t lo,
+             uint32_t hi) {
+    return (value >= lo && value <= hi) ||
+           st.fieldFail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                 "], got " + std::to_string(value));
+}
+bool openInterval(const Statement& st, const std::string& key, float value, float lo, float hi) {
+    return (value > lo && value < hi) ||
+           st.fieldFail(key, "must lie in (" + formatFloat(lo) + ", " + formatFloat(hi) +
+                                 "), got " + formatFloat(value));
+}
+
+double dot(const Float3& a, const Float3& b) {
+    return double(a.x) * b.x + double(a.y) * b.y + double(a.z) * b.z;
+}
+bool parallel(const Float3& a, const Float3& b) {
+    const double c = dot(a, b);
+    return c * c >= dot(a, a) * dot(b, b) * (1.0 - 1e-12);
+}
+
+bool albedoField(Statement& st, const std::string& key, Float3* albedo) {
+    return st.float3(key, albedo) && unitInterval(st, key, *albedo);
+}
+
+bool parseCamera(Statement& st, Camera* camera) {
+    Camera c;
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "eye")
+            ok = st.float3(key, &c.eye);
+        else if (key == "target")
+            ok = st.float3(key, &c.target);
+        else if (key == "up")
+            ok = st.float3(key, &c.up) && nonZero(st, key, c.up);
+        else if (key == "fov")
+            ok = st.number(key, &c.fovYDegrees) &&
+                 openInterval(st, key, c.fovYDegrees, 0.0f, 180.0f);
+        else if (key == "near")
+            ok = st.number(key, &c.zNear) && positive(st, key, c.zNear);
+        else if (key == "far")
+            ok = st.number(key, &c.zFar) && positive(st, key, c.zFar);
+        else if (key == "size")
+            ok = st.integer(key, &c.width) && st.integer(key, &c.height) &&
+                 inRange(st, key, c.width, 1, kMaxImageSize) &&
+                 inRange(st, key, c.height, 1, kMaxImageSize);
+        else if (key == "depth") {
+            ShadowDepth depth = ShadowDepth::Standard;
+            ok = st.named(key, kDepthNames, &depth);
+            c.reversedZ = depth == ShadowDepth::Reversed;
+        } else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    if (!(c.zFar > c.zNear))
+        return st.fieldFail("far", "must exceed 'near' (" + formatFloat(c.zNear) + "), got " +
+                                       formatFloat(c.zFar));
+    const Float3 view = {c.target.x - c.eye.x, c.target.y - c.eye.y, c.target.z - c.eye.z};
+    if (dot(view, view) == 0.0) return st.fieldFail("target", "must differ from 'eye'");
+    if (parallel(view, c.up))
+        return st.fieldFail("up", "must not be parallel to the view direction");
+    *camera = c;
+    return true;
+}
+
+bool parseMedium(Statement& st, MediumDesc* medium) {
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        if (key != "absorption") return st.unknownField(key);
+        if (!st.float3(key, &medium->absorption) || !nonNegative(st, key, medium->absorption))
+            return false;
+    }
+    return true;
+}
+
+bool parsePhase(Statement& st, MediumDesc* medium) {
+    std::string functionName;
+    if (!st.positional("phase function (" + namesOf(kPhaseNames) + ")", &functionName))
+        return false;
+    PhaseTerm term;
+    if (!valueOf(kPhaseNames, functionName, &term.function))
+        return st.fail(quoted(functionName) + " is not a phase function (" + namesOf(kPhaseNames) +
+                       ")");
+    if (medium->phaseTermCount >= kMaxPhaseTerms)
+        return st.fail("more than " + std::to_string(kMaxPhaseTerms) + " phase terms");
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "density")
+            ok = st.float3(key, &term.density) && nonNegative(st, key, term.density);
+        else if (key == "g" && term.function == PhaseFunction::HenyeyGreenstein)
+            ok = st.number(key, &term.eccentricity) &&
+                 openInterval(st, key, term.eccentricity, -1.0f, 1.0f);
+        else if (key == "g")
+            return st.fieldFail(key, "applies to hg only, not " + functionName);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    if (!st.require("density")) return false;
+    medium->phaseTerms[medium->phaseTermCount++] = term;
+    return true;
+}
+
+bool parseLight(Statement& st, SceneLight* sceneLight) {
+    std::string typeName;
+    if (!st.positional("light type (" + namesOf(kLightTypeNames) + ")", &typeName)) return false;
+    LightDesc light;
+    if (!valueOf(kLightTypeNames, typeName, &light.type))
+        return st.fail(quoted(typeName) + " is not a light type (" + namesOf(kLightTypeNames) +
+                       ")");
+    const bool directional = light.type == LightType::Directional;
+    const bool spot = light.type == LightType::Spot;
+    LocalLight& local = light.local;
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "direction" && (directional || spot)) {
+            Float3& direction = directional ? light.directional.direction : light.spot.direction;
+            ok = st.float3(key, &direction) && nonZero(st, key, direction);
+        } else if (key == (directional ? "irradiance" : "intensity"))
+            ok = st.float3(key, &light.intensity) && nonNegative(st, key, light.intensity);
+        else if (directional && key == "intensity")
+            return st.fieldFail(key, "is for local lights: a directional light takes 'irradiance'");
+        else if (directional)
+            return st.unknownField(key);
+        else if (key == "position")
+            ok = st.float3(key, &local.position);
+        else if (key == "near")
+            ok = st.number(key, &local.zNear) && positive(st, key, local.zNear);
+        else if (key == "far")
+            ok = st.number(key, &local.zFar) && positive(st, key, local.zFar);
+        else if (key == "attenuation")
+            ok = st.named(key, kAttenuationNames, &local.attenuation);
+        else if (key == "factors")
+            ok = st.floats(key, local.attenuationFactors, 3);
+        else if (spot && key == "cos_outer")
+            ok = st.number(key, &light.spot.cosOuter) &&
+                 openInterval(st, key, light.spot.cosOuter, 0.0f, 1.0f);
+        else if (spot && key == "falloff")
+            ok = st.named(key, kFalloffNames, &light.spot.falloff);
+        else if (spot && key == "power")
+            ok = st.number(key, &light.spot.falloffPower) &&
+                 positive(st, key, light.spot.falloffPower);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    if (directional || spot) {
+        if (!st.require("direction")) return false;
+    }
+    if (!directional) {
+        if (!st.require("position")) return false;
+        if (!(local.zFar > local.zNear))
+            return st.fieldFail("far", "must exceed 'near' (" + formatFloat(local.zNear) +
+                                           "), got " + formatFloat(local.zFar));
+        const float* a = local.attenuationFactors;
+        if (local.attenuation == AttenuationMode::InvPolynomial &&
+            !(a[0] >= 0.0f && a[1] >= 0.0f && a[2] >= 0.0f && a[0] + a[1] + a[2] > 0.0f))
+            return st.fieldFail("factors", "must be >= 0 and not all 0 for inv_polynomial");
+    }
+    sceneLight->light = light;
+    return true;
+}
+
+bool parseShadow(Statement& st, ShadowSetup* shadow) {
+    ShadowSetup s = *shadow;
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "resolution")
+            ok = st.integer(key, &s.resolution) && inRange(st, key, s.resolution, 2, 8192);
+        else if (key == "depth")
+            ok = st.named(key, kDepthNames, &s.depth);
+        else if (key == "centre")
+            ok = st.float3(key, &s.centre);
+        else if (key == "half_extent")
+            ok = st.number(key, &s.halfExtent) && positive(st, key, s.halfExtent);
+        else if (key == "depth_range")
+            ok = st.number(key, &s.depthRange) && positive(st, key, s.depthRange);
+        else if (key == "enabled")
+            ok = st.named(key, kBoolNames, &s.enabled);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    *shadow = s;
+    return true;
+}
+
+bool parseColour(Statement& st, Float3* colour) {
+    float v[3];
+    // The values are positional, so the keyword stands in for the field name in messages.
+    if (!st.floats(st.keyword(), v, 3)) return false;
+    if (!st.atEnd()) return st.fail("expects exactly 3 numbers");
+    *colour = {v[0], v[1], v[2]};
+    return nonNegative(st, st.keyword(), *colour);
+}
+
+bool parsePlane(Statement& st, Plane* plane) {
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "normal")
+            ok = st.float3(key, &plane->normal) && nonZero(st, key, plane->normal);
+        else if (key == "offset")
+            ok = st.number(key, &plane->offset);
+        else if (key == "albedo")
+            ok = albedoField(st, key, &plane->albedo);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    return st.require("normal");
+}
+
+bool parseBox(Statement& st, Box* box) {
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "min")
+            ok = st.float3(key, &box->min);
+        else if (key == "max")
+            ok = st.float3(key, &box->max);
+        else if (key == "albedo")
+            ok = albedoField(st, key, &box->albedo);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    if (!st.require("min") || !st.require("max")) return false;
+    if (!(box->max.x > box->min.x && box->max.y > box->min.y && box->max.z > box->min.z))
+        return st.fieldFail("max", "must exceed 'min' on every axis");
+    return true;
+}
+
+bool parseSphere(Statement& st, Sphere* sphere) {
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "centre")
+            ok = st.float3(key, &sphere->centre);
+        else if (key == "radius")
+            ok = st.number(key, &sphere->radius) && positive(st, key, sphere->radius);
+        else if (key == "albedo")
+            ok = albedoField(st, key, &sphere->albedo);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    return st.require("centre") && st.require("radius");
+}
+
+bool parseQuad(Statement& st, AlphaQuad* quad) {
+    std::string key;
+    while (!st.atEnd()) {
+        if (!st.nextKey(&key)) return false;
+        bool ok;
+        if (key == "origin")
+            ok = st.float3(key, &quad->origin);
+        else if (key == "edge_u")
+            ok = st.float3(key, &quad->edgeU) && nonZero(st, key, quad->edgeU);
+        else if (key == "edge_v")
+            ok = st.float3(key, &quad->edgeV) && nonZero(st, key, quad->edgeV);
+        else if (key == "cells")
+            ok = st.integer(key, &quad->cells) && inRange(st, key, quad->cells, 1, 4096);
+        else if (key == "coverage")
+            ok = st.number(key, &quad->coverage) &&
+                 ((quad->coverage > 0.0f && quad->coverage <= 1.0f) ||
+                  st.fieldFail(key, "must lie in (0, 1], got " + formatFloat(quad->coverage)));
+        else if (key == "seed")
+            ok = st.integer(key, &quad->seed);
+        else if (key == "albedo")
+            ok = albedoField(st, key, &quad->albedo);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    if (!st.require("origin") || !st.require("edge_u") || !st.require("edge_v")) return false;
+    if (parallel(quad->edgeU, quad->edgeV))
+        return st.fieldFail("edge_v", "must not be parallel to 'edge_u'");
+    return true;
+}
+
+std::vector<std::string> tokenize(const std::string& line) {
+    std::vector<std::string> tokens;
+    std::istringstream in(line);
+    for (std::string token; in >> token;)
+        tokens.push_back(token);
+    return tokens;
+}
+
+std::string trimmed(const std::string& text) {
+    const size_t first = text.find_first_not_of(" \t");
+    if (first == std::string::npos) return {};
+    return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+bool parseText(const std::string& text, const std::string& sourceName, Scene* scene,
+               std::string* error) {
+    Scene result;
+    result.medium = MediumDesc{};
+    std::map<std::string, size_t> singletonLines; // statements allowed once: where they were
+    std::set<size_t> lightsWithShadow;
+    std::istringstream in(text);
+    size_t lineNumber = 0;
+    for (std::string raw; std::getline(in, raw);) {
+        ++lineNumber;
+        if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+        const std::string line = raw.substr(0, raw.find('#'));
+        std::vector<std::string> tokens = tokenize(line);
+        if (tokens.empty()) continue;
+        Statement st(sourceName, lineNumber, std::move(tokens), error);
+        const std::string& keyword = st.keyword();
+
+        if (keyword == "camera" || keyword == "medium" || keyword == "ambient" ||
+            keyword == "sky" || keyword == "name") {
+            const auto [it, first] = singletonLines.emplace(keyword, lineNumber);
+            if (!first)
+                return st.fail("given twice (first on line " + std::to_string(it->second) + ")");
+        }
+        bool ok;
+        if (keyword == "name") {
+            result.name = trimmed(line.substr(line.find("name") + 4));
+            ok = !result.name.empty() || st.fail("missing the name");
+        } else if (keyword == "camera")
+            ok = parseCamera(st, &result.camera);
+        else if (keyword == "medium")
+            ok = parseMedium(st, &result.medium);
+        else if (keyword == "phase")
+            ok = parsePhase(st, &result.medium);
+        else if (keyword == "light") {
+            result.lights.emplace_back();
+            ok = parseLight(st, &result.lights.back());
+        } else if (keyword == "shadow") {
+            if (result.lights.empty())
+                return st.fail(
+                    "no light before it (a shadow statement sets up the light above it)");
+            if (!lightsWithShadow.insert(result.lights.size() - 1).second)
+                return st.fail("given twice for the same light");
+            ok = parseShadow(st, &result.lights.back().shadow);
+        } else if (keyword == "ambient")
+            ok = parseColour(st, &result.ambient);
+        else if (keyword == "sky")
+            ok = parseColour(st, &result.sky);
+        else if (keyword == "plane")
+            ok = parsePlane(st, &result.planes.emplace_back());
+        else if (keyword == "box")
+            ok = parseBox(st, &result.boxes.emplace_back());
+        else if (keyword == "sphere")
+            ok = parseSphere(st, &result.spheres.emplace_back());
+        else if (keyword == "quad")
+            ok = parseQuad(st, &result.quads.emplace_back());
+        else {
+            if (error)
+                *error = sourceName + ":" + std::to_string(lineNumber) + ": unknown keyword " +
+                         quoted(keyword);
+            return false;
+        }
+        if (!ok) return false;
+    }
+    if (scene) *scene = std::move(result);
+    return true;
+}
+
+} // namespace
+
+bool parseScene(const std::string& text, const std::string& sourceName, Scene* scene,
+                std::string* error) {
+    try {
+        return parseText(text, sourceName, scene, error);
+    } catch (const std::exception& e) { // only allocation failure can get here
+        if (error) *error = sourceName + ": " + e.what();
+        return false;
+    }
+}
+
+bool loadScene(const std::string& path, Scene* scene, std::string* error) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        if (error) *error = path + ": cannot open the scene file";
+        return false;
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) {
+        if (error) *error = path + ": read error";
+        return false;
+    }
+    return parseScene(text.str(), path, scene, error);
+}
+
+} // namespace tyndall::scene
