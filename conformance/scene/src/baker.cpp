@@ -50,7 +50,8 @@ void bakeCameraRow(const Scene& scene, const CameraFrame& frame, uint32_t y, Bak
         // NDC y grows downward while the view's up is +y: hence -v.
         const glm::dvec3 dir = frame.forward + frame.right * u - frame.up * v;
         RayHit hit;
-        if (castRay(scene, frame.eye, dir, double(camera.zNear), double(camera.zFar), &hit)) {
+        if (castRay(scene, frame.eye, dir, double(camera.zNear), double(camera.zFar),
+                    RayKind::Camera, &hit)) {
             baked->depth.at(x, y) = float(clipDepth(frame, hit.t));
             const glm::dvec3 radiance = sceneRadiance(scene, frame.eye + dir * hit.t, hit);
             for (uint32_t c = 0; c < 3; ++c)
@@ -73,7 +74,7 @@ void bakeDirectionalShadowRow(const Scene& scene, const DirectionalShadowFrame& 
         const double u = ndc(i, map->width) * frame.halfExtent;
         const glm::dvec3 origin = frame.eye + frame.right * u + frame.up * v;
         RayHit hit;
-        if (castRay(scene, origin, frame.direction, 0.0, frame.depthRange, &hit)) {
+        if (castRay(scene, origin, frame.direction, 0.0, frame.depthRange, RayKind::Light, &hit)) {
             const glm::dvec4 clip =
                 viewProjection * glm::dvec4(origin + frame.direction * hit.t, 1.0);
             map->at(i, j) = float(std::clamp(clip.z / clip.w, 0.0, 1.0));

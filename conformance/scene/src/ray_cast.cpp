@@ -106,7 +106,8 @@ bool hitQuad(const AlphaQuad& quad, const Ray& ray, double tMin, double tMax, do
 // Calls visit(t, normal, albedo) for each primitive hit nearer than the current tMax; visit
 // returns the new tMax, or a value <= tMin to stop.
 template <class Visit>
-void forEachHit(const Scene& scene, const Ray& ray, double tMin, double tMax, Visit visit) {
+void forEachHit(const Scene& scene, const Ray& ray, double tMin, double tMax, RayKind kind,
+                Visit visit) {
     double t = 0.0;
     glm::dvec3 normal;
     for (const Plane& p : scene.planes)
@@ -114,7 +115,8 @@ void forEachHit(const Scene& scene, const Ray& ray, double tMin, double tMax, Vi
             (tMax = visit(t, normal, p.albedo)) <= tMin)
             return;
     for (const Box& b : scene.boxes)
-        if (hitBox(b, ray, tMin, tMax, &t, &normal) && (tMax = visit(t, normal, b.albedo)) <= tMin)
+        if (!(b.shadowOnly && kind == RayKind::Camera) && hitBox(b, ray, tMin, tMax, &t, &normal) &&
+            (tMax = visit(t, normal, b.albedo)) <= tMin)
             return;
     for (const Sphere& s : scene.spheres)
         if (hitSphere(s, ray, tMin, tMax, &t, &normal) &&
@@ -128,11 +130,11 @@ void forEachHit(const Scene& scene, const Ray& ray, double tMin, double tMax, Vi
 } // namespace
 
 bool castRay(const Scene& scene, const glm::dvec3& origin, const glm::dvec3& dir, double tMin,
-             double tMax, RayHit* hit) {
+             double tMax, RayKind kind, RayHit* hit) {
     if (dir == glm::dvec3(0.0)) return false;
     const Ray ray{origin, dir};
     bool found = false;
-    forEachHit(scene, ray, tMin, tMax,
+    forEachHit(scene, ray, tMin, tMax, kind,
                [&](double t, const glm::dvec3& normal, const Float3& albedo) {
                    found = true;
                    hit->t = t;
@@ -147,7 +149,7 @@ bool occluded(const Scene& scene, const glm::dvec3& origin, const glm::dvec3& di
               double tMax) {
     if (dir == glm::dvec3(0.0)) return false;
     bool found = false;
-    forEachHit(scene, Ray{origin, dir}, tMin, tMax, [&](double, const glm::dvec3&, const Float3&) {
+    forEachHit(scene, Ray{origin, dir}, tMin, tMax, RayKind::Light, [&](double, const glm::dvec3&, const Float3&) {
         found = true;
         return tMin; // any hit will do
     });
@@ -157,7 +159,8 @@ bool occluded(const Scene& scene, const glm::dvec3& origin, const glm::dvec3& di
 bool intersect(const Scene& scene, const Float3& origin, const Float3& dir, float tMin, float tMax,
                Hit* hit) {
     RayHit rayHit;
-    if (!castRay(scene, toDouble(origin), toDouble(dir), tMin, tMax, &rayHit)) return false;
+    if (!castRay(scene, toDouble(origin), toDouble(dir), tMin, tMax, RayKind::Camera, &rayHit))
+        return false;
     if (hit) *hit = {float(rayHit.t), toFloat(rayHit.normal), rayHit.albedo};
     return true;
 }

@@ -14,9 +14,12 @@ struct RayHit {
     Float3 albedo;
 };
 
+// Who casts the ray: the camera does not see shadow-only boxes; light rays do.
+enum class RayKind { Camera, Light };
+
 // Nearest hit of origin + t·dir, t in (tMin, tMax); dir non-zero, any length.
 bool castRay(const Scene& scene, const glm::dvec3& origin, const glm::dvec3& dir, double tMin,
-             double tMax, RayHit* hit);
+             double tMax, RayKind kind, RayHit* hit);
 
 // Whether any primitive lies on the open segment origin + t·dir, t in (tMin, tMax).
 bool occluded(const Scene& scene, const glm::dvec3& origin, const glm::dvec3& dir, double tMin,

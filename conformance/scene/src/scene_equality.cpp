@@ -62,7 +62,8 @@ bool same(const Plane& a, const Plane& b) {
     return same(a.normal, b.normal) && a.offset == b.offset && same(a.albedo, b.albedo);
 }
 bool same(const Box& a, const Box& b) {
-    return same(a.min, b.min) && same(a.max, b.max) && same(a.albedo, b.albedo);
+    return same(a.min, b.min) && same(a.max, b.max) && same(a.albedo, b.albedo) &&
+           a.shadowOnly == b.shadowOnly;
 }
 bool same(const Sphere& a, const Sphere& b) {
     return same(a.centre, b.centre) && a.radius == b.radius && same(a.albedo, b.albedo);

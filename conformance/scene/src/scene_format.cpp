@@ -109,8 +109,12 @@ std::string formatScene(const Scene& scene) {
                    .field("offset", p.offset)
                    .field("albedo", p.albedo)
                    .str();
-    for (const Box& b : scene.boxes)
-        out << Line("box").field("min", b.min).field("max", b.max).field("albedo", b.albedo).str();
+    for (const Box& b : scene.boxes) {
+        Line line("box");
+        line.field("min", b.min).field("max", b.max).field("albedo", b.albedo);
+        if (b.shadowOnly) line.field("shadow_only", nameOf(kBoolNames, true));
+        out << line.str();
+    }
     for (const Sphere& s : scene.spheres)
         out << Line("sphere")
                    .field("centre", s.centre)

@@ -362,6 +362,8 @@ bool parseBox(Statement& st, Box* box) {
             ok = st.float3(key, &box->max);
         else if (key == "albedo")
             ok = albedoField(st, key, &box->albedo);
+        else if (key == "shadow_only")
+            ok = st.named(key, kBoolNames, &box->shadowOnly);
         else
             return st.unknownField(key);
         if (!ok) return false;

@@ -234,3 +234,33 @@ TEST_CASE("baking is bit-identical whatever the thread count") {
     CHECK(ground > 0);
     REQUIRE(one.lights[0].shadowDesc.elementCount == 1);
 }
+
+TEST_CASE("a shadow-only box is in the shadow map but not in the camera's view") {
+    // The camera looks down +z at a box in front of it; the sun shines straight down on it.
+    Scene scene = groundScene(false);
+    Box box{{-1, 0, 4}, {1, 4, 6}, {0.5f, 0.5f, 0.5f}};
+    box.shadowOnly = true;
+    scene.boxes.push_back(box);
+    SceneLight sun;
+    sun.light.directional.direction = {0, -1, 0};
+    sun.shadow.resolution = 32;
+    sun.shadow.centre = {0, 0, 5};
+    sun.shadow.halfExtent = 4.0f;
+    sun.shadow.depthRange = 20.0f;
+    scene.lights = {sun};
+    const BakedScene withGhost = bake(scene, 1);
+    scene.boxes[0].shadowOnly = false;
+    const BakedScene withBox = bake(scene, 1);
+    // Centre pixel: the visible box is nearer than the ground behind it.
+    CHECK(withGhost.depth.at(2, 4) > withBox.depth.at(2, 4));
+    scene.boxes.clear();
+    CHECK(sameBytes(withGhost.depth, bake(scene, 1).depth));
+    // The shadow map holds the box top either way: (10 - 4) / 20 at the centre texel.
+    const double tolerance = std::ldexp(1.0, -24);
+    CHECK(std::fabs(withGhost.lights[0].shadowMap.at(16, 16) - 6.0 / 20.0) <= tolerance);
+    CHECK(sameBytes(withGhost.lights[0].shadowMap, withBox.lights[0].shadowMap));
+    // And it shades the ground in the scene colour like the visible box would.
+    Scene ghostScene = scene;
+    ghostScene.boxes.push_back(box);
+    CHECK_FALSE(analyticallyLit(ghostScene, ghostScene.lights[0], {0.0f, 0.01f, 5.0f}));
+}

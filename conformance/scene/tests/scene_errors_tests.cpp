@@ -73,6 +73,7 @@ const BadLine kBadLines[] = {
     {"box min 0 0 0 max 1 0 1", "'max'"},
     {"box min 0 0 0", "'max'"},
     {"box min 0 0 0 max 1 1 1 albedo 2 0 0", "'albedo'"},
+    {"box min 0 0 0 max 1 1 1 shadow_only 2", "'shadow_only'"},
     {"sphere centre 0 0 0 radius -1", "'radius'"},
     {"sphere centre 0 0 0 radius 0", "'radius'"},
     {"sphere radius 1", "'centre'"},

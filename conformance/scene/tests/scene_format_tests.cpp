@@ -53,6 +53,7 @@ light omni position -4 3 2 intensity 5 5 5 near 0.1 far 20 attenuation inv_polyn
 light directional direction 0.1 -1 0.3 irradiance 3.14159274 2 1
 plane normal 0 0 1 offset -7.5 albedo 0.1 0.2 0.3
 box min -1 -2 -3 max 1 2 3
+box min 0 0 0 max 1 1 1 shadow_only true
 sphere centre 0.3 0.1 0.7 radius 0.1
 quad origin 0 0 0 edge_u 1 0 0 edge_v 0 0 2 cells 4096 coverage 1 seed 4294967295 albedo 1 1 1
 )";
@@ -70,6 +71,8 @@ quad origin 0 0 0 edge_u 1 0 0 edge_v 0 0 2 cells 4096 coverage 1 seed 429496729
     CHECK(scene.lights[1].light.local.attenuation == AttenuationMode::InvPolynomial);
     CHECK(scene.lights[1].shadow.resolution == 512); // no shadow statement: defaults
     CHECK(scene.quads[0].seed == 4294967295u);
+    REQUIRE(scene.boxes.size() == 2);
+    CHECK(scene.boxes[1].shadowOnly);
 
     Scene back;
     REQUIRE(parseScene(formatScene(scene), "formatted", &back, &error));

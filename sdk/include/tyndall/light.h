@@ -21,7 +21,7 @@ enum class AttenuationMode : uint32_t {
 // Angular falloff of spot lights, cosθ between the spot axis and the direction to the point.
 enum class SpotFalloffMode : uint32_t {
     None,     // 1 inside the cone
-    Fixed,    // smooth fixed curve from the axis to the cone edge (LUT solver)
+    Fixed,    // smoothstep x²(3 − 2x), x = (cos θ − cosOuter) / (1 − cosOuter) (LUT solver)
     Variable, // ((cos θ - cosOuter) / (1 - cosOuter))^power (numerical solver)
 };
 

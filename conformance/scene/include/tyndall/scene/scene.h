@@ -35,6 +35,10 @@ struct Plane {
 struct Box { // axis-aligned
     Float3 min, max;
     Float3 albedo = {0.5f, 0.5f, 0.5f};
+    // Casts shadows (it is in the shadow map and blocks analytic visibility) but the camera does
+    // not see it: the shadow map / scene inconsistency engines produce (talk: "make sure shadow
+    // maps are consistent"), kept as a worst case to test against.
+    bool shadowOnly = false;
 };
 
 struct Sphere {
