@@ -75,8 +75,10 @@ uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
 MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume) {
     // Cells per side: texels + 1 puts an interior vertex on every texel centre; fewer cells sample
     // the canonical surface at evenly spaced points between the outermost centres.
+    // Three cells is the least that still reproduces a flat (tilted) surface: two border bands
+    // plus one interior cell spanning the outermost texel centres.
     auto cells = [&](uint32_t texels) {
-        return std::clamp<uint32_t>(texels + 1, 2, std::max<uint32_t>(volume.maxMeshResolution, 2));
+        return std::clamp<uint32_t>(texels + 1, 3, std::max<uint32_t>(volume.maxMeshResolution, 3));
     };
     MeshPlan plan;
     plan.mesh = VolumeMesh::ShadowHeightfield;

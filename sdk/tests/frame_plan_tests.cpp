@@ -61,7 +61,8 @@ TEST_CASE("the heightfield mesh has one cell per texel unless capped") {
     CHECK(plan.cellsU == 64);
     CHECK(plan.cellsV == 64);
     volume.maxMeshResolution = 1;
-    CHECK(planShadowHeightfield(e, volume).cellsU == 2); // a closed mesh needs a border cell each side
+    // The smallest exact mesh: a border band each side and one interior cell between them.
+    CHECK(planShadowHeightfield(e, volume).cellsU == 3);
 }
 
 TEST_CASE("orientation follows the handedness of the shadow element's clip → world map") {

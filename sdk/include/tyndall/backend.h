@@ -107,7 +107,7 @@ enum class VolumeMesh : uint32_t {
 
 struct MeshPlan {
     VolumeMesh mesh = VolumeMesh::None;
-    uint32_t cellsU = 0, cellsV = 0; // grid cells along u and v, each in [2, texels + 1]
+    uint32_t cellsU = 0, cellsV = 0; // grid cells along u and v, each in [3, max(3, texels + 1)]
     uint32_t vertexCount = 0;        // non-indexed vertices to draw (triangle list)
 };
 

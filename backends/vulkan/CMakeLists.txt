@@ -1,0 +1,60 @@
+# The Vulkan backend (tyndall::vulkan): records Tyndall's passes into the engine's command buffers.
+# Its shaders are compiled to SPIR-V at build time and embedded. The headless device
+# (tyndall_vulkan_headless) stands in for an engine in tests and tools; the backend never uses it.
+
+if(Vulkan_GLSLANG_VALIDATOR_EXECUTABLE)
+  set(TYNDALL_GLSLANG ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE})
+else()
+  find_program(TYNDALL_GLSLANG glslangValidator REQUIRED)
+endif()
+
+set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
+                    ${shader_dir}/scene_distance.glsl)
+set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
+                   shadow_volume_mesh.frag composite.frag)
+set(shader_headers)
+foreach(source ${shader_sources})
+  string(REPLACE "." "_" name ${source}) # fullscreen.vert -> fullscreen_vert
+  set(header ${shader_gen}/${name}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.3 --quiet --vn ${name} -o ${header}
+            ${shader_dir}/${source}
+    DEPENDS ${shader_dir}/${source} ${shader_includes}
+    COMMENT "Compiling shader ${source}"
+    VERBATIM)
+  list(APPEND shader_headers ${header})
+endforeach()
+
+add_library(tyndall_vulkan STATIC
+  src/backend_vulkan.cpp
+  src/functions.cpp
+  src/passes.cpp
+  src/resources.cpp
+  src/timings.cpp
+  ${shader_headers}
+)
+add_library(tyndall::vulkan ALIAS tyndall_vulkan)
+target_include_directories(tyndall_vulkan PUBLIC include PRIVATE src ${shader_gen})
+target_link_libraries(tyndall_vulkan PUBLIC Vulkan::Vulkan tyndall_core)
+tyndall_warnings(tyndall_vulkan)
+# Vulkan structs are written `VkFoo foo{VK_STRUCTURE_TYPE_FOO}` (the rest zero-initialized), the
+# idiom of the API's own samples; -Wextra would flag every one.
+function(tyndall_vulkan_idioms target)
+  target_compile_options(${target} PRIVATE -Wno-missing-field-initializers)
+endfunction()
+tyndall_vulkan_idioms(tyndall_vulkan)
+
+add_library(tyndall_vulkan_headless STATIC headless/src/headless.cpp)
+add_library(tyndall::vulkan_headless ALIAS tyndall_vulkan_headless)
+target_include_directories(tyndall_vulkan_headless PUBLIC headless/include)
+target_link_libraries(tyndall_vulkan_headless PUBLIC tyndall_vulkan tyndall_image)
+tyndall_warnings(tyndall_vulkan_headless)
+tyndall_vulkan_idioms(tyndall_vulkan_headless)
+
+if(TYNDALL_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+// Mirrors the GPU constant blocks of sdk/include/tyndall/backend.h member for member (std140:
+// vec4 and mat4 only, so the C++ structs are uploaded verbatim; backend_state.h static_asserts
+// their sizes: 336, 224 and 48 bytes) and the descriptor bindings every pipeline shares (one push
+// descriptor set, bindings fixed here and in resources.cpp).
+
+struct ViewConstants {
+    mat4 viewProjection;        // world -> clip
+    mat4 inverseViewProjection; // clip -> world
+    vec4 eyePosition;           // xyz metres
+    vec4 viewport;              // x, y, width, height in pixels of the scene target
+    vec4 depthParams;           // zNear, zFar, reversedZ (0 or 1)
+    vec4 extinction;            // sigma_t per channel, 1/m
+    vec4 phaseScattering[4];    // sigma_s rgb, w = PhaseFunction
+    vec4 phaseParams[4];        // x = g (Henyey-Greenstein)
+    vec4 mediumParams;          // x = phase term count
+};
+
+struct LightConstants {
+    vec4 intensity;                   // rgb, w = LightType
+    vec4 direction;                   // propagation direction, normalized
+    vec4 position;                    // local lights: xyz, w = zFar
+    mat4 shadowViewProjection;        // world -> element clip
+    mat4 shadowInverseViewProjection; // element clip -> world
+    vec4 shadowParams;                // x = depth bias, y = orientation (+-1), z = reversed depth
+    vec4 shadowRect;                  // texel offset x, y, width, height of the element
+    vec4 meshParams;                  // cells along u, cells along v
+};
+
+struct CompositeConstants {
+    vec4 fogLight;     // rgb ambient radiance of the fog (0: off)
+    vec4 blend;        // x = blendFactor, y = temporalFactor, z = filterThreshold
+    vec4 accumulation; // width, height, 1/width, 1/height
+};
+
+#define TYNDALL_BINDING_VIEW 0
+#define TYNDALL_BINDING_LIGHT 1
+#define TYNDALL_BINDING_COMPOSITE 2
+#define TYNDALL_BINDING_SCENE_DEPTH 3
+#define TYNDALL_BINDING_SHADOW_MAP 4
+#define TYNDALL_BINDING_ACCUMULATION 5
+
+// Each shader declares only the bindings it reads (the backend pushes exactly those).
+#define TYNDALL_DECLARE_VIEW                                                                       \
+    layout(std140, set = 0, binding = TYNDALL_BINDING_VIEW) uniform ViewBlock { ViewConstants view; };
+#define TYNDALL_DECLARE_LIGHT                                                                      \
+    layout(std140, set = 0, binding = TYNDALL_BINDING_LIGHT) uniform LightBlock { LightConstants light; };
+#define TYNDALL_DECLARE_COMPOSITE                                                                  \
+    layout(std140, set = 0, binding = TYNDALL_BINDING_COMPOSITE) uniform CompositeBlock {         \
+        CompositeConstants composite;                                                              \
+    };
+#define TYNDALL_DECLARE_SCENE_DEPTH                                                                \
+    layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D sceneDepth;
+#define TYNDALL_DECLARE_SHADOW_MAP                                                                 \
+    layout(set = 0, binding = TYNDALL_BINDING_SHADOW_MAP) uniform sampler2D shadowMap;
+#define TYNDALL_DECLARE_ACCUMULATION                                                               \
+    layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;

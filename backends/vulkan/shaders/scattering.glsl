@@ -1,0 +1,75 @@
+// The shared scattering math (docs/conventions.md). Needs `view` (TYNDALL_DECLARE_VIEW) and, for
+// sceneDistance, `sceneDepth` (TYNDALL_DECLARE_SCENE_DEPTH) declared before inclusion.
+
+const float kPi = 3.14159265358979;
+const float kInv4Pi = 0.0795774715459477; // 1 / (4 pi)
+
+// p(cos theta) of one phase term, 1/sr; each integrates to 1 over the sphere. `kind` is the
+// PhaseFunction enum stored as a float (0 isotropic, 1 Rayleigh, 2 Henyey-Greenstein,
+// 3 Mie-hazy, 4 Mie-murky).
+float phaseFunction(float kind, float cosTheta, float g) {
+    int k = int(kind + 0.5);
+    if (k == 1) return 3.0 / (16.0 * kPi) * (1.0 + cosTheta * cosTheta);
+    if (k == 2) {
+        float denom = 1.0 + g * g - 2.0 * g * cosTheta;
+        return (1.0 - g * g) * kInv4Pi / (denom * sqrt(denom));
+    }
+    if (k == 3 || k == 4) {
+        float c = 0.5 * (1.0 + cosTheta);
+        float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4;
+        if (k == 3) return kInv4Pi * (0.5 + 4.5 * c8);
+        float c16 = c8 * c8;
+        return kInv4Pi * (0.5 + 16.5 * c16 * c16);
+    }
+    return kInv4Pi;
+}
+
+// sum_i sigma_s,i p_i(cos theta) per channel, 1/(m sr).
+vec3 scatteringPhase(float cosTheta) {
+    vec3 sum = vec3(0.0);
+    int count = int(view.mediumParams.x + 0.5);
+    for (int i = 0; i < count && i < 4; ++i)
+        sum += view.phaseScattering[i].rgb *
+               phaseFunction(view.phaseScattering[i].w, cosTheta, view.phaseParams[i].x);
+    return sum;
+}
+
+// sum_i sigma_s,i per channel, 1/m.
+vec3 totalScattering() {
+    vec3 sum = vec3(0.0);
+    int count = int(view.mediumParams.x + 0.5);
+    for (int i = 0; i < count && i < 4; ++i) sum += view.phaseScattering[i].rgb;
+    return sum;
+}
+
+// (1 - e^{-sigma d}) / sigma for sigma >= 0, d >= 0, accurate as sigma -> 0 (it tends to d).
+// With x = sigma d, the direct form loses about ulp(1) / x relative to cancellation in 1 - e^{-x}
+// (plus exp's own few ulp): ~3e-7 / x. The 4-term series d (1 - x/2 + x^2/6 - x^3/24) has a
+// truncation error of x^4 / 120 relative. The two errors cross near x = 0.13; at the threshold
+// 0.125 both are below 3e-6 relative, and each branch is more accurate than that on its own side.
+float transmittanceIntegral(float sigma, float d) {
+    float x = sigma * d;
+    if (x < 0.125) return d * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))));
+    return (1.0 - exp(-x)) / sigma;
+}
+
+vec3 transmittanceIntegral(vec3 sigma, float d) {
+    return vec3(transmittanceIntegral(sigma.r, d), transmittanceIntegral(sigma.g, d),
+                transmittanceIntegral(sigma.b, d));
+}
+
+// F(d) of a directional light: the in-scattering of the unshadowed interval [0, d] of a view ray
+// with direction `rayDir` (eye -> scene, normalized). cos theta = dot(l, -v) is constant along the
+// ray, so F(d) = E sum_i sigma_s,i p_i(cos theta) (1 - e^{-sigma_t d}) / sigma_t per channel.
+vec3 directionalF(vec3 intensity, vec3 lightDir, vec3 rayDir, float d) {
+    float cosTheta = clamp(dot(lightDir, -rayDir), -1.0, 1.0);
+    return intensity * scatteringPhase(cosTheta) * transmittanceIntegral(view.extinction.rgb, d);
+}
+
+// The world position of a pixel centre at clip depth `depth` (docs/conventions.md), with `pixel`
+// in pixels of the scene target.
+vec3 unprojectPixel(ivec2 pixel, float depth) {
+    vec2 ndc = (vec2(pixel) + 0.5 - view.viewport.xy) / view.viewport.zw * 2.0 - 1.0;
+    vec4 p = view.inverseViewProjection * vec4(ndc, depth, 1.0);
+    return p.xyz / p.w;
+}

@@ -1,0 +1,99 @@
+// The Vulkan backend's state: what createBackend learns about the device, and the resources one
+// context owns (createResources → destroyResources).
+#pragma once
+
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+#include "functions.h"
+#include "tyndall/backend.h"
+#include "tyndall/context.h"
+#include "tyndall/vulkan/backend_vulkan.h"
+
+namespace tyndall::vk::detail {
+
+static_assert(sizeof(GpuViewConstants) == 336, "constants.glsl mirrors GpuViewConstants");
+static_assert(sizeof(GpuLightConstants) == 224, "constants.glsl mirrors GpuLightConstants");
+static_assert(sizeof(GpuCompositeConstants) == 48, "constants.glsl mirrors GpuCompositeConstants");
+
+// Offsets of the three blocks in the constant buffer: multiples of 256, the largest
+// minUniformBufferOffsetAlignment the specification allows.
+constexpr VkDeviceSize kViewOffset = 0;
+constexpr VkDeviceSize kLightOffset = 512;
+constexpr VkDeviceSize kCompositeOffset = 1024;
+constexpr VkDeviceSize kConstantBufferSize = 1280;
+
+constexpr VkFormat kAccumulationFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr uint32_t kMaxFramesInFlight = 16;
+constexpr uint32_t kMaxCompositeFormats = 8; // scene-target formats with a composite pipeline
+
+enum class AccumulationState { Undefined, Accumulating, Readable };
+
+struct TimestampFrame {
+    uint64_t serial = 0;       // 0: never used
+    uint32_t writtenSlots = 0; // bit i: slot i was recorded this frame
+};
+
+struct CompositePipeline {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+struct Backend {
+    InitInfo info;
+    Functions vk;
+    VkPhysicalDeviceMemoryProperties memoryProperties{};
+    bool timestampsSupported = false;
+    uint64_t timestampMask = 0;     // the valid bits of a timestamp
+    double timestampPeriodNs = 1.0; // nanoseconds per tick
+
+    // ---- per context (createResources) ----
+    bool resourcesCreated = false;
+    MessageCallback messageCallback = nullptr;
+    void* messageUserData = nullptr;
+    uint32_t framebufferWidth = 0, framebufferHeight = 0;
+
+    VkImage accumulation = VK_NULL_HANDLE;
+    VkDeviceMemory accumulationMemory = VK_NULL_HANDLE;
+    VkImageView accumulationView = VK_NULL_HANDLE;
+    AccumulationState accumulationState = AccumulationState::Undefined;
+
+    VkBuffer constants = VK_NULL_HANDLE;
+    VkDeviceMemory constantsMemory = VK_NULL_HANDLE;
+
+    VkSampler pointSampler = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    VkShaderModule fullscreenVert = VK_NULL_HANDLE;
+    VkShaderModule scatteringFrag = VK_NULL_HANDLE;
+    VkShaderModule volumeVert = VK_NULL_HANDLE;
+    VkShaderModule volumeFrag = VK_NULL_HANDLE;
+    VkShaderModule compositeFrag = VK_NULL_HANDLE;
+    VkPipeline scatteringPipeline = VK_NULL_HANDLE;
+    VkPipeline volumePipeline = VK_NULL_HANDLE;
+    CompositePipeline compositePipelines[kMaxCompositeFormats];
+    uint32_t compositePipelineCount = 0;
+
+    VkQueryPool queryPool = VK_NULL_HANDLE;
+    TimestampFrame frames[kMaxFramesInFlight];
+    uint32_t frameIndex = 0;
+    uint64_t frameSerial = 0;
+
+    void report(Severity severity, const std::string& text) const {
+        if (messageCallback) messageCallback(severity, text.c_str(), messageUserData);
+    }
+    // Reports `what` with the VkResult and returns BackendError (OutOfMemory for memory results).
+    Status fail(const char* what, VkResult result) const;
+};
+
+// The table entries (resources.cpp, passes.cpp, timings.cpp).
+Status createResources(void* userData, const BackendResourceDesc& desc);
+void destroyResources(void* userData);
+Status recordPass(void* userData, CommandList cmd, const PassDesc& pass);
+Status readTimings(void* userData, FrameTimings* outTimings);
+
+// Creates (once per format) the composite pipeline for a scene target of this format.
+Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out);
+
+} // namespace tyndall::vk::detail

@@ -1,0 +1,200 @@
+// createBackend: adopts the engine's objects, loads the commands, checks the requirements listed
+// in backend_vulkan.h, and hands out the function table.
+#include "tyndall/vulkan/backend_vulkan.h"
+
+#include <cstring>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "backend_state.h"
+
+namespace tyndall::vk {
+namespace {
+
+using detail::Backend;
+
+struct Reporter {
+    const InitInfo& info;
+    Status operator()(Status status, const std::string& text) const {
+        if (info.messageCallback)
+            info.messageCallback(Severity::Error, ("tyndall::vk::createBackend: " + text).c_str(),
+                                 info.messageUserData);
+        return status;
+    }
+};
+
+// The features the engine enabled (when it told us) or the device supports.
+struct Features {
+    bool dynamicRendering = false, synchronization2 = false, dualSrcBlend = false,
+         depthClamp = false;
+};
+
+Features enabledFeatures(const VkPhysicalDeviceFeatures2& chain) {
+    Features f;
+    f.dualSrcBlend = chain.features.dualSrcBlend == VK_TRUE;
+    f.depthClamp = chain.features.depthClamp == VK_TRUE;
+    for (auto* s = static_cast<const VkBaseInStructure*>(chain.pNext); s; s = s->pNext) {
+        if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES) {
+            auto* v13 = reinterpret_cast<const VkPhysicalDeviceVulkan13Features*>(s);
+            f.dynamicRendering |= v13->dynamicRendering == VK_TRUE;
+            f.synchronization2 |= v13->synchronization2 == VK_TRUE;
+        } else if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES) {
+            auto* dr = reinterpret_cast<const VkPhysicalDeviceDynamicRenderingFeatures*>(s);
+            f.dynamicRendering |= dr->dynamicRendering == VK_TRUE;
+        } else if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SYNCHRONIZATION_2_FEATURES) {
+            auto* s2 = reinterpret_cast<const VkPhysicalDeviceSynchronization2Features*>(s);
+            f.synchronization2 |= s2->synchronization2 == VK_TRUE;
+        }
+    }
+    return f;
+}
+
+Status checkDevice(const InitInfo& info, Backend& b, const Reporter& fail) {
+    const detail::Functions& vk = b.vk;
+    VkPhysicalDeviceProperties properties;
+    vk.vkGetPhysicalDeviceProperties(info.physicalDevice, &properties);
+    if (properties.apiVersion < VK_API_VERSION_1_3)
+        return fail(Status::Unsupported,
+                    std::string("the physical device '") + properties.deviceName +
+                        "' supports Vulkan " +
+                        std::to_string(VK_API_VERSION_MAJOR(properties.apiVersion)) + "." +
+                        std::to_string(VK_API_VERSION_MINOR(properties.apiVersion)) +
+                        "; Tyndall needs Vulkan 1.3");
+
+    Features features;
+    const char* featureSource = "enabled on the device (InitInfo::enabledFeatures)";
+    if (info.enabledFeatures) {
+        features = enabledFeatures(*info.enabledFeatures);
+    } else {
+        VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+        VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};
+        vk.vkGetPhysicalDeviceFeatures2(info.physicalDevice, &supported);
+        features = enabledFeatures(supported);
+        featureSource = "supported by the physical device";
+    }
+    const struct {
+        bool present;
+        const char* name;
+    } required[] = {{features.dynamicRendering, "dynamicRendering (Vulkan 1.3)"},
+                    {features.synchronization2, "synchronization2 (Vulkan 1.3)"},
+                    {features.dualSrcBlend, "dualSrcBlend (the composite's blend)"},
+                    {features.depthClamp, "depthClamp (light-volume faces before the near plane)"}};
+    for (const auto& r : required)
+        if (!r.present)
+            return fail(Status::Unsupported, std::string("the device feature ") + r.name +
+                                                 " is required but not " + featureSource);
+
+    uint32_t count = 0;
+    vk.vkEnumerateDeviceExtensionProperties(info.physicalDevice, nullptr, &count, nullptr);
+    std::vector<VkExtensionProperties> extensions(count);
+    vk.vkEnumerateDeviceExtensionProperties(info.physicalDevice, nullptr, &count,
+                                            extensions.data());
+    bool pushDescriptor = false;
+    for (const VkExtensionProperties& e : extensions)
+        pushDescriptor |= std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
+    if (!pushDescriptor)
+        return fail(Status::Unsupported,
+                    "the device extension " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME
+                    " is required but not supported by the physical device");
+
+    VkFormatProperties format;
+    vk.vkGetPhysicalDeviceFormatProperties(info.physicalDevice, detail::kAccumulationFormat,
+                                           &format);
+    const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
+                                        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
+                                        VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+    if ((format.optimalTilingFeatures & needed) != needed)
+        return fail(Status::Unsupported,
+                    "VK_FORMAT_R32G32B32A32_SFLOAT must support blended colour attachments and "
+                    "sampling (the accumulation target)");
+
+    count = 0;
+    vk.vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &count, nullptr);
+    if (info.queueFamily >= count)
+        return fail(Status::InvalidArgument,
+                    "InitInfo::queueFamily = " + std::to_string(info.queueFamily) +
+                        ", the device has " + std::to_string(count) + " queue families");
+    std::vector<VkQueueFamilyProperties> families(count);
+    vk.vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &count, families.data());
+    const VkQueueFamilyProperties& family = families[info.queueFamily];
+    if (!(family.queueFlags & VK_QUEUE_GRAPHICS_BIT))
+        return fail(Status::InvalidArgument, "InitInfo::queueFamily must be a graphics family");
+    const uint32_t bits = family.timestampValidBits;
+    b.timestampsSupported = bits > 0 && properties.limits.timestampPeriod > 0.0f;
+    b.timestampMask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
+    b.timestampPeriodNs = double(properties.limits.timestampPeriod);
+    vk.vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &b.memoryProperties);
+    return Status::Ok;
+}
+
+} // namespace
+
+Status createBackend(const InitInfo& info, BackendInterface* out) {
+    if (!out) return Status::InvalidArgument;
+    *out = BackendInterface{};
+    const Reporter fail{info};
+    if (!info.instance) return fail(Status::InvalidArgument, "InitInfo::instance must not be null");
+    if (!info.physicalDevice)
+        return fail(Status::InvalidArgument, "InitInfo::physicalDevice must not be null");
+    if (!info.device) return fail(Status::InvalidArgument, "InitInfo::device must not be null");
+    if (!info.queue) return fail(Status::InvalidArgument, "InitInfo::queue must not be null");
+    if (info.framesInFlight < 1 || info.framesInFlight > detail::kMaxFramesInFlight)
+        return fail(Status::InvalidArgument,
+                    "InitInfo::framesInFlight = " + std::to_string(info.framesInFlight) +
+                        ", must lie in [1, " + std::to_string(detail::kMaxFramesInFlight) + "]");
+
+    Backend* b = new (std::nothrow) Backend;
+    if (!b) return fail(Status::OutOfMemory, "host allocation failed");
+    b->info = info;
+    b->info.enabledFeatures = nullptr; // read during this call only
+    const PFN_vkGetInstanceProcAddr gipa =
+        info.getInstanceProcAddr ? info.getInstanceProcAddr : vkGetInstanceProcAddr;
+    Status status = Status::Ok;
+    if (const char* missing = detail::loadInstanceFunctions(gipa, info.instance, &b->vk))
+        status = fail(Status::Unsupported,
+                      std::string("the instance command ") + missing + " could not be loaded");
+    if (status == Status::Ok) status = checkDevice(info, *b, fail);
+    if (status == Status::Ok)
+        if (const char* missing = detail::loadDeviceFunctions(info.device, &b->vk))
+            status = fail(Status::Unsupported,
+                          std::string("the device command ") + missing +
+                              " could not be loaded: create the instance with apiVersion >= 1.3 "
+                              "and enable " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME " on the device");
+    if (status != Status::Ok) {
+        delete b;
+        return status;
+    }
+
+    out->version = kBackendInterfaceVersion;
+    out->name = "vulkan";
+    out->userData = b;
+    out->createResources = detail::createResources;
+    out->destroyResources = detail::destroyResources;
+    out->recordPass = detail::recordPass;
+    out->readTimings = detail::readTimings;
+    return Status::Ok;
+}
+
+void destroyBackend(BackendInterface* backend) {
+    if (!backend) return;
+    if (auto* b = static_cast<Backend*>(backend->userData)) {
+        // A context the engine forgot to destroy: release its objects rather than leak them.
+        if (b->resourcesCreated) detail::destroyResources(b);
+        delete b;
+    }
+    *backend = BackendInterface{};
+}
+
+namespace detail {
+
+Status Backend::fail(const char* what, VkResult result) const {
+    report(Severity::Error, std::string("vulkan backend: ") + what + " failed (VkResult " +
+                                std::to_string(int(result)) + ")");
+    return result == VK_ERROR_OUT_OF_HOST_MEMORY || result == VK_ERROR_OUT_OF_DEVICE_MEMORY
+               ? Status::OutOfMemory
+               : Status::BackendError;
+}
+
+} // namespace detail
+} // namespace tyndall::vk

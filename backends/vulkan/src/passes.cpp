@@ -1,0 +1,380 @@
+// recordPass: one PassDesc into the engine's command buffer. Every pass follows the same steps:
+// check its inputs, timestamp, update the constant blocks it reads, make the engine's images and
+// the accumulation ready (barriers), draw, timestamp.
+#include <string>
+
+#include "backend_state.h"
+#include "barriers.h"
+
+namespace tyndall::vk::detail {
+namespace {
+
+constexpr VkPipelineStageFlags2 kShaderStages =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkAccessFlags2 kAttachmentAccess =
+    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+
+const char* passName(PassKind kind) {
+    switch (kind) {
+    case PassKind::BeginAccumulation:
+        return "BeginAccumulation";
+    case PassKind::ScatteringToSceneDepth:
+        return "ScatteringToSceneDepth";
+    case PassKind::ShadowVolumeMesh:
+        return "ShadowVolumeMesh";
+    case PassKind::EndAccumulation:
+        return "EndAccumulation";
+    case PassKind::Composite:
+        return "Composite";
+    }
+    return "unknown pass";
+}
+
+// Collects a pass's checks so every failure names the pass and the field.
+struct Checker {
+    const Backend& b;
+    const PassDesc& pass;
+    bool ok = true;
+    bool require(bool condition, const std::string& what) {
+        if (!condition && ok)
+            b.report(Severity::Error,
+                     std::string("vulkan backend, ") + passName(pass.kind) + ": " + what);
+        ok = ok && condition;
+        return condition;
+    }
+};
+
+bool isReadableDepthLayout(VkImageLayout layout) {
+    return layout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL || layout == VK_IMAGE_LAYOUT_GENERAL;
+}
+
+const Texture* checkDepthTexture(Checker& c, TextureHandle handle, const char* name) {
+    const auto* t = static_cast<const Texture*>(handle);
+    if (!c.require(t != nullptr, std::string(name) + " must not be null")) return nullptr;
+    c.require(t->image && t->view, std::string(name) + ": image and view must be set");
+    c.require(isReadableDepthLayout(t->layout),
+              std::string(name) + ".layout must be DEPTH_STENCIL_READ_ONLY_OPTIMAL, "
+                                  "DEPTH_READ_ONLY_OPTIMAL, SHADER_READ_ONLY_OPTIMAL, "
+                                  "READ_ONLY_OPTIMAL or GENERAL");
+    return t;
+}
+
+void checkSceneDepth(Checker& c, const Texture* depth) {
+    if (!depth) return;
+    c.require(depth->width >= c.b.framebufferWidth && depth->height >= c.b.framebufferHeight,
+              "sceneDepth must cover the framebuffer (" + std::to_string(c.b.framebufferWidth) +
+                  " x " + std::to_string(c.b.framebufferHeight) + " pixels)");
+}
+
+// The viewer's viewport, clamped to the framebuffer (the accumulation has its size).
+VkRect2D viewportRect(const Backend& b, const GpuViewConstants& view) {
+    const auto clampTo = [](float v, uint32_t hi) {
+        return v <= 0.0f ? 0u : v >= float(hi) ? hi : uint32_t(v);
+    };
+    VkRect2D r;
+    r.offset.x = int32_t(clampTo(view.viewport[0], b.framebufferWidth));
+    r.offset.y = int32_t(clampTo(view.viewport[1], b.framebufferHeight));
+    r.extent.width = clampTo(view.viewport[2], b.framebufferWidth - uint32_t(r.offset.x));
+    r.extent.height = clampTo(view.viewport[3], b.framebufferHeight - uint32_t(r.offset.y));
+    return r;
+}
+
+void writeTimestamp(Backend& b, VkCommandBuffer cmd, uint32_t slot) {
+    if (slot == kNoTimestamp || !b.queryPool) return;
+    // ALL_COMMANDS: the stamp is taken once all earlier work has finished, so consecutive slots
+    // bracket exactly the work recorded between them.
+    b.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, b.queryPool,
+                              b.frameIndex * kTimestampSlots + slot);
+    b.frames[b.frameIndex].writtenSlots |= 1u << slot;
+}
+
+// The constant blocks the pass reads, uploaded in the command buffer. The barrier before waits
+// for every earlier reader (in this or any earlier submitted command buffer) of the buffer; the
+// one after makes the new contents visible to the shaders.
+void updateConstants(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    const VkBufferMemoryBarrier2 before =
+        bufferBarrier(b.constants, kShaderStages, 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                      VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    pipelineBarrier(b.vk, cmd, &before, 1, nullptr, 0);
+    if (pass.view)
+        b.vk.vkCmdUpdateBuffer(cmd, b.constants, kViewOffset, sizeof(GpuViewConstants), pass.view);
+    if (pass.light)
+        b.vk.vkCmdUpdateBuffer(cmd, b.constants, kLightOffset, sizeof(GpuLightConstants),
+                               pass.light);
+    if (pass.composite)
+        b.vk.vkCmdUpdateBuffer(cmd, b.constants, kCompositeOffset, sizeof(GpuCompositeConstants),
+                               pass.composite);
+}
+
+VkBufferMemoryBarrier2 constantsReadable(const Backend& b) {
+    return bufferBarrier(b.constants, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaderStages,
+                         VK_ACCESS_2_UNIFORM_READ_BIT);
+}
+
+// Prior writes to an engine image, by anything earlier in submission order, become visible to
+// `dstStage`; the image stays in its layout.
+VkImageMemoryBarrier2 engineImageBarrier(const Texture& t, VkPipelineStageFlags2 dstStage,
+                                         VkAccessFlags2 dstAccess) {
+    return imageBarrier(t.image, aspectsOf(t.format), VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                        VK_ACCESS_2_MEMORY_WRITE_BIT, t.layout, dstStage, dstAccess, t.layout);
+}
+
+// Earlier blends into the accumulation (another rendering instance) before this pass blends.
+VkImageMemoryBarrier2 accumulationAttachmentBarrier(const Backend& b) {
+    return imageBarrier(b.accumulation, VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
+                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                        VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAttachmentStage,
+                        kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+}
+
+void beginRendering(const Backend& b, VkCommandBuffer cmd, VkImageView view, VkImageLayout layout,
+                    VkAttachmentLoadOp load, const VkRect2D& area) {
+    VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    attachment.imageView = view;
+    attachment.imageLayout = layout;
+    attachment.loadOp = load;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    attachment.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = area;
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &attachment;
+    b.vk.vkCmdBeginRendering(cmd, &info);
+}
+
+void setViewport(const Backend& b, VkCommandBuffer cmd, const VkRect2D& rect) {
+    const VkViewport v{float(rect.offset.x),
+                       float(rect.offset.y),
+                       float(rect.extent.width),
+                       float(rect.extent.height),
+                       0.0f,
+                       1.0f};
+    b.vk.vkCmdSetViewport(cmd, 0, 1, &v);
+    b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
+}
+
+// Pushes the descriptors of the bindings in constants.glsl that are given (null: not used).
+void pushDescriptors(const Backend& b, VkCommandBuffer cmd, const PassDesc& pass,
+                     const Texture* sceneDepth, const Texture* shadowMap, bool accumulation) {
+    VkWriteDescriptorSet writes[6];
+    VkDescriptorBufferInfo buffers[3];
+    VkDescriptorImageInfo images[3];
+    uint32_t count = 0, bufferCount = 0, imageCount = 0;
+    const auto addBuffer = [&](uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
+        buffers[bufferCount] = {b.constants, offset, size};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &buffers[bufferCount++];
+        writes[count++] = w;
+    };
+    const auto addImage = [&](uint32_t binding, VkImageView view, VkImageLayout layout) {
+        images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.pImageInfo = &images[imageCount++];
+        writes[count++] = w;
+    };
+    if (pass.view) addBuffer(0, kViewOffset, sizeof(GpuViewConstants));
+    if (pass.light) addBuffer(1, kLightOffset, sizeof(GpuLightConstants));
+    if (pass.composite) addBuffer(2, kCompositeOffset, sizeof(GpuCompositeConstants));
+    if (sceneDepth) addImage(3, sceneDepth->view, sceneDepth->layout);
+    if (shadowMap) addImage(4, shadowMap->view, shadowMap->layout);
+    if (accumulation) addImage(5, b.accumulationView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    b.vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.pipelineLayout, 0, count,
+                                   writes);
+}
+
+Status beginAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    // A new ring entry: this frame's slots are reset before anything writes them.
+    b.frameIndex = (b.frameIndex + 1) % b.info.framesInFlight;
+    b.frames[b.frameIndex] = {++b.frameSerial, 0};
+    if (b.queryPool)
+        b.vk.vkCmdResetQueryPool(cmd, b.queryPool, b.frameIndex * kTimestampSlots, kTimestampSlots);
+    writeTimestamp(b, cmd, pass.timestampBefore);
+    // The previous frame's contents are discarded (UNDEFINED) once its composite read them.
+    const VkImageMemoryBarrier2 toAttachment =
+        imageBarrier(b.accumulation, VK_IMAGE_ASPECT_COLOR_BIT,
+                     kAttachmentStage | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     kAttachmentStage, kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    pipelineBarrier(b.vk, cmd, nullptr, 0, &toAttachment, 1);
+    const VkRect2D all{{0, 0}, {b.framebufferWidth, b.framebufferHeight}};
+    beginRendering(b, cmd, b.accumulationView, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_ATTACHMENT_LOAD_OP_CLEAR, all);
+    b.vk.vkCmdEndRendering(cmd);
+    b.accumulationState = AccumulationState::Accumulating;
+    writeTimestamp(b, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
+
+// The vertex count VolumeMesh::ShadowHeightfield has (backend.h; shadow_volume_mesh.vert).
+uint32_t heightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
+    return 6 * (cellsU * cellsV + 2 * (cellsU + cellsV) + 1);
+}
+
+Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{b, pass};
+    c.require(b.accumulationState == AccumulationState::Accumulating,
+              "recorded outside BeginAccumulation ... EndAccumulation");
+    c.require(pass.view && pass.light, "view and light constants must be set");
+    const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
+    checkSceneDepth(c, depth);
+    const bool mesh = pass.kind == PassKind::ShadowVolumeMesh;
+    const Texture* shadow = nullptr;
+    if (mesh) {
+        shadow = checkDepthTexture(c, pass.shadowMap, "shadowMap");
+        c.require(pass.shadowLayout == ShadowMapLayout::Single ||
+                      pass.shadowLayout == ShadowMapLayout::CascadedAtlas,
+                  "only Single and CascadedAtlas shadow maps are implemented");
+        c.require(pass.mesh.mesh == VolumeMesh::ShadowHeightfield,
+                  "mesh.mesh must be ShadowHeightfield");
+        c.require(pass.mesh.cellsU >= 2 && pass.mesh.cellsV >= 2, "mesh cells must be >= 2");
+        c.require(pass.mesh.vertexCount ==
+                      heightfieldVertexCount(pass.mesh.cellsU, pass.mesh.cellsV),
+                  "mesh.vertexCount = " + std::to_string(pass.mesh.vertexCount) +
+                      ", the heightfield of " + std::to_string(pass.mesh.cellsU) + " x " +
+                      std::to_string(pass.mesh.cellsV) + " cells has " +
+                      std::to_string(heightfieldVertexCount(pass.mesh.cellsU, pass.mesh.cellsV)));
+        if (pass.light && c.ok) {
+            const float* m = pass.light->meshParams;
+            const float* rect = pass.light->shadowRect;
+            c.require(m[0] == float(pass.mesh.cellsU) && m[1] == float(pass.mesh.cellsV),
+                      "light.meshParams must match mesh.cellsU, mesh.cellsV");
+            c.require(rect[0] >= 0.0f && rect[1] >= 0.0f && rect[2] >= 1.0f && rect[3] >= 1.0f &&
+                          shadow && rect[0] + rect[2] <= float(shadow->width) &&
+                          rect[1] + rect[3] <= float(shadow->height),
+                      "light.shadowRect must lie inside the shadow map");
+        }
+    }
+    if (!c.ok) return Status::InvalidArgument;
+    if (pass.light->intensity[3] != float(LightType::Directional)) {
+        b.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
+                                      ": only directional lights are implemented");
+        return Status::Unsupported;
+    }
+
+    writeTimestamp(b, cmd, pass.timestampBefore);
+    updateConstants(b, cmd, pass);
+    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
+    VkImageMemoryBarrier2 images[3] = {accumulationAttachmentBarrier(b),
+                                       engineImageBarrier(*depth,
+                                                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
+    if (shadow)
+        images[2] = engineImageBarrier(*shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    pipelineBarrier(b.vk, cmd, &constants, 1, images, shadow ? 3 : 2);
+
+    const VkRect2D all{{0, 0}, {b.framebufferWidth, b.framebufferHeight}};
+    beginRendering(b, cmd, b.accumulationView, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_ATTACHMENT_LOAD_OP_LOAD, all);
+    b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                           mesh ? b.volumePipeline : b.scatteringPipeline);
+    pushDescriptors(b, cmd, pass, depth, shadow, false);
+    setViewport(b, cmd, viewportRect(b, *pass.view));
+    b.vk.vkCmdDraw(cmd, mesh ? pass.mesh.vertexCount : 3, 1, 0, 0);
+    b.vk.vkCmdEndRendering(cmd);
+    writeTimestamp(b, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
+
+Status endAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{b, pass};
+    if (!c.require(b.accumulationState == AccumulationState::Accumulating,
+                   "recorded without BeginAccumulation"))
+        return Status::InvalidState;
+    writeTimestamp(b, cmd, pass.timestampBefore);
+    const VkImageMemoryBarrier2 toRead = imageBarrier(
+        b.accumulation, VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
+        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    pipelineBarrier(b.vk, cmd, nullptr, 0, &toRead, 1);
+    b.accumulationState = AccumulationState::Readable;
+    writeTimestamp(b, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
+
+Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{b, pass};
+    if (!c.require(b.accumulationState == AccumulationState::Readable,
+                   "recorded before EndAccumulation"))
+        return Status::InvalidState;
+    c.require(pass.view && pass.composite, "view and composite constants must be set");
+    const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
+    checkSceneDepth(c, depth);
+    const auto* target = static_cast<const Texture*>(pass.sceneTarget);
+    if (c.require(target != nullptr, "sceneTarget must not be null")) {
+        c.require(target->image && target->view, "sceneTarget: image and view must be set");
+        c.require(target->layout == VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL ||
+                      target->layout == VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL ||
+                      target->layout == VK_IMAGE_LAYOUT_GENERAL,
+                  "sceneTarget.layout must be COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or "
+                  "GENERAL");
+        c.require(target->width >= b.framebufferWidth && target->height >= b.framebufferHeight,
+                  "sceneTarget must cover the framebuffer");
+    }
+    if (!c.ok) return Status::InvalidArgument;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    if (Status s = compositePipeline(b, target->format, &pipeline); s != Status::Ok) return s;
+
+    writeTimestamp(b, cmd, pass.timestampBefore);
+    updateConstants(b, cmd, pass);
+    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
+    const VkImageMemoryBarrier2 images[2] = {
+        engineImageBarrier(*target, kAttachmentStage, kAttachmentAccess),
+        engineImageBarrier(*depth, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
+    pipelineBarrier(b.vk, cmd, &constants, 1, images, 2);
+
+    const VkRect2D rect = viewportRect(b, *pass.view);
+    beginRendering(b, cmd, target->view, target->layout, VK_ATTACHMENT_LOAD_OP_LOAD, rect);
+    b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    pushDescriptors(b, cmd, pass, depth, nullptr, true);
+    setViewport(b, cmd, rect);
+    b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    b.vk.vkCmdEndRendering(cmd);
+    writeTimestamp(b, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
+
+} // namespace
+
+Status recordPass(void* userData, CommandList cmdList, const PassDesc& pass) {
+    Backend& b = *static_cast<Backend*>(userData);
+    auto cmd = static_cast<VkCommandBuffer>(cmdList);
+    Checker c{b, pass};
+    c.require(b.resourcesCreated, "recordPass before createResources");
+    c.require(cmd != VK_NULL_HANDLE, "the command list must not be null");
+    c.require(pass.timestampBefore == kNoTimestamp || pass.timestampBefore < kTimestampSlots,
+              "timestampBefore must be < kTimestampSlots or kNoTimestamp");
+    c.require(pass.timestampAfter == kNoTimestamp || pass.timestampAfter < kTimestampSlots,
+              "timestampAfter must be < kTimestampSlots or kNoTimestamp");
+    if (!c.ok) return b.resourcesCreated ? Status::InvalidArgument : Status::InvalidState;
+    switch (pass.kind) {
+    case PassKind::BeginAccumulation:
+        return beginAccumulation(b, cmd, pass);
+    case PassKind::ScatteringToSceneDepth:
+    case PassKind::ShadowVolumeMesh:
+        return accumulate(b, cmd, pass);
+    case PassKind::EndAccumulation:
+        return endAccumulation(b, cmd, pass);
+    case PassKind::Composite:
+        return composite(b, cmd, pass);
+    }
+    b.report(Severity::Error,
+             "vulkan backend: unknown PassKind " + std::to_string(uint32_t(pass.kind)));
+    return Status::InvalidArgument;
+}
+
+} // namespace tyndall::vk::detail

@@ -1,0 +1,26 @@
+# Backend tests on a headless device. Every test runs with the Khronos validation layer and fails
+# on any validation warning or error.
+find_package(glm REQUIRED)
+
+add_executable(tyndall_vulkan_tests
+  backend_creation_tests.cpp
+  frame_tests.cpp
+  scattering_math_tests.cpp
+  test_support.cpp
+  test_support.h
+)
+target_link_libraries(tyndall_vulkan_tests PRIVATE tyndall_vulkan_headless Catch2::Catch2WithMain
+                                                   glm::glm)
+tyndall_warnings(tyndall_vulkan_tests)
+tyndall_vulkan_idioms(tyndall_vulkan_tests)
+catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
+
+# The accuracy test against the ground-truth integrator, when the conformance libraries are built.
+if(TARGET tyndall_truth AND TARGET tyndall_scene)
+  add_executable(tyndall_vulkan_accuracy_tests accuracy_tests.cpp test_support.cpp test_support.h)
+  target_link_libraries(tyndall_vulkan_accuracy_tests
+    PRIVATE tyndall_vulkan_headless tyndall_truth tyndall_scene Catch2::Catch2WithMain glm::glm)
+  tyndall_warnings(tyndall_vulkan_accuracy_tests)
+  tyndall_vulkan_idioms(tyndall_vulkan_accuracy_tests)
+  catch_discover_tests(tyndall_vulkan_accuracy_tests TEST_PREFIX "vulkan: ")
+endif()
