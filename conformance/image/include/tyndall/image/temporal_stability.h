@@ -15,10 +15,10 @@ namespace tyndall::image {
 constexpr double kTemporalChangePercentile = 99.0;
 
 struct TemporalStability {
-    double meanChange = 0.0;      // mean of |f[k+1] - f[k]| / (|f[k]| + eps), >= 0
-    double p99Change = 0.0;       // kTemporalChangePercentile-th percentile of the same, >= 0
-    uint64_t sampleCount = 0;     // finite sample pairs the change was taken over
-    uint64_t nonFiniteCount = 0;  // sample pairs skipped because either value is NaN or ±Inf
+    double meanChange = 0.0;     // mean of |f[k+1] - f[k]| / (|f[k]| + eps), >= 0
+    double p99Change = 0.0;      // kTemporalChangePercentile-th percentile of the same, >= 0
+    uint64_t sampleCount = 0;    // finite sample pairs the change was taken over
+    uint64_t nonFiniteCount = 0; // sample pairs skipped because either value is NaN or ±Inf
 };
 
 // The relative change |f[k+1] - f[k]| / (|f[k]| + eps) of every sample (each channel of each
@@ -29,7 +29,7 @@ struct TemporalStability {
 // and sets *error. With no finite pair the change is 0 (nonFiniteCount says why).
 // Memory: one double per sample pair (8 · (N-1) · width · height · channels bytes), because the
 // percentile needs them all. Never throws.
-bool computeTemporalStability(const std::vector<Image>& frames, double eps, TemporalStability* stability,
-                           std::string* error);
+bool computeTemporalStability(const std::vector<Image>& frames, double eps,
+                              TemporalStability* stability, std::string* error);
 
 } // namespace tyndall::image
