@@ -48,7 +48,7 @@ function(tyndall_vulkan_idioms target)
 endfunction()
 tyndall_vulkan_idioms(tyndall_vulkan)
 
-add_library(tyndall_vulkan_headless STATIC headless/src/headless.cpp)
+add_library(tyndall_vulkan_headless STATIC headless/src/headless.cpp headless/src/frame_renderer.cpp)
 add_library(tyndall::vulkan_headless ALIAS tyndall_vulkan_headless)
 target_include_directories(tyndall_vulkan_headless PUBLIC headless/include)
 target_link_libraries(tyndall_vulkan_headless PUBLIC tyndall_vulkan tyndall_image)

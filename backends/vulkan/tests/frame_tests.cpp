@@ -117,7 +117,7 @@ void checkFrame(test::Gpu& gpu, const test::Frame& frame, const PlaneShadow& pla
     CHECK(worst < 2e-5);
     INFO("largest transmittance error: " << worstT);
     CHECK(worstT < 1e-5);
-    CHECK(renderer.log.errors.empty());
+    CHECK(renderer.frames().messages().empty());
 }
 
 } // namespace

@@ -133,75 +133,56 @@ glm::dvec3 directionalF(const MediumDesc& medium, const LightDesc& light, glm::d
             light.intensity.z * s.b * g(t.b)};
 }
 
-Renderer::Renderer(Gpu& gpu, uint32_t width, uint32_t height) : gpu_(gpu) {
-    vk::InitInfo info = gpu.initInfo();
-    info.messageCallback = MessageLog::callback;
-    info.messageUserData = &log;
-    REQUIRE(vk::createBackend(info, &backend_) == Status::Ok);
+Renderer::Renderer(Gpu& gpu, uint32_t width, uint32_t height) {
     ContextDesc desc;
     desc.framebufferWidth = width;
     desc.framebufferHeight = height;
-    desc.backend = backend_;
-    desc.messageCallback = MessageLog::callback;
-    desc.messageUserData = &log;
-    REQUIRE(createContext(desc, &context_) == Status::Ok);
+    std::string error;
+    INFO(error);
+    REQUIRE(renderer_.create(gpu.device, desc, &error));
 }
 
-Renderer::~Renderer() {
-    destroyContext(context_);
-    vk::destroyBackend(&backend_);
+namespace {
+
+vk::headless::FrameInputs frameInputs(const Frame& frame) {
+    vk::headless::FrameInputs in;
+    in.viewer = frame.viewer;
+    in.medium = frame.medium;
+    in.depth = &frame.depth;
+    vk::headless::FrameLight light;
+    light.light = frame.light;
+    if (frame.shadowed) light.shadowMap = &frame.shadowMap, light.shadowDesc = frame.shadowDesc;
+    in.lights.push_back(light);
+    in.volume = frame.volume;
+    in.postprocess = frame.postprocess;
+    return in;
 }
+
+} // namespace
 
 image::Image Renderer::render(const Frame& frame, const image::Image& scene) {
-    using namespace vk::headless;
-    Device& device = gpu_.device;
-    std::string error;
-    DeviceImage depth, shadow, target;
-    REQUIRE(createDepthImage(device, frame.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
-                             &depth, &error));
-    if (frame.shadowed)
-        REQUIRE(createDepthImage(device, frame.shadowMap, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                 &shadow, &error));
-    REQUIRE(createColorTarget(device, scene, &target, &error));
-
-    Status statuses[4] = {};
-    REQUIRE(device.submitAndWait(
-        [&](VkCommandBuffer cmd) {
-            statuses[0] =
-                beginAccumulation(context_, cmd, &depth.texture, frame.viewer, frame.medium);
-            statuses[1] = renderVolume(context_, cmd, frame.shadowed ? &shadow.texture : nullptr,
-                                       frame.shadowDesc, frame.light, frame.volume);
-            statuses[2] = endAccumulation(context_, cmd);
-            statuses[3] =
-                applyLighting(context_, cmd, &target.texture, &depth.texture, frame.postprocess);
-        },
-        &error));
     image::Image result;
-    const bool read = readback(device, target, 3, &result, &error);
-    destroyImage(device, &target);
-    destroyImage(device, &shadow);
-    destroyImage(device, &depth);
-    INFO((log.errors.empty() ? std::string() : log.errors.back()));
-    for (Status s : statuses)
-        REQUIRE(s == Status::Ok);
-    REQUIRE(read);
+    std::string error;
+    const bool ok = renderer_.render(frameInputs(frame), scene, &result, &error);
+    INFO(error);
+    REQUIRE(ok);
     return result;
 }
 
 FrameTimings Renderer::timings() {
     FrameTimings t;
-    REQUIRE(getFrameTimings(context_, &t) == Status::Ok);
+    std::string error;
+    REQUIRE(renderer_.timings(&t, &error));
     return t;
 }
 
 Separated renderSeparated(Renderer& renderer, const Frame& frame) {
-    const uint32_t w = frame.depth.width, h = frame.depth.height;
-    Separated out;
-    out.inScatter = renderer.render(frame, image::Image(w, h, 3, 0.0f));
-    out.transmittance = renderer.render(frame, image::Image(w, h, 3, 1.0f));
-    for (size_t i = 0; i < out.transmittance.data.size(); ++i)
-        out.transmittance.data[i] -= out.inScatter.data[i];
-    return out;
+    vk::headless::FrameOutputs out;
+    std::string error;
+    const bool ok = renderer.frames().renderSeparated(frameInputs(frame), &out, &error);
+    INFO(error);
+    REQUIRE(ok);
+    return {out.inScatter, out.transmittance};
 }
 
 } // namespace tyndall::test

@@ -10,6 +10,7 @@
 #include "tyndall/context.h"
 #include "tyndall/image/image.h"
 #include "tyndall/vulkan/backend_vulkan.h"
+#include "tyndall/vulkan/frame_renderer.h"
 #include "tyndall/vulkan/headless.h"
 
 namespace tyndall::test {
@@ -71,23 +72,20 @@ struct Frame {
     PostprocessDesc postprocess;
 };
 
-// A context on the Vulkan backend, sized for the frames it renders.
+// A context on the Vulkan backend, sized for the frames it renders; fails the test on any error.
 class Renderer {
   public:
     Renderer(Gpu& gpu, uint32_t width, uint32_t height);
-    ~Renderer();
     // Renders `frame` onto a target holding `scene` (3 channels) and returns the composite.
     image::Image render(const Frame& frame, const image::Image& scene);
     FrameTimings timings();
-    MessageLog log;
+    vk::headless::FrameRenderer& frames() { return renderer_; }
 
   private:
-    Gpu& gpu_;
-    BackendInterface backend_{};
-    Context* context_ = nullptr;
+    vk::headless::FrameRenderer renderer_;
 };
 
-// In-scattering L and transmittance T of a frame: composites onto black (L) and white (L + T).
+// In-scattering L and transmittance T of a frame (FrameRenderer::renderSeparated).
 struct Separated {
     image::Image inScatter, transmittance;
 };
