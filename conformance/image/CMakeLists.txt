@@ -5,6 +5,7 @@ add_library(tyndall_image STATIC
   src/metrics.cpp
   src/temporal_stability.cpp
   src/magnified_difference.cpp
+  src/exposure.cpp
 )
 add_library(tyndall::image ALIAS tyndall_image)
 target_include_directories(tyndall_image PUBLIC include)

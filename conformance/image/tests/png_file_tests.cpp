@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -120,4 +121,14 @@ TEST_CASE("PNG errors name the file") {
     CHECK_FALSE(tyndall::image::writePng8(path, Image(2, 2, 3), &error));
     CHECK(error.find(path) != std::string::npos);
     CHECK_FALSE(tyndall::image::writePng8(scratchPath("empty.png"), Image(), &error));
+}
+
+TEST_CASE("autoExposure maps the log-average luminance to 0.5") {
+    // Half the pixels at 0.5, half at 8: the geometric mean is 2, so the exposure is 0.25.
+    Image image(2, 1, 3);
+    for (uint32_t c = 0; c < 3; ++c) image.at(0, 0, c) = 0.5f, image.at(1, 0, c) = 8.0f;
+    CHECK(autoExposure(image) == Approx(0.25f).epsilon(1e-6));
+    image.at(1, 0, 1) = std::numeric_limits<float>::quiet_NaN(); // non-finite pixels are skipped
+    CHECK(autoExposure(image) == Approx(1.0f).epsilon(1e-6));    // 0.5 / 0.5
+    CHECK(autoExposure(Image(4, 4, 3, 0.0f)) == 1.0f);           // black: no exposure to find
 }

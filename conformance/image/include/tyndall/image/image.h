@@ -36,6 +36,10 @@ bool readExr(const std::string& path, Image* image, std::string* error);
 // RGBA image's alpha is dropped (a transparent preview would hide the radiance). NaN shows black.
 bool writePngPreview(const std::string& path, const Image& image, float exposure,
                      std::string* error);
+// An exposure for writePngPreview that maps the image's log-average luminance (Rec. 709 weights,
+// finite pixels only) to 0.5 before the tone curve, i.e. a mid-grey key. 1 for an empty or black
+// image. Use one exposure for images that are to be compared side by side.
+float autoExposure(const Image& image);
 // 8-bit PNG of already display-ready values in [0, 1] (clamped), no tone mapping, sRGB as given.
 // Grey, RGB (2 channels: blue 0) or RGBA.
 bool writePng8(const std::string& path, const Image& image, std::string* error);
