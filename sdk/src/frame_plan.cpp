@@ -73,12 +73,16 @@ uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
 }
 
 MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume) {
-    // Cells per side: texels + 1 puts an interior vertex on every texel centre; fewer cells sample
-    // the canonical surface at evenly spaced points between the outermost centres.
-    // Three cells is the least that still reproduces a flat (tilted) surface: two border bands
-    // plus one interior cell spanning the outermost texel centres.
+    // Interior cells span the texels - 1 intervals between the outermost texel centres: one per
+    // interval puts a vertex on every centre, two add the midpoints (error / 4), half skips every
+    // other centre. The border bands add one cell each side. Three cells is the least that still
+    // reproduces a flat, tilted surface.
     auto cells = [&](uint32_t texels) {
-        return std::clamp<uint32_t>(texels + 1, 3, std::max<uint32_t>(volume.maxMeshResolution, 3));
+        const uint32_t intervals = std::max<uint32_t>(texels, 2) - 1;
+        uint32_t interior = intervals;
+        if (volume.tessellationQuality == TessellationQuality::High) interior = 2 * intervals;
+        if (volume.tessellationQuality == TessellationQuality::Low) interior = (intervals + 1) / 2;
+        return std::clamp<uint32_t>(interior + 2, 3, std::max<uint32_t>(volume.maxMeshResolution, 3));
     };
     MeshPlan plan;
     plan.mesh = VolumeMesh::ShadowHeightfield;

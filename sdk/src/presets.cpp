@@ -1,7 +1,9 @@
 // What each preset trades. So far the pipeline accumulates at full resolution without MSAA or
 // temporal filtering, so the presets differ in the light-volume mesh: the mesh is what costs
-// (fill and vertices), and coarser meshes lose occluders smaller than a cell. The downsampled,
-// MSAA and temporal settings join the presets with the low-resolution pipeline.
+// (vertices and fill), coarser meshes lose occluders smaller than a cell, and finer ones shrink
+// the error of drawing the bilinear shadow surface as triangles. For a 512² shadow map: Low 128
+// cells per side, Medium 258, High 513 (a vertex per texel), Ultra 1024 (2 × 2 per texel). The
+// downsampled, MSAA and temporal settings join the presets with the low-resolution pipeline.
 #include "tyndall/presets.h"
 
 namespace tyndall {
@@ -30,24 +32,23 @@ VolumeDesc presetVolume(Quality quality) {
     VolumeDesc desc;
     switch (quality) {
     case Quality::Low:
-        desc.maxMeshResolution = 64;
+        desc.maxMeshResolution = 128;
         desc.targetRayResolution = 24.0f;
         desc.tessellationQuality = TessellationQuality::Low;
         break;
     case Quality::Medium:
-        desc.maxMeshResolution = 128;
+        desc.maxMeshResolution = 512;
         desc.targetRayResolution = 16.0f;
-        desc.tessellationQuality = TessellationQuality::Medium;
+        desc.tessellationQuality = TessellationQuality::Low;
         break;
     case Quality::High:
-        desc.maxMeshResolution = 256;
+        desc.maxMeshResolution = 2048;
         desc.targetRayResolution = 8.0f;
-        desc.tessellationQuality = TessellationQuality::High;
+        desc.tessellationQuality = TessellationQuality::Medium;
         break;
     case Quality::Ultra:
-        // One cell per shadow-map texel (the cap only binds above 4096²): canonical visibility.
         desc.maxMeshResolution = 4096;
-        desc.targetRayResolution = 1.0f;
+        desc.targetRayResolution = 4.0f;
         desc.tessellationQuality = TessellationQuality::High;
         break;
     }

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "frame_plan.h"
 #include "recording_backend.h"
 #include "tyndall/presets.h"
 
@@ -80,7 +81,7 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
     CHECK(backend.passes[5].pass.timestampAfter == 3);
     CHECK(backend.passes[5].pass.stage == TimingStage::FilterComposite);
     CHECK(backend.passes[2].pass.shadowMap == &shadowTexture);
-    CHECK(backend.passes[2].pass.mesh.cellsU == 17); // one cell per texel + the border band
+    CHECK(backend.passes[2].pass.mesh.cellsU == 2 * 15 + 2); // Ultra: 2 cells per texel + borders
     CHECK(backend.passes[5].pass.sceneTarget == &target);
 
     destroyContext(ctx);
@@ -168,6 +169,12 @@ TEST_CASE("light types and layouts not implemented yet say so") {
 
 TEST_CASE("presets trade mesh resolution monotonically") {
     const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
+    ShadowMapElement element;
+    element.width = element.height = 512;
+    const uint32_t expectedCells[] = {128, 258, 513, 1024};
+    for (size_t i = 0; i < std::size(order); ++i)
+        CHECK(tyndall::detail::planShadowHeightfield(element, presetVolume(order[i])).cellsU ==
+              expectedCells[i]);
     for (size_t i = 1; i < std::size(order); ++i) {
         CHECK(presetVolume(order[i]).maxMeshResolution > presetVolume(order[i - 1]).maxMeshResolution);
         CHECK(presetVolume(order[i]).targetRayResolution <= presetVolume(order[i - 1]).targetRayResolution);

@@ -46,11 +46,17 @@ TEST_CASE("view constants carry the inverse and the medium's extinction") {
     CHECK(c.mediumParams[0] == 1.0f);
 }
 
-TEST_CASE("the heightfield mesh has one cell per texel unless capped") {
+TEST_CASE("the heightfield mesh follows the tessellation quality unless capped") {
     ShadowMapElement e;
     e.width = 512, e.height = 256;
     VolumeDesc volume;
     volume.maxMeshResolution = 4096;
+    volume.tessellationQuality = TessellationQuality::High; // two cells per texel interval
+    CHECK(planShadowHeightfield(e, volume).cellsU == 2 * 511 + 2);
+    CHECK(planShadowHeightfield(e, volume).cellsV == 2 * 255 + 2);
+    volume.tessellationQuality = TessellationQuality::Low; // one per two
+    CHECK(planShadowHeightfield(e, volume).cellsU == 256 + 2);
+    volume.tessellationQuality = TessellationQuality::Medium; // a vertex on every texel centre
     MeshPlan plan = planShadowHeightfield(e, volume);
     CHECK(plan.cellsU == 513);
     CHECK(plan.cellsV == 257);

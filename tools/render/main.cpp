@@ -1,0 +1,242 @@
+// tyndall-render: the main job. Bakes an analytic scene, renders it through the Vulkan backend
+// (headless), integrates the ground truth on the same inputs, writes both frames as EXR and PNG
+// and prints the error between them and the GPU stage timings.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tyndall/image/image.h"
+#include "tyndall/image/metrics.h"
+#include "tyndall/presets.h"
+#include "tyndall/scene/baker.h"
+#include "tyndall/scene/scene.h"
+#include "tyndall/truth/integrator.h"
+#include "tyndall/vulkan/frame_renderer.h"
+
+namespace {
+
+using namespace tyndall;
+
+const char* kUsage = R"(usage: tyndall-render [options]
+  --scene PATH        scene file (default conformance/scenes/default.scene)
+  --out DIR           output folder (default out/default)
+  --quality Q         low | medium | high | ultra (default ultra)
+  --size WxH          override the scene camera's image size (e.g. 1920x1080)
+  --repeat N          render N frames and print the median stage timings (default 1)
+  --exposure E        preview exposure (default: automatic, shared by all previews)
+  --no-truth          skip the ground-truth integrator
+  --validation        enable the Vulkan validation layer and fail on any message
+Writes composite.exr/.png (scene · T + L), inscatter.exr/.png, transmittance.exr, scene.png (unlit),
+and with the ground truth truth_composite.exr/.png, truth_inscatter.exr, truth_error.exr.
+)";
+
+struct Options {
+    std::string scene = "conformance/scenes/default.scene";
+    std::string out = "out/default";
+    Quality quality = Quality::Ultra;
+    uint32_t width = 0, height = 0;
+    uint32_t repeat = 1;
+    float exposure = 0.0f;
+    bool truth = true;
+    bool validation = false;
+};
+
+int usageError(const std::string& text) {
+    std::fprintf(stderr, "tyndall-render: %s\n%s", text.c_str(), kUsage);
+    return 2;
+}
+
+bool parseQuality(const std::string& s, Quality* q) {
+    const std::pair<const char*, Quality> names[] = {
+        {"low", Quality::Low}, {"medium", Quality::Medium}, {"high", Quality::High}, {"ultra", Quality::Ultra}};
+    for (const auto& [name, value] : names)
+        if (s == name) return *q = value, true;
+    return false;
+}
+
+// Returns 0 to go on, else the exit code.
+int parseArgs(int argc, char** argv, Options* o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&](std::string* v) {
+            if (i + 1 >= argc) return false;
+            *v = argv[++i];
+            return true;
+        };
+        std::string v;
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kUsage, stdout);
+            return -1;
+        } else if (arg == "--scene") {
+            if (!value(&o->scene)) return usageError("--scene needs a path");
+        } else if (arg == "--out") {
+            if (!value(&o->out)) return usageError("--out needs a folder");
+        } else if (arg == "--quality") {
+            if (!value(&v) || !parseQuality(v, &o->quality))
+                return usageError("--quality takes low, medium, high or ultra");
+        } else if (arg == "--size") {
+            unsigned w = 0, h = 0;
+            if (!value(&v) || std::sscanf(v.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0 ||
+                w > 16384 || h > 16384)
+                return usageError("--size takes WxH, each in [1, 16384], e.g. 1920x1080");
+            o->width = w, o->height = h;
+        } else if (arg == "--repeat") {
+            if (!value(&v) || (o->repeat = uint32_t(std::strtoul(v.c_str(), nullptr, 10))) == 0 ||
+                o->repeat > 1000)
+                return usageError("--repeat takes a count in [1, 1000]");
+        } else if (arg == "--exposure") {
+            if (!value(&v) || !(std::strtof(v.c_str(), nullptr) > 0.0f))
+                return usageError("--exposure takes a number > 0");
+            o->exposure = std::strtof(v.c_str(), nullptr);
+        } else if (arg == "--no-truth") {
+            o->truth = false;
+        } else if (arg == "--validation") {
+            o->validation = true;
+        } else {
+            return usageError("unknown option '" + arg + "'");
+        }
+    }
+    return 0;
+}
+
+int fail(const std::string& text) {
+    std::fprintf(stderr, "tyndall-render: %s\n", text.c_str());
+    return 1;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+image::Image composite(const image::Image& scene, const image::Image& t, const image::Image& l) {
+    image::Image out(scene.width, scene.height, 3);
+    for (size_t i = 0; i < out.data.size(); ++i) out.data[i] = scene.data[i] * t.data[i] + l.data[i];
+    return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    if (int code = parseArgs(argc, argv, &o); code != 0) return code < 0 ? 0 : code;
+
+    scene::Scene scene;
+    std::string error;
+    if (!scene::loadScene(o.scene, &scene, &error)) return fail(error);
+    if (o.width) scene.camera.width = o.width, scene.camera.height = o.height;
+    const uint32_t w = scene.camera.width, h = scene.camera.height;
+    std::printf("scene '%s' (%s), %u×%u, %zu light(s), quality %s\n", scene.name.c_str(),
+                o.scene.c_str(), w, h, scene.lights.size(), toString(o.quality));
+
+    const scene::BakedScene baked = scene::bake(scene);
+
+    vk::headless::Device device;
+    vk::headless::DeviceOptions deviceOptions;
+    deviceOptions.validation = o.validation;
+    if (!device.create(deviceOptions, &error)) return fail("Vulkan: " + error);
+    std::printf("device: %s\n", device.properties.deviceName);
+
+    vk::headless::FrameInputs in;
+    in.viewer = baked.viewer;
+    in.medium = scene.medium;
+    in.depth = &baked.depth;
+    in.colour = &baked.colour;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        vk::headless::FrameLight light;
+        light.light = scene.lights[i].light;
+        if (baked.lights[i].shadowDesc.elementCount > 0) {
+            light.shadowMap = &baked.lights[i].shadowMap;
+            light.shadowDesc = baked.lights[i].shadowDesc;
+        }
+        in.lights.push_back(light);
+    }
+    in.volume = presetVolume(o.quality);
+    in.postprocess = presetPostprocess(o.quality);
+
+    vk::headless::FrameOutputs frame;
+    {
+        vk::headless::FrameRenderer renderer;
+        if (!renderer.create(device, presetContext(o.quality, w, h), &error)) return fail(error);
+        std::vector<double> begin, volume, composite, total, cpu;
+        for (uint32_t k = 0; k < o.repeat; ++k) {
+            if (!renderer.renderSeparated(in, &frame, &error)) return fail(error);
+            if (!frame.timings.valid) continue;
+            begin.push_back(frame.timings.beginMs), volume.push_back(frame.timings.renderVolumeMs);
+            composite.push_back(frame.timings.filterCompositeMs), total.push_back(frame.timings.totalMs);
+            cpu.push_back(frame.cpuMs);
+        }
+        if (!total.empty())
+            std::printf("GPU stages (median of %zu frames): begin %.3f ms, render volume %.3f ms, "
+                        "filter & composite %.3f ms, total %.3f ms (host %.1f ms)\n",
+                        total.size(), median(begin), median(volume), median(composite),
+                        median(total), median(cpu));
+    }
+    if (o.validation && device.validationMessages > 0)
+        return fail("the validation layer reported " + std::to_string(device.validationMessages) +
+                    " message(s)");
+
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec) return fail("cannot create '" + o.out + "': " + ec.message());
+    const float exposure = o.exposure > 0.0f ? o.exposure : image::autoExposure(frame.composite);
+    const std::string dir = o.out + "/";
+    const bool written =
+        image::writeExr(dir + "composite.exr", frame.composite, image::ExrPixel::Half, &error) &&
+        image::writePngPreview(dir + "composite.png", frame.composite, exposure, &error) &&
+        image::writeExr(dir + "inscatter.exr", frame.inScatter, image::ExrPixel::Float, &error) &&
+        image::writePngPreview(dir + "inscatter.png", frame.inScatter,
+                               image::autoExposure(frame.inScatter), &error) &&
+        image::writeExr(dir + "transmittance.exr", frame.transmittance, image::ExrPixel::Half, &error) &&
+        image::writePngPreview(dir + "scene.png", baked.colour, exposure, &error);
+    if (!written) return fail(error);
+    std::printf("wrote %scomposite.exr, composite.png (exposure %.4g), inscatter.exr/.png, "
+                "transmittance.exr, scene.png\n",
+                dir.c_str(), double(exposure));
+
+    if (!o.truth) return 0;
+    std::vector<truth::LightInput> lights(scene.lights.size());
+    for (size_t i = 0; i < lights.size(); ++i) {
+        lights[i].light = scene.lights[i].light;
+        if (in.lights[i].shadowMap) {
+            lights[i].visibility = truth::Visibility::ShadowMap;
+            lights[i].shadowMap = in.lights[i].shadowMap;
+            lights[i].shadowDesc = in.lights[i].shadowDesc;
+            lights[i].depthBias = in.volume.depthBias;
+        }
+    }
+    truth::Inputs truthIn;
+    truthIn.viewer = baked.viewer;
+    truthIn.depth = &baked.depth;
+    truthIn.medium = scene.medium;
+    truthIn.lights = lights.data();
+    truthIn.lightCount = uint32_t(lights.size());
+    truth::Result truth;
+    if (!truth::integrate(truthIn, truth::Options{}, &truth, &error)) return fail(error);
+    const image::Image truthComposite = composite(baked.colour, truth.transmittance, truth.inScatter);
+    image::Image relError(w, h, 3);
+    for (size_t i = 0; i < relError.data.size(); ++i)
+        relError.data[i] = std::abs(frame.inScatter.data[i] - truth.inScatter.data[i]) /
+                           (std::abs(truth.inScatter.data[i]) + 1e-4f);
+    if (!image::writeExr(dir + "truth_composite.exr", truthComposite, image::ExrPixel::Half, &error) ||
+        !image::writePngPreview(dir + "truth_composite.png", truthComposite, exposure, &error) ||
+        !image::writeExr(dir + "truth_inscatter.exr", truth.inScatter, image::ExrPixel::Float, &error) ||
+        !image::writeExr(dir + "truth_error.exr", relError, image::ExrPixel::Half, &error))
+        return fail(error);
+    image::Metrics m;
+    if (!image::computeMetrics(frame.inScatter, truth.inScatter, 1e-4, &m, &error)) return fail(error);
+    std::printf("ground truth: %.2f s, max relative error bound %.2g\n", truth.seconds,
+                truth.maxRelativeErrorBound);
+    std::printf("in-scatter vs ground truth: SMAPE %.4f %%, p99 relative error %.3f %%, relMSE "
+                "%.3g, max error %.4g, NaN/Inf %llu\n",
+                100.0 * m.smape, 100.0 * m.relErrorP99, m.relMse, m.maxAbsError,
+                static_cast<unsigned long long>(m.nonFiniteCount));
+    std::printf("wrote %struth_composite.exr, truth_composite.png, truth_inscatter.exr, "
+                "truth_error.exr (|L - L_truth| / (L_truth + 1e-4))\n",
+                dir.c_str());
+    return 0;
+}
