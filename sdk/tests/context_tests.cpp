@@ -8,6 +8,7 @@
 
 using namespace tyndall;
 using tyndall::testing::MessageLog;
+using tyndall::testing::RecordedContext;
 using tyndall::testing::RecordingBackend;
 
 namespace {
@@ -90,14 +91,11 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
 }
 
 TEST_CASE("calls out of order are rejected and leave the frame usable") {
-    RecordingBackend backend;
-    MessageLog log;
-    ContextDesc desc = presetContext(Quality::High, 64, 32);
-    desc.backend = backend.table();
-    desc.messageCallback = &MessageLog::callback;
-    desc.messageUserData = &log;
-    Context* ctx = nullptr;
-    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    Context* ctx = recorded.context;
+    RecordingBackend& backend = recorded.backend;
+    MessageLog& log = recorded.log;
     int depth = 0, target = 0, cmdStorage = 0;
     MediumDesc medium;
     LightDesc light;
@@ -110,24 +108,19 @@ TEST_CASE("calls out of order are rejected and leave the frame usable") {
     CHECK(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::InvalidState);
     REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
     REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
-    destroyContext(ctx);
 }
 
 TEST_CASE("null handles are rejected by name") {
-    RecordingBackend backend;
-    MessageLog log;
-    ContextDesc desc = presetContext(Quality::High, 64, 32);
-    desc.backend = backend.table();
-    desc.messageCallback = &MessageLog::callback;
-    desc.messageUserData = &log;
-    Context* ctx = nullptr;
-    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    Context* ctx = recorded.context;
+    RecordingBackend& backend = recorded.backend;
+    MessageLog& log = recorded.log;
     int cmdStorage = 0;
     CHECK(beginAccumulation(ctx, &cmdStorage, nullptr, viewer(), MediumDesc{}) == Status::InvalidArgument);
     CHECK(log.mentions("beginAccumulation.sceneDepth"));
     CHECK(beginAccumulation(ctx, nullptr, &cmdStorage, viewer(), MediumDesc{}) == Status::InvalidArgument);
     CHECK(log.mentions("beginAccumulation.cmd"));
-    destroyContext(ctx);
     destroyContext(nullptr); // ignored
 }
 
@@ -145,14 +138,11 @@ TEST_CASE("a backend failing to create its resources fails context creation clea
 }
 
 TEST_CASE("light types and layouts not implemented yet say so") {
-    RecordingBackend backend;
-    MessageLog log;
-    ContextDesc desc = presetContext(Quality::High, 64, 32);
-    desc.backend = backend.table();
-    desc.messageCallback = &MessageLog::callback;
-    desc.messageUserData = &log;
-    Context* ctx = nullptr;
-    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    Context* ctx = recorded.context;
+    RecordingBackend& backend = recorded.backend;
+    MessageLog& log = recorded.log;
     int depth = 0, shadowTexture = 0, cmdStorage = 0;
     REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
     LightDesc omni;
@@ -164,7 +154,6 @@ TEST_CASE("light types and layouts not implemented yet say so") {
     CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, atlas, LightDesc{}, VolumeDesc{}) ==
           Status::Unsupported);
     CHECK(log.mentions("ShadowMapDesc.layout"));
-    destroyContext(ctx);
 }
 
 TEST_CASE("presets trade mesh resolution monotonically") {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tyndall/context.h"
+#include "tyndall/presets.h"
 
 namespace tyndall::testing {
 
@@ -58,6 +59,25 @@ struct MessageLog {
             if (e.find(needle) != std::string::npos) return true;
         return false;
     }
+};
+
+// A context on a recording backend whose messages go to `log`; destroyed with the object.
+struct RecordedContext {
+    RecordingBackend backend;
+    MessageLog log;
+    Context* context = nullptr;
+    Status status = Status::Ok;
+
+    explicit RecordedContext(Quality quality = Quality::High, uint32_t width = 64, uint32_t height = 32) {
+        ContextDesc desc = presetContext(quality, width, height);
+        desc.backend = backend.table();
+        desc.messageCallback = &MessageLog::callback;
+        desc.messageUserData = &log;
+        status = createContext(desc, &context);
+    }
+    ~RecordedContext() { destroyContext(context); }
+    RecordedContext(const RecordedContext&) = delete;
+    RecordedContext& operator=(const RecordedContext&) = delete;
 };
 
 } // namespace tyndall::testing

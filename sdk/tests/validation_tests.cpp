@@ -9,6 +9,7 @@
 
 using namespace tyndall;
 using tyndall::testing::MessageLog;
+using tyndall::testing::RecordedContext;
 using tyndall::testing::RecordingBackend;
 
 namespace {
@@ -103,14 +104,11 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
 
     for (const BadCase& c : cases) {
         INFO("field " << c.field);
-        RecordingBackend backend;
-        MessageLog log;
-        ContextDesc desc = presetContext(Quality::High, 64, 32);
-        desc.backend = backend.table();
-        desc.messageCallback = &MessageLog::callback;
-        desc.messageUserData = &log;
-        Context* ctx = nullptr;
-        REQUIRE(createContext(desc, &ctx) == Status::Ok);
+        RecordedContext recorded;
+        REQUIRE(recorded.status == Status::Ok);
+        Context* ctx = recorded.context;
+        RecordingBackend& backend = recorded.backend;
+        MessageLog& log = recorded.log;
 
         ViewerDesc viewer = goodViewer();
         MediumDesc medium = goodMedium();
@@ -129,9 +127,8 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         CHECK(status == Status::InvalidArgument);
         CHECK(log.mentions(c.field));
         // Validation happens before recording: a rejected call records nothing of its own.
-        const size_t recorded = backend.passes.size();
-        CHECK((recorded == 0 || recorded == 2)); // begin + end when renderVolume was the bad call
-        destroyContext(ctx);
+        const size_t passCount = backend.passes.size();
+        CHECK((passCount == 0 || passCount == 2)); // begin + end when renderVolume was the bad call
     }
 }
 
@@ -148,14 +145,11 @@ TEST_CASE("bad postprocess fields are rejected by name") {
     };
     for (const Case& c : cases) {
         INFO("field " << c.field);
-        RecordingBackend backend;
-        MessageLog log;
-        ContextDesc desc = presetContext(Quality::High, 64, 32);
-        desc.backend = backend.table();
-        desc.messageCallback = &MessageLog::callback;
-        desc.messageUserData = &log;
-        Context* ctx = nullptr;
-        REQUIRE(createContext(desc, &ctx) == Status::Ok);
+        RecordedContext recorded;
+        REQUIRE(recorded.status == Status::Ok);
+        Context* ctx = recorded.context;
+        RecordingBackend& backend = recorded.backend;
+        MessageLog& log = recorded.log;
         int depth = 0, target = 0, cmdStorage = 0;
         REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, goodViewer(), goodMedium()) == Status::Ok);
         REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
@@ -163,7 +157,6 @@ TEST_CASE("bad postprocess fields are rejected by name") {
         c.spoil(post);
         CHECK(applyLighting(ctx, &cmdStorage, &target, &depth, post) == Status::InvalidArgument);
         CHECK(log.mentions(c.field));
-        destroyContext(ctx);
     }
 }
 
