@@ -114,7 +114,6 @@ TEST_CASE("null handles are rejected by name") {
     RecordedContext recorded;
     REQUIRE(recorded.status == Status::Ok);
     Context* ctx = recorded.context;
-    RecordingBackend& backend = recorded.backend;
     MessageLog& log = recorded.log;
     int cmdStorage = 0;
     CHECK(beginAccumulation(ctx, &cmdStorage, nullptr, viewer(), MediumDesc{}) == Status::InvalidArgument);
@@ -141,7 +140,6 @@ TEST_CASE("light types and layouts not implemented yet say so") {
     RecordedContext recorded;
     REQUIRE(recorded.status == Status::Ok);
     Context* ctx = recorded.context;
-    RecordingBackend& backend = recorded.backend;
     MessageLog& log = recorded.log;
     int depth = 0, shadowTexture = 0, cmdStorage = 0;
     REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);

@@ -148,7 +148,6 @@ TEST_CASE("bad postprocess fields are rejected by name") {
         RecordedContext recorded;
         REQUIRE(recorded.status == Status::Ok);
         Context* ctx = recorded.context;
-        RecordingBackend& backend = recorded.backend;
         MessageLog& log = recorded.log;
         int depth = 0, target = 0, cmdStorage = 0;
         REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, goodViewer(), goodMedium()) == Status::Ok);
