@@ -19,6 +19,7 @@ struct Context {
     FrameState state = FrameState::Idle;
     uint32_t lightsThisFrame = 0;
     GpuViewConstants view{};
+    Float3 eye; // the viewer's, for rebasing each light into the camera-relative frame
     TextureHandle sceneDepth = nullptr;
 };
 
@@ -146,6 +147,7 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
         return Status::InvalidArgument;
 
     context->view = detail::makeViewConstants(viewer, medium);
+    context->eye = viewer.eyePosition;
     context->sceneDepth = sceneDepth;
     PassDesc pass;
     pass.kind = PassKind::BeginAccumulation;
@@ -186,7 +188,8 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     }
 
     const GpuLightConstants constants =
-        detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume);
+        detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume,
+                                   context->eye);
     PassDesc pass;
     pass.stage = TimingStage::RenderVolume;
     pass.view = &context->view;

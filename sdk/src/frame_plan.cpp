@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include <glm/glm.hpp>
 
@@ -23,7 +22,18 @@ Float4x4 fromGlm(const glm::dmat4& m) {
     return out;
 }
 
-void copy(float (&dst)[16], const Float4x4& src) { std::memcpy(dst, src.m, sizeof dst); }
+void copy(float (&dst)[16], const glm::dmat4& src) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) dst[c * 4 + r] = float(src[c][r]);
+}
+
+// world → clip matrices rebased to take camera-relative positions: M · translate(eye), in double
+// so the large translations cancel before anything is rounded to float.
+glm::dmat4 cameraRelative(const Float4x4& worldToClip, const Float3& eye) {
+    glm::dmat4 translate(1.0);
+    translate[3] = glm::dvec4(double(eye.x), double(eye.y), double(eye.z), 1.0);
+    return toGlm(worldToClip) * translate;
+}
 void set(float (&dst)[4], float x, float y, float z, float w) {
     dst[0] = x, dst[1] = y, dst[2] = z, dst[3] = w;
 }
@@ -38,10 +48,10 @@ Float4x4 inverse(const Float4x4& matrix) { return fromGlm(glm::inverse(toGlm(mat
 
 GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& medium) {
     GpuViewConstants c{};
-    copy(c.viewProjection, viewer.viewProjection);
-    copy(c.inverseViewProjection, inverse(viewer.viewProjection));
-    const Float3& e = viewer.eyePosition;
-    set(c.eyePosition, e.x, e.y, e.z, 0.0f);
+    const glm::dmat4 viewProjection = cameraRelative(viewer.viewProjection, viewer.eyePosition);
+    copy(c.viewProjection, viewProjection);
+    copy(c.inverseViewProjection, glm::inverse(viewProjection));
+    set(c.eyePosition, 0.0f, 0.0f, 0.0f, 0.0f);
     set(c.viewport, float(viewer.viewport.x), float(viewer.viewport.y), float(viewer.viewport.width),
         float(viewer.viewport.height));
     set(c.depthParams, viewer.zNear, viewer.zFar, viewer.reversedZ ? 1.0f : 0.0f, 0.0f);
@@ -93,7 +103,7 @@ MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc
 }
 
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
-                                     uint32_t element, const VolumeDesc& volume) {
+                                     uint32_t element, const VolumeDesc& volume, const Float3& eye) {
     GpuLightConstants c{};
     set(c.intensity, light.intensity.x, light.intensity.y, light.intensity.z, float(light.type));
     const Float3& axis =
@@ -101,13 +111,15 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
     const glm::dvec3 dir = normalized(axis);
     set(c.direction, float(dir.x), float(dir.y), float(dir.z), 0.0f);
     const Float3& p = light.local.position;
-    set(c.position, p.x, p.y, p.z, light.type == LightType::Directional ? 0.0f : light.local.zFar);
+    set(c.position, float(double(p.x) - eye.x), float(double(p.y) - eye.y),
+        float(double(p.z) - eye.z), light.type == LightType::Directional ? 0.0f : light.local.zFar);
     if (shadowDesc) {
         const ShadowMapElement& e = shadowDesc->elements[element];
-        const Float4x4 inv = inverse(e.viewProjection);
-        copy(c.shadowViewProjection, e.viewProjection);
+        const glm::dmat4 viewProjection = cameraRelative(e.viewProjection, eye);
+        const glm::dmat4 inv = glm::inverse(viewProjection);
+        copy(c.shadowViewProjection, viewProjection);
         copy(c.shadowInverseViewProjection, inv);
-        set(c.shadowParams, volume.depthBias, shadowOrientation(inv),
+        set(c.shadowParams, volume.depthBias, shadowOrientation(fromGlm(inv)),
             shadowDesc->depth == ShadowDepth::Reversed ? 1.0f : 0.0f, 0.0f);
         set(c.shadowRect, float(e.offsetX), float(e.offsetY), float(e.width), float(e.height));
         const MeshPlan plan = planShadowHeightfield(e, volume);

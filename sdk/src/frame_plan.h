@@ -14,9 +14,10 @@ namespace tyndall::detail {
 
 GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& medium);
 
-// `element` indexes shadowDesc.elements; shadowDesc may be null (unshadowed light).
+// `element` indexes shadowDesc.elements; shadowDesc may be null (unshadowed light). `eye` is the
+// viewer's eye: positions and matrices come out in the camera-relative frame (backend.h).
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
-                                     uint32_t element, const VolumeDesc& volume);
+                                     uint32_t element, const VolumeDesc& volume, const Float3& eye);
 
 // The closed heightfield mesh over one shadow element: one cell per texel (which reproduces
 // canonical visibility) unless VolumeDesc::maxMeshResolution caps it.

@@ -46,6 +46,60 @@ TEST_CASE("view constants carry the inverse and the medium's extinction") {
     CHECK(c.mediumParams[0] == 1.0f);
 }
 
+TEST_CASE("constants are camera-relative, so fp32 keeps its precision far from the origin") {
+    // A camera 10 km from the origin looking at a point 20 m ahead.
+    const glm::dvec3 eye(10000.0, 1.7, 9988.0), target(10000.0, 6.0, 10030.0);
+    const glm::mat4 proj = glm::perspectiveRH_ZO(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 500.0f);
+    const glm::mat4 view = glm::lookAtRH(glm::vec3(eye), glm::vec3(target), glm::vec3(0, 1, 0));
+    ViewerDesc viewer;
+    viewer.projection = fromGlm(proj);
+    viewer.viewProjection = fromGlm(proj * view);
+    viewer.eyePosition = {float(eye.x), float(eye.y), float(eye.z)};
+    viewer.viewport = {0, 0, 320, 180};
+    const GpuViewConstants c = makeViewConstants(viewer, MediumDesc{});
+    CHECK(c.eyePosition[0] == 0.0f);
+    CHECK(c.eyePosition[2] == 0.0f);
+    glm::dmat4 inv;
+    for (int i = 0; i < 16; ++i) inv[i / 4][i % 4] = c.inverseViewProjection[i];
+    // A point 20 m ahead, projected with the engine's own float matrix, un-projected with the
+    // float camera-relative inverse: it must land where the double-precision inverse of that same
+    // matrix puts it, minus the eye. Float world coordinates near 1e4 carry ~1 mm of rounding
+    // each; the relative frame keeps the result to float precision of its clip-space terms.
+    glm::dmat4 given;
+    for (int i = 0; i < 16; ++i) given[i / 4][i % 4] = viewer.viewProjection.m[i];
+    const glm::dvec3 axis = glm::normalize(target - eye);
+    const glm::dvec4 clip = given * glm::dvec4(eye + 20.0 * axis, 1.0);
+    const glm::dvec4 ndc = clip / clip.w;
+    const glm::dvec4 exact = glm::inverse(given) * ndc;
+    const glm::dvec3 eyeF(viewer.eyePosition.x, viewer.eyePosition.y, viewer.eyePosition.z);
+    const glm::dvec3 expectedPoint = glm::dvec3(exact) / exact.w - eyeF;
+    const glm::dvec4 rel = inv * ndc;
+    const glm::dvec3 point = glm::dvec3(rel) / rel.w;
+    // Depth maps to distance with slope d²/near, so float rounding of the inverse (2^-24 relative)
+    // moves the point by ~d²/near·2^-24 = 0.24 mm at 20 m; allow 4 such ulps.
+    const double d = 20.0, ulpBound = 4.0 * d * d / 0.1 * std::ldexp(1.0, -24);
+    CHECK(glm::length(point - expectedPoint) < ulpBound);
+
+    // A light's shadow element rebased the same way: camera-relative point → the same clip.
+    ShadowMapDesc shadow;
+    shadow.width = shadow.height = 512;
+    shadow.elements[0].width = shadow.elements[0].height = 512;
+    const glm::mat4 lightView = glm::lookAtRH(glm::vec3(eye + glm::dvec3(0, 100, 0)), glm::vec3(eye),
+                                              glm::vec3(0, 0, 1));
+    const glm::mat4 lightProj = glm::orthoRH_ZO(-50.0f, 50.0f, -50.0f, 50.0f, 0.0f, 200.0f);
+    shadow.elements[0].viewProjection = fromGlm(lightProj * lightView);
+    LightDesc light;
+    const GpuLightConstants l = makeLightConstants(light, &shadow, 0, VolumeDesc{}, viewer.eyePosition);
+    glm::dmat4 shadowRel;
+    for (int i = 0; i < 16; ++i) shadowRel[i / 4][i % 4] = l.shadowViewProjection[i];
+    const glm::dvec3 offset(3.0, -1.5, 12.0);
+    const glm::dvec4 expected = glm::dmat4(lightProj) * glm::dmat4(lightView) *
+                                glm::dvec4(glm::dvec3(viewer.eyePosition.x, viewer.eyePosition.y,
+                                                      viewer.eyePosition.z) + offset, 1.0);
+    const glm::dvec4 got = shadowRel * glm::dvec4(offset, 1.0);
+    CHECK(glm::length(glm::dvec3(got - expected)) < 1e-5);
+}
+
 TEST_CASE("the heightfield mesh follows the tessellation quality unless capped") {
     ShadowMapElement e;
     e.width = 512, e.height = 256;

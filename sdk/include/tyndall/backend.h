@@ -28,12 +28,16 @@ constexpr uint32_t kBackendInterfaceVersion = 1;
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
 // mirror them (backends/vulkan/shaders/constants.glsl). Matrices column-major.
+//
+// Positions and matrices are in the camera-relative frame: world − eye, rebased by the core in
+// double precision. fp32 shader arithmetic then keeps millimetres 10 km from the world origin,
+// where world coordinates alone would leave it a millimetre ulp before any subtraction.
 
 // Per frame: the viewer and the medium.
 struct GpuViewConstants {
-    float viewProjection[16];        // world → clip
-    float inverseViewProjection[16]; // clip → world
-    float eyePosition[4];            // xyz metres, w = 0
+    float viewProjection[16];        // camera-relative world → clip
+    float inverseViewProjection[16]; // clip → camera-relative world
+    float eyePosition[4];            // the eye in the camera-relative frame: always 0
     float viewport[4];               // x, y, width, height in pixels of the scene target
     float depthParams[4];            // zNear, zFar (metres), reversedZ (0 or 1), 0
     float extinction[4];             // σt per channel, m⁻¹, w = 0
@@ -46,9 +50,9 @@ struct GpuViewConstants {
 struct GpuLightConstants {
     float intensity[4];                    // rgb (see LightDesc::intensity), w = LightType
     float direction[4];                    // normalized propagation direction (or spot axis), w = 0
-    float position[4];                     // local lights: xyz metres, w = zFar
-    float shadowViewProjection[16];        // world → clip of the shadow element
-    float shadowInverseViewProjection[16]; // clip → world of the shadow element
+    float position[4];                     // local lights: xyz camera-relative metres, w = zFar
+    float shadowViewProjection[16];        // camera-relative world → clip of the shadow element
+    float shadowInverseViewProjection[16]; // clip → camera-relative world of the shadow element
     // x = depth bias, y = orientation (+1 or -1: sign that makes the generated mesh's
     // normals point out of the shadowed region), z = reversed shadow depth (0 or 1), w = 0
     float shadowParams[4];
