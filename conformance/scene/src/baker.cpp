@@ -43,9 +43,11 @@ glm::dvec3 sceneRadiance(const Scene& scene, const glm::dvec3& point, const RayH
 void bakeCameraRow(const Scene& scene, const CameraFrame& frame, uint32_t y, BakedScene* baked) {
     const Camera& camera = scene.camera;
     const float farDepth = camera.reversedZ ? 0.0f : 1.0f;
-    const double v = ndc(y, camera.height) * frame.tanHalfFovY;
+    // The pixel centre's NDC before the jitter translation: the unjittered camera's ray there.
+    const double v = (ndc(y, camera.height) - frame.jitterNdc.y) * frame.tanHalfFovY;
     for (uint32_t x = 0; x < camera.width; ++x) {
-        const double u = ndc(x, camera.width) * frame.tanHalfFovY * frame.aspect;
+        const double u =
+            (ndc(x, camera.width) - frame.jitterNdc.x) * frame.tanHalfFovY * frame.aspect;
         // Forward component 1, so t is the view-space depth and the near/far planes bound t.
         // NDC y grows downward while the view's up is +y: hence -v.
         const glm::dvec3 dir = frame.forward + frame.right * u - frame.up * v;

@@ -20,6 +20,13 @@ CameraFrame cameraFrame(const Camera& camera) {
     frame.projection = camera.reversedZ ? glm::perspectiveRH_ZO(fovY, frame.aspect, zFar, zNear)
                                         : glm::perspectiveRH_ZO(fovY, frame.aspect, zNear, zFar);
     frame.projection[1][1] *= -1.0; // Vulkan: NDC y = -1 is the top row, world up shows on top
+    // Jitter: a clip-space translation (x += offset·w), so every point's NDC moves by the offset.
+    frame.jitterNdc = {2.0 * double(camera.jitterX) / double(camera.width),
+                       2.0 * double(camera.jitterY) / double(camera.height)};
+    glm::dmat4 jitter(1.0);
+    jitter[3][0] = frame.jitterNdc.x;
+    jitter[3][1] = frame.jitterNdc.y;
+    frame.projection = jitter * frame.projection;
     // lookAtRH's rows are the camera's right, up and backward axes.
     frame.right = {frame.view[0][0], frame.view[1][0], frame.view[2][0]};
     frame.up = {frame.view[0][1], frame.view[1][1], frame.view[2][1]};

@@ -14,6 +14,8 @@ struct CameraFrame {
     // World directions of the view's axes: right (+x), up (+y: top of the image), forward.
     glm::dvec3 right, up, forward;
     double tanHalfFovY = 0.0, aspect = 1.0;
+    // Camera::jitter in NDC units (already in `projection`): ray generation subtracts it.
+    glm::dvec2 jitterNdc{0.0, 0.0};
 };
 CameraFrame cameraFrame(const Camera& camera);
 

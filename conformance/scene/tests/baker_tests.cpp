@@ -264,3 +264,37 @@ TEST_CASE("a shadow-only box is in the shadow map but not in the camera's view")
     ghostScene.boxes.push_back(box);
     CHECK_FALSE(analyticallyLit(ghostScene, ghostScene.lights[0], {0.0f, 0.01f, 5.0f}));
 }
+
+TEST_CASE("a jittered bake's depth agrees with the jittered viewer's projection") {
+    Scene scene = groundScene(false);
+    scene.camera.jitterX = 0.3f;
+    scene.camera.jitterY = -0.4f;
+    const BakedScene jittered = bake(scene, 1);
+    const Camera& c = scene.camera;
+    const glm::dmat4 viewProjection = toGlm(jittered.viewer.viewProjection);
+    const glm::dmat4 inverse = glm::inverse(viewProjection);
+    for (uint32_t y = c.height / 2 + 1; y < c.height; ++y) {
+        for (uint32_t x = 0; x < c.width; ++x) {
+            const glm::dvec4 world = inverse * glm::dvec4(ndc(x, c.width), ndc(y, c.height),
+                                                          jittered.depth.at(x, y), 1.0);
+            // As for the unjittered viewer: the stored depth un-projects onto the ground, within
+            // the float rounding of depth and matrix entries (see the test above).
+            INFO("pixel " << x << ", " << y);
+            CHECK(std::fabs(world.y / world.w) < 1.3e-4);
+        }
+    }
+    // Image content moves by +jitter pixels: a world point's pixel coordinate shifts by exactly
+    // the jitter relative to the unjittered viewer.
+    Scene plain = scene;
+    plain.camera.jitterX = plain.camera.jitterY = 0.0f;
+    const glm::dmat4 plainViewProjection = toGlm(viewerDesc(plain.camera).viewProjection);
+    const glm::dvec4 point(0.7, 0.4, 9.0, 1.0);
+    const glm::dvec4 a = plainViewProjection * point, b = viewProjection * point;
+    const double dx = (b.x / b.w - a.x / a.w) * c.width / 2.0;
+    const double dy = (b.y / b.w - a.y / a.w) * c.height / 2.0;
+    CHECK(std::fabs(dx - 0.3) < 1e-5);
+    CHECK(std::fabs(dy + 0.4) < 1e-5);
+    // And the bake really moved: the rows meeting the ground see different depths.
+    const BakedScene unjittered = bake(plain, 1);
+    CHECK_FALSE(sameBytes(jittered.depth, unjittered.depth));
+}

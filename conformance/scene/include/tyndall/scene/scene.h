@@ -23,6 +23,13 @@ struct Camera {
     float zFar = 500.0f;       // metres, > zNear
     uint32_t width = 320, height = 180;
     bool reversedZ = false;
+    // Sub-pixel offset of the image, pixels (e.g. a TAA jitter sequence in [-0.5, 0.5)): the
+    // projection is translated by 2·jitter/size in NDC, so image content moves by +jitter pixels
+    // and pixel centre (x, y) sees what the unjittered camera sees at (x + 0.5 - jitterX,
+    // y + 0.5 - jitterY). viewerDesc() and the baker both apply it, so a jittered bake and its
+    // viewer agree. Not part of the scene file format (formatScene does not write it); compared
+    // by operator==.
+    float jitterX = 0.0f, jitterY = 0.0f;
 };
 
 // Surfaces are grey-diffuse with this albedo in the scene colour.

@@ -1,0 +1,433 @@
+// The manifest parser and writer. Statements are validated field by field as they are read, so
+// every message names the line and the field (docs/conformance.md lists the statements).
+#include "tyndall/suite/manifest.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace tyndall::suite {
+namespace {
+
+std::string quoted(const std::string& text) {
+    return "'" + text + "'";
+}
+
+std::vector<std::string> tokenize(const std::string& line) {
+    std::vector<std::string> tokens;
+    std::string token;
+    for (char ch : line) {
+        if (ch == ' ' || ch == '\t') {
+            if (!token.empty()) tokens.push_back(token), token.clear();
+        } else {
+            token += ch;
+        }
+    }
+    if (!token.empty()) tokens.push_back(token);
+    return tokens;
+}
+
+// The rest of a line after its keyword, leading and trailing blanks removed.
+std::string restOfLine(const std::string& line, const std::string& keyword) {
+    const size_t start = line.find(keyword) + keyword.size();
+    const size_t first = line.find_first_not_of(" \t", start);
+    if (first == std::string::npos) return "";
+    const size_t last = line.find_last_not_of(" \t");
+    return line.substr(first, last - first + 1);
+}
+
+std::string formatDouble(double value) {
+    char buffer[64];
+    const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+class Statement {
+  public:
+    Statement(const std::string& source, size_t line, std::vector<std::string> tokens,
+              std::string* error)
+        : source_(source), line_(line), tokens_(std::move(tokens)), error_(error) {}
+
+    const std::string& keyword() const { return tokens_[0]; }
+    bool atEnd() const { return next_ >= tokens_.size(); }
+    bool fail(const std::string& what) const {
+        if (error_)
+            *error_ = source_ + ":" + std::to_string(line_) + ": " + keyword() + ": " + what;
+        return false;
+    }
+    bool fieldFail(const std::string& key, const std::string& what) const {
+        return fail("field " + quoted(key) + " " + what);
+    }
+    bool word(const std::string& what, std::string* out) {
+        if (atEnd()) return fail("missing " + what);
+        *out = tokens_[next_++];
+        return true;
+    }
+    bool nextKey(std::string* key) {
+        *key = tokens_[next_++];
+        if (!seen_.insert(*key).second) return fieldFail(*key, "given twice");
+        return true;
+    }
+    bool value(const std::string& key, std::string* out) {
+        if (atEnd()) return fieldFail(key, "needs a value, the line ends");
+        *out = tokens_[next_++];
+        return true;
+    }
+    // A finite double >= 0, or `off` (stored as -1: not checked) when `allowOff`.
+    bool bound(const std::string& key, double* out, bool allowOff) {
+        std::string token;
+        if (!value(key, &token)) return false;
+        if (allowOff && token == "off") return *out = -1.0, true;
+        double v = 0.0;
+        const char* end = token.data() + token.size();
+        const std::from_chars_result result = std::from_chars(token.data(), end, v);
+        if (result.ec != std::errc() || result.ptr != end || !std::isfinite(v))
+            return fieldFail(key, "needs a finite number" +
+                                      std::string(allowOff ? " or 'off'" : "") + ", got " +
+                                      quoted(token));
+        if (v < 0.0) return fieldFail(key, "must be >= 0, got " + quoted(token));
+        *out = v;
+        return true;
+    }
+    bool count(const std::string& key, uint64_t* out, bool allowOff) {
+        std::string token;
+        if (!value(key, &token)) return false;
+        if (allowOff && token == "off") return *out = report::kNanInfNotChecked, true;
+        uint64_t v = 0;
+        const char* end = token.data() + token.size();
+        const std::from_chars_result result = std::from_chars(token.data(), end, v);
+        if (result.ec != std::errc() || result.ptr != end)
+            return fieldFail(key, "needs a non-negative integer" +
+                                      std::string(allowOff ? " or 'off'" : "") + ", got " +
+                                      quoted(token));
+        *out = v;
+        return true;
+    }
+    bool require(const char* key) const {
+        return seen_.count(key) != 0 || fail("missing field " + quoted(key));
+    }
+    bool unknownField(const std::string& key) const { return fail("unknown field " + quoted(key)); }
+
+  private:
+    std::string source_;
+    size_t line_;
+    std::vector<std::string> tokens_;
+    std::string* error_;
+    size_t next_ = 1;
+    std::set<std::string> seen_;
+};
+
+bool parseTolerance(Statement& st, Manifest* manifest) {
+    std::string name;
+    if (!st.word("preset (low, medium, high or ultra)", &name)) return false;
+    PresetTolerances t;
+    if (!parsePresetName(name, &t.preset))
+        return st.fail("unknown preset " + quoted(name) + " (low, medium, high or ultra)");
+    if (tolerancesFor(*manifest, t.preset))
+        return st.fail("preset " + quoted(name) + " given twice");
+    while (!st.atEnd()) {
+        std::string key;
+        if (!st.nextKey(&key)) return false;
+        bool ok = true;
+        if (key == "smape")
+            ok = st.bound(key, &t.bounds.smape, true);
+        else if (key == "p99")
+            ok = st.bound(key, &t.bounds.p99RelativeError, true);
+        else if (key == "relmse")
+            ok = st.bound(key, &t.bounds.relMse, true);
+        else if (key == "max_abs")
+            ok = st.bound(key, &t.bounds.maxAbsoluteError, true);
+        else if (key == "nan_inf")
+            ok = st.count(key, &t.bounds.maxNanInf, true);
+        else if (key == "transmittance_max_abs")
+            ok = st.bound(key, &t.transmittanceMaxAbs, true);
+        else if (key == "temporal_mean_excess")
+            ok = st.bound(key, &t.bounds.temporalMeanChange, true);
+        else if (key == "temporal_p99_excess")
+            ok = st.bound(key, &t.bounds.temporalP99Change, true);
+        else
+            return st.unknownField(key);
+        if (!ok) return false;
+    }
+    manifest->tolerances.push_back(t);
+    return true;
+}
+
+bool isIsoTime(const std::string& s) {
+    // YYYY-MM-DDTHH:MM:SSZ
+    if (s.size() != 20) return false;
+    for (size_t i = 0; i < s.size(); ++i) {
+        const char c = s[i];
+        const bool digit = c >= '0' && c <= '9';
+        if (i == 4 || i == 7) {
+            if (c != '-') return false;
+        } else if (i == 10) {
+            if (c != 'T') return false;
+        } else if (i == 13 || i == 16) {
+            if (c != ':') return false;
+        } else if (i == 19) {
+            if (c != 'Z') return false;
+        } else if (!digit)
+            return false;
+    }
+    return true;
+}
+
+bool parseProvenance(Statement& st, Provenance* p) {
+    while (!st.atEnd()) {
+        std::string key, token;
+        if (!st.nextKey(&key)) return false;
+        bool ok = true;
+        if (key == "integrator")
+            ok = st.value(key, &p->integratorVersion);
+        else if (key == "relative_tolerance")
+            ok = st.bound(key, &p->relativeTolerance, false);
+        else if (key == "max_relative_error_bound")
+            ok = st.bound(key, &p->maxRelativeErrorBound, false);
+        else if (key == "seconds")
+            ok = st.bound(key, &p->seconds, false);
+        else if (key == "scene_fnv1a") {
+            if (!st.value(key, &token)) return false;
+            const char* end = token.data() + token.size();
+            const std::from_chars_result r = std::from_chars(token.data(), end, p->sceneHash, 16);
+            if (token.size() != 16 || r.ec != std::errc() || r.ptr != end)
+                return st.fieldFail(key, "needs 16 hexadecimal digits, got " + quoted(token));
+        } else if (key == "blessed") {
+            if (!st.value(key, &p->blessedAt)) return false;
+            if (!isIsoTime(p->blessedAt))
+                return st.fieldFail(key, "needs a UTC time YYYY-MM-DDTHH:MM:SSZ, got " +
+                                             quoted(p->blessedAt));
+        } else if (key == "reference") {
+            if (!st.value(key, &p->referencePixel)) return false;
+            if (p->referencePixel != "half" && p->referencePixel != "float")
+                return st.fieldFail(key,
+                                    "must be 'half' or 'float', got " + quoted(p->referencePixel));
+        } else {
+            return st.unknownField(key);
+        }
+        if (!ok) return false;
+    }
+    for (const char* key : {"integrator", "relative_tolerance", "max_relative_error_bound",
+                            "seconds", "scene_fnv1a", "blessed", "reference"})
+        if (!st.require(key)) return false;
+    p->present = true;
+    return true;
+}
+
+std::string formatBound(double v) {
+    return v < 0.0 || std::isnan(v) ? "off" : formatDouble(v);
+}
+
+std::string formatMetric(const Manifest& m) {
+    return "metric eps " + formatDouble(m.eps) + "\n";
+}
+
+std::string formatProvenance(const Provenance& p) {
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(p.sceneHash));
+    return "provenance integrator " + p.integratorVersion + " relative_tolerance " +
+           formatDouble(p.relativeTolerance) + " max_relative_error_bound " +
+           formatDouble(p.maxRelativeErrorBound) + " seconds " + formatDouble(p.seconds) +
+           " scene_fnv1a " + hash + " blessed " + p.blessedAt + " reference " + p.referencePixel +
+           "\n";
+}
+
+bool sameBound(double a, double b) {
+    return (a < 0.0 || std::isnan(a)) ? (b < 0.0 || std::isnan(b)) : a == b;
+}
+
+} // namespace
+
+const char* presetName(Quality preset) {
+    switch (preset) {
+    case Quality::Low:
+        return "low";
+    case Quality::Medium:
+        return "medium";
+    case Quality::High:
+        return "high";
+    case Quality::Ultra:
+        return "ultra";
+    }
+    return "unknown";
+}
+
+bool parsePresetName(const std::string& name, Quality* preset) {
+    for (Quality q : {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra})
+        if (name == presetName(q)) return *preset = q, true;
+    return false;
+}
+
+uint64_t fnv1a64(const std::string& bytes) {
+    uint64_t hash = 0xcbf29ce484222325ull;
+    for (unsigned char c : bytes) {
+        hash ^= c;
+        hash *= 0x100000001b3ull;
+    }
+    return hash;
+}
+
+const PresetTolerances* tolerancesFor(const Manifest& manifest, Quality preset) {
+    for (const PresetTolerances& t : manifest.tolerances)
+        if (t.preset == preset) return &t;
+    return nullptr;
+}
+
+bool hasTag(const Manifest& manifest, const std::string& tag) {
+    for (const std::string& t : manifest.tags)
+        if (t == tag) return true;
+    return false;
+}
+
+bool parseManifest(const std::string& text, const std::string& sourceName, Manifest* out,
+                   std::string* error) {
+    Manifest manifest;
+    std::set<std::string> once;
+    std::istringstream stream(text);
+    std::string line;
+    size_t lineNumber = 0;
+    while (std::getline(stream, line)) {
+        ++lineNumber;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const size_t hash = line.find('#');
+        if (hash != std::string::npos) line.erase(hash);
+        std::vector<std::string> tokens = tokenize(line);
+        if (tokens.empty()) continue;
+        const std::string keyword = tokens[0];
+        Statement st(sourceName, lineNumber, tokens, error);
+        const bool single = keyword == "note" || keyword == "tags" || keyword == "metric" ||
+                            keyword == "expected" || keyword == "provenance";
+        if (single && !once.insert(keyword).second) return st.fail("given twice (at most once)");
+        if (keyword == "note") {
+            manifest.note = restOfLine(line, keyword);
+            if (manifest.note.empty()) return st.fail("missing the text");
+        } else if (keyword == "rationale") {
+            manifest.rationale.push_back(restOfLine(line, keyword));
+        } else if (keyword == "expected") {
+            std::string what;
+            if (!st.word("'hard'", &what)) return false;
+            if (what != "hard") return st.fail("unknown expectation " + quoted(what) + " (hard)");
+            if (!st.atEnd()) return st.fail("nothing may follow 'hard'");
+            manifest.expectedHard = true;
+        } else if (keyword == "tags") {
+            manifest.tags.assign(tokens.begin() + 1, tokens.end());
+            std::set<std::string> unique(manifest.tags.begin(), manifest.tags.end());
+            if (unique.size() != manifest.tags.size()) return st.fail("a tag is given twice");
+        } else if (keyword == "metric") {
+            while (!st.atEnd()) {
+                std::string key;
+                if (!st.nextKey(&key)) return false;
+                if (key != "eps") return st.unknownField(key);
+                if (!st.bound(key, &manifest.eps, false)) return false;
+                if (manifest.eps <= 0.0) return st.fieldFail(key, "must be > 0");
+            }
+            if (!st.require("eps")) return false;
+        } else if (keyword == "tolerance") {
+            if (!parseTolerance(st, &manifest)) return false;
+        } else if (keyword == "provenance") {
+            if (!parseProvenance(st, &manifest.provenance)) return false;
+        } else {
+            if (error)
+                *error = sourceName + ":" + std::to_string(lineNumber) + ": unknown keyword " +
+                         quoted(keyword);
+            return false;
+        }
+    }
+    if (manifest.note.empty()) {
+        if (error) *error = sourceName + ": missing 'note' (what the case stresses)";
+        return false;
+    }
+    *out = manifest;
+    return true;
+}
+
+bool loadManifest(const std::string& path, Manifest* manifest, std::string* error) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        if (error) *error = path + ": cannot open the manifest";
+        return false;
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    return parseManifest(text.str(), path, manifest, error);
+}
+
+std::string formatManifest(const Manifest& m) {
+    std::string out = "note " + m.note + "\n";
+    for (const std::string& r : m.rationale)
+        out += "rationale " + r + "\n";
+    if (m.expectedHard) out += "expected hard\n";
+    if (!m.tags.empty()) {
+        out += "tags";
+        for (const std::string& t : m.tags)
+            out += " " + t;
+        out += "\n";
+    }
+    if (m.eps > 0.0) out += formatMetric(m);
+    for (const PresetTolerances& t : m.tolerances) {
+        const report::Tolerances& b = t.bounds;
+        out += std::string("tolerance ") + presetName(t.preset) + " smape " + formatBound(b.smape) +
+               " p99 " + formatBound(b.p99RelativeError) + " relmse " + formatBound(b.relMse) +
+               " max_abs " + formatBound(b.maxAbsoluteError) + " nan_inf " +
+               (b.maxNanInf == report::kNanInfNotChecked ? "off" : std::to_string(b.maxNanInf)) +
+               " transmittance_max_abs " + formatBound(t.transmittanceMaxAbs) +
+               " temporal_mean_excess " + formatBound(b.temporalMeanChange) +
+               " temporal_p99_excess " + formatBound(b.temporalP99Change) + "\n";
+    }
+    if (m.provenance.present) out += formatProvenance(m.provenance);
+    return out;
+}
+
+bool operator==(const Manifest& a, const Manifest& b) {
+    if (a.note != b.note || a.rationale != b.rationale || a.expectedHard != b.expectedHard ||
+        a.tags != b.tags || a.eps != b.eps || a.tolerances.size() != b.tolerances.size())
+        return false;
+    for (size_t i = 0; i < a.tolerances.size(); ++i) {
+        const PresetTolerances &x = a.tolerances[i], &y = b.tolerances[i];
+        const report::Tolerances &p = x.bounds, &q = y.bounds;
+        if (x.preset != y.preset || !sameBound(p.smape, q.smape) ||
+            !sameBound(p.p99RelativeError, q.p99RelativeError) || !sameBound(p.relMse, q.relMse) ||
+            !sameBound(p.maxAbsoluteError, q.maxAbsoluteError) || p.maxNanInf != q.maxNanInf ||
+            !sameBound(x.transmittanceMaxAbs, y.transmittanceMaxAbs) ||
+            !sameBound(p.temporalMeanChange, q.temporalMeanChange) ||
+            !sameBound(p.temporalP99Change, q.temporalP99Change))
+            return false;
+    }
+    const Provenance &p = a.provenance, &q = b.provenance;
+    if (p.present != q.present) return false;
+    return !p.present || (p.integratorVersion == q.integratorVersion &&
+                          p.relativeTolerance == q.relativeTolerance &&
+                          p.maxRelativeErrorBound == q.maxRelativeErrorBound &&
+                          p.seconds == q.seconds && p.sceneHash == q.sceneHash &&
+                          p.blessedAt == q.blessedAt && p.referencePixel == q.referencePixel);
+}
+
+bool operator!=(const Manifest& a, const Manifest& b) {
+    return !(a == b);
+}
+
+std::string replaceBlessedLines(const std::string& text, const Manifest& blessed) {
+    std::istringstream stream(text);
+    std::string line, out;
+    bool metricDone = false, provenanceDone = false;
+    while (std::getline(stream, line)) {
+        const std::vector<std::string> tokens = tokenize(line.substr(0, line.find('#')));
+        if (!tokens.empty() && tokens[0] == "metric") {
+            out += formatMetric(blessed);
+            metricDone = true;
+        } else if (!tokens.empty() && tokens[0] == "provenance") {
+            out += formatProvenance(blessed.provenance);
+            provenanceDone = true;
+        } else {
+            out += line + "\n";
+        }
+    }
+    if (!metricDone) out += formatMetric(blessed);
+    if (!provenanceDone && blessed.provenance.present) out += formatProvenance(blessed.provenance);
+    return out;
+}
+
+} // namespace tyndall::suite

@@ -1,0 +1,419 @@
+#include "tyndall/suite/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+
+#include "flip.h"
+#include "tyndall/image/magnified_difference.h"
+#include "tyndall/image/metrics.h"
+#include "tyndall/image/temporal_stability.h"
+#include "tyndall/report/html_report.h"
+#include "tyndall/report/results_json.h"
+#include "tyndall/report/speed_accuracy_chart.h"
+#include "tyndall/scene/baker.h"
+#include "tyndall/suite/bless.h"
+#include "tyndall/suite/case_data.h"
+#include "tyndall/version.h"
+
+namespace tyndall::suite {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The magnifiedDifference scale of the report's difference images: 10 % relative error is white.
+constexpr double kDifferenceScale = 10.0;
+// Defaults of RunOptions::temporalFrames.
+constexpr uint32_t kFastTemporalFrames = 4, kFullTemporalFrames = 8;
+
+bool fail(std::string* error, const std::string& text) {
+    if (error) *error = text;
+    return false;
+}
+
+std::string utcNow() {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return text;
+}
+
+double seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+double maxAbsDifference(const image::Image& a, const image::Image& b, uint64_t* nonFinite) {
+    double worst = 0.0;
+    for (size_t i = 0; i < a.data.size() && i < b.data.size(); ++i) {
+        const double d = std::fabs(double(a.data[i]) - double(b.data[i]));
+        if (!std::isfinite(d))
+            ++*nonFinite;
+        else if (d > worst)
+            worst = d;
+    }
+    return worst;
+}
+
+// One jittered frame of a case: its viewer and the inputs re-baked under the jitter (shadow maps
+// do not depend on the camera: the stored ones are used).
+struct JitteredFrame {
+    ViewerDesc viewer;
+    image::Image depth, colour;
+};
+
+// What every preset of a case shares: the jittered inputs and the truth's own temporal change.
+struct TemporalTruth {
+    bool ready = false;
+    std::vector<JitteredFrame> frames; // warm-up frames first
+    image::TemporalStability truth;
+};
+
+bool prepareTemporal(const CaseData& c, uint32_t warmup, uint32_t measured, unsigned threads,
+                     TemporalTruth* out, std::string* error) {
+    scene::Scene jittered = c.scene;
+    // The camera alone is re-baked: a light without a shadow setup bakes no map.
+    for (scene::SceneLight& light : jittered.lights)
+        light.shadow.enabled = false;
+    std::vector<image::Image> truthFrames;
+    truth::Options options;
+    options.relativeTolerance = c.manifest.provenance.relativeTolerance;
+    options.threads = threads;
+    for (uint32_t k = 0; k < warmup + measured; ++k) {
+        jittered.camera.jitterX = float(halton(k + 1, 2) - 0.5);
+        jittered.camera.jitterY = float(halton(k + 1, 3) - 0.5);
+        scene::BakedScene baked = scene::bake(jittered, threads);
+        JitteredFrame frame{baked.viewer, std::move(baked.depth), std::move(baked.colour)};
+        if (k >= warmup) {
+            truth::Result result;
+            if (!integrateTruth(c.scene, frame.viewer, frame.depth, c.shadowMaps, c.shadowDescs,
+                                options, &result, error))
+                return fail(error, c.name + ": ground truth of a jittered frame: " + *error);
+            truthFrames.push_back(std::move(result.inScatter));
+        }
+        out->frames.push_back(std::move(frame));
+    }
+    if (!image::computeTemporalStability(truthFrames, c.manifest.eps, &out->truth, error))
+        return false;
+    out->ready = true;
+    return true;
+}
+
+SuiteFrame frameOf(const CaseData& c, const ViewerDesc& viewer, const image::Image& depth,
+                   const image::Image& colour) {
+    SuiteFrame frame;
+    frame.viewer = viewer;
+    frame.medium = c.scene.medium;
+    frame.depth = &depth;
+    frame.colour = &colour;
+    for (size_t i = 0; i < c.scene.lights.size(); ++i) {
+        SuiteLight light;
+        light.light = c.scene.lights[i].light;
+        light.shadowDesc = c.shadowDescs[i];
+        if (c.shadowDescs[i].elementCount > 0) light.shadowMap = &c.shadowMaps[i];
+        frame.lights.push_back(light);
+    }
+    return frame;
+}
+
+double previewExposure(const image::Image& referenceComposite) {
+    double sum = 0.0;
+    for (float v : referenceComposite.data)
+        sum += double(v);
+    const double mean = sum / double(std::max<size_t>(1, referenceComposite.data.size()));
+    // The tone curve x / (1 + x) puts the mean at 0.375, mid-grey after the sRGB transfer.
+    return mean > 0.0 && std::isfinite(mean) ? 0.6 / mean : 1.0;
+}
+
+std::string percent(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g%%", 100.0 * v);
+    return text;
+}
+
+} // namespace
+
+double halton(uint32_t index, uint32_t base) {
+    double result = 0.0, f = 1.0;
+    for (uint32_t i = index; i > 0; i /= base) {
+        f /= double(base);
+        result += f * double(i % base);
+    }
+    return result;
+}
+
+bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResult* run,
+              RunSummary* summary, std::string* error) {
+    const auto runStart = std::chrono::steady_clock::now();
+    *summary = RunSummary{};
+    std::vector<std::string> all;
+    if (!listCases(options.casesDir, &all, error)) return false;
+    for (const std::string& name : options.caseNames)
+        if (std::find(all.begin(), all.end(), name) == all.end())
+            return fail(error, (fs::path(options.casesDir) / name).string() +
+                                   ": no such case (tyndall-conformance list shows them)");
+
+    // Selection: named cases, else all; then the tags. Manifests are read here so a broken one
+    // stops the run before anything renders.
+    std::vector<std::string> selected;
+    uint32_t notTagged = 0;
+    for (const std::string& name : all) {
+        if (!options.caseNames.empty() &&
+            std::find(options.caseNames.begin(), options.caseNames.end(), name) ==
+                options.caseNames.end())
+            continue;
+        Manifest manifest;
+        if (!loadManifest((fs::path(options.casesDir) / name / kManifestFile).string(), &manifest,
+                          error))
+            return false;
+        bool tagged = options.tags.empty();
+        for (const std::string& tag : options.tags)
+            tagged = tagged || hasTag(manifest, tag);
+        if (!tagged) {
+            ++notTagged;
+            continue;
+        }
+        selected.push_back(name);
+    }
+    std::vector<Quality> presets = options.presets;
+    if (presets.empty()) {
+        if (options.full)
+            presets = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
+        else
+            presets = {Quality::Ultra};
+    }
+    const uint32_t temporalFrames =
+        options.temporalFrames >= 0 ? uint32_t(options.temporalFrames)
+                                    : (options.full ? kFullTemporalFrames : kFastTemporalFrames);
+    if (!options.full) {
+        if (options.presets.empty())
+            summary->skipped.push_back("presets low, medium, high (only ultra without --full)");
+        if (options.temporalFrames < 0)
+            summary->skipped.push_back("temporal stability over " +
+                                       std::to_string(kFullTemporalFrames) + " frames (" +
+                                       std::to_string(kFastTemporalFrames) + " without --full)");
+    }
+    if (notTagged > 0)
+        summary->skipped.push_back(std::to_string(notTagged) + " case(s) without the tag(s)");
+
+    const std::string flipScript =
+        !options.flipScript.empty()
+            ? options.flipScript
+            : (fs::path(options.casesDir) / ".." / ".." / "tools" / "hdr_flip.py").string();
+    summary->flipAvailable = flipAvailable(flipScript);
+
+    std::error_code ec;
+    if (!options.outDir.empty()) {
+        fs::create_directories(options.outDir, ec);
+        if (ec) return fail(error, options.outDir + ": " + ec.message());
+    }
+    report::RunResult result;
+    result.tyndallVersion = std::to_string(TYNDALL_VERSION_MAJOR) + "." +
+                            std::to_string(TYNDALL_VERSION_MINOR) + "." +
+                            std::to_string(TYNDALL_VERSION_PATCH);
+    result.backend = backend.name();
+    result.device = backend.device();
+    result.startedAt = utcNow();
+
+    const size_t total = selected.size() * presets.size();
+    size_t index = 0;
+    for (const std::string& name : selected) {
+        CaseData c;
+        if (!loadCase(options.casesDir, name, &c, error)) return false;
+        const fs::path caseOut = fs::path(options.outDir) / name;
+        const double exposure = previewExposure(c.composite);
+        if (!options.outDir.empty()) {
+            fs::create_directories(caseOut, ec);
+            if (ec) return fail(error, caseOut.string() + ": " + ec.message());
+            if (!image::writePngPreview((caseOut / "reference.png").string(), c.composite,
+                                        float(exposure), error))
+                return false;
+        }
+        TemporalTruth temporal;
+        for (Quality preset : presets) {
+            const auto caseStart = std::chrono::steady_clock::now();
+            ++index;
+            report::CaseResult r;
+            r.caseName = name;
+            r.note = (c.manifest.expectedHard ? "expected hard: " : "") + c.manifest.note;
+            r.preset = presetName(preset);
+            r.backend = backend.name();
+            const PresetTolerances* given = tolerancesFor(c.manifest, preset);
+            PresetTolerances t = given ? *given : PresetTolerances{};
+            std::vector<std::string> extraFailures;
+
+            const uint32_t w = c.scene.camera.width, h = c.scene.camera.height;
+            if (!backend.beginSequence(w, h, preset, error))
+                return fail(error, name + " " + r.preset + ": " + backend.name() + ": " + *error);
+            SuiteOutputs out;
+            const SuiteFrame frame =
+                frameOf(c, scene::viewerDesc(c.scene.camera), c.depth, c.colour);
+            if (!backend.renderFrame(frame, &out, error)) {
+                backend.endSequence();
+                return fail(error, name + " " + r.preset + ": " + backend.name() + ": " + *error);
+            }
+            const bool sized = out.inScatter.width == w && out.inScatter.height == h &&
+                               out.inScatter.channels == 3 && out.transmittance.width == w &&
+                               out.transmittance.height == h && out.transmittance.channels == 3 &&
+                               out.composite.width == w && out.composite.height == h &&
+                               out.composite.channels == 3;
+            if (!sized) {
+                backend.endSequence();
+                return fail(error, name + " " + r.preset + ": " + backend.name() +
+                                       ": outputs are not 3-channel images of the frame's size");
+            }
+
+            // Temporal stability: warm-up frames, then jittered frames of the static scene.
+            std::vector<image::Image> frames;
+            if (temporalFrames >= 2) {
+                if (!temporal.ready && !prepareTemporal(c, options.warmupFrames, temporalFrames,
+                                                        options.threads, &temporal, error)) {
+                    backend.endSequence();
+                    return false;
+                }
+                for (size_t k = 0; k < temporal.frames.size(); ++k) {
+                    const JitteredFrame& j = temporal.frames[k];
+                    SuiteOutputs jitteredOut;
+                    SuiteFrame jitteredFrame = frameOf(c, j.viewer, j.depth, j.colour);
+                    jitteredFrame.inScatterOnly = true;
+                    if (!backend.renderFrame(jitteredFrame, &jitteredOut, error)) {
+                        backend.endSequence();
+                        return fail(error, name + " " + r.preset + ": jittered frame: " + *error);
+                    }
+                    if (jitteredOut.inScatter.width != w || jitteredOut.inScatter.height != h ||
+                        jitteredOut.inScatter.channels != 3) {
+                        backend.endSequence();
+                        return fail(error, name + " " + r.preset + ": " + backend.name() +
+                                               ": a jittered frame's in-scatter is not a 3-channel "
+                                               "image of the frame's size");
+                    }
+                    if (k >= options.warmupFrames)
+                        frames.push_back(std::move(jitteredOut.inScatter));
+                }
+            }
+            backend.endSequence();
+            for (const std::string& problem : backend.takeProblems())
+                extraFailures.push_back(backend.name() + ": " + problem);
+
+            image::Metrics m;
+            if (!image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, error))
+                return fail(error, name + ": " + *error);
+            r.smape = m.smape;
+            r.relMse = m.relMse;
+            r.p99RelativeError = m.relErrorP99;
+            r.maxAbsoluteError = m.maxAbsError;
+            r.nanInfCount = m.nonFiniteCount;
+            r.gpu = out.gpu;
+            r.cpuMs = out.cpuMs;
+
+            uint64_t transmittanceNonFinite = 0;
+            const double tMax =
+                maxAbsDifference(out.transmittance, c.transmittance, &transmittanceNonFinite);
+            if (t.transmittanceMaxAbs >= 0.0 &&
+                (tMax > t.transmittanceMaxAbs || transmittanceNonFinite > 0)) {
+                char text[160];
+                std::snprintf(text, sizeof text,
+                              "transmittance max abs error %.6g > %.6g (%llu non-finite)", tMax,
+                              t.transmittanceMaxAbs,
+                              static_cast<unsigned long long>(transmittanceNonFinite));
+                extraFailures.push_back(text);
+            }
+
+            if (!frames.empty()) {
+                image::TemporalStability s;
+                if (!image::computeTemporalStability(frames, c.manifest.eps, &s, error))
+                    return fail(error, name + ": " + *error);
+                r.temporal.measured = true;
+                r.temporal.frames = uint32_t(frames.size());
+                r.temporal.meanChange = s.meanChange;
+                r.temporal.p99Change = s.p99Change;
+                // The manifest bounds the flicker beyond the truth's own change under the jitter.
+                if (t.bounds.temporalMeanChange >= 0.0)
+                    t.bounds.temporalMeanChange += temporal.truth.meanChange;
+                if (t.bounds.temporalP99Change >= 0.0)
+                    t.bounds.temporalP99Change += temporal.truth.p99Change;
+            } else {
+                t.bounds.temporalMeanChange = t.bounds.temporalP99Change = -1.0;
+            }
+            r.tolerances = t.bounds;
+
+            const std::string prefix = r.preset + "-";
+            if (!options.outDir.empty()) {
+                const image::Image difference = image::magnifiedDifference(
+                    out.inScatter, c.inScatter, kDifferenceScale, c.manifest.eps);
+                if (!image::writePngPreview((caseOut / (prefix + "result.png")).string(),
+                                            out.composite, float(exposure), error) ||
+                    !image::writePng8((caseOut / (prefix + "difference.png")).string(), difference,
+                                      error) ||
+                    !image::writeExr((caseOut / (prefix + "inscatter.exr")).string(), out.inScatter,
+                                     image::ExrPixel::Float, error) ||
+                    !image::writeExr((caseOut / (prefix + "transmittance.exr")).string(),
+                                     out.transmittance, image::ExrPixel::Float, error))
+                    return false;
+                r.referenceImage = name + "/reference.png";
+                r.resultImage = name + "/" + prefix + "result.png";
+                r.differenceImage = name + "/" + prefix + "difference.png";
+            }
+            if (summary->flipAvailable) {
+                double flipMean = 0.0;
+                if (hdrFlip(flipScript, c.composite, out.composite, &flipMean)) {
+                    r.hasFlip = true;
+                    r.flipMean = flipMean;
+                }
+            }
+
+            report::checkTolerances(r);
+            for (const std::string& f : extraFailures)
+                r.failures.push_back(f);
+            r.passed = r.failures.empty();
+            (r.passed ? summary->passed : summary->failed)++;
+
+            if (options.progress) {
+                std::string line = "[" + std::to_string(index) + "/" + std::to_string(total) +
+                                   "] " + name + " " + r.preset + ": " +
+                                   (r.passed ? "pass" : "FAIL") + "  SMAPE " + percent(r.smape) +
+                                   "  p99 " + percent(r.p99RelativeError);
+                char text[200];
+                std::snprintf(text, sizeof text, "  T max %.2g", tMax);
+                line += text;
+                if (r.temporal.measured) {
+                    line += "  temporal mean " + percent(r.temporal.meanChange) + " (truth " +
+                            percent(temporal.truth.meanChange) + ")";
+                }
+                if (r.hasFlip) {
+                    std::snprintf(text, sizeof text, "  FLIP %.4f", r.flipMean);
+                    line += text;
+                }
+                std::snprintf(text, sizeof text, "  GPU %.2f ms  CPU %.1f ms  (%.1f s)",
+                              r.gpu.valid ? r.gpu.totalMs : 0.0, r.cpuMs, seconds(caseStart));
+                line += text;
+                std::fprintf(options.progress, "%s\n", line.c_str());
+                for (const std::string& f : r.failures)
+                    std::fprintf(options.progress, "    %s\n", f.c_str());
+                std::fflush(options.progress);
+            }
+            result.cases.push_back(std::move(r));
+        }
+    }
+
+    if (!options.outDir.empty()) {
+        const fs::path out(options.outDir);
+        if (!report::writeResultsFile((out / "results.json").string(), result, error) ||
+            !report::writeSpeedAccuracySvg((out / "chart.svg").string(), result, error) ||
+            !report::writeHtmlReport((out / "report.html").string(), result,
+                                     report::speedAccuracySvg(result), error))
+            return false;
+    }
+    if (options.progress)
+        std::fprintf(options.progress, "%u passed, %u failed (%.1f s)\n", summary->passed,
+                     summary->failed, seconds(runStart));
+    *run = std::move(result);
+    return true;
+}
+
+} // namespace tyndall::suite

@@ -1,0 +1,25 @@
+add_executable(tyndall_suite_tests manifest_tests.cpp suite_backend_tests.cpp)
+target_link_libraries(tyndall_suite_tests PRIVATE tyndall_suite Catch2::Catch2WithMain)
+target_compile_definitions(tyndall_suite_tests PRIVATE
+  TYNDALL_CASES_DIR="${PROJECT_SOURCE_DIR}/conformance/cases")
+tyndall_warnings(tyndall_suite_tests)
+catch_discover_tests(tyndall_suite_tests TEST_PREFIX "suite: ")
+
+# The fast subset: cases tagged `fast` at the ultra preset, temporal stability over a few frames,
+# through the Vulkan backend under the validation layer. Fails on any failed case.
+add_test(NAME "conformance: fast subset"
+  COMMAND tyndall-conformance run --tag fast --cases ${PROJECT_SOURCE_DIR}/conformance/cases
+          --out ${CMAKE_BINARY_DIR}/conformance-fast)
+set_tests_properties("conformance: fast subset" PROPERTIES TIMEOUT 300)
+# Without --full the other presets and the long temporal sequence are skipped, and the run says so.
+add_test(NAME "conformance: --full-only work is skipped without --full"
+  COMMAND tyndall-conformance run --case zero_density --temporal-frames 0
+          --cases ${PROJECT_SOURCE_DIR}/conformance/cases
+          --out ${CMAKE_BINARY_DIR}/conformance-skip)
+set_tests_properties("conformance: --full-only work is skipped without --full" PROPERTIES
+  PASS_REGULAR_EXPRESSION "skipped: presets low, medium, high"
+  FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME "conformance: list and usage errors"
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:tyndall-conformance>
+          -DCASES=${PROJECT_SOURCE_DIR}/conformance/cases
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
