@@ -270,14 +270,18 @@ std::string speedAccuracySvg(const RunResult& run) {
     size_t failedResults = 0;
     for (const CaseResult& c : run.cases)
         failedResults += !c.passed;
-    std::string subtitle = run.backend.empty() ? "backend ?" : run.backend;
-    if (!run.device.empty()) subtitle += " on " + run.device;
-    if (!run.tyndallVersion.empty()) subtitle += " · Tyndall " + run.tyndallVersion;
-    if (!run.startedAt.empty()) subtitle += " · " + run.startedAt;
-    subtitle += " · " + plural(run.cases.size(), "result", "results") + ", " +
-                std::to_string(failedResults) + " failed";
-    svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"52\" font-size=\"12.5\" fill=\"#555555\">" +
-           escapeMarkup(subtitle) + "</text>\n";
+    // Two lines: a device name alone can fill the chart's width.
+    std::string machine = run.backend.empty() ? "backend ?" : run.backend;
+    if (!run.device.empty()) machine += " on " + run.device;
+    std::string summary;
+    if (!run.tyndallVersion.empty()) summary += "Tyndall " + run.tyndallVersion + " · ";
+    if (!run.startedAt.empty()) summary += run.startedAt + " · ";
+    summary += plural(run.cases.size(), "result", "results") + ", " +
+               std::to_string(failedResults) + " failed";
+    svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"48\" font-size=\"11.5\" fill=\"#555555\">" +
+           escapeMarkup(machine) + "</text>\n";
+    svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"63\" font-size=\"11.5\" fill=\"#555555\">" +
+           escapeMarkup(summary) + "</text>\n";
 
     // Frame, grid and ticks.
     svg += "<rect x=\"" + px(kPlotLeft) + "\" y=\"" + px(kPlotTop) + "\" width=\"" +
