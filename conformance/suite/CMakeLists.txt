@@ -6,6 +6,7 @@ add_library(tyndall_suite STATIC
   src/manifest.cpp
   src/case_data.cpp
   src/bless.cpp
+  src/suite_support.cpp
   src/runner.cpp
   src/flip.cpp
 )

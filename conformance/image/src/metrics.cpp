@@ -4,15 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "image_text.h"
+
 namespace tyndall::image {
-namespace {
-
-std::string sizeText(const Image& image) {
-    return std::to_string(image.width) + "x" + std::to_string(image.height) + "x" +
-           std::to_string(image.channels);
-}
-
-} // namespace
 
 bool computeMetrics(const Image& test, const Image& ref, double eps, Metrics* metrics,
                     std::string* error) {

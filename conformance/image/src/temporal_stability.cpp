@@ -3,17 +3,10 @@
 #include <cmath>
 #include <utility>
 
+#include "image_text.h"
 #include "tyndall/image/metrics.h"
 
 namespace tyndall::image {
-namespace {
-
-std::string sizeText(const Image& image) {
-    return std::to_string(image.width) + "x" + std::to_string(image.height) + "x" +
-           std::to_string(image.channels);
-}
-
-} // namespace
 
 bool computeTemporalStability(const std::vector<Image>& frames, double eps,
                               TemporalStability* stability, std::string* error) {

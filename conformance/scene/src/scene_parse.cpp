@@ -8,63 +8,29 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene_names.h"
 #include "tyndall/scene/scene.h"
+#include "tyndall/scene/statement.h"
 
 namespace tyndall::scene {
 namespace {
 
 constexpr uint32_t kMaxImageSize = 16384;
 
-std::string quoted(const std::string& text) {
-    return "'" + text + "'";
-}
-
-// One statement: its tokens, where it came from, and the fields read so far.
-class Statement {
+// A scene statement: the shared Statement with the readers of numbers and named values.
+class SceneStatement : public Statement {
   public:
-    Statement(const std::string& source, size_t line, std::vector<std::string> tokens,
-              std::string* error)
-        : source_(source), line_(line), tokens_(std::move(tokens)), error_(error) {}
-
-    const std::string& keyword() const { return tokens_[0]; }
-    size_t line() const { return line_; }
-    bool atEnd() const { return next_ >= tokens_.size(); }
-
-    // "<file>:<line>: <keyword>: <what>"; returns false so callers can `return st.fail(...)`.
-    bool fail(const std::string& what) const {
-        if (error_)
-            *error_ = source_ + ":" + std::to_string(line_) + ": " + keyword() + ": " + what;
-        return false;
-    }
-    bool fieldFail(const std::string& key, const std::string& what) const {
-        return fail("field " + quoted(key) + " " + what);
-    }
-
-    // A word that is not a key: the phase function of `phase`, the type of `light`.
-    bool positional(const std::string& what, std::string* word) {
-        if (atEnd()) return fail("missing " + what);
-        *word = tokens_[next_++];
-        return true;
-    }
-
-    bool nextKey(std::string* key) {
-        *key = tokens_[next_++];
-        if (!seen_.insert(*key).second) return fieldFail(*key, "given twice");
-        return true;
-    }
-    bool has(const std::string& key) const { return seen_.count(key) != 0; }
-    bool require(const char* key) const { return has(key) || fail("missing field " + quoted(key)); }
-    bool unknownField(const std::string& key) const { return fail("unknown field " + quoted(key)); }
+    explicit SceneStatement(Statement&& statement) : Statement(std::move(statement)) {}
 
     bool floats(const std::string& key, float* values, size_t count) {
         for (size_t i = 0; i < count; ++i) {
             const std::string what =
                 count == 1 ? "needs a number" : "needs " + std::to_string(count) + " numbers";
             if (atEnd()) return fieldFail(key, what + ", the line ends after " + std::to_string(i));
-            const std::string& token = tokens_[next_++];
+            const std::string& token = take();
             float value = 0.0f;
             const char* end = token.data() + token.size();
             const std::from_chars_result result = std::from_chars(token.data(), end, value);
@@ -86,7 +52,7 @@ class Statement {
     }
     bool integer(const std::string& key, uint32_t* value) {
         if (atEnd()) return fieldFail(key, "needs an integer, the line ends");
-        const std::string& token = tokens_[next_++];
+        const std::string& token = take();
         const char* end = token.data() + token.size();
         const std::from_chars_result result = std::from_chars(token.data(), end, *value);
         if (result.ec == std::errc::result_out_of_range)
@@ -98,19 +64,11 @@ class Statement {
     template <class Enum, size_t N>
     bool named(const std::string& key, const NamedValue<Enum> (&table)[N], Enum* value) {
         if (atEnd()) return fieldFail(key, "needs one of " + namesOf(table));
-        const std::string& token = tokens_[next_++];
+        const std::string& token = take();
         if (!valueOf(table, token, value))
             return fieldFail(key, quoted(token) + " is not one of " + namesOf(table));
         return true;
     }
-
-  private:
-    const std::string& source_;
-    size_t line_;
-    std::vector<std::string> tokens_;
-    size_t next_ = 1;
-    std::set<std::string> seen_;
-    std::string* error_;
 };
 
 // Range checks: each returns false with a message naming the field.
@@ -149,11 +107,11 @@ bool parallel(const Float3& a, const Float3& b) {
     return c * c >= dot(a, a) * dot(b, b) * (1.0 - 1e-12);
 }
 
-bool albedoField(Statement& st, const std::string& key, Float3* albedo) {
+bool albedoField(SceneStatement& st, const std::string& key, Float3* albedo) {
     return st.float3(key, albedo) && unitInterval(st, key, *albedo);
 }
 
-bool parseCamera(Statement& st, Camera* camera) {
+bool parseCamera(SceneStatement& st, Camera* camera) {
     Camera c;
     std::string key;
     while (!st.atEnd()) {
@@ -195,7 +153,7 @@ bool parseCamera(Statement& st, Camera* camera) {
     return true;
 }
 
-bool parseMedium(Statement& st, MediumDesc* medium) {
+bool parseMedium(SceneStatement& st, MediumDesc* medium) {
     std::string key;
     while (!st.atEnd()) {
         if (!st.nextKey(&key)) return false;
@@ -206,7 +164,7 @@ bool parseMedium(Statement& st, MediumDesc* medium) {
     return true;
 }
 
-bool parsePhase(Statement& st, MediumDesc* medium) {
+bool parsePhase(SceneStatement& st, MediumDesc* medium) {
     std::string functionName;
     if (!st.positional("phase function (" + namesOf(kPhaseNames) + ")", &functionName))
         return false;
@@ -236,7 +194,7 @@ bool parsePhase(Statement& st, MediumDesc* medium) {
     return true;
 }
 
-bool parseLight(Statement& st, SceneLight* sceneLight) {
+bool parseLight(SceneStatement& st, SceneLight* sceneLight) {
     std::string typeName;
     if (!st.positional("light type (" + namesOf(kLightTypeNames) + ")", &typeName)) return false;
     LightDesc light;
@@ -298,7 +256,7 @@ bool parseLight(Statement& st, SceneLight* sceneLight) {
     return true;
 }
 
-bool parseShadow(Statement& st, ShadowSetup* shadow) {
+bool parseShadow(SceneStatement& st, ShadowSetup* shadow) {
     ShadowSetup s = *shadow;
     std::string key;
     while (!st.atEnd()) {
@@ -324,7 +282,7 @@ bool parseShadow(Statement& st, ShadowSetup* shadow) {
     return true;
 }
 
-bool parseColour(Statement& st, Float3* colour) {
+bool parseColour(SceneStatement& st, Float3* colour) {
     float v[3];
     // The values are positional, so the keyword stands in for the field name in messages.
     if (!st.floats(st.keyword(), v, 3)) return false;
@@ -333,7 +291,7 @@ bool parseColour(Statement& st, Float3* colour) {
     return nonNegative(st, st.keyword(), *colour);
 }
 
-bool parsePlane(Statement& st, Plane* plane) {
+bool parsePlane(SceneStatement& st, Plane* plane) {
     std::string key;
     while (!st.atEnd()) {
         if (!st.nextKey(&key)) return false;
@@ -351,7 +309,7 @@ bool parsePlane(Statement& st, Plane* plane) {
     return st.require("normal");
 }
 
-bool parseBox(Statement& st, Box* box) {
+bool parseBox(SceneStatement& st, Box* box) {
     std::string key;
     while (!st.atEnd()) {
         if (!st.nextKey(&key)) return false;
@@ -374,7 +332,7 @@ bool parseBox(Statement& st, Box* box) {
     return true;
 }
 
-bool parseSphere(Statement& st, Sphere* sphere) {
+bool parseSphere(SceneStatement& st, Sphere* sphere) {
     std::string key;
     while (!st.atEnd()) {
         if (!st.nextKey(&key)) return false;
@@ -392,7 +350,7 @@ bool parseSphere(Statement& st, Sphere* sphere) {
     return st.require("centre") && st.require("radius");
 }
 
-bool parseQuad(Statement& st, AlphaQuad* quad) {
+bool parseQuad(SceneStatement& st, AlphaQuad* quad) {
     std::string key;
     while (!st.atEnd()) {
         if (!st.nextKey(&key)) return false;
@@ -423,83 +381,53 @@ bool parseQuad(Statement& st, AlphaQuad* quad) {
     return true;
 }
 
-std::vector<std::string> tokenize(const std::string& line) {
-    std::vector<std::string> tokens;
-    std::istringstream in(line);
-    for (std::string token; in >> token;)
-        tokens.push_back(token);
-    return tokens;
-}
-
-std::string trimmed(const std::string& text) {
-    const size_t first = text.find_first_not_of(" \t");
-    if (first == std::string::npos) return {};
-    return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
-
 bool parseText(const std::string& text, const std::string& sourceName, Scene* scene,
                std::string* error) {
     Scene result;
     result.medium = MediumDesc{};
     std::map<std::string, size_t> singletonLines; // statements allowed once: where they were
     std::set<size_t> lightsWithShadow;
-    std::istringstream in(text);
-    size_t lineNumber = 0;
-    for (std::string raw; std::getline(in, raw);) {
-        ++lineNumber;
-        if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-        const std::string line = raw.substr(0, raw.find('#'));
-        std::vector<std::string> tokens = tokenize(line);
-        if (tokens.empty()) continue;
-        Statement st(sourceName, lineNumber, std::move(tokens), error);
-        const std::string& keyword = st.keyword();
-
-        if (keyword == "camera" || keyword == "medium" || keyword == "ambient" ||
-            keyword == "sky" || keyword == "name") {
-            const auto [it, first] = singletonLines.emplace(keyword, lineNumber);
-            if (!first)
-                return st.fail("given twice (first on line " + std::to_string(it->second) + ")");
-        }
-        bool ok;
-        if (keyword == "name") {
-            result.name = trimmed(line.substr(line.find("name") + 4));
-            ok = !result.name.empty() || st.fail("missing the name");
-        } else if (keyword == "camera")
-            ok = parseCamera(st, &result.camera);
-        else if (keyword == "medium")
-            ok = parseMedium(st, &result.medium);
-        else if (keyword == "phase")
-            ok = parsePhase(st, &result.medium);
-        else if (keyword == "light") {
-            result.lights.emplace_back();
-            ok = parseLight(st, &result.lights.back());
-        } else if (keyword == "shadow") {
-            if (result.lights.empty())
-                return st.fail(
-                    "no light before it (a shadow statement sets up the light above it)");
-            if (!lightsWithShadow.insert(result.lights.size() - 1).second)
-                return st.fail("given twice for the same light");
-            ok = parseShadow(st, &result.lights.back().shadow);
-        } else if (keyword == "ambient")
-            ok = parseColour(st, &result.ambient);
-        else if (keyword == "sky")
-            ok = parseColour(st, &result.sky);
-        else if (keyword == "plane")
-            ok = parsePlane(st, &result.planes.emplace_back());
-        else if (keyword == "box")
-            ok = parseBox(st, &result.boxes.emplace_back());
-        else if (keyword == "sphere")
-            ok = parseSphere(st, &result.spheres.emplace_back());
-        else if (keyword == "quad")
-            ok = parseQuad(st, &result.quads.emplace_back());
-        else {
-            if (error)
-                *error = sourceName + ":" + std::to_string(lineNumber) + ": unknown keyword " +
-                         quoted(keyword);
-            return false;
-        }
-        if (!ok) return false;
-    }
+    const bool parsed = forEachStatement(
+        text, sourceName,
+        [&](Statement& statement) {
+            SceneStatement st(std::move(statement));
+            const std::string& keyword = st.keyword();
+            if (keyword == "camera" || keyword == "medium" || keyword == "ambient" ||
+                keyword == "sky" || keyword == "name") {
+                const auto [it, first] = singletonLines.emplace(keyword, st.line());
+                if (!first)
+                    return st.fail("given twice (first on line " + std::to_string(it->second) +
+                                   ")");
+            }
+            if (keyword == "name") {
+                result.name = st.restOfLine();
+                return !result.name.empty() || st.fail("missing the name");
+            }
+            if (keyword == "camera") return parseCamera(st, &result.camera);
+            if (keyword == "medium") return parseMedium(st, &result.medium);
+            if (keyword == "phase") return parsePhase(st, &result.medium);
+            if (keyword == "light") {
+                result.lights.emplace_back();
+                return parseLight(st, &result.lights.back());
+            }
+            if (keyword == "shadow") {
+                if (result.lights.empty())
+                    return st.fail(
+                        "no light before it (a shadow statement sets up the light above it)");
+                if (!lightsWithShadow.insert(result.lights.size() - 1).second)
+                    return st.fail("given twice for the same light");
+                return parseShadow(st, &result.lights.back().shadow);
+            }
+            if (keyword == "ambient") return parseColour(st, &result.ambient);
+            if (keyword == "sky") return parseColour(st, &result.sky);
+            if (keyword == "plane") return parsePlane(st, &result.planes.emplace_back());
+            if (keyword == "box") return parseBox(st, &result.boxes.emplace_back());
+            if (keyword == "sphere") return parseSphere(st, &result.spheres.emplace_back());
+            if (keyword == "quad") return parseQuad(st, &result.quads.emplace_back());
+            return st.unknownKeyword();
+        },
+        error);
+    if (!parsed) return false;
     if (scene) *scene = std::move(result);
     return true;
 }

@@ -1,9 +1,9 @@
 #include "tyndall/suite/bless.h"
 
-#include <ctime>
 #include <filesystem>
 #include <system_error>
 
+#include "suite_support.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/suite/case_data.h"
 
@@ -11,20 +11,6 @@ namespace tyndall::suite {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool fail(std::string* error, const std::string& text) {
-    if (error) *error = text;
-    return false;
-}
-
-std::string utcNow() {
-    const std::time_t now = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&now, &tm);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return text;
-}
 
 // Writes an image and reads it back, so what is used afterwards is exactly what is stored.
 bool store(const std::string& path, const image::Image& image, image::ExrPixel pixel,

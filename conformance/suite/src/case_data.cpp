@@ -6,15 +6,12 @@
 #include <sstream>
 #include <system_error>
 
+#include "suite_support.h"
+
 namespace tyndall::suite {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool fail(std::string* error, const std::string& text) {
-    if (error) *error = text;
-    return false;
-}
 
 bool readImage(const std::string& path, uint32_t width, uint32_t height, uint32_t channels,
                image::Image* out, std::string* error) {

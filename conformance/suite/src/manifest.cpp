@@ -8,36 +8,15 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
+
+#include "tyndall/scene/statement.h"
 
 namespace tyndall::suite {
 namespace {
 
-std::string quoted(const std::string& text) {
-    return "'" + text + "'";
-}
-
-std::vector<std::string> tokenize(const std::string& line) {
-    std::vector<std::string> tokens;
-    std::string token;
-    for (char ch : line) {
-        if (ch == ' ' || ch == '\t') {
-            if (!token.empty()) tokens.push_back(token), token.clear();
-        } else {
-            token += ch;
-        }
-    }
-    if (!token.empty()) tokens.push_back(token);
-    return tokens;
-}
-
-// The rest of a line after its keyword, leading and trailing blanks removed.
-std::string restOfLine(const std::string& line, const std::string& keyword) {
-    const size_t start = line.find(keyword) + keyword.size();
-    const size_t first = line.find_first_not_of(" \t", start);
-    if (first == std::string::npos) return "";
-    const size_t last = line.find_last_not_of(" \t");
-    return line.substr(first, last - first + 1);
-}
+using scene::quoted;
+using scene::Statement;
 
 std::string formatDouble(double value) {
     char buffer[64];
@@ -45,37 +24,11 @@ std::string formatDouble(double value) {
     return std::string(buffer, result.ptr);
 }
 
-class Statement {
+// A manifest statement: the shared Statement with the readers of bounds and counts.
+class ManifestStatement : public Statement {
   public:
-    Statement(const std::string& source, size_t line, std::vector<std::string> tokens,
-              std::string* error)
-        : source_(source), line_(line), tokens_(std::move(tokens)), error_(error) {}
+    explicit ManifestStatement(Statement&& statement) : Statement(std::move(statement)) {}
 
-    const std::string& keyword() const { return tokens_[0]; }
-    bool atEnd() const { return next_ >= tokens_.size(); }
-    bool fail(const std::string& what) const {
-        if (error_)
-            *error_ = source_ + ":" + std::to_string(line_) + ": " + keyword() + ": " + what;
-        return false;
-    }
-    bool fieldFail(const std::string& key, const std::string& what) const {
-        return fail("field " + quoted(key) + " " + what);
-    }
-    bool word(const std::string& what, std::string* out) {
-        if (atEnd()) return fail("missing " + what);
-        *out = tokens_[next_++];
-        return true;
-    }
-    bool nextKey(std::string* key) {
-        *key = tokens_[next_++];
-        if (!seen_.insert(*key).second) return fieldFail(*key, "given twice");
-        return true;
-    }
-    bool value(const std::string& key, std::string* out) {
-        if (atEnd()) return fieldFail(key, "needs a value, the line ends");
-        *out = tokens_[next_++];
-        return true;
-    }
     // A finite double >= 0, or `off` (stored as -1: not checked) when `allowOff`.
     bool bound(const std::string& key, double* out, bool allowOff) {
         std::string token;
@@ -106,23 +59,11 @@ class Statement {
         *out = v;
         return true;
     }
-    bool require(const char* key) const {
-        return seen_.count(key) != 0 || fail("missing field " + quoted(key));
-    }
-    bool unknownField(const std::string& key) const { return fail("unknown field " + quoted(key)); }
-
-  private:
-    std::string source_;
-    size_t line_;
-    std::vector<std::string> tokens_;
-    std::string* error_;
-    size_t next_ = 1;
-    std::set<std::string> seen_;
 };
 
-bool parseTolerance(Statement& st, Manifest* manifest) {
+bool parseTolerance(ManifestStatement& st, Manifest* manifest) {
     std::string name;
-    if (!st.word("preset (low, medium, high or ultra)", &name)) return false;
+    if (!st.positional("preset (low, medium, high or ultra)", &name)) return false;
     PresetTolerances t;
     if (!parsePresetName(name, &t.preset))
         return st.fail("unknown preset " + quoted(name) + " (low, medium, high or ultra)");
@@ -176,7 +117,7 @@ bool isIsoTime(const std::string& s) {
     return true;
 }
 
-bool parseProvenance(Statement& st, Provenance* p) {
+bool parseProvenance(ManifestStatement& st, Provenance* p) {
     while (!st.atEnd()) {
         std::string key, token;
         if (!st.nextKey(&key)) return false;
@@ -286,56 +227,53 @@ bool parseManifest(const std::string& text, const std::string& sourceName, Manif
                    std::string* error) {
     Manifest manifest;
     std::set<std::string> once;
-    std::istringstream stream(text);
-    std::string line;
-    size_t lineNumber = 0;
-    while (std::getline(stream, line)) {
-        ++lineNumber;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        const size_t hash = line.find('#');
-        if (hash != std::string::npos) line.erase(hash);
-        std::vector<std::string> tokens = tokenize(line);
-        if (tokens.empty()) continue;
-        const std::string keyword = tokens[0];
-        Statement st(sourceName, lineNumber, tokens, error);
-        const bool single = keyword == "note" || keyword == "tags" || keyword == "metric" ||
-                            keyword == "expected" || keyword == "provenance";
-        if (single && !once.insert(keyword).second) return st.fail("given twice (at most once)");
-        if (keyword == "note") {
-            manifest.note = restOfLine(line, keyword);
-            if (manifest.note.empty()) return st.fail("missing the text");
-        } else if (keyword == "rationale") {
-            manifest.rationale.push_back(restOfLine(line, keyword));
-        } else if (keyword == "expected") {
-            std::string what;
-            if (!st.word("'hard'", &what)) return false;
-            if (what != "hard") return st.fail("unknown expectation " + quoted(what) + " (hard)");
-            if (!st.atEnd()) return st.fail("nothing may follow 'hard'");
-            manifest.expectedHard = true;
-        } else if (keyword == "tags") {
-            manifest.tags.assign(tokens.begin() + 1, tokens.end());
-            std::set<std::string> unique(manifest.tags.begin(), manifest.tags.end());
-            if (unique.size() != manifest.tags.size()) return st.fail("a tag is given twice");
-        } else if (keyword == "metric") {
-            while (!st.atEnd()) {
-                std::string key;
-                if (!st.nextKey(&key)) return false;
-                if (key != "eps") return st.unknownField(key);
-                if (!st.bound(key, &manifest.eps, false)) return false;
-                if (manifest.eps <= 0.0) return st.fieldFail(key, "must be > 0");
+    const bool parsed = scene::forEachStatement(
+        text, sourceName,
+        [&](Statement& statement) {
+            ManifestStatement st(std::move(statement));
+            const std::string& keyword = st.keyword();
+            const bool single = keyword == "note" || keyword == "tags" || keyword == "metric" ||
+                                keyword == "expected" || keyword == "provenance";
+            if (single && !once.insert(keyword).second)
+                return st.fail("given twice (at most once)");
+            if (keyword == "note") {
+                manifest.note = st.restOfLine();
+                return !manifest.note.empty() || st.fail("missing the text");
             }
-            if (!st.require("eps")) return false;
-        } else if (keyword == "tolerance") {
-            if (!parseTolerance(st, &manifest)) return false;
-        } else if (keyword == "provenance") {
-            if (!parseProvenance(st, &manifest.provenance)) return false;
-        } else {
-            if (error)
-                *error = sourceName + ":" + std::to_string(lineNumber) + ": unknown keyword " +
-                         quoted(keyword);
-            return false;
-        }
-    }
+            if (keyword == "rationale") {
+                manifest.rationale.push_back(st.restOfLine());
+                return true;
+            }
+            if (keyword == "expected") {
+                std::string what;
+                if (!st.positional("'hard'", &what)) return false;
+                if (what != "hard")
+                    return st.fail("unknown expectation " + quoted(what) + " (hard)");
+                if (!st.atEnd()) return st.fail("nothing may follow 'hard'");
+                manifest.expectedHard = true;
+                return true;
+            }
+            if (keyword == "tags") {
+                manifest.tags.assign(st.tokens().begin() + 1, st.tokens().end());
+                const std::set<std::string> unique(manifest.tags.begin(), manifest.tags.end());
+                return unique.size() == manifest.tags.size() || st.fail("a tag is given twice");
+            }
+            if (keyword == "metric") {
+                while (!st.atEnd()) {
+                    std::string key;
+                    if (!st.nextKey(&key)) return false;
+                    if (key != "eps") return st.unknownField(key);
+                    if (!st.bound(key, &manifest.eps, false)) return false;
+                    if (manifest.eps <= 0.0) return st.fieldFail(key, "must be > 0");
+                }
+                return st.require("eps");
+            }
+            if (keyword == "tolerance") return parseTolerance(st, &manifest);
+            if (keyword == "provenance") return parseProvenance(st, &manifest.provenance);
+            return st.unknownKeyword();
+        },
+        error);
+    if (!parsed) return false;
     if (manifest.note.empty()) {
         if (error) *error = sourceName + ": missing 'note' (what the case stresses)";
         return false;
@@ -414,7 +352,7 @@ std::string replaceBlessedLines(const std::string& text, const Manifest& blessed
     std::string line, out;
     bool metricDone = false, provenanceDone = false;
     while (std::getline(stream, line)) {
-        const std::vector<std::string> tokens = tokenize(line.substr(0, line.find('#')));
+        const std::vector<std::string> tokens = scene::splitTokens(line.substr(0, line.find('#')));
         if (!tokens.empty() && tokens[0] == "metric") {
             out += formatMetric(blessed);
             metricDone = true;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <system_error>
 
 #include "flip.h"
+#include "suite_support.h"
 #include "tyndall/image/magnified_difference.h"
 #include "tyndall/image/metrics.h"
 #include "tyndall/image/temporal_stability.h"
@@ -29,20 +29,6 @@ namespace fs = std::filesystem;
 constexpr double kDifferenceScale = 10.0;
 // Defaults of RunOptions::temporalFrames.
 constexpr uint32_t kFastTemporalFrames = 4, kFullTemporalFrames = 8;
-
-bool fail(std::string* error, const std::string& text) {
-    if (error) *error = text;
-    return false;
-}
-
-std::string utcNow() {
-    const std::time_t now = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&now, &tm);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return text;
-}
 
 double seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
