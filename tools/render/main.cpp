@@ -14,6 +14,7 @@
 #include "tyndall/presets.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/scene/scene.h"
+#include "tyndall/suite/bless.h"
 #include "tyndall/truth/integrator.h"
 #include "tyndall/vulkan/frame_renderer.h"
 
@@ -113,12 +114,6 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-image::Image composite(const image::Image& scene, const image::Image& t, const image::Image& l) {
-    image::Image out(scene.width, scene.height, 3);
-    for (size_t i = 0; i < out.data.size(); ++i) out.data[i] = scene.data[i] * t.data[i] + l.data[i];
-    return out;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -199,25 +194,17 @@ int main(int argc, char** argv) {
                 dir.c_str(), double(exposure));
 
     if (!o.truth) return 0;
-    std::vector<truth::LightInput> lights(scene.lights.size());
-    for (size_t i = 0; i < lights.size(); ++i) {
-        lights[i].light = scene.lights[i].light;
-        if (in.lights[i].shadowMap) {
-            lights[i].visibility = truth::Visibility::ShadowMap;
-            lights[i].shadowMap = in.lights[i].shadowMap;
-            lights[i].shadowDesc = in.lights[i].shadowDesc;
-            lights[i].depthBias = in.volume.depthBias;
-        }
+    std::vector<image::Image> shadowMaps;
+    std::vector<ShadowMapDesc> shadowDescs;
+    for (const scene::BakedLight& light : baked.lights) {
+        shadowMaps.push_back(light.shadowMap);
+        shadowDescs.push_back(light.shadowDesc);
     }
-    truth::Inputs truthIn;
-    truthIn.viewer = baked.viewer;
-    truthIn.depth = &baked.depth;
-    truthIn.medium = scene.medium;
-    truthIn.lights = lights.data();
-    truthIn.lightCount = uint32_t(lights.size());
     truth::Result truth;
-    if (!truth::integrate(truthIn, truth::Options{}, &truth, &error)) return fail(error);
-    const image::Image truthComposite = composite(baked.colour, truth.transmittance, truth.inScatter);
+    if (!suite::integrateTruth(scene, baked.viewer, baked.depth, shadowMaps, shadowDescs,
+                               truth::Options{}, &truth, &error))
+        return fail(error);
+    const image::Image truthComposite = suite::composite(baked.colour, truth.transmittance, truth.inScatter);
     image::Image relError(w, h, 3);
     for (size_t i = 0; i < relError.data.size(); ++i)
         relError.data[i] = std::abs(frame.inScatter.data[i] - truth.inScatter.data[i]) /
