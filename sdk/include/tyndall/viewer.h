@@ -6,10 +6,11 @@
 namespace tyndall {
 
 struct ViewerDesc {
-    // View → clip, Vulkan conventions (see types.h). Used for the projection's shape (its inverse
-    // reconstructs view rays); must be invertible.
+    // View → clip, Vulkan conventions (see types.h); must be invertible. View rays are rebuilt
+    // from viewProjection; the projection alone serves the temporal filter's reprojection and
+    // jitter handling of the low-resolution pipeline.
     Float4x4 projection;
-    // World → clip (projection * view). Must be invertible.
+    // World → clip (projection * view). Must be invertible; view rays are un-projected with it.
     Float4x4 viewProjection;
     // The eye in world space, metres. Must agree with viewProjection (it is where view rays start).
     Float3 eyePosition;
