@@ -76,10 +76,13 @@ float shadowOrientation(const Float4x4& inverseViewProjection) {
 }
 
 uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
-    const uint32_t grid = cellsU * cellsV;
-    const uint32_t walls = 2 * (cellsU + cellsV);
-    const uint32_t farPlane = 1;
-    return (grid + walls + farPlane) * 6;
+    // The longest strip: a grid row or a wall along the longer side, two vertices per cell edge.
+    return 2 * (std::max(cellsU, cellsV) + 1);
+}
+
+uint32_t shadowHeightfieldInstanceCount(uint32_t cellsV) {
+    const uint32_t walls = 4, farPlane = 1;
+    return cellsV + walls + farPlane;
 }
 
 MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume) {
@@ -99,6 +102,7 @@ MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc
     plan.cellsU = cells(element.width);
     plan.cellsV = cells(element.height);
     plan.vertexCount = shadowHeightfieldVertexCount(plan.cellsU, plan.cellsV);
+    plan.instanceCount = shadowHeightfieldInstanceCount(plan.cellsV);
     return plan;
 }
 

@@ -22,9 +22,11 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
 // The closed heightfield mesh over one shadow element: one cell per texel (which reproduces
 // canonical visibility) unless VolumeDesc::maxMeshResolution caps it.
 MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume);
-// Vertices the generated heightfield mesh has: grid cells, four walls and the far-plane quad,
-// two triangles each.
+// The generated heightfield mesh's draw: one triangle strip per grid row, per wall and for the
+// far-plane quad (instances), each of the longest strip's vertex count (shorter ones end in
+// zero-area triangles).
 uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV);
+uint32_t shadowHeightfieldInstanceCount(uint32_t cellsV);
 
 // +1 or -1: the sign that turns the generated mesh's element-space winding into outward world
 // normals (the sign of the Jacobian determinant of the element's clip → world map).

@@ -114,8 +114,9 @@ TEST_CASE("the heightfield mesh follows the tessellation quality unless capped")
     MeshPlan plan = planShadowHeightfield(e, volume);
     CHECK(plan.cellsU == 513);
     CHECK(plan.cellsV == 257);
-    // cells + walls (each border cell once per side) + far quad, two triangles each
-    CHECK(plan.vertexCount == (513u * 257u + 2u * (513u + 257u) + 1u) * 6u);
+    // a strip per grid row, per wall and for the far quad, each as long as the longest (a row)
+    CHECK(plan.vertexCount == 2u * (513u + 1u));
+    CHECK(plan.instanceCount == 257u + 4u + 1u);
     volume.maxMeshResolution = 64;
     plan = planShadowHeightfield(e, volume);
     CHECK(plan.cellsU == 64);

@@ -1,36 +1,57 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // ShadowVolumeMesh, vertex stage: generates VolumeMesh::ShadowHeightfield (backend.h) from
-// gl_VertexIndex, with no vertex buffer. Triangles, in draw order:
-//   [0, 2 cu cv)            the heightfield: two per grid cell, cell = column i + row k * cu
-//   next 2 cu, then 2 cu    walls along the element's top (v = 0) and bottom (v = 1) border
-//   next 2 cv, then 2 cv    walls along the left (u = 0) and right (u = 1) border
-//   last 2                  the far-plane quad
-// i.e. 6 (cu cv + 2 (cu + cv) + 1) vertices. Walls reach from the heightfield's border down to
-// the far plane (depth 1, or 0 with reversed shadow depth).
+// gl_VertexIndex and gl_InstanceIndex, with no vertex or index buffer. The draw is a triangle
+// strip per instance (MeshPlan: instanceCount = cv + 5 strips of vertexCount = 2 (max(cu, cv) + 1)
+// vertices each); vertex 2 j + r of a strip is the j-th corner pair's r-th corner:
+//   instance k in [0, cv)   grid row k: corner (column j, row k + r) on the surface
+//   cv, cv + 1              walls along the top (v = 0) and bottom (v = 1) border: (j, 0 or cv),
+//                           r = 0 on the surface, r = 1 on the far plane
+//   cv + 2, cv + 3          walls along the left (u = 0) and right (u = 1) border: (0 or cu, j)
+//   cv + 4                  the far-plane quad: corners (j cu, r cv) on the far plane
+// A strip of L < vertexCount vertices (rows and walls along the shorter axis, the far quad) sends
+// its surplus vertices to its last one: the surplus triangles repeat a vertex, have zero area and
+// rasterize nothing. Walls reach from the heightfield's border down to the far plane (depth 1, or
+// 0 with reversed shadow depth).
+//
+// Each invocation computes its own corner only. A strip's triangle n is (n, n+1, n+2) for even n
+// and (n, n+2, n+1) for odd n, so cell (i, k) of a row, a = (i, k), b = (i+1, k), c = (i, k+1),
+// d = (i+1, k+1), is split along b-c into (a, c, b) and (c, d, b); every wall quad is split
+// along the diagonal from the surface corner of its higher column (or row) to the far-plane
+// corner of its lower one, and the far quad along (cu, 0)-(0, cv). These are the triangulation and
+// the windings the mesh has always had; only the draw order changed.
 //
 // Stored depth at a grid vertex: the canonical visibility surface, bilinear between texel centres
 // and clamped to the outermost ones (edge texels extend to the border), plus the depth bias; on a
 // texel centre (every interior vertex when cells = texels + 1) it is that texel, fetched exactly.
 //
-// Winding rule (the contract with the core's shadowParams.y = orientation): the triangles below
-// are ordered so that, with standard shadow depth and orientation = +1, cross(P1 - P0, P2 - P0)
-// computed in the element's clip space (x right, y down, z = depth increasing away from the
-// light) points out of the shadowed region: the heightfield's normals point toward decreasing
-// depth (toward the light), the walls' away from the element's centre, the far plane's toward
-// increasing depth. With reversed shadow depth this shader flips its normals itself (the region
-// then lies toward decreasing z). The world normal is
-//   n = orientation * (reversed ? -1 : 1) * cross(W1 - W0, W2 - W0),   Wi = un-projected Pi,
+// Facing (the contract with the core's shadowParams.y = orientation and the backend's push
+// constant). For a triangle's corners in the order above, cross(P1 - P0, P2 - P0) in the
+// element's clip space (x right, y down, z = depth increasing away from the light) points, with
+// standard shadow depth, out of the shadowed region for the grid rows (toward the light) and the
+// bottom and left walls; the strips of the top and right walls and of the far quad wind the other
+// way (stripSign = -1). With N = cross(W1 - W0, W2 - W0), Wi = un-projected Pi, the world's outward
+// normal is
+//   n = orientation * (reversed ? -1 : 1) * stripSign * N,
 // so the core sets orientation = sign of the Jacobian determinant of the element's clip -> world
 // map: sign(det(shadowInverseViewProjection)) (for an orthographic element, the sign of the
-// determinant of its 3x3 linear part).
+// determinant of its 3x3 linear part); reversed shadow depth puts the region toward decreasing z.
+// The ray enters the region where n faces the eye. The backend pushes eyeFacingIsFront = +1 when
+// "N faces the eye" means front-facing for this pass's view and its viewport / frontFace
+// convention, -1 when it means back-facing (recordPass derives it every pass from
+// view.viewProjection), so a fragment enters where gl_FrontFacing == (frontSign > 0):
+//   frontSign = eyeFacingIsFront * orientation * (reversed ? -1 : 1) * stripSign.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_SHADOW_MAP
 
+layout(push_constant) uniform MeshPushConstants {
+    float eyeFacingIsFront; // +1 or -1, see above
+} meshPush;
+
 layout(location = 0) out vec3 outWorld;
-layout(location = 1) flat out vec3 outNormal;
+layout(location = 1) flat out float outFrontSign; // the strip's frontSign, see above
 
 // Grid line j in [0, cells] along an axis of `texels` texels: its clip coordinate and its position
 // in texel-centre space, s = i0 + f (texel i0's centre at s = i0). Lines 0 and `cells` lie on the
@@ -92,61 +113,32 @@ vec3 toWorld(vec3 clip) {
 void main() {
     ivec2 cells = ivec2(light.meshParams.xy + 0.5);
     int cu = cells.x, cv = cells.y;
-    int triangle = gl_VertexIndex / 3;
-    int which = triangle & 1; // first or second triangle of its quad
-    // Corners as (column, row, onFarPlane). Quad corners: a = (i, k), b = (i+1, k), c = (i, k+1),
-    // d = (i+1, k+1); T = on the surface, B = on the far plane.
-    int heightfieldEnd = 2 * cu * cv;
-    int rowWallsEnd = heightfieldEnd + 4 * cu;
-    int columnWallsEnd = rowWallsEnd + 4 * cv;
-    ivec3 c0, c1, c2;
-    if (triangle < heightfieldEnd) {
-        int cell = triangle >> 1;
-        int i = cell % cu, k = cell / cu;
-        ivec3 a = ivec3(i, k, 0), b = ivec3(i + 1, k, 0), c = ivec3(i, k + 1, 0),
-              d = ivec3(i + 1, k + 1, 0);
-        if (which == 0) c0 = a, c1 = c, c2 = b; // (a, c, b): normal toward -z
-        else c0 = b, c1 = c, c2 = d;            // (b, c, d)
-    } else if (triangle < rowWallsEnd) {
-        int t = triangle - heightfieldEnd;
-        bool bottom = t >= 2 * cu;
-        int i = (t >> 1) % cu;
-        int k = bottom ? cv : 0;
-        ivec3 t0 = ivec3(i, k, 0), t1 = ivec3(i + 1, k, 0);
-        ivec3 b0 = ivec3(i, k, 1), b1 = ivec3(i + 1, k, 1);
-        if (!bottom) { // y = -1, normal toward -y
-            if (which == 0) c0 = t0, c1 = t1, c2 = b0;
-            else c0 = t1, c1 = b1, c2 = b0;
-        } else { // y = +1, normal toward +y
-            if (which == 0) c0 = t0, c1 = b0, c2 = t1;
-            else c0 = t1, c1 = b0, c2 = b1;
-        }
-    } else if (triangle < columnWallsEnd) {
-        int t = triangle - rowWallsEnd;
-        bool right = t >= 2 * cv;
-        int k = (t >> 1) % cv;
-        int i = right ? cu : 0;
-        ivec3 t0 = ivec3(i, k, 0), t1 = ivec3(i, k + 1, 0);
-        ivec3 b0 = ivec3(i, k, 1), b1 = ivec3(i, k + 1, 1);
-        if (!right) { // x = -1, normal toward -x
-            if (which == 0) c0 = t0, c1 = b0, c2 = t1;
-            else c0 = t1, c1 = b0, c2 = b1;
-        } else { // x = +1, normal toward +x
-            if (which == 0) c0 = t0, c1 = t1, c2 = b0;
-            else c0 = t1, c1 = b1, c2 = b0;
-        }
-    } else { // far plane, normal toward +z
-        ivec3 a = ivec3(0, 0, 1), b = ivec3(cu, 0, 1), c = ivec3(0, cv, 1), d = ivec3(cu, cv, 1);
-        if (which == 0) c0 = a, c1 = b, c2 = c;
-        else c0 = b, c1 = d, c2 = c;
+    int strip = gl_InstanceIndex;
+    // Corner pairs along the strip: cv + 1 for the left and right walls, 2 for the far quad,
+    // cu + 1 otherwise.
+    int pairs = strip == cv + 4 ? 2 : strip >= cv + 2 ? cv + 1 : cu + 1;
+    int vertex = min(gl_VertexIndex, 2 * pairs - 1);
+    int j = vertex >> 1, r = vertex & 1;
+    // (column, row, onFarPlane)
+    ivec3 corner;
+    float stripSign = 1.0;
+    if (strip < cv) {
+        corner = ivec3(j, strip + r, 0);
+    } else if (strip < cv + 2) {
+        bool top = strip == cv;
+        corner = ivec3(j, top ? 0 : cv, r);
+        stripSign = top ? -1.0 : 1.0;
+    } else if (strip < cv + 4) {
+        bool left = strip == cv + 2;
+        corner = ivec3(left ? 0 : cu, j, r);
+        stripSign = left ? 1.0 : -1.0;
+    } else {
+        corner = ivec3(j * cu, r * cv, 1);
+        stripSign = -1.0;
     }
 
-    vec3 w0 = toWorld(elementClipPosition(c0));
-    vec3 w1 = toWorld(elementClipPosition(c1));
-    vec3 w2 = toWorld(elementClipPosition(c2));
     float flip = light.shadowParams.y * (light.shadowParams.z > 0.5 ? -1.0 : 1.0);
-    outNormal = flip * cross(w1 - w0, w2 - w0);
-    int corner = gl_VertexIndex - 3 * triangle;
-    outWorld = corner == 0 ? w0 : corner == 1 ? w1 : w2;
+    outFrontSign = meshPush.eyeFacingIsFront * flip * stripSign;
+    outWorld = toWorld(elementClipPosition(corner));
     gl_Position = view.viewProjection * vec4(outWorld, 1.0);
 }

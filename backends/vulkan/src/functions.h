@@ -59,6 +59,7 @@ namespace tyndall::vk::detail {
     X(vkCmdSetViewport)                                                                            \
     X(vkCmdSetScissor)                                                                             \
     X(vkCmdDraw)                                                                                   \
+    X(vkCmdPushConstants)                                                                          \
     X(vkCmdUpdateBuffer)                                                                           \
     X(vkCmdResetQueryPool)                                                                         \
     X(vkCmdWriteTimestamp2)                                                                        \

@@ -1,6 +1,7 @@
 // recordPass: one PassDesc into the engine's command buffer. Every pass follows the same steps:
 // check its inputs, timestamp, update the constant blocks it reads, make the engine's images and
 // the accumulation ready (barriers), draw, timestamp.
+#include <algorithm>
 #include <string>
 
 #include "backend_state.h"
@@ -148,13 +149,19 @@ void beginRendering(const Backend& b, VkCommandBuffer cmd, VkImageView view, VkI
     b.vk.vkCmdBeginRendering(cmd, &info);
 }
 
+// The viewport every pass draws with: the rectangle, positive height (framebuffer y grows with
+// NDC y), depth range [0, 1].
+VkViewport viewportOf(const VkRect2D& rect) {
+    return {float(rect.offset.x),
+            float(rect.offset.y),
+            float(rect.extent.width),
+            float(rect.extent.height),
+            0.0f,
+            1.0f};
+}
+
 void setViewport(const Backend& b, VkCommandBuffer cmd, const VkRect2D& rect) {
-    const VkViewport v{float(rect.offset.x),
-                       float(rect.offset.y),
-                       float(rect.extent.width),
-                       float(rect.extent.height),
-                       0.0f,
-                       1.0f};
+    const VkViewport v = viewportOf(rect);
     b.vk.vkCmdSetViewport(cmd, 0, 1, &v);
     b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
 }
@@ -217,9 +224,66 @@ Status beginAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) 
     return Status::Ok;
 }
 
-// The vertex count VolumeMesh::ShadowHeightfield has (backend.h; shadow_volume_mesh.vert).
+// The draw VolumeMesh::ShadowHeightfield takes (backend.h; shadow_volume_mesh.vert): one triangle
+// strip per instance, cellsV grid rows, four walls and the far-plane quad, each strip as long as
+// the longest (a row or wall of max(cellsU, cellsV) cells).
 uint32_t heightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
-    return 6 * (cellsU * cellsV + 2 * (cellsU + cellsV) + 1);
+    return 2 * (std::max(cellsU, cellsV) + 1);
+}
+uint32_t heightfieldInstanceCount(uint32_t cellsV) {
+    return cellsV + 5;
+}
+
+// The mesh's facing rule relies on this (shadow_volume_mesh.vert): +1 when a triangle whose
+// winding normal cross(W1 - W0, W2 - W0) faces the eye is front-facing for this view, the viewport
+// of viewportOf and the pipeline's VK_FRONT_FACE_COUNTER_CLOCKWISE, -1 when it is back-facing;
+// 0 for a view so degenerate that the test triangle cannot tell. For a projection whose rays start
+// at the eye (the clip x, y, w rows vanish at the eye) the answer is the same for every triangle's
+// part in front of the eye, the only part clipping keeps (depth clamping drops the z planes, not
+// -w <= x, y <= w): its framebuffer winding is a sign fixed by the matrix and the viewport times
+// the side of the triangle's plane the eye lies on. So one test triangle, straight ahead at mid
+// depth, decides it: un-projected from NDC, projected back with view.viewProjection, mapped to
+// framebuffer coordinates as the rasterizer maps it, its signed area (Vulkan's a, which
+// VK_FRONT_FACE_COUNTER_CLOCKWISE calls front-facing when positive) compared with
+// dot(N, eye - W0). In double precision, so the test is never the weak link.
+float eyeFacingIsFront(const GpuViewConstants& view, const VkViewport& viewport) {
+    const auto mul = [](const float* m, const double p[4], double out[4]) {
+        for (int r = 0; r < 4; ++r)
+            out[r] = double(m[r]) * p[0] + double(m[4 + r]) * p[1] + double(m[8 + r]) * p[2] +
+                     double(m[12 + r]) * p[3];
+    };
+    const double ndc[3][2] = {{-0.25, -0.25}, {0.25, -0.25}, {-0.25, 0.25}};
+    double world[3][3], framebuffer[3][2];
+    for (int i = 0; i < 3; ++i) {
+        const double p[4] = {ndc[i][0], ndc[i][1], 0.5, 1.0};
+        double w[4], clip[4];
+        mul(view.inverseViewProjection, p, w);
+        if (!(w[3] != 0.0)) return 0.0f;
+        const double h[4] = {w[0] / w[3], w[1] / w[3], w[2] / w[3], 1.0};
+        mul(view.viewProjection, h, clip);
+        if (!(clip[3] > 0.0)) return 0.0f; // not in front of the eye
+        for (int k = 0; k < 3; ++k)
+            world[i][k] = h[k];
+        framebuffer[i][0] = viewport.x + 0.5 * viewport.width * (1.0 + clip[0] / clip[3]);
+        framebuffer[i][1] = viewport.y + 0.5 * viewport.height * (1.0 + clip[1] / clip[3]);
+    }
+    double area = 0.0; // Vulkan's a = -1/2 sum x_i y_(i+1) - x_(i+1) y_i
+    for (int i = 0; i < 3; ++i) {
+        const int n = (i + 1) % 3;
+        area -=
+            0.5 * (framebuffer[i][0] * framebuffer[n][1] - framebuffer[n][0] * framebuffer[i][1]);
+    }
+    double e1[3], e2[3], toEye[3];
+    for (int k = 0; k < 3; ++k) {
+        e1[k] = world[1][k] - world[0][k];
+        e2[k] = world[2][k] - world[0][k];
+        toEye[k] = double(view.eyePosition[k]) - world[0][k];
+    }
+    const double facing = (e1[1] * e2[2] - e1[2] * e2[1]) * toEye[0] +
+                          (e1[2] * e2[0] - e1[0] * e2[2]) * toEye[1] +
+                          (e1[0] * e2[1] - e1[1] * e2[0]) * toEye[2];
+    if (!(area != 0.0) || !(facing != 0.0)) return 0.0f;
+    return (area > 0.0) == (facing > 0.0) ? 1.0f : -1.0f;
 }
 
 Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
@@ -239,12 +303,13 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
         c.require(pass.mesh.mesh == VolumeMesh::ShadowHeightfield,
                   "mesh.mesh must be ShadowHeightfield");
         c.require(pass.mesh.cellsU >= 2 && pass.mesh.cellsV >= 2, "mesh cells must be >= 2");
-        c.require(pass.mesh.vertexCount ==
-                      heightfieldVertexCount(pass.mesh.cellsU, pass.mesh.cellsV),
-                  "mesh.vertexCount = " + std::to_string(pass.mesh.vertexCount) +
-                      ", the heightfield of " + std::to_string(pass.mesh.cellsU) + " x " +
-                      std::to_string(pass.mesh.cellsV) + " cells has " +
-                      std::to_string(heightfieldVertexCount(pass.mesh.cellsU, pass.mesh.cellsV)));
+        const uint32_t vertices = heightfieldVertexCount(pass.mesh.cellsU, pass.mesh.cellsV);
+        const uint32_t instances = heightfieldInstanceCount(pass.mesh.cellsV);
+        c.require(pass.mesh.vertexCount == vertices && pass.mesh.instanceCount == instances,
+                  "mesh draws " + std::to_string(pass.mesh.instanceCount) + " strips of " +
+                      std::to_string(pass.mesh.vertexCount) + " vertices, the heightfield of " +
+                      std::to_string(pass.mesh.cellsU) + " x " + std::to_string(pass.mesh.cellsV) +
+                      " cells is " + std::to_string(instances) + " of " + std::to_string(vertices));
         if (pass.light && c.ok) {
             const float* m = pass.light->meshParams;
             const float* rect = pass.light->shadowRect;
@@ -256,6 +321,11 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                       "light.shadowRect must lie inside the shadow map");
         }
     }
+    const VkRect2D rect = c.ok ? viewportRect(b, *pass.view) : VkRect2D{};
+    const float facing = mesh && c.ok ? eyeFacingIsFront(*pass.view, viewportOf(rect)) : 0.0f;
+    if (mesh && c.ok)
+        c.require(facing != 0.0f, "view.viewProjection and view.inverseViewProjection do not "
+                                  "project a triangle ahead of the eye (degenerate view)");
     if (!c.ok) return Status::InvalidArgument;
     if (pass.light->intensity[3] != float(LightType::Directional)) {
         b.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
@@ -281,8 +351,14 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                            mesh ? b.volumePipeline : b.scatteringPipeline);
     pushDescriptors(b, cmd, pass, depth, shadow, false);
-    setViewport(b, cmd, viewportRect(b, *pass.view));
-    b.vk.vkCmdDraw(cmd, mesh ? pass.mesh.vertexCount : 3, 1, 0, 0);
+    setViewport(b, cmd, rect);
+    if (mesh) {
+        b.vk.vkCmdPushConstants(cmd, b.pipelineLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof facing,
+                                &facing);
+        b.vk.vkCmdDraw(cmd, pass.mesh.vertexCount, pass.mesh.instanceCount, 0, 0);
+    } else {
+        b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
     b.vk.vkCmdEndRendering(cmd);
     writeTimestamp(b, cmd, pass.timestampAfter);
     return Status::Ok;

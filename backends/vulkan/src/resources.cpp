@@ -112,9 +112,14 @@ Status createLayouts(Backend& b) {
     r = vk.vkCreateDescriptorSetLayout(b.info.device, &set, b.info.allocator, &b.setLayout);
     if (r != VK_SUCCESS) return b.fail("vkCreateDescriptorSetLayout", r);
 
+    // One float for the light-volume mesh's vertex stage: eyeFacingIsFront (passes.cpp,
+    // shadow_volume_mesh.vert), pushed before every ShadowVolumeMesh draw.
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(float)};
     VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout.setLayoutCount = 1;
     layout.pSetLayouts = &b.setLayout;
+    layout.pushConstantRangeCount = 1;
+    layout.pPushConstantRanges = &push;
     r = vk.vkCreatePipelineLayout(b.info.device, &layout, b.info.allocator, &b.pipelineLayout);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreatePipelineLayout", r);
 }
@@ -151,6 +156,7 @@ struct PipelineDesc {
     VkFormat format;
     Blend blend;
     bool depthClamp;
+    VkPrimitiveTopology topology;
 };
 
 Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
@@ -168,14 +174,16 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    assembly.topology = d.topology;
     VkPipelineViewportStateCreateInfo viewport{
         VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
-    // Facing comes from the outward normals, never from the winding: no culling. Depth clamping
-    // keeps the volume's faces between the eye and the near plane (their t is computed from the
-    // world position, so the clamped depth is never used).
+    // No culling: the light volume needs the faces of both windings (front-facing ones add or
+    // subtract by the sign its shaders derive, see shadow_volume_mesh.vert). Depth clamping keeps
+    // the volume's faces between the eye and the near plane (their t is computed from the world
+    // position, so the clamped depth is never used). The facing sign the backend pushes assumes
+    // this frontFace.
     VkPipelineRasterizationStateCreateInfo raster{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.depthClampEnable = d.depthClamp ? VK_TRUE : VK_FALSE;
@@ -322,13 +330,16 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
     if (Status s = createConstantBuffer(b); s != Status::Ok) return s;
     if (Status s = createLayouts(b); s != Status::Ok) return s;
     if (Status s = createModules(b); s != Status::Ok) return s;
-    if (Status s = createPipeline(
-            b, {b.fullscreenVert, b.scatteringFrag, kAccumulationFormat, Blend::Additive, false},
-            &b.scatteringPipeline);
+    if (Status s = createPipeline(b,
+                                  {b.fullscreenVert, b.scatteringFrag, kAccumulationFormat,
+                                   Blend::Additive, false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                  &b.scatteringPipeline);
         s != Status::Ok)
         return s;
     if (Status s = createPipeline(
-            b, {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive, true},
+            b,
+            {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive, true,
+             VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP}, // a strip per instance, no restart
             &b.volumePipeline);
         s != Status::Ok)
         return s;
@@ -360,8 +371,10 @@ Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out) {
         return Status::Unsupported;
     }
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (Status s = createPipeline(
-            b, {b.fullscreenVert, b.compositeFrag, format, Blend::Composite, false}, &pipeline);
+    if (Status s = createPipeline(b,
+                                  {b.fullscreenVert, b.compositeFrag, format, Blend::Composite,
+                                   false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                  &pipeline);
         s != Status::Ok)
         return s;
     b.compositePipelines[b.compositePipelineCount++] = {format, pipeline};

@@ -23,7 +23,7 @@ using CommandList = void*;
 // An engine texture, as the backend defines it (a tyndall::vk::Texture* for Vulkan).
 using TextureHandle = const void*;
 
-constexpr uint32_t kBackendInterfaceVersion = 1;
+constexpr uint32_t kBackendInterfaceVersion = 2; // 2: MeshPlan draws instanced strips
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
@@ -80,9 +80,10 @@ enum class PassKind : uint32_t {
     // Reads: sceneDepth. Writes: accumulation (additive). Uses view + light constants.
     ScatteringToSceneDepth,
     // Rasterize the closed mesh of a light's shadowed region; each fragment adds +F(min(t, d))
-    // where the ray enters the region and -F(min(t, d)) where it leaves (facing decided by the
-    // outward normal, not the rasterizer's winding). Reads: sceneDepth, shadowMap (texelFetch at
-    // texel centres). Writes: accumulation (additive). Uses view + light constants and mesh.
+    // where the ray enters the region and -F(min(t, d)) where it leaves (whether the outward
+    // normal faces the eye; see docs/backend-contract.md for deciding it from the winding).
+    // Reads: sceneDepth, shadowMap (texelFetch at texel centres). Writes: accumulation
+    // (additive). Uses view + light constants and mesh.
     ShadowVolumeMesh,
     // End of the accumulation: make it readable by the filter and composite passes (later also
     // the MSAA resolve). Draws nothing.
@@ -103,16 +104,20 @@ enum class VolumeMesh : uint32_t {
     // 0 and cellsU lie on the element's border (u = 0, 1); the cellsU - 1 interior columns are
     // evenly spaced from the first to the last texel centre (likewise for v). Each vertex sits at
     // the canonical (bilinear, edge-clamped) stored depth at its position; with cellsU = texels + 1
-    // the interior vertices are exactly the texel centres. Two triangles per cell; plus the four
-    // side walls down to the far plane and the far plane itself: a closed surface around the
-    // shadowed part of the element's volume, un-projected with shadowInverseViewProjection.
+    // the interior vertices are exactly the texel centres. Two triangles per cell, split along
+    // the diagonal from (i + 1, k) to (i, k + 1); plus the four side walls down to the far plane
+    // and the far plane itself: a closed surface around the shadowed part of the element's
+    // volume, un-projected with shadowInverseViewProjection. Drawn as cellsV + 5 triangle strips
+    // (the grid rows, the walls, the far plane) of 2 (max(cellsU, cellsV) + 1) vertices, the
+    // shorter strips padded with zero-area triangles.
     ShadowHeightfield,
 };
 
 struct MeshPlan {
     VolumeMesh mesh = VolumeMesh::None;
     uint32_t cellsU = 0, cellsV = 0; // grid cells along u and v, each in [3, max(3, texels + 1)]
-    uint32_t vertexCount = 0;        // non-indexed vertices to draw (triangle list)
+    uint32_t vertexCount = 0;        // non-indexed vertices per instance (one triangle strip each)
+    uint32_t instanceCount = 0;      // instances (strips) to draw
 };
 
 constexpr uint32_t kNoTimestamp = ~0u;
