@@ -32,8 +32,9 @@
 //   COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or GENERAL. The first Composite onto a format
 //   creates that format's pipeline (up to 8 formats per context).
 //
-// Implemented so far: directional lights, Single and CascadedAtlas shadow maps, accumulation at
-// full resolution (DownsampleMode::Full) with msaaSamples = 1; the rest is reported as
+// Implemented so far: directional lights, Single and CascadedAtlas shadow maps (an atlas element
+// is read through GpuLightConstants::shadowRect; the core plans cascades in a later version and
+// today sends Single only), accumulation at full resolution (DownsampleMode::Full) with msaaSamples = 1; the rest is reported as
 // Unsupported (temporalFilter is accepted with a warning and not applied). One backend serves one
 // context at a time.
 //
