@@ -17,9 +17,9 @@ struct Context {
     detail::Diagnostics diagnostics;
     uint32_t accumulationWidth = 0, accumulationHeight = 0;
     FrameState state = FrameState::Idle;
-    uint32_t lightsThisFrame = 0;
     GpuViewConstants view{};
     Float3 eye; // the viewer's, for rebasing each light into the camera-relative frame
+    bool mediumScatters = false; // some phase term has a non-zero density this frame
     TextureHandle sceneDepth = nullptr;
 };
 
@@ -148,6 +148,11 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
 
     context->view = detail::makeViewConstants(viewer, medium);
     context->eye = viewer.eyePosition;
+    context->mediumScatters = false;
+    for (uint32_t i = 0; i < medium.phaseTermCount; ++i) {
+        const Float3& d = medium.phaseTerms[i].density;
+        context->mediumScatters = context->mediumScatters || d.x > 0 || d.y > 0 || d.z > 0;
+    }
     context->sceneDepth = sceneDepth;
     PassDesc pass;
     pass.kind = PassKind::BeginAccumulation;
@@ -158,7 +163,6 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
     pass.sceneDepth = sceneDepth;
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     context->state = FrameState::Accumulating;
-    context->lightsThisFrame = 0;
     return Status::Ok;
 }
 
@@ -187,6 +191,12 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         return Status::Unsupported;
     }
 
+    // Nothing to scatter (no scattering term, or a dark light): L = 0 exactly, so the light's
+    // passes would only add zeros. Cost follows what the scene needs.
+    const Float3& power = light.intensity;
+    if (!context->mediumScatters || (power.x == 0 && power.y == 0 && power.z == 0))
+        return Status::Ok;
+
     const GpuLightConstants constants =
         detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume,
                                    context->eye);
@@ -208,7 +218,6 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         pass.shadowArrayLayer = shadowMapDesc.elements[0].arrayLayer;
         if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     }
-    ++context->lightsThisFrame;
     return Status::Ok;
 }
 

@@ -60,6 +60,8 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
 
     int depth = 0, shadowTexture = 0, target = 0, cmdStorage = 0;
     MediumDesc medium;
+    medium.phaseTermCount = 1;
+    medium.phaseTerms[0].density = {0.01f, 0.01f, 0.01f};
     LightDesc light;
     const ShadowMapDesc shadowDesc = shadow(16);
     REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
@@ -88,6 +90,34 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
     destroyContext(ctx);
     CHECK(backend.destroyed);
     CHECK(allocator.frees == 1);
+}
+
+TEST_CASE("lights record nothing when there is nothing to scatter") {
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    int depth = 0, shadowTexture = 0, target = 0, cmdStorage = 0;
+    MediumDesc absorbing; // absorption only: T < 1, but L = 0 exactly
+    absorbing.absorption = {0.1f, 0.1f, 0.1f};
+    absorbing.phaseTermCount = 1; // a term of zero density scatters nothing either
+    MediumDesc scattering = absorbing;
+    scattering.phaseTerms[0].density = {0.0f, 0.0f, 0.02f};
+    LightDesc dark;
+    dark.intensity = {0.0f, 0.0f, 0.0f};
+    struct Case {
+        const MediumDesc& medium;
+        LightDesc light;
+        size_t passes; // begin, [scene depth + mesh,] end, composite
+    } cases[] = {{absorbing, LightDesc{}, 3}, {scattering, dark, 3}, {scattering, LightDesc{}, 5}};
+    for (const Case& c : cases) {
+        recorded.backend.passes.clear();
+        REQUIRE(beginAccumulation(recorded.context, &cmdStorage, &depth, viewer(), c.medium) == Status::Ok);
+        REQUIRE(renderVolume(recorded.context, &cmdStorage, &shadowTexture, shadow(8), c.light,
+                             VolumeDesc{}) == Status::Ok);
+        REQUIRE(endAccumulation(recorded.context, &cmdStorage) == Status::Ok);
+        REQUIRE(applyLighting(recorded.context, &cmdStorage, &target, &depth, PostprocessDesc{}) ==
+                Status::Ok);
+        CHECK(recorded.backend.passes.size() == c.passes);
+    }
 }
 
 TEST_CASE("calls out of order are rejected and leave the frame usable") {
