@@ -8,6 +8,9 @@ namespace tyndall {
 enum class UpsampleQuality : uint32_t { Point, Bilinear, Bilateral };
 
 struct PostprocessDesc {
+    // The temporal filter and the upsampling belong to the low-resolution pipeline. Until it lands
+    // the accumulation is at full resolution: these three fields are validated and passed to the
+    // backend (GpuCompositeConstants), and change nothing yet.
     // Weight of the history in the temporal filter, [0, 1): 0 disables the filter.
     float temporalFactor = 0.0f;
     // Relative change above which the history sample is rejected, > 0.
