@@ -3,6 +3,7 @@
 // and prints the error between them and the GPU stage timings.
 #include <algorithm>
 #include <cstdio>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -25,7 +26,9 @@ using namespace tyndall;
 const char* kUsage = R"(usage: tyndall-render [options]
   --scene PATH        scene file (default conformance/scenes/default.scene)
   --out DIR           output folder (default out/default)
-  --quality Q         low | medium | high | ultra (default ultra)
+  --quality Q         low | medium | high | ultra | all, or a comma list (default ultra); with
+                      several, each goes to OUT/<quality>/ and a table compares them side by
+                      side: stage times, their ratio to the first, error against the truth
   --size WxH          override the scene camera's image size (e.g. 1920x1080)
   --repeat N          render N frames and print the median stage timings (default 1)
   --exposure E        preview exposure (default: automatic, shared by all previews)
@@ -38,7 +41,7 @@ and with the ground truth truth_composite.exr/.png, truth_inscatter.exr, truth_e
 struct Options {
     std::string scene = "conformance/scenes/default.scene";
     std::string out = "out/default";
-    Quality quality = Quality::Ultra;
+    std::vector<Quality> qualities = {Quality::Ultra};
     uint32_t width = 0, height = 0;
     uint32_t repeat = 1;
     float exposure = 0.0f;
@@ -59,6 +62,29 @@ bool parseQuality(const std::string& s, Quality* q) {
     return false;
 }
 
+bool parseQualities(const std::string& s, std::vector<Quality>* out) {
+    out->clear();
+    if (s == "all") {
+        *out = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
+        return true;
+    }
+    size_t start = 0;
+    while (start <= s.size()) {
+        const size_t end = std::min(s.find(',', start), s.size());
+        Quality q;
+        if (!parseQuality(s.substr(start, end - start), &q)) return false;
+        out->push_back(q);
+        start = end + 1;
+    }
+    return !out->empty();
+}
+
+std::string lowercase(const char* text) {
+    std::string out(text);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
 // Returns 0 to go on, else the exit code.
 int parseArgs(int argc, char** argv, Options* o) {
     for (int i = 1; i < argc; ++i) {
@@ -77,8 +103,8 @@ int parseArgs(int argc, char** argv, Options* o) {
         } else if (arg == "--out") {
             if (!value(&o->out)) return usageError("--out needs a folder");
         } else if (arg == "--quality") {
-            if (!value(&v) || !parseQuality(v, &o->quality))
-                return usageError("--quality takes low, medium, high or ultra");
+            if (!value(&v) || !parseQualities(v, &o->qualities))
+                return usageError("--quality takes low, medium, high, ultra, all or a comma list");
         } else if (arg == "--size") {
             unsigned w = 0, h = 0;
             if (!value(&v) || std::sscanf(v.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0 ||
@@ -114,6 +140,63 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+
+// One quality's frame: the median stage times over the repeats and the last frame's images.
+struct Measured {
+    Quality quality = Quality::Ultra;
+    vk::headless::FrameOutputs frame;
+    FrameTimings median;
+    double cpuMs = 0.0;
+    size_t timedFrames = 0;
+    image::Metrics error; // against the truth, when integrated
+};
+
+bool renderQuality(vk::headless::Device& device, vk::headless::FrameInputs in, Quality quality,
+                   uint32_t w, uint32_t h, uint32_t repeat, Measured* out, std::string* error) {
+    in.volume = presetVolume(quality);
+    in.postprocess = presetPostprocess(quality);
+    vk::headless::FrameRenderer renderer;
+    if (!renderer.create(device, presetContext(quality, w, h), error)) return false;
+    std::vector<double> begin, volume, composite, total, cpu;
+    for (uint32_t k = 0; k < repeat; ++k) {
+        if (!renderer.renderSeparated(in, &out->frame, error)) return false;
+        if (!out->frame.timings.valid) continue;
+        begin.push_back(out->frame.timings.beginMs);
+        volume.push_back(out->frame.timings.renderVolumeMs);
+        composite.push_back(out->frame.timings.filterCompositeMs);
+        total.push_back(out->frame.timings.totalMs);
+        cpu.push_back(out->frame.cpuMs);
+    }
+    out->quality = quality;
+    out->timedFrames = total.size();
+    out->median.valid = !total.empty();
+    out->median.beginMs = median(begin);
+    out->median.renderVolumeMs = median(volume);
+    out->median.filterCompositeMs = median(composite);
+    out->median.totalMs = median(total);
+    out->cpuMs = median(cpu);
+    return true;
+}
+
+bool writeFrame(const std::string& dir, const vk::headless::FrameOutputs& frame,
+                const image::Image& colour, float exposure, std::string* error) {
+    return image::writeExr(dir + "composite.exr", frame.composite, image::ExrPixel::Half, error) &&
+           image::writePngPreview(dir + "composite.png", frame.composite, exposure, error) &&
+           image::writeExr(dir + "inscatter.exr", frame.inScatter, image::ExrPixel::Float, error) &&
+           image::writePngPreview(dir + "inscatter.png", frame.inScatter,
+                                  image::autoExposure(frame.inScatter), error) &&
+           image::writeExr(dir + "transmittance.exr", frame.transmittance, image::ExrPixel::Half,
+                           error) &&
+           image::writePngPreview(dir + "scene.png", colour, exposure, error);
+}
+
+bool makeFolder(const std::string& dir, std::string* error) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec && error) *error = "cannot create '" + dir + "': " + ec.message();
+    return !ec;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -125,8 +208,8 @@ int main(int argc, char** argv) {
     if (!scene::loadScene(o.scene, &scene, &error)) return fail(error);
     if (o.width) scene.camera.width = o.width, scene.camera.height = o.height;
     const uint32_t w = scene.camera.width, h = scene.camera.height;
-    std::printf("scene '%s' (%s), %u×%u, %zu light(s), quality %s\n", scene.name.c_str(),
-                o.scene.c_str(), w, h, scene.lights.size(), toString(o.quality));
+    std::printf("scene '%s' (%s), %u×%u, %zu light(s)\n", scene.name.c_str(), o.scene.c_str(), w,
+                h, scene.lights.size());
 
     const scene::BakedScene baked = scene::bake(scene);
 
@@ -150,48 +233,37 @@ int main(int argc, char** argv) {
         }
         in.lights.push_back(light);
     }
-    in.volume = presetVolume(o.quality);
-    in.postprocess = presetPostprocess(o.quality);
 
-    vk::headless::FrameOutputs frame;
-    {
-        vk::headless::FrameRenderer renderer;
-        if (!renderer.create(device, presetContext(o.quality, w, h), &error)) return fail(error);
-        std::vector<double> begin, volume, composite, total, cpu;
-        for (uint32_t k = 0; k < o.repeat; ++k) {
-            if (!renderer.renderSeparated(in, &frame, &error)) return fail(error);
-            if (!frame.timings.valid) continue;
-            begin.push_back(frame.timings.beginMs), volume.push_back(frame.timings.renderVolumeMs);
-            composite.push_back(frame.timings.filterCompositeMs), total.push_back(frame.timings.totalMs);
-            cpu.push_back(frame.cpuMs);
-        }
-        if (!total.empty())
-            std::printf("GPU stages (median of %zu frames): begin %.3f ms, render volume %.3f ms, "
-                        "filter & composite %.3f ms, total %.3f ms (host %.1f ms)\n",
-                        total.size(), median(begin), median(volume), median(composite),
-                        median(total), median(cpu));
+    // Every quality is rendered in this one run, on the same device, so their times compare as
+    // ratios (absolute times of a CPU rasterizer are noisy).
+    std::vector<Measured> runs(o.qualities.size());
+    for (size_t i = 0; i < runs.size(); ++i) {
+        if (!renderQuality(device, in, o.qualities[i], w, h, o.repeat, &runs[i], &error))
+            return fail(error);
+        const Measured& m = runs[i];
+        if (m.median.valid)
+            std::printf("%s: GPU stages (median of %zu frames): begin %.3f ms, render volume "
+                        "%.3f ms, filter & composite %.3f ms, total %.3f ms (host %.1f ms)\n",
+                        toString(m.quality), m.timedFrames, m.median.beginMs,
+                        m.median.renderVolumeMs, m.median.filterCompositeMs, m.median.totalMs,
+                        m.cpuMs);
     }
     if (o.validation && device.validationMessages > 0)
         return fail("the validation layer reported " + std::to_string(device.validationMessages) +
                     " message(s)");
 
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec) return fail("cannot create '" + o.out + "': " + ec.message());
-    const float exposure = o.exposure > 0.0f ? o.exposure : image::autoExposure(frame.composite);
-    const std::string dir = o.out + "/";
-    const bool written =
-        image::writeExr(dir + "composite.exr", frame.composite, image::ExrPixel::Half, &error) &&
-        image::writePngPreview(dir + "composite.png", frame.composite, exposure, &error) &&
-        image::writeExr(dir + "inscatter.exr", frame.inScatter, image::ExrPixel::Float, &error) &&
-        image::writePngPreview(dir + "inscatter.png", frame.inScatter,
-                               image::autoExposure(frame.inScatter), &error) &&
-        image::writeExr(dir + "transmittance.exr", frame.transmittance, image::ExrPixel::Half, &error) &&
-        image::writePngPreview(dir + "scene.png", baked.colour, exposure, &error);
-    if (!written) return fail(error);
-    std::printf("wrote %scomposite.exr, composite.png (exposure %.4g), inscatter.exr/.png, "
-                "transmittance.exr, scene.png\n",
-                dir.c_str(), double(exposure));
+    const float exposure =
+        o.exposure > 0.0f ? o.exposure : image::autoExposure(runs.front().frame.composite);
+    auto folder = [&](const Measured& m) {
+        return runs.size() == 1 ? o.out + "/" : o.out + "/" + lowercase(toString(m.quality)) + "/";
+    };
+    for (const Measured& m : runs) {
+        if (!makeFolder(folder(m), &error) || !writeFrame(folder(m), m.frame, baked.colour, exposure, &error))
+            return fail(error);
+        std::printf("wrote %scomposite.exr, composite.png (exposure %.4g), inscatter.exr/.png, "
+                    "transmittance.exr, scene.png\n",
+                    folder(m).c_str(), double(exposure));
+    }
 
     if (!o.truth) return 0;
     std::vector<image::Image> shadowMaps;
@@ -204,26 +276,44 @@ int main(int argc, char** argv) {
     if (!suite::integrateTruth(scene, baked.viewer, baked.depth, shadowMaps, shadowDescs,
                                truth::Options{}, &truth, &error))
         return fail(error);
-    const image::Image truthComposite = suite::composite(baked.colour, truth.transmittance, truth.inScatter);
-    image::Image relError(w, h, 3);
-    for (size_t i = 0; i < relError.data.size(); ++i)
-        relError.data[i] = std::abs(frame.inScatter.data[i] - truth.inScatter.data[i]) /
-                           (std::abs(truth.inScatter.data[i]) + 1e-4f);
-    if (!image::writeExr(dir + "truth_composite.exr", truthComposite, image::ExrPixel::Half, &error) ||
-        !image::writePngPreview(dir + "truth_composite.png", truthComposite, exposure, &error) ||
-        !image::writeExr(dir + "truth_inscatter.exr", truth.inScatter, image::ExrPixel::Float, &error) ||
-        !image::writeExr(dir + "truth_error.exr", relError, image::ExrPixel::Half, &error))
-        return fail(error);
-    image::Metrics m;
-    if (!image::computeMetrics(frame.inScatter, truth.inScatter, 1e-4, &m, &error)) return fail(error);
     std::printf("ground truth: %.2f s, max relative error bound %.2g\n", truth.seconds,
                 truth.maxRelativeErrorBound);
-    std::printf("in-scatter vs ground truth: SMAPE %.4f %%, p99 relative error %.3f %%, relMSE "
-                "%.3g, max error %.4g, NaN/Inf %llu\n",
-                100.0 * m.smape, 100.0 * m.relErrorP99, m.relMse, m.maxAbsError,
-                static_cast<unsigned long long>(m.nonFiniteCount));
-    std::printf("wrote %struth_composite.exr, truth_composite.png, truth_inscatter.exr, "
+    const image::Image truthComposite =
+        suite::composite(baked.colour, truth.transmittance, truth.inScatter);
+    const std::string dir = o.out + "/";
+    if (!makeFolder(dir, &error) ||
+        !image::writeExr(dir + "truth_composite.exr", truthComposite, image::ExrPixel::Half, &error) ||
+        !image::writePngPreview(dir + "truth_composite.png", truthComposite, exposure, &error) ||
+        !image::writeExr(dir + "truth_inscatter.exr", truth.inScatter, image::ExrPixel::Float, &error))
+        return fail(error);
+    for (Measured& m : runs) {
+        if (!image::computeMetrics(m.frame.inScatter, truth.inScatter, 1e-4, &m.error, &error))
+            return fail(error);
+        image::Image relError(w, h, 3);
+        for (size_t i = 0; i < relError.data.size(); ++i)
+            relError.data[i] = std::abs(m.frame.inScatter.data[i] - truth.inScatter.data[i]) /
+                               (std::abs(truth.inScatter.data[i]) + 1e-4f);
+        if (!image::writeExr(folder(m) + "truth_error.exr", relError, image::ExrPixel::Half, &error))
+            return fail(error);
+        std::printf("%s: in-scatter vs ground truth: SMAPE %.4f %%, p99 relative error %.3f %%, "
+                    "relMSE %.3g, max error %.4g, NaN/Inf %llu\n",
+                    toString(m.quality), 100.0 * m.error.smape, 100.0 * m.error.relErrorP99,
+                    m.error.relMse, m.error.maxAbsError,
+                    static_cast<unsigned long long>(m.error.nonFiniteCount));
+    }
+    std::printf("wrote %struth_composite.exr/.png, truth_inscatter.exr and per quality "
                 "truth_error.exr (|L - L_truth| / (L_truth + 1e-4))\n",
                 dir.c_str());
+
+    if (runs.size() > 1) {
+        std::printf("\n%-8s %12s %12s %12s %10s %10s %10s\n", "quality", "volume ms", "total ms",
+                    "total ratio", "SMAPE %", "p99 %", "NaN/Inf");
+        for (const Measured& m : runs)
+            std::printf("%-8s %12.3f %12.3f %12.3f %10.4f %10.3f %10llu\n", toString(m.quality),
+                        m.median.renderVolumeMs, m.median.totalMs,
+                        m.median.totalMs / std::max(runs.front().median.totalMs, 1e-9),
+                        100.0 * m.error.smape, 100.0 * m.error.relErrorP99,
+                        static_cast<unsigned long long>(m.error.nonFiniteCount));
+    }
     return 0;
 }
