@@ -67,12 +67,19 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
     return c;
 }
 
-float shadowOrientation(const Float4x4& inverseViewProjection) {
-    // Orthographic elements map clip space to world affinely, so the sign of the 3×3 linear part's
-    // determinant is the orientation everywhere. (Perspective elements need the Jacobian of the
-    // projective map; they arrive with local lights.)
-    const glm::dmat4 m = toGlm(inverseViewProjection);
+namespace {
+
+// Orthographic elements map clip space to world affinely, so the sign of the 3×3 linear part's
+// determinant is the orientation everywhere. (Perspective elements need the Jacobian of the
+// projective map; they arrive with local lights.)
+float orientation(const glm::dmat4& m) {
     return glm::determinant(glm::dmat3(m)) * m[3][3] >= 0.0 ? 1.0f : -1.0f;
+}
+
+} // namespace
+
+float shadowOrientation(const Float4x4& inverseViewProjection) {
+    return orientation(toGlm(inverseViewProjection));
 }
 
 uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
@@ -123,7 +130,7 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         const glm::dmat4 inv = glm::inverse(viewProjection);
         copy(c.shadowViewProjection, viewProjection);
         copy(c.shadowInverseViewProjection, inv);
-        set(c.shadowParams, volume.depthBias, shadowOrientation(fromGlm(inv)),
+        set(c.shadowParams, volume.depthBias, orientation(inv),
             shadowDesc->depth == ShadowDepth::Reversed ? 1.0f : 0.0f, 0.0f);
         set(c.shadowRect, float(e.offsetX), float(e.offsetY), float(e.width), float(e.height));
         const MeshPlan plan = planShadowHeightfield(e, volume);

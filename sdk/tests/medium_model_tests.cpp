@@ -109,11 +109,13 @@ TEST_CASE("the phase look-up table reproduces the medium within its stated bound
         const Rgb sampled = samplePhaseLut(lut, cosTheta);
         CHECK(sampled.r == Approx(exact.r).epsilon(1e-6));
     }
-    // Between samples the error is bounded by the stated maximum (plus float rounding).
+    // Between samples the error is bounded by the stated maximum (plus float rounding of the
+    // stored samples): linear interpolation's error (x−a)(b−x)·f''/2 peaks at the midpoint where
+    // f'' barely changes over one step, which is where buildPhaseLut measured it.
     for (int i = 0; i < 1000; ++i) {
         const double cosTheta = -1.0 + 2.0 * (i + 0.37) / 1000.0;
         const Rgb exact = scatteringPhase(m, cosTheta);
         const Rgb sampled = samplePhaseLut(lut, cosTheta);
-        CHECK(std::abs(sampled.g - exact.g) <= (lut.maxRelativeInterpolationError * 1.01 + 1e-6) * exact.g);
+        CHECK(std::abs(sampled.g - exact.g) <= (lut.maxRelativeInterpolationError + 1e-6) * exact.g);
     }
 }
