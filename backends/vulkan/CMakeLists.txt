@@ -11,17 +11,19 @@ endif()
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
-                    ${shader_dir}/scene_distance.glsl)
+                    ${shader_dir}/scene_distance.glsl ${shader_dir}/light_volume_tiles.glsl)
 set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
-                   shadow_volume_mesh.frag composite.frag)
+                   shadow_volume_mesh.frag composite.frag light_volume_classify.comp)
 set(shader_headers)
 foreach(source ${shader_sources})
   string(REPLACE "." "_" name ${source}) # fullscreen.vert -> fullscreen_vert
   set(header ${shader_gen}/${name}.h)
+  # Vulkan 1.2 SPIR-V: glslang targeting 1.3 declares compute workgroup sizes with LocalSizeId,
+  # which needs the maintenance4 feature an engine may not enable.
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.3 --quiet --vn ${name} -o ${header}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name} -o ${header}
             ${shader_dir}/${source}
     DEPENDS ${shader_dir}/${source} ${shader_includes}
     COMMENT "Compiling shader ${source}"
@@ -35,6 +37,7 @@ add_library(tyndall_vulkan STATIC
   src/passes.cpp
   src/resources.cpp
   src/timings.cpp
+  src/volume/light_volume.cpp
   ${shader_headers}
 )
 add_library(tyndall::vulkan ALIAS tyndall_vulkan)

@@ -6,6 +6,7 @@
 
 #include "frame_plan.h"
 #include "validation.h"
+#include "volume/light_volume_plan.h"
 
 namespace tyndall {
 
@@ -212,7 +213,7 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     if (shadowMap) {
         pass.kind = PassKind::ShadowVolumeMesh;
-        pass.mesh = detail::planShadowHeightfield(shadowMapDesc.elements[0], volume);
+        pass.mesh = detail::planLightVolume(shadowMapDesc.elements[0], volume);
         pass.shadowMap = shadowMap;
         pass.shadowLayout = shadowMapDesc.layout;
         pass.shadowArrayLayer = shadowMapDesc.elements[0].arrayLayer;

@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include "volume/light_volume_plan.h"
+
 namespace tyndall::detail {
 namespace {
 
@@ -82,37 +84,6 @@ float shadowOrientation(const Float4x4& inverseViewProjection) {
     return orientation(toGlm(inverseViewProjection));
 }
 
-uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
-    // The longest strip: a grid row or a wall along the longer side, two vertices per cell edge.
-    return 2 * (std::max(cellsU, cellsV) + 1);
-}
-
-uint32_t shadowHeightfieldInstanceCount(uint32_t cellsV) {
-    const uint32_t walls = 4, farPlane = 1;
-    return cellsV + walls + farPlane;
-}
-
-MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume) {
-    // Interior cells span the texels - 1 intervals between the outermost texel centres: one per
-    // interval puts a vertex on every centre, two add the midpoints (error / 4), half skips every
-    // other centre. The border bands add one cell each side. Three cells is the least that still
-    // reproduces a flat, tilted surface.
-    auto cells = [&](uint32_t texels) {
-        const uint32_t intervals = std::max<uint32_t>(texels, 2) - 1;
-        uint32_t interior = intervals;
-        if (volume.tessellationQuality == TessellationQuality::High) interior = 2 * intervals;
-        if (volume.tessellationQuality == TessellationQuality::Low) interior = (intervals + 1) / 2;
-        return std::clamp<uint32_t>(interior + 2, 3, std::max<uint32_t>(volume.maxMeshResolution, 3));
-    };
-    MeshPlan plan;
-    plan.mesh = VolumeMesh::ShadowHeightfield;
-    plan.cellsU = cells(element.width);
-    plan.cellsV = cells(element.height);
-    plan.vertexCount = shadowHeightfieldVertexCount(plan.cellsU, plan.cellsV);
-    plan.instanceCount = shadowHeightfieldInstanceCount(plan.cellsV);
-    return plan;
-}
-
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
                                      uint32_t element, const VolumeDesc& volume, const Float3& eye) {
     GpuLightConstants c{};
@@ -133,8 +104,10 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         set(c.shadowParams, volume.depthBias, orientation(inv),
             shadowDesc->depth == ShadowDepth::Reversed ? 1.0f : 0.0f, 0.0f);
         set(c.shadowRect, float(e.offsetX), float(e.offsetY), float(e.width), float(e.height));
-        const MeshPlan plan = planShadowHeightfield(e, volume);
-        set(c.meshParams, float(plan.cellsU), float(plan.cellsV), 0.0f, 0.0f);
+        const MeshPlan plan = planLightVolume(e, volume);
+        set(c.meshParams, float(plan.cellsU), float(plan.cellsV), float(plan.strideNumerator),
+            float(plan.strideDenominator));
+        set(c.meshLod, volume.targetRayResolution, volume.flatTolerance, 0.0f, 0.0f);
     }
     return c;
 }

@@ -19,15 +19,6 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
                                      uint32_t element, const VolumeDesc& volume, const Float3& eye);
 
-// The closed heightfield mesh over one shadow element: one cell per texel (which reproduces
-// canonical visibility) unless VolumeDesc::maxMeshResolution caps it.
-MeshPlan planShadowHeightfield(const ShadowMapElement& element, const VolumeDesc& volume);
-// The generated heightfield mesh's draw: one triangle strip per grid row, per wall and for the
-// far-plane quad (instances), each of the longest strip's vertex count (shorter ones end in
-// zero-area triangles).
-uint32_t shadowHeightfieldVertexCount(uint32_t cellsU, uint32_t cellsV);
-uint32_t shadowHeightfieldInstanceCount(uint32_t cellsV);
-
 // +1 or -1: the sign that turns the generated mesh's element-space winding into outward world
 // normals (the sign of the Jacobian determinant of the element's clip → world map).
 float shadowOrientation(const Float4x4& inverseViewProjection);

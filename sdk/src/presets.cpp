@@ -29,27 +29,32 @@ ContextDesc presetContext(Quality, uint32_t framebufferWidth, uint32_t framebuff
 }
 
 VolumeDesc presetVolume(Quality quality) {
+    // The grid density sets what the volume can represent (Low loses occluders thinner than two
+    // texels); targetRayResolution sets how far the view may coarsen it where cells look small;
+    // flatTolerance how far from a plane a tile may be and still be drawn as one quad. Ultra never
+    // coarsens a tile that is not flat: it is the preset that keeps the method exact.
     VolumeDesc desc;
+    desc.maxMeshResolution = kMaxVolumeMeshCells;
     switch (quality) {
     case Quality::Low:
-        desc.maxMeshResolution = 128;
-        desc.targetRayResolution = 24.0f;
         desc.tessellationQuality = TessellationQuality::Low;
+        desc.targetRayResolution = 8.0f;
+        desc.flatTolerance = 1e-5f;
         break;
     case Quality::Medium:
-        desc.maxMeshResolution = 512;
-        desc.targetRayResolution = 16.0f;
-        desc.tessellationQuality = TessellationQuality::Low;
+        desc.tessellationQuality = TessellationQuality::Medium;
+        desc.targetRayResolution = 4.0f;
+        desc.flatTolerance = 4e-6f;
         break;
     case Quality::High:
-        desc.maxMeshResolution = 2048;
-        desc.targetRayResolution = 8.0f;
         desc.tessellationQuality = TessellationQuality::Medium;
+        desc.targetRayResolution = 1.0f;
+        desc.flatTolerance = 1e-6f;
         break;
     case Quality::Ultra:
-        desc.maxMeshResolution = 4096;
-        desc.targetRayResolution = 4.0f;
         desc.tessellationQuality = TessellationQuality::High;
+        desc.targetRayResolution = 0.0f;
+        desc.flatTolerance = 1e-6f;
         break;
     }
     return desc;

@@ -1,5 +1,7 @@
 #include "validation.h"
 
+#include "tyndall/backend.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -224,11 +226,13 @@ void validate(Validator& v, const ShadowMapDesc& d) {
 }
 
 void validate(Validator& v, const VolumeDesc& d) {
-    v.range("VolumeDesc.targetRayResolution", d.targetRayResolution, 1.0f, 64.0f, false, false);
-    if (d.maxMeshResolution < 1 || d.maxMeshResolution > 4096)
-        v.fail("VolumeDesc.maxMeshResolution",
-               "= " + std::to_string(d.maxMeshResolution) + ", must be in [1, 4096]");
+    v.range("VolumeDesc.targetRayResolution", d.targetRayResolution, 0.0f, 64.0f, false, false);
+    if (d.maxMeshResolution < 1 || d.maxMeshResolution > kMaxVolumeMeshCells)
+        v.fail("VolumeDesc.maxMeshResolution", "= " + std::to_string(d.maxMeshResolution) +
+                                                   ", must be in [1, " +
+                                                   std::to_string(kMaxVolumeMeshCells) + "]");
     v.range("VolumeDesc.depthBias", d.depthBias, 0.0f, 1.0f, false, true);
+    v.range("VolumeDesc.flatTolerance", d.flatTolerance, 0.0f, 0.01f, false, false);
     if (uint32_t(d.tessellationQuality) > uint32_t(TessellationQuality::High))
         v.fail("VolumeDesc.tessellationQuality", "is not a TessellationQuality");
 }

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "frame_plan.h"
+#include "volume/light_volume_plan.h"
 #include "recording_backend.h"
 #include "tyndall/presets.h"
 
@@ -184,16 +185,21 @@ TEST_CASE("light types and layouts not implemented yet say so") {
     CHECK(log.mentions("ShadowMapDesc.layout"));
 }
 
-TEST_CASE("presets trade mesh resolution monotonically") {
+TEST_CASE("presets trade mesh density and view-dependent coarsening monotonically") {
     const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
     ShadowMapElement element;
     element.width = element.height = 512;
-    const uint32_t expectedCells[] = {128, 258, 513, 1024};
+    // Low: a line on every other texel centre; Medium and High on each; Ultra midway too.
+    const uint32_t expectedCells[] = {256 + 2, 511 + 2, 511 + 2, 2 * 511 + 2};
     for (size_t i = 0; i < std::size(order); ++i)
-        CHECK(tyndall::detail::planShadowHeightfield(element, presetVolume(order[i])).cellsU ==
+        CHECK(tyndall::detail::planLightVolume(element, presetVolume(order[i])).cellsU ==
               expectedCells[i]);
     for (size_t i = 1; i < std::size(order); ++i) {
-        CHECK(presetVolume(order[i]).maxMeshResolution > presetVolume(order[i - 1]).maxMeshResolution);
-        CHECK(presetVolume(order[i]).targetRayResolution <= presetVolume(order[i - 1]).targetRayResolution);
+        const VolumeDesc finer = presetVolume(order[i]), coarser = presetVolume(order[i - 1]);
+        CHECK(uint32_t(finer.tessellationQuality) >= uint32_t(coarser.tessellationQuality));
+        // A longer target cell coarsens more; 0 turns the coarsening off.
+        CHECK(finer.targetRayResolution <= coarser.targetRayResolution);
+        CHECK(finer.flatTolerance <= coarser.flatTolerance);
     }
+    CHECK(presetVolume(Quality::Ultra).targetRayResolution == 0.0f); // exact: never coarsened
 }

@@ -6,6 +6,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "frame_plan.h"
+#include "tyndall/presets.h"
+#include "volume/light_volume_plan.h"
 #include "validation.h"
 
 using namespace tyndall;
@@ -100,30 +102,69 @@ TEST_CASE("constants are camera-relative, so fp32 keeps its precision far from t
     CHECK(glm::length(glm::dvec3(got - expected)) < 1e-5);
 }
 
-TEST_CASE("the heightfield mesh follows the tessellation quality unless capped") {
+TEST_CASE("the light-volume grid follows the tessellation quality unless capped") {
     ShadowMapElement e;
     e.width = 512, e.height = 256;
     VolumeDesc volume;
-    volume.maxMeshResolution = 4096;
     volume.tessellationQuality = TessellationQuality::High; // two cells per texel interval
-    CHECK(planShadowHeightfield(e, volume).cellsU == 2 * 511 + 2);
-    CHECK(planShadowHeightfield(e, volume).cellsV == 2 * 255 + 2);
-    volume.tessellationQuality = TessellationQuality::Low; // one per two
-    CHECK(planShadowHeightfield(e, volume).cellsU == 256 + 2);
-    volume.tessellationQuality = TessellationQuality::Medium; // a vertex on every texel centre
-    MeshPlan plan = planShadowHeightfield(e, volume);
+    CHECK(planLightVolume(e, volume).cellsU == 2 * 511 + 2);
+    CHECK(planLightVolume(e, volume).cellsV == 2 * 255 + 2);
+    volume.tessellationQuality = TessellationQuality::Low; // a line on every other centre
+    CHECK(planLightVolume(e, volume).cellsU == 256 + 2);   // 255.5 intervals of 2, rounded up
+    volume.tessellationQuality = TessellationQuality::Medium; // a line on every texel centre
+    MeshPlan plan = planLightVolume(e, volume);
+    CHECK(plan.mesh == VolumeMesh::TiledHeightfield);
     CHECK(plan.cellsU == 513);
     CHECK(plan.cellsV == 257);
-    // a strip per grid row, per wall and for the far quad, each as long as the longest (a row)
-    CHECK(plan.vertexCount == 2u * (513u + 1u));
-    CHECK(plan.instanceCount == 257u + 4u + 1u);
-    volume.maxMeshResolution = 64;
-    plan = planShadowHeightfield(e, volume);
-    CHECK(plan.cellsU == 64);
-    CHECK(plan.cellsV == 64);
+    CHECK(plan.tilesU == (513 + kVolumeTileCells - 1) / kVolumeTileCells);
+    CHECK(plan.tilesV == (257 + kVolumeTileCells - 1) / kVolumeTileCells);
+    // A cap doubles the stride until the grid fits: 511 intervals / 8 = 64 cells, + 2 borders.
+    volume.maxMeshResolution = 100;
+    plan = planLightVolume(e, volume);
+    CHECK(plan.strideNumerator == 8);
+    CHECK(plan.strideDenominator == 1);
+    CHECK(plan.cellsU == 64 + 2);
+    CHECK(plan.cellsU <= 100);
     volume.maxMeshResolution = 1;
     // The smallest exact mesh: a border band each side and one interior cell between them.
-    CHECK(planShadowHeightfield(e, volume).cellsU == 3);
+    CHECK(planLightVolume(e, volume).cellsU == 3);
+}
+
+TEST_CASE("every preset puts the grid lines it promises on texel centres, 256² to 4096²") {
+    // Where a preset's stride is whole, every interior line must be a texel centre; with a half
+    // stride (Ultra) every other one is and the rest lie midway. The last interior line is the
+    // last centre, so the border band is exactly the edge-clamped half texel. This is the
+    // property the old caps broke for power-of-two maps (2048² at High resampled off-centre).
+    for (uint32_t texels = 256; texels <= 4096; texels *= 2) {
+        for (Quality q : {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra}) {
+            ShadowMapElement e;
+            e.width = e.height = texels;
+            const VolumeDesc volume = presetVolume(q);
+            const MeshPlan plan = planLightVolume(e, volume);
+            INFO(texels << "² at " << toString(q));
+            REQUIRE(plan.cellsU <= kMaxVolumeMeshCells);
+            const uint32_t promisedDenominator =
+                volume.tessellationQuality == TessellationQuality::High ? 2 : 1;
+            const uint32_t promisedNumerator =
+                volume.tessellationQuality == TessellationQuality::Low ? 2 : 1;
+            CHECK(plan.strideDenominator == promisedDenominator);
+            CHECK(plan.strideNumerator == promisedNumerator);
+            uint32_t centres = 0;
+            for (uint32_t line = 1; line < plan.cellsU; ++line) {
+                uint32_t n = 0, d = 1;
+                gridLinePosition(plan, line, texels, &n, &d);
+                const bool centre = n % d == 0;
+                centres += centre ? 1 : 0;
+                if (plan.strideDenominator == 1) CHECK(centre);
+                CHECK(n <= (texels - 1) * d);
+            }
+            uint32_t n = 0, d = 1;
+            gridLinePosition(plan, plan.cellsU - 1, texels, &n, &d);
+            CHECK(n == (texels - 1) * d); // the last interior line is the last centre
+            // Medium and finer: every texel centre carries a line.
+            if (plan.strideNumerator == 1) CHECK(centres == texels);
+        }
+    }
 }
 
 TEST_CASE("orientation follows the handedness of the shadow element's clip → world map") {

@@ -96,8 +96,10 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"ShadowMapDesc.elements[0].offsetX", [](auto&, auto&, auto&, auto& s, auto&) { s.elements[0].offsetX = 1; }},
         {"ShadowMapDesc.elements[0].arrayLayer", [](auto&, auto&, auto&, auto& s, auto&) { s.elements[0].arrayLayer = 2; }},
         {"ShadowMapDesc.layout", [](auto&, auto&, auto&, auto& s, auto&) { s.layout = ShadowMapLayout(11); }},
-        {"VolumeDesc.targetRayResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.targetRayResolution = 0.5f; }},
+        {"VolumeDesc.targetRayResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.targetRayResolution = 65.0f; }},
+        {"VolumeDesc.flatTolerance", [](auto&, auto&, auto&, auto&, auto& vol) { vol.flatTolerance = -1e-6f; }},
         {"VolumeDesc.maxMeshResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.maxMeshResolution = 0; }},
+        {"VolumeDesc.maxMeshResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.maxMeshResolution = kMaxVolumeMeshCells + 1; }},
         {"VolumeDesc.depthBias", [](auto&, auto&, auto&, auto&, auto& vol) { vol.depthBias = kNaN; }},
         {"VolumeDesc.depthBias", [](auto&, auto&, auto&, auto&, auto& vol) { vol.depthBias = -0.01f; }},
     };

@@ -1,6 +1,6 @@
 // Mirrors the GPU constant blocks of sdk/include/tyndall/backend.h member for member (std140:
 // vec4 and mat4 only, so the C++ structs are uploaded verbatim; backend_state.h static_asserts
-// their sizes: 336, 224 and 48 bytes) and the descriptor bindings every pipeline shares (one push
+// their sizes: 336, 240 and 48 bytes) and the descriptor bindings every pipeline shares (one push
 // descriptor set, bindings fixed here and in resources.cpp).
 
 struct ViewConstants {
@@ -23,7 +23,8 @@ struct LightConstants {
     mat4 shadowInverseViewProjection; // element clip -> world
     vec4 shadowParams;                // x = depth bias, y = orientation (+-1), z = reversed depth
     vec4 shadowRect;                  // texel offset x, y, width, height of the element
-    vec4 meshParams;                  // cells along u, cells along v
+    vec4 meshParams;                  // cells along u, v; texel stride numerator, denominator
+    vec4 meshLod;                     // x = target cell length (px, 0 = off), y = flat tolerance
 };
 
 struct CompositeConstants {
@@ -38,6 +39,17 @@ struct CompositeConstants {
 #define TYNDALL_BINDING_SCENE_DEPTH 3
 #define TYNDALL_BINDING_SHADOW_MAP 4
 #define TYNDALL_BINDING_ACCUMULATION 5
+#define TYNDALL_BINDING_VOLUME_TILES 6
+
+// The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
+// (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
+// of every tile, then one list of tile indices per draw.
+struct DrawIndirect {
+    uint vertexCount;
+    uint instanceCount;
+    uint firstVertex;
+    uint firstInstance;
+};
 
 // Each shader declares only the bindings it reads (the backend pushes exactly those).
 #define TYNDALL_DECLARE_VIEW                                                                       \
@@ -52,5 +64,15 @@ struct CompositeConstants {
     layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D sceneDepth;
 #define TYNDALL_DECLARE_SHADOW_MAP                                                                 \
     layout(set = 0, binding = TYNDALL_BINDING_SHADOW_MAP) uniform sampler2D shadowMap;
+#define TYNDALL_DECLARE_VOLUME_TILES                                                               \
+    layout(std430, set = 0, binding = TYNDALL_BINDING_VOLUME_TILES) buffer VolumeTiles {          \
+        DrawIndirect draws[8];                                                                     \
+        uint data[];                                                                               \
+    } tiles;
+#define TYNDALL_DECLARE_VOLUME_TILES_READONLY                                                      \
+    layout(std430, set = 0, binding = TYNDALL_BINDING_VOLUME_TILES) readonly buffer VolumeTiles { \
+        DrawIndirect draws[8];                                                                     \
+        uint data[];                                                                               \
+    } tiles;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;

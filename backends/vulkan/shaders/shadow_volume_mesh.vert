@@ -1,144 +1,194 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// ShadowVolumeMesh, vertex stage: generates VolumeMesh::ShadowHeightfield (backend.h) from
-// gl_VertexIndex and gl_InstanceIndex, with no vertex or index buffer. The draw is a triangle
-// strip per instance (MeshPlan: instanceCount = cv + 5 strips of vertexCount = 2 (max(cu, cv) + 1)
-// vertices each); vertex 2 j + r of a strip is the j-th corner pair's r-th corner:
-//   instance k in [0, cv)   grid row k: corner (column j, row k + r) on the surface
-//   cv, cv + 1              walls along the top (v = 0) and bottom (v = 1) border: (j, 0 or cv),
-//                           r = 0 on the surface, r = 1 on the far plane
-//   cv + 2, cv + 3          walls along the left (u = 0) and right (u = 1) border: (0 or cu, j)
-//   cv + 4                  the far-plane quad: corners (j cu, r cv) on the far plane
-// A strip of L < vertexCount vertices (rows and walls along the shorter axis, the far quad) sends
-// its surplus vertices to its last one: the surplus triangles repeat a vertex, have zero area and
-// rasterize nothing. Walls reach from the heightfield's border down to the far plane (depth 1, or
-// 0 with reversed shadow depth).
+// ShadowVolumeMesh, vertex stage: generates VolumeMesh::TiledHeightfield (backend.h) from
+// gl_VertexIndex, gl_InstanceIndex and the tile buffer the classification pass wrote
+// (light_volume_classify.comp), with no vertex or index buffer. One shader, four draws, told apart
+// by meshPush.draw:
+//   kDrawTileRows   (indirect, one per level l, triangle strips) instance = one row of cells of a
+//                   tile of level l, vertex 2 j + r = corner (column j, row + r) of the row;
+//   kDrawWalls      (2 tilesU + 2 tilesV instances, strips) the wall under one tile's border edge:
+//                   vertex 2 j + r = edge corner j, r = 0 on the surface, 1 on the far plane;
+//   kDrawFarQuads   (indirect, strips of 4) the far-plane quad under an inner tile;
+//   kDrawBorderFans (2 tilesU + 2 tilesV instances, triangle lists) the far plane under a border
+//                   tile: a fan from its centre over its corners and its border-edge vertices,
+//                   which the walls share.
+// Surplus vertices of a strip repeat its last one, surplus triangles of a fan and everything of a
+// culled tile collapse onto one point: zero area, nothing rasterized.
 //
-// Each invocation computes its own corner only. A strip's triangle n is (n, n+1, n+2) for even n
-// and (n, n+2, n+1) for odd n, so cell (i, k) of a row, a = (i, k), b = (i+1, k), c = (i, k+1),
-// d = (i+1, k+1), is split along b-c into (a, c, b) and (c, d, b); every wall quad is split
-// along the diagonal from the surface corner of its higher column (or row) to the far-plane
-// corner of its lower one, and the far quad along (cu, 0)-(0, cv). These are the triangulation and
-// the windings the mesh has always had; only the draw order changed.
-//
-// Stored depth at a grid vertex: the canonical visibility surface, bilinear between texel centres
-// and clamped to the outermost ones (edge texels extend to the border), plus the depth bias; on a
-// texel centre (every interior vertex when cells = texels + 1) it is that texel, fetched exactly.
-//
-// Facing (the contract with the core's shadowParams.y = orientation and the backend's push
-// constant). For a triangle's corners in the order above, cross(P1 - P0, P2 - P0) in the
-// element's clip space (x right, y down, z = depth increasing away from the light) points, with
-// standard shadow depth, out of the shadowed region for the grid rows (toward the light) and the
-// bottom and left walls; the strips of the top and right walls and of the far quad wind the other
-// way (stripSign = -1). With N = cross(W1 - W0, W2 - W0), Wi = un-projected Pi, the world's outward
-// normal is
+// Triangulation and facing are those the mesh has always had. A strip's triangle n is
+// (n, n+1, n+2) for even n and (n, n+2, n+1) for odd n, so cell (i, k) of a row, a = (i, k),
+// b = (i+1, k), c = (i, k+1), d = (i+1, k+1), is split along b-c into (a, c, b) and (c, d, b).
+// For a triangle's corners in this order, cross(P1 - P0, P2 - P0) in the element's clip space (x
+// right, y down, z = depth increasing away from the light) points, with standard shadow depth,
+// out of the shadowed region for the rows (toward the light), the bottom and left walls and the
+// fans; the top and right walls and the far quads wind the other way (stripSign = -1). With
+// N = cross(W1 - W0, W2 - W0), Wi = un-projected Pi, the world's outward normal is
 //   n = orientation * (reversed ? -1 : 1) * stripSign * N,
-// so the core sets orientation = sign of the Jacobian determinant of the element's clip -> world
-// map: sign(det(shadowInverseViewProjection)) (for an orthographic element, the sign of the
-// determinant of its 3x3 linear part); reversed shadow depth puts the region toward decreasing z.
-// The ray enters the region where n faces the eye. The backend pushes eyeFacingIsFront = +1 when
-// "N faces the eye" means front-facing for this pass's view and its viewport / frontFace
-// convention, -1 when it means back-facing (recordPass derives it every pass from
-// view.viewProjection), so a fragment enters where gl_FrontFacing == (frontSign > 0):
+// orientation = shadowParams.y, the sign of the Jacobian determinant of the element's clip ->
+// world map. The ray enters the region where n faces the eye. The backend pushes
+// eyeFacingIsFront = +1 when "N faces the eye" means front-facing for this pass's view and its
+// viewport / frontFace convention, -1 when it means back-facing, so a fragment enters where
+// gl_FrontFacing == (frontSign > 0):
 //   frontSign = eyeFacingIsFront * orientation * (reversed ? -1 : 1) * stripSign.
+//
+// Watertightness: every vertex is a function of its grid line pair alone (gridVertex), so tiles,
+// walls and fans that share a vertex compute it bit for bit alike; a tile's edge toward a coarser
+// neighbour snaps onto the neighbour's lattice (stitched), so shared edges have the same vertices.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_SHADOW_MAP
+TYNDALL_DECLARE_VOLUME_TILES_READONLY
+#include "light_volume_tiles.glsl"
+
+const uint kDrawTileRows = 0u;
+const uint kDrawWalls = 1u;
+const uint kDrawFarQuads = 2u;
+const uint kDrawBorderFans = 3u;
 
 layout(push_constant) uniform MeshPushConstants {
     float eyeFacingIsFront; // +1 or -1, see above
+    uint draw;              // kDraw*
+    uint level;             // kDrawTileRows: the level of the tiles drawn
 } meshPush;
 
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) flat out float outFrontSign; // the strip's frontSign, see above
 
-// Grid line j in [0, cells] along an axis of `texels` texels: its clip coordinate and its position
-// in texel-centre space, s = i0 + f (texel i0's centre at s = i0). Lines 0 and `cells` lie on the
-// border (clamped to the outermost centres); the interior lines are evenly spaced from the first
-// to the last texel centre (a single interior line lies midway). Integer arithmetic keeps s exact
-// on texel centres.
-void gridLine(int j, int cells, int texels, out float clip, out int i0, out float f) {
-    if (j <= 0 || j >= cells) {
-        clip = j <= 0 ? -1.0 : 1.0;
-        i0 = j <= 0 ? 0 : texels - 1;
-        f = 0.0;
-        return;
-    }
-    int span = max(cells - 2, 1);
-    int numerator = cells == 2 ? texels - 1 : (j - 1) * (texels - 1);
-    int denominator = cells == 2 ? 2 : span;
-    i0 = numerator / denominator;
-    f = float(numerator - i0 * denominator) / float(denominator);
-    clip = (float(i0) + f + 0.5) / float(texels) * 2.0 - 1.0;
+uint tileLevel(ivec2 tile) { return tiles.data[tile.y * tileCount().x + tile.x]; }
+
+// Moves a vertex on one of the tile's edges onto the lattice of a coarser neighbour across that
+// edge, rounding toward the tile's first line (the last line is on every lattice).
+int snapped(int line, int first, int last, uint neighbourLevel, uint level) {
+    if (neighbourLevel == kCulled || neighbourLevel <= level || line == last) return line;
+    int step = 1 << neighbourLevel;
+    return first + ((line - first) / step) * step;
 }
 
-float storedDepth(ivec2 base, int iu, float fu, int iv, float fv, ivec2 texels) {
-    ivec2 p0 = base + ivec2(iu, iv);
-    ivec2 p1 = base + min(ivec2(iu, iv) + 1, texels - 1);
-    float d00 = texelFetch(shadowMap, p0, 0).r;
-    if (fu == 0.0 && fv == 0.0) return d00;
-    float d10 = texelFetch(shadowMap, ivec2(p1.x, p0.y), 0).r;
-    float d01 = texelFetch(shadowMap, ivec2(p0.x, p1.y), 0).r;
-    float d11 = texelFetch(shadowMap, p1, 0).r;
-    return mix(mix(d00, d10, fu), mix(d01, d11, fu), fv);
+ivec2 stitched(ivec2 line, ivec2 tile, uint level) {
+    ivec2 first, last, count = tileCount();
+    tileLines(tile, first, last);
+    if (line.y == first.y && tile.y > 0)
+        line.x = snapped(line.x, first.x, last.x, tileLevel(tile - ivec2(0, 1)), level);
+    else if (line.y == last.y && tile.y < count.y - 1)
+        line.x = snapped(line.x, first.x, last.x, tileLevel(tile + ivec2(0, 1)), level);
+    if (line.x == first.x && tile.x > 0)
+        line.y = snapped(line.y, first.y, last.y, tileLevel(tile - ivec2(1, 0)), level);
+    else if (line.x == last.x && tile.x < count.x - 1)
+        line.y = snapped(line.y, first.y, last.y, tileLevel(tile + ivec2(1, 0)), level);
+    return line;
 }
 
-// Corner (column j, row k); onFarPlane: the wall's or far quad's bottom instead of the surface.
-vec3 elementClipPosition(ivec3 corner) {
-    ivec2 cells = ivec2(light.meshParams.xy + 0.5);
-    ivec2 texels = ivec2(light.shadowRect.zw + 0.5);
-    ivec2 base = ivec2(light.shadowRect.xy + 0.5);
-    bool reversed = light.shadowParams.z > 0.5;
-    vec3 p;
-    int iu, iv;
-    float fu, fv;
-    gridLine(corner.x, cells.x, texels.x, p.x, iu, fu);
-    gridLine(corner.y, cells.y, texels.y, p.y, iv, fv);
-    if (corner.z != 0) {
-        p.z = reversed ? 0.0 : 1.0;
-    } else {
-        float stored = storedDepth(base, iu, fu, iv, fv, texels);
-        float bias = light.shadowParams.x;
-        p.z = reversed ? max(stored - bias, 0.0) : min(stored + bias, 1.0);
-    }
-    return p;
+// Which tile and border edge wall / fan instance `i` stands for: edge 0 top (v = 0), 1 bottom,
+// 2 left (u = 0), 3 right.
+void borderInstance(int i, out ivec2 tile, out int edge) {
+    ivec2 count = tileCount();
+    if (i < count.x) { tile = ivec2(i, 0); edge = 0; }
+    else if (i < 2 * count.x) { tile = ivec2(i - count.x, count.y - 1); edge = 1; }
+    else if (i < 2 * count.x + count.y) { tile = ivec2(0, i - 2 * count.x); edge = 2; }
+    else { tile = ivec2(count.x - 1, i - 2 * count.x - count.y); edge = 3; }
 }
 
-vec3 toWorld(vec3 clip) {
-    vec4 w = light.shadowInverseViewProjection * vec4(clip, 1.0);
-    return w.xyz / w.w;
+// Boundary vertex k of a border tile's far fan, walking top-left -> top-right -> bottom-right ->
+// bottom-left: corners, plus the lattice of each edge on the element's border.
+ivec2 fanBoundary(int k, ivec2 first, ivec2 last, int step, bvec4 onBorder, out int total) {
+    // Cells along each edge in walking order: top, right, bottom, left.
+    ivec4 n = ivec4(onBorder.x ? latticeCells(first.x, last.x, step) : 1,
+                    onBorder.w ? latticeCells(first.y, last.y, step) : 1,
+                    onBorder.y ? latticeCells(first.x, last.x, step) : 1,
+                    onBorder.z ? latticeCells(first.y, last.y, step) : 1);
+    total = n.x + n.y + n.z + n.w;
+    k = k % total;
+    if (k < n.x) return ivec2(n.x == 1 ? first.x : latticeLine(first.x, last.x, k, step), first.y);
+    k -= n.x;
+    if (k < n.y) return ivec2(last.x, n.y == 1 ? first.y : latticeLine(first.y, last.y, k, step));
+    k -= n.y;
+    // Walking backwards along the bottom and left edges: their lattice from the far end.
+    if (k < n.z) return ivec2(n.z == 1 ? last.x : latticeLine(first.x, last.x, n.z - k, step), last.y);
+    k -= n.z;
+    return ivec2(first.x, n.w == 1 ? last.y : latticeLine(first.y, last.y, n.w - k, step));
+}
+
+void emit(vec3 clip, float stripSign) {
+    float flip = light.shadowParams.y * (reversedShadowDepth() ? -1.0 : 1.0);
+    outFrontSign = meshPush.eyeFacingIsFront * flip * stripSign;
+    outWorld = elementToWorld(clip).xyz;
+    gl_Position = view.viewProjection * vec4(outWorld, 1.0);
+}
+
+void emitNothing() {
+    outFrontSign = 1.0;
+    outWorld = vec3(0.0);
+    gl_Position = vec4(0.0, 0.0, 0.5, 1.0);
 }
 
 void main() {
-    ivec2 cells = ivec2(light.meshParams.xy + 0.5);
-    int cu = cells.x, cv = cells.y;
-    int strip = gl_InstanceIndex;
-    // Corner pairs along the strip: cv + 1 for the left and right walls, 2 for the far quad,
-    // cu + 1 otherwise.
-    int pairs = strip == cv + 4 ? 2 : strip >= cv + 2 ? cv + 1 : cu + 1;
-    int vertex = min(gl_VertexIndex, 2 * pairs - 1);
-    int j = vertex >> 1, r = vertex & 1;
-    // (column, row, onFarPlane)
-    ivec3 corner;
-    float stripSign = 1.0;
-    if (strip < cv) {
-        corner = ivec3(j, strip + r, 0);
-    } else if (strip < cv + 2) {
-        bool top = strip == cv;
-        corner = ivec3(j, top ? 0 : cv, r);
-        stripSign = top ? -1.0 : 1.0;
-    } else if (strip < cv + 4) {
-        bool left = strip == cv + 2;
-        corner = ivec3(left ? 0 : cu, j, r);
-        stripSign = left ? 1.0 : -1.0;
-    } else {
-        corner = ivec3(j * cu, r * cv, 1);
-        stripSign = -1.0;
+    ivec2 count = tileCount();
+    int total = count.x * count.y;
+    int j = gl_VertexIndex >> 1, r = gl_VertexIndex & 1;
+
+    if (meshPush.draw == kDrawTileRows) {
+        uint level = meshPush.level;
+        int rowsPerTile = kTileCells >> level, step = 1 << level;
+        int slot = gl_InstanceIndex / rowsPerTile, row = gl_InstanceIndex % rowsPerTile;
+        int index = int(tiles.data[total * (1 + int(level)) + slot]);
+        ivec2 tile = ivec2(index % count.x, index / count.x);
+        ivec2 first, last;
+        tileLines(tile, first, last);
+        int rowFirst = first.y + row * step;
+        if (rowFirst >= last.y) { emitNothing(); return; } // beyond a narrow tile's last row
+        ivec2 line = ivec2(latticeLine(first.x, last.x, j, step),
+                           latticeLine(first.y, last.y, row + r, step));
+        emit(gridVertex(stitched(line, tile, level), false), 1.0);
+        return;
     }
 
-    float flip = light.shadowParams.y * (light.shadowParams.z > 0.5 ? -1.0 : 1.0);
-    outFrontSign = meshPush.eyeFacingIsFront * flip * stripSign;
-    outWorld = toWorld(elementClipPosition(corner));
-    gl_Position = view.viewProjection * vec4(outWorld, 1.0);
+    if (meshPush.draw == kDrawFarQuads) {
+        int index = int(tiles.data[total * (1 + kTileLevels) + gl_InstanceIndex]);
+        ivec2 tile = ivec2(index % count.x, index / count.x);
+        ivec2 first, last;
+        tileLines(tile, first, last);
+        emit(gridVertex(ivec2(j == 0 ? first.x : last.x, r == 0 ? first.y : last.y), true), -1.0);
+        return;
+    }
+
+    ivec2 tile;
+    int edge;
+    borderInstance(gl_InstanceIndex, tile, edge);
+    uint level = tileLevel(tile);
+    if (level == kCulled) { emitNothing(); return; }
+    ivec2 first, last;
+    tileLines(tile, first, last);
+    int step = 1 << level;
+
+    if (meshPush.draw == kDrawWalls) {
+        // Top and bottom walls run along u, left and right along v; the walls' surface vertices
+        // are the tile's border-edge vertices (no neighbour across the border to stitch to).
+        bool alongU = edge < 2;
+        int line = alongU ? latticeLine(first.x, last.x, j, step) : latticeLine(first.y, last.y, j, step);
+        int across = edge == 0 ? 0 : edge == 1 ? gridCells().y : edge == 2 ? 0 : gridCells().x;
+        ivec2 corner = alongU ? ivec2(line, across) : ivec2(across, line);
+        float stripSign = edge == 0 || edge == 3 ? -1.0 : 1.0;
+        emit(gridVertex(corner, r == 1), stripSign);
+        return;
+    }
+
+    // kDrawBorderFans. Each border tile once: the left and right instances skip the top and
+    // bottom rows' tiles, the bottom instances a single row.
+    if ((edge >= 2 && (tile.y == 0 || tile.y == count.y - 1)) || (edge == 1 && count.y == 1)) {
+        emitNothing();
+        return;
+    }
+    bvec4 onBorder = bvec4(tile.y == 0, tile.y == count.y - 1, tile.x == 0, tile.x == count.x - 1);
+    int triangle = gl_VertexIndex / 3, corner = gl_VertexIndex % 3;
+    int boundaryCount;
+    ivec2 firstBoundary = fanBoundary(0, first, last, step, onBorder, boundaryCount);
+    if (triangle >= boundaryCount) { emitNothing(); return; }
+    if (corner == 0) {
+        vec3 a = gridVertex(first, true), b = gridVertex(last, true);
+        emit(vec3(0.5 * (a.xy + b.xy), farDepth()), 1.0);
+        return;
+    }
+    ivec2 p = fanBoundary(triangle + corner - 1, first, last, step, onBorder, boundaryCount);
+    emit(gridVertex(p, true), 1.0);
 }

@@ -14,7 +14,7 @@
 namespace tyndall::vk::detail {
 
 static_assert(sizeof(GpuViewConstants) == 336, "constants.glsl mirrors GpuViewConstants");
-static_assert(sizeof(GpuLightConstants) == 224, "constants.glsl mirrors GpuLightConstants");
+static_assert(sizeof(GpuLightConstants) == 240, "constants.glsl mirrors GpuLightConstants");
 static_assert(sizeof(GpuCompositeConstants) == 48, "constants.glsl mirrors GpuCompositeConstants");
 
 // Offsets of the three blocks in the constant buffer: multiples of 256, the largest
@@ -71,7 +71,13 @@ struct Backend {
     VkShaderModule volumeFrag = VK_NULL_HANDLE;
     VkShaderModule compositeFrag = VK_NULL_HANDLE;
     VkPipeline scatteringPipeline = VK_NULL_HANDLE;
-    VkPipeline volumePipeline = VK_NULL_HANDLE;
+    VkPipeline volumePipeline = VK_NULL_HANDLE;     // strips: tile rows, walls, far quads
+    VkPipeline volumeFanPipeline = VK_NULL_HANDLE;  // triangle lists: the border tiles' far fans
+    // The light volume's tile classification (volume/light_volume.h).
+    VkShaderModule classifyComp = VK_NULL_HANDLE;
+    VkPipeline classifyPipeline = VK_NULL_HANDLE;
+    VkBuffer volumeTiles = VK_NULL_HANDLE;
+    VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
     CompositePipeline compositePipelines[kMaxCompositeFormats];
     uint32_t compositePipelineCount = 0;
 
@@ -92,6 +98,16 @@ Status createResources(void* userData, const BackendResourceDesc& desc);
 void destroyResources(void* userData);
 Status recordPass(void* userData, CommandList cmd, const PassDesc& pass);
 Status readTimings(void* userData, FrameTimings* outTimings);
+
+// A device-local buffer bound to its own memory; `what` names it in failure messages.
+Status createDeviceBuffer(Backend& b, VkDeviceSize size, VkBufferUsageFlags usage, const char* what,
+                          VkBuffer* buffer, VkDeviceMemory* memory);
+Status createShaderModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out);
+
+// Pushes the descriptors of the bindings in constants.glsl that are given (null / false: unused).
+void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
+                     const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
+                     bool accumulation, bool volumeTiles);
 
 // Creates (once per format) the composite pipeline for a scene target of this format.
 Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out);

@@ -39,6 +39,7 @@ namespace tyndall::vk::detail {
     X(vkCreatePipelineLayout)                                                                      \
     X(vkDestroyPipelineLayout)                                                                     \
     X(vkCreateGraphicsPipelines)                                                                   \
+    X(vkCreateComputePipelines)                                                                    \
     X(vkDestroyPipeline)                                                                           \
     X(vkCreateQueryPool)                                                                           \
     X(vkDestroyQueryPool)                                                                          \
@@ -59,6 +60,8 @@ namespace tyndall::vk::detail {
     X(vkCmdSetViewport)                                                                            \
     X(vkCmdSetScissor)                                                                             \
     X(vkCmdDraw)                                                                                   \
+    X(vkCmdDrawIndirect)                                                                           \
+    X(vkCmdDispatch)                                                                               \
     X(vkCmdPushConstants)                                                                          \
     X(vkCmdUpdateBuffer)                                                                           \
     X(vkCmdResetQueryPool)                                                                         \

@@ -6,12 +6,14 @@
 
 #include "backend_state.h"
 #include "barriers.h"
+#include "volume/light_volume.h"
 
 namespace tyndall::vk::detail {
 namespace {
 
-constexpr VkPipelineStageFlags2 kShaderStages =
-    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+constexpr VkPipelineStageFlags2 kShaderStages = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                                               VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kAttachmentAccess =
     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
@@ -166,41 +168,6 @@ void setViewport(const Backend& b, VkCommandBuffer cmd, const VkRect2D& rect) {
     b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
 }
 
-// Pushes the descriptors of the bindings in constants.glsl that are given (null: not used).
-void pushDescriptors(const Backend& b, VkCommandBuffer cmd, const PassDesc& pass,
-                     const Texture* sceneDepth, const Texture* shadowMap, bool accumulation) {
-    VkWriteDescriptorSet writes[6];
-    VkDescriptorBufferInfo buffers[3];
-    VkDescriptorImageInfo images[3];
-    uint32_t count = 0, bufferCount = 0, imageCount = 0;
-    const auto addBuffer = [&](uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
-        buffers[bufferCount] = {b.constants, offset, size};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &buffers[bufferCount++];
-        writes[count++] = w;
-    };
-    const auto addImage = [&](uint32_t binding, VkImageView view, VkImageLayout layout) {
-        images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w.pImageInfo = &images[imageCount++];
-        writes[count++] = w;
-    };
-    if (pass.view) addBuffer(0, kViewOffset, sizeof(GpuViewConstants));
-    if (pass.light) addBuffer(1, kLightOffset, sizeof(GpuLightConstants));
-    if (pass.composite) addBuffer(2, kCompositeOffset, sizeof(GpuCompositeConstants));
-    if (sceneDepth) addImage(3, sceneDepth->view, sceneDepth->layout);
-    if (shadowMap) addImage(4, shadowMap->view, shadowMap->layout);
-    if (accumulation) addImage(5, b.accumulationView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    b.vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.pipelineLayout, 0, count,
-                                   writes);
-}
-
 Status beginAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     // A new ring entry: this frame's slots are reset before anything writes them.
     b.frameIndex = (b.frameIndex + 1) % b.info.framesInFlight;
@@ -222,16 +189,6 @@ Status beginAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) 
     b.accumulationState = AccumulationState::Accumulating;
     writeTimestamp(b, cmd, pass.timestampAfter);
     return Status::Ok;
-}
-
-// The draw VolumeMesh::ShadowHeightfield takes (backend.h; shadow_volume_mesh.vert): one triangle
-// strip per instance, cellsV grid rows, four walls and the far-plane quad, each strip as long as
-// the longest (a row or wall of max(cellsU, cellsV) cells).
-uint32_t heightfieldVertexCount(uint32_t cellsU, uint32_t cellsV) {
-    return 2 * (std::max(cellsU, cellsV) + 1);
-}
-uint32_t heightfieldInstanceCount(uint32_t cellsV) {
-    return cellsV + 5;
 }
 
 // The mesh's facing rule relies on this (shadow_volume_mesh.vert): +1 when a triangle whose
@@ -300,21 +257,23 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
         c.require(pass.shadowLayout == ShadowMapLayout::Single ||
                       pass.shadowLayout == ShadowMapLayout::CascadedAtlas,
                   "only Single and CascadedAtlas shadow maps are implemented");
-        c.require(pass.mesh.mesh == VolumeMesh::ShadowHeightfield,
-                  "mesh.mesh must be ShadowHeightfield");
-        c.require(pass.mesh.cellsU >= 2 && pass.mesh.cellsV >= 2, "mesh cells must be >= 2");
-        const uint32_t vertices = heightfieldVertexCount(pass.mesh.cellsU, pass.mesh.cellsV);
-        const uint32_t instances = heightfieldInstanceCount(pass.mesh.cellsV);
-        c.require(pass.mesh.vertexCount == vertices && pass.mesh.instanceCount == instances,
-                  "mesh draws " + std::to_string(pass.mesh.instanceCount) + " strips of " +
-                      std::to_string(pass.mesh.vertexCount) + " vertices, the heightfield of " +
-                      std::to_string(pass.mesh.cellsU) + " x " + std::to_string(pass.mesh.cellsV) +
-                      " cells is " + std::to_string(instances) + " of " + std::to_string(vertices));
+        const MeshPlan& m = pass.mesh;
+        c.require(m.mesh == VolumeMesh::TiledHeightfield, "mesh.mesh must be TiledHeightfield");
+        c.require(m.cellsU >= 2 && m.cellsV >= 2 && m.cellsU <= kMaxVolumeMeshCells &&
+                      m.cellsV <= kMaxVolumeMeshCells,
+                  "mesh cells must be in [2, kMaxVolumeMeshCells]");
+        c.require(m.tilesU == (m.cellsU + kVolumeTileCells - 1) / kVolumeTileCells &&
+                      m.tilesV == (m.cellsV + kVolumeTileCells - 1) / kVolumeTileCells,
+                  "mesh.tilesU, tilesV must be the cells / kVolumeTileCells, rounded up");
+        c.require(m.strideNumerator >= 1 && m.strideDenominator >= 1,
+                  "mesh.strideNumerator and strideDenominator must be >= 1");
         if (pass.light && c.ok) {
-            const float* m = pass.light->meshParams;
+            const float* p = pass.light->meshParams;
             const float* rect = pass.light->shadowRect;
-            c.require(m[0] == float(pass.mesh.cellsU) && m[1] == float(pass.mesh.cellsV),
-                      "light.meshParams must match mesh.cellsU, mesh.cellsV");
+            c.require(p[0] == float(m.cellsU) && p[1] == float(m.cellsV) &&
+                          p[2] == float(m.strideNumerator) && p[3] == float(m.strideDenominator),
+                      "light.meshParams must match mesh.cellsU, cellsV, strideNumerator, "
+                      "strideDenominator");
             c.require(rect[0] >= 0.0f && rect[1] >= 0.0f && rect[2] >= 1.0f && rect[3] >= 1.0f &&
                           shadow && rect[0] + rect[2] <= float(shadow->width) &&
                           rect[1] + rect[3] <= float(shadow->height),
@@ -341,21 +300,21 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                                                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
     if (shadow)
-        images[2] = engineImageBarrier(*shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
-                                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        images[2] = engineImageBarrier(
+            *shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     pipelineBarrier(b.vk, cmd, &constants, 1, images, shadow ? 3 : 2);
+    if (mesh) classifyLightVolume(b, cmd, pass, *shadow);
 
     const VkRect2D all{{0, 0}, {b.framebufferWidth, b.framebufferHeight}};
     beginRendering(b, cmd, b.accumulationView, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
     b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                            mesh ? b.volumePipeline : b.scatteringPipeline);
-    pushDescriptors(b, cmd, pass, depth, shadow, false);
+    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh);
     setViewport(b, cmd, rect);
     if (mesh) {
-        b.vk.vkCmdPushConstants(cmd, b.pipelineLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof facing,
-                                &facing);
-        b.vk.vkCmdDraw(cmd, pass.mesh.vertexCount, pass.mesh.instanceCount, 0, 0);
+        drawLightVolume(b, cmd, pass.mesh, facing);
     } else {
         b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }
@@ -416,7 +375,7 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     const VkRect2D rect = viewportRect(b, *pass.view);
     beginRendering(b, cmd, target->view, target->layout, VK_ATTACHMENT_LOAD_OP_LOAD, rect);
     b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    pushDescriptors(b, cmd, pass, depth, nullptr, true);
+    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, nullptr, true, false);
     setViewport(b, cmd, rect);
     b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     b.vk.vkCmdEndRendering(cmd);
@@ -425,6 +384,50 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
 }
 
 } // namespace
+
+// Pushes the descriptors of the bindings in constants.glsl that are given (null: not used).
+void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
+                     const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
+                     bool accumulation, bool volumeTiles) {
+    VkWriteDescriptorSet writes[7];
+    VkDescriptorBufferInfo buffers[3];
+    VkDescriptorImageInfo images[3];
+    uint32_t count = 0, bufferCount = 0, imageCount = 0;
+    const auto addBuffer = [&](uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
+        buffers[bufferCount] = {b.constants, offset, size};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &buffers[bufferCount++];
+        writes[count++] = w;
+    };
+    const auto addImage = [&](uint32_t binding, VkImageView view, VkImageLayout layout) {
+        images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.pImageInfo = &images[imageCount++];
+        writes[count++] = w;
+    };
+    if (pass.view) addBuffer(0, kViewOffset, sizeof(GpuViewConstants));
+    if (pass.light) addBuffer(1, kLightOffset, sizeof(GpuLightConstants));
+    if (pass.composite) addBuffer(2, kCompositeOffset, sizeof(GpuCompositeConstants));
+    if (sceneDepth) addImage(3, sceneDepth->view, sceneDepth->layout);
+    if (shadowMap) addImage(4, shadowMap->view, shadowMap->layout);
+    if (accumulation) addImage(5, b.accumulationView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    VkDescriptorBufferInfo tiles{b.volumeTiles, 0, VK_WHOLE_SIZE};
+    if (volumeTiles) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = 6;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        w.pBufferInfo = &tiles;
+        writes[count++] = w;
+    }
+    b.vk.vkCmdPushDescriptorSetKHR(cmd, bindPoint, b.pipelineLayout, 0, count, writes);
+}
 
 Status recordPass(void* userData, CommandList cmdList, const PassDesc& pass) {
     Backend& b = *static_cast<Backend*>(userData);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "backend_state.h"
+#include "volume/light_volume.h"
 #include "composite_frag.h"
 #include "fullscreen_vert.h"
 #include "scattering_to_scene_depth_frag.h"
@@ -10,6 +11,35 @@
 #include "shadow_volume_mesh_vert.h"
 
 namespace tyndall::vk::detail {
+namespace {
+Status allocate(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out);
+} // namespace
+
+Status createDeviceBuffer(Backend& b, VkDeviceSize size, VkBufferUsageFlags usage, const char* what,
+                          VkBuffer* buffer, VkDeviceMemory* memory) {
+    const Functions& vk = b.vk;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkResult r = vk.vkCreateBuffer(b.info.device, &info, b.info.allocator, buffer);
+    if (r != VK_SUCCESS) return b.fail((std::string("vkCreateBuffer (") + what + ")").c_str(), r);
+    VkMemoryRequirements req;
+    vk.vkGetBufferMemoryRequirements(b.info.device, *buffer, &req);
+    if (Status s = allocate(b, req, memory); s != Status::Ok) return s;
+    r = vk.vkBindBufferMemory(b.info.device, *buffer, *memory, 0);
+    return r == VK_SUCCESS ? Status::Ok
+                           : b.fail((std::string("vkBindBufferMemory (") + what + ")").c_str(), r);
+}
+
+Status createShaderModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out) {
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = bytes;
+    info.pCode = code;
+    const VkResult r = b.vk.vkCreateShaderModule(b.info.device, &info, b.info.allocator, out);
+    return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateShaderModule", r);
+}
+
 namespace {
 
 bool findMemoryType(const Backend& b, uint32_t typeBits, VkMemoryPropertyFlags flags,
@@ -66,18 +96,9 @@ Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
 }
 
 Status createConstantBuffer(Backend& b) {
-    const Functions& vk = b.vk;
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = kConstantBufferSize;
-    info.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VkResult r = vk.vkCreateBuffer(b.info.device, &info, b.info.allocator, &b.constants);
-    if (r != VK_SUCCESS) return b.fail("vkCreateBuffer (constants)", r);
-    VkMemoryRequirements req;
-    vk.vkGetBufferMemoryRequirements(b.info.device, b.constants, &req);
-    if (Status s = allocate(b, req, &b.constantsMemory); s != Status::Ok) return s;
-    r = vk.vkBindBufferMemory(b.info.device, b.constants, b.constantsMemory, 0);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkBindBufferMemory (constants)", r);
+    return createDeviceBuffer(b, kConstantBufferSize,
+                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              "constants", &b.constants, &b.constantsMemory);
 }
 
 Status createLayouts(Backend& b) {
@@ -94,27 +115,29 @@ Status createLayouts(Backend& b) {
     VkResult r = vk.vkCreateSampler(b.info.device, &sampler, b.info.allocator, &b.pointSampler);
     if (r != VK_SUCCESS) return b.fail("vkCreateSampler", r);
 
-    // Bindings as in constants.glsl: 0-2 constant blocks, 3-5 textures.
-    VkDescriptorSetLayoutBinding bindings[6];
-    for (uint32_t i = 0; i < 6; ++i) {
+    // Bindings as in constants.glsl: 0-2 constant blocks, 3-5 textures, 6 the light volume's tiles.
+    VkDescriptorSetLayoutBinding bindings[7];
+    for (uint32_t i = 0; i < 7; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
-        bindings[i].descriptorType =
-            i < 3 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                     : i < 6 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                             : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         bindings[i].descriptorCount = 1;
-        bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-        bindings[i].pImmutableSamplers = i < 3 ? nullptr : &b.pointSampler;
+        bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
+                                 VK_SHADER_STAGE_COMPUTE_BIT;
+        bindings[i].pImmutableSamplers = i >= 3 && i < 6 ? &b.pointSampler : nullptr;
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 6;
+    set.bindingCount = 7;
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(b.info.device, &set, b.info.allocator, &b.setLayout);
     if (r != VK_SUCCESS) return b.fail("vkCreateDescriptorSetLayout", r);
 
-    // One float for the light-volume mesh's vertex stage: eyeFacingIsFront (passes.cpp,
-    // shadow_volume_mesh.vert), pushed before every ShadowVolumeMesh draw.
-    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(float)};
+    // The light-volume mesh's vertex stage: eyeFacingIsFront, the draw and the level
+    // (volume/light_volume.cpp, shadow_volume_mesh.vert), pushed before every draw of the mesh.
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 3 * sizeof(uint32_t)};
     VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout.setLayoutCount = 1;
     layout.pSetLayouts = &b.setLayout;
@@ -122,14 +145,6 @@ Status createLayouts(Backend& b) {
     layout.pPushConstantRanges = &push;
     r = vk.vkCreatePipelineLayout(b.info.device, &layout, b.info.allocator, &b.pipelineLayout);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreatePipelineLayout", r);
-}
-
-Status createModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out) {
-    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = bytes;
-    info.pCode = code;
-    const VkResult r = b.vk.vkCreateShaderModule(b.info.device, &info, b.info.allocator, out);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateShaderModule", r);
 }
 
 Status createModules(Backend& b) {
@@ -145,7 +160,7 @@ Status createModules(Backend& b) {
         {composite_frag, sizeof composite_frag, &b.compositeFrag},
     };
     for (const auto& m : modules)
-        if (Status s = createModule(b, m.code, m.bytes, m.module); s != Status::Ok) return s;
+        if (Status s = createShaderModule(b, m.code, m.bytes, m.module); s != Status::Ok) return s;
     return Status::Ok;
 }
 
@@ -343,6 +358,13 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
             &b.volumePipeline);
         s != Status::Ok)
         return s;
+    if (Status s = createPipeline(b,
+                                  {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive,
+                                   true, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                  &b.volumeFanPipeline);
+        s != Status::Ok)
+        return s;
+    if (Status s = createLightVolume(b); s != Status::Ok) return s;
     if (b.timestampsSupported)
         if (Status s = createQueryPool(b, b.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;
@@ -409,6 +431,8 @@ void destroyResources(void* userData) {
     // Vulkan's destroy calls ignore null handles.
     for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
         vk.vkDestroyPipeline(device, b.compositePipelines[i].pipeline, a);
+    destroyLightVolume(b);
+    vk.vkDestroyPipeline(device, b.volumeFanPipeline, a);
     vk.vkDestroyPipeline(device, b.volumePipeline, a);
     vk.vkDestroyPipeline(device, b.scatteringPipeline, a);
     for (VkShaderModule m :

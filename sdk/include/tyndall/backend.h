@@ -23,7 +23,7 @@ using CommandList = void*;
 // An engine texture, as the backend defines it (a tyndall::vk::Texture* for Vulkan).
 using TextureHandle = const void*;
 
-constexpr uint32_t kBackendInterfaceVersion = 2; // 2: MeshPlan draws instanced strips
+constexpr uint32_t kBackendInterfaceVersion = 3; // 3: the light volume is a tiled, GPU-classified grid
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
@@ -58,8 +58,13 @@ struct GpuLightConstants {
     float shadowParams[4];
     // Texel rectangle of the element: x = offsetX, y = offsetY, z = width, w = height
     float shadowRect[4];
-    // Grid of the volume mesh: x = cells along u, y = cells along v, zw = 0
+    // Grid of the volume mesh (MeshPlan): x = cells along u, y = cells along v, z / w = texels per
+    // interior cell as the fraction strideNumerator / strideDenominator
     float meshParams[4];
+    // Tile classification (VolumeMesh::TiledHeightfield): x = target screen length of a cell,
+    // pixels of the scene target (0: no view-dependent coarsening), y = flatTolerance (shadow
+    // depth units), zw = 0
+    float meshLod[4];
 };
 
 // Filter and composite.
@@ -97,27 +102,53 @@ enum class PassKind : uint32_t {
 enum class TimingStage : uint32_t { Begin, RenderVolume, FilterComposite };
 
 // The light-volume mesh a ShadowVolumeMesh pass draws. The backend generates it (from the vertex
-// index) or builds it, but its shape is fixed here so every backend draws the same surface.
+// index) and classifies its tiles on the GPU (it alone sees the shadow map), but its shape and the
+// classification rules are fixed here so every backend draws the same surface.
 enum class VolumeMesh : uint32_t {
     None,
-    // A (cellsU + 1) × (cellsV + 1) vertex grid over the shadow element in its clip space. Columns
-    // 0 and cellsU lie on the element's border (u = 0, 1); the cellsU - 1 interior columns are
-    // evenly spaced from the first to the last texel centre (likewise for v). Each vertex sits at
-    // the canonical (bilinear, edge-clamped) stored depth at its position; with cellsU = texels + 1
-    // the interior vertices are exactly the texel centres. Two triangles per cell, split along
-    // the diagonal from (i + 1, k) to (i, k + 1); plus the four side walls down to the far plane
-    // and the far plane itself: a closed surface around the shadowed part of the element's
-    // volume, un-projected with shadowInverseViewProjection. Drawn as cellsV + 5 triangle strips
-    // (the grid rows, the walls, the far plane) of 2 (max(cellsU, cellsV) + 1) vertices, the
-    // shorter strips padded with zero-area triangles.
-    ShadowHeightfield,
+    // The grid. A (cellsU + 1) × (cellsV + 1) vertex grid over the shadow element in its clip
+    // space. Lines 0 and cellsU lie on the element's border (u = 0, 1); interior line j
+    // (1 <= j < cellsU) lies at texel-centre coordinate s = min((j - 1) · stride, texels - 1),
+    // stride = strideNumerator / strideDenominator texels (1/2, 1, 2, 4 ...), so with a whole stride
+    // every interior line is a texel centre (likewise for v). Each vertex sits at the canonical
+    // (bilinear, edge-clamped) stored depth at its position plus the depth bias, clamped to the
+    // far plane.
+    //
+    // Tiles. The grid is cut into tiles of kVolumeTileCells × kVolumeTileCells cells (the last
+    // row and column of tiles may be narrower), tilesU × tilesV of them. A per-light compute pass
+    // gives each tile a level l in [0, kVolumeTileLevels): the tile is drawn with cells of
+    // 2^l × 2^l grid cells (its last cell shorter where the tile is), 2 triangles per cell split
+    // along the diagonal from (i + 1, k) to (i, k + 1); or culls it:
+    //  - culled when the shadowed column under the tile is empty (every vertex on the far plane)
+    //    or lies wholly outside one side plane or beyond the far plane of the view (the volume
+    //    between the eye and the near plane is kept: depth clamping draws it);
+    //  - the coarsest level when the texels the tile interpolates lie on one plane within
+    //    flatTolerance (then one quad is exact); a tile on the element's border only when they
+    //    are constant (its border band is edge-clamped, not planar);
+    //  - otherwise the coarsest level whose cells still measure at most targetRayResolution
+    //    pixels on screen (the bounding box of the tile's surface projected; level 0 when part of
+    //    it is behind the eye or targetRayResolution is 0).
+    // Where a tile meets a coarser (not culled) neighbour, its vertices on the shared edge snap
+    // to the neighbour's vertices along it (rounding toward the tile's first line), so the
+    // surface has no T-junctions and no cracks. The far plane is one quad per drawn tile (a fan
+    // over the border vertices for tiles on the element's border) and the four side walls run
+    // from the heightfield's border edges down to the far plane: every drawn tile closes the
+    // shadowed column under it, and the surface is closed around the shadowed part of the visible
+    // volume. Un-projected with shadowInverseViewProjection.
+    TiledHeightfield,
 };
+
+constexpr uint32_t kVolumeTileCells = 16; // grid cells per tile side at level 0
+constexpr uint32_t kVolumeTileLevels = 5; // levels 0..4: cells of 1, 2, 4, 8, 16 grid cells
+constexpr uint32_t kMaxVolumeMeshCells = 8192; // grid cells per side at most (VolumeDesc cap)
 
 struct MeshPlan {
     VolumeMesh mesh = VolumeMesh::None;
-    uint32_t cellsU = 0, cellsV = 0; // grid cells along u and v, each in [3, max(3, texels + 1)]
-    uint32_t vertexCount = 0;        // non-indexed vertices per instance (one triangle strip each)
-    uint32_t instanceCount = 0;      // instances (strips) to draw
+    uint32_t cellsU = 0, cellsV = 0; // grid cells along u and v, [3, kMaxVolumeMeshCells]
+    // Texels between neighbouring interior grid lines: strideNumerator / strideDenominator
+    // (1/2, 1, or a power of two).
+    uint32_t strideNumerator = 1, strideDenominator = 1;
+    uint32_t tilesU = 0, tilesV = 0; // ceil(cells / kVolumeTileCells)
 };
 
 constexpr uint32_t kNoTimestamp = ~0u;

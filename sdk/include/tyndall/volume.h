@@ -5,24 +5,34 @@
 
 namespace tyndall {
 
-// How finely the light-volume mesh samples the shadow map. The mesh draws each bilinear patch of
-// the canonical visibility surface as triangles; its error shrinks with the square of the cell
-// size, its cost grows with the cell count.
+// How finely the light-volume mesh samples the shadow map where the view needs its detail. The
+// mesh draws each bilinear patch of the canonical visibility surface as triangles; its error
+// shrinks with the square of the cell size, its cost grows with the cells drawn.
 enum class TessellationQuality : uint32_t {
-    Low,    // one cell per 2 × 2 texels: occluders thinner than 2 texels can vanish
-    Medium, // one cell per texel: vertices on the texel centres, each patch drawn as 2 triangles
-    High,   // 2 × 2 cells per texel: about a quarter of Medium's error, 4 × its vertices
+    Low,    // a grid line on every other texel centre: occluders thinner than 2 texels can vanish
+    Medium, // a grid line on every texel centre, each patch drawn as 2 triangles
+    High,   // lines on the texel centres and midway between them: about a quarter of Medium's
+            // error, 4 × its cells
 };
 
+// The light volume's cost follows the pixels it covers, not the shadow map's texels: the grid is
+// cut into tiles and each tile is drawn only as finely as the view resolves it (backend.h,
+// VolumeMesh::TiledHeightfield).
 struct VolumeDesc {
-    // Target screen length of a light-volume mesh edge, pixels, [1, 64], for the view-adaptive
-    // tessellation. Validated, not used yet: the mesh is a uniform grid set by
-    // tessellationQuality and maxMeshResolution.
+    // Target screen length of a light-volume cell, pixels of the scene target, [0, 64]: tiles whose
+    // cells would look smaller are drawn with coarser cells (never coarser than one quad per tile).
+    // 0 keeps every tile that is not flat at the density of tessellationQuality.
     float targetRayResolution = 12.0f;
-    // Upper bound on the light-volume grid's cells per side, [1, 4096] (at least 3 are drawn).
-    uint32_t maxMeshResolution = 2048;
+    // Upper bound on the grid's cells per side, [1, 8192] (at least 3 are drawn). When the
+    // tessellationQuality's grid would exceed it, the texel stride between grid lines doubles until
+    // it fits, so the lines stay on texel centres.
+    uint32_t maxMeshResolution = 8192;
     // Added to the stored shadow depth before comparing, shadow-map depth units, [0, 1).
     float depthBias = 0.0f;
+    // A tile whose texels lie on one plane within this many shadow-depth units is drawn as one
+    // quad, [0, 0.01]. The error it admits is a sliver of that thickness over the tile; 0 merges
+    // only exactly planar tiles.
+    float flatTolerance = 1e-6f;
     TessellationQuality tessellationQuality = TessellationQuality::Medium;
 };
 

@@ -1,0 +1,82 @@
+// The tiled light-volume grid (VolumeMesh::TiledHeightfield in sdk/include/tyndall/backend.h):
+// grid lines, stored depths, tiles, levels and the edge stitching, shared by the classification
+// pass (light_volume_classify.comp) and the mesh's vertex stage (shadow_volume_mesh.vert), so
+// both see the same grid. Needs `light` (TYNDALL_DECLARE_LIGHT), `shadowMap`
+// (TYNDALL_DECLARE_SHADOW_MAP) and `tiles` (TYNDALL_DECLARE_VOLUME_TILES) declared before.
+
+const int kTileCells = 16;            // kVolumeTileCells
+const int kTileLevels = 5;            // kVolumeTileLevels
+const uint kCulled = 0xffffffffu;     // tileLevel of a tile that is not drawn
+const int kFarQuadDraw = kTileLevels; // draws[kFarQuadDraw]: the far quads of inner tiles
+
+ivec2 gridCells() { return ivec2(light.meshParams.xy + 0.5); }
+ivec2 elementTexels() { return ivec2(light.shadowRect.zw + 0.5); }
+ivec2 tileCount() { return (gridCells() + kTileCells - 1) / kTileCells; }
+int tileTotal() { ivec2 t = tileCount(); return t.x * t.y; }
+bool reversedShadowDepth() { return light.shadowParams.z > 0.5; }
+float farDepth() { return reversedShadowDepth() ? 0.0 : 1.0; }
+
+// Grid line j in [0, cells] along an axis of `texels` texels: its clip coordinate and its position
+// in texel-centre space, s = i0 + f (texel i0's centre at s = i0). Lines 0 and `cells` lie on the
+// border (clamped to the outermost centres); interior line j at s = min((j - 1) stride,
+// texels - 1), stride = meshParams.z / meshParams.w. Integer arithmetic keeps s exact.
+void gridLine(int j, int cells, int texels, out float clip, out int i0, out float f) {
+    int numerator = int(light.meshParams.z + 0.5), denominator = int(light.meshParams.w + 0.5);
+    if (j <= 0 || j >= cells) {
+        clip = j <= 0 ? -1.0 : 1.0;
+        i0 = j <= 0 ? 0 : texels - 1;
+        f = 0.0;
+        return;
+    }
+    int n = min((j - 1) * numerator, (texels - 1) * denominator);
+    i0 = n / denominator;
+    f = float(n - i0 * denominator) / float(denominator);
+    clip = (float(i0) + f + 0.5) / float(texels) * 2.0 - 1.0;
+}
+
+// The texel's stored depth plus the bias, clamped to the element's depth range: what the mesh's
+// vertices interpolate.
+float biasedTexel(ivec2 texel) {
+    float stored = texelFetch(shadowMap, ivec2(light.shadowRect.xy + 0.5) + texel, 0).r;
+    float bias = light.shadowParams.x;
+    return reversedShadowDepth() ? max(stored - bias, 0.0) : min(stored + bias, 1.0);
+}
+
+float biasedDepth(int iu, float fu, int iv, float fv) {
+    ivec2 texels = elementTexels();
+    ivec2 p0 = ivec2(iu, iv);
+    ivec2 p1 = min(p0 + 1, texels - 1);
+    float d00 = biasedTexel(p0);
+    if (fu == 0.0 && fv == 0.0) return d00;
+    float d10 = biasedTexel(ivec2(p1.x, p0.y));
+    float d01 = biasedTexel(ivec2(p0.x, p1.y));
+    float d11 = biasedTexel(p1);
+    return mix(mix(d00, d10, fu), mix(d01, d11, fu), fv);
+}
+
+// Grid vertex (column, row) in element clip space: on the surface, or on the far plane.
+vec3 gridVertex(ivec2 line, bool onFarPlane) {
+    ivec2 cells = gridCells(), texels = elementTexels();
+    vec3 p;
+    int iu, iv;
+    float fu, fv;
+    gridLine(line.x, cells.x, texels.x, p.x, iu, fu);
+    gridLine(line.y, cells.y, texels.y, p.y, iv, fv);
+    p.z = onFarPlane ? farDepth() : biasedDepth(iu, fu, iv, fv);
+    return p;
+}
+
+// The grid lines a tile spans: first (inclusive) and last (inclusive) column and row.
+void tileLines(ivec2 tile, out ivec2 first, out ivec2 last) {
+    first = tile * kTileCells;
+    last = min(first + kTileCells, gridCells());
+}
+
+// Line i of a tile drawn at `step` grid cells per cell, clamped onto its last line.
+int latticeLine(int first, int last, int i, int step) { return min(first + i * step, last); }
+int latticeCells(int first, int last, int step) { return (last - first + step - 1) / step; }
+
+vec4 elementToWorld(vec3 clip) {
+    vec4 w = light.shadowInverseViewProjection * vec4(clip, 1.0);
+    return vec4(w.xyz / w.w, 1.0);
+}

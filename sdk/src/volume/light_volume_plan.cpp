@@ -1,0 +1,55 @@
+#include "light_volume_plan.h"
+
+#include <algorithm>
+
+namespace tyndall::detail {
+
+GridAxis planGridAxis(uint32_t texels, uint32_t strideNumerator, uint32_t strideDenominator) {
+    // Interior lines run from the first texel centre to the last (texels - 1 intervals), the last
+    // one clamped onto the last centre; the border bands add one cell each side. Three cells is
+    // the least that still reproduces a flat, tilted surface.
+    const uint32_t intervals = std::max<uint32_t>(texels, 2) - 1;
+    GridAxis axis;
+    axis.strideNumerator = strideNumerator;
+    axis.strideDenominator = strideDenominator;
+    const uint32_t interior =
+        (intervals * strideDenominator + strideNumerator - 1) / strideNumerator;
+    axis.cells = std::max<uint32_t>(interior + 2, 3);
+    return axis;
+}
+
+MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volume) {
+    uint32_t numerator = 1, denominator = 1;
+    if (volume.tessellationQuality == TessellationQuality::High) denominator = 2;
+    if (volume.tessellationQuality == TessellationQuality::Low) numerator = 2;
+    const uint32_t cap =
+        std::max<uint32_t>(std::min(volume.maxMeshResolution, kMaxVolumeMeshCells), 3);
+    GridAxis u = planGridAxis(element.width, numerator, denominator);
+    GridAxis v = planGridAxis(element.height, numerator, denominator);
+    // Doubling the stride keeps every interior line on a texel centre (or midpoint, from 1/2).
+    while ((u.cells > cap || v.cells > cap) && (u.cells > 3 || v.cells > 3)) {
+        if (denominator > 1) denominator /= 2;
+        else numerator *= 2;
+        u = planGridAxis(element.width, numerator, denominator);
+        v = planGridAxis(element.height, numerator, denominator);
+    }
+    MeshPlan plan;
+    plan.mesh = VolumeMesh::TiledHeightfield;
+    plan.cellsU = u.cells;
+    plan.cellsV = v.cells;
+    plan.strideNumerator = numerator;
+    plan.strideDenominator = denominator;
+    plan.tilesU = (plan.cellsU + kVolumeTileCells - 1) / kVolumeTileCells;
+    plan.tilesV = (plan.cellsV + kVolumeTileCells - 1) / kVolumeTileCells;
+    return plan;
+}
+
+void gridLinePosition(const MeshPlan& plan, uint32_t line, uint32_t texels, uint32_t* numerator,
+                      uint32_t* denominator) {
+    const uint64_t n = uint64_t(line - 1) * plan.strideNumerator;
+    const uint64_t last = uint64_t(texels - 1) * plan.strideDenominator;
+    *numerator = uint32_t(std::min(n, last));
+    *denominator = plan.strideDenominator;
+}
+
+} // namespace tyndall::detail
