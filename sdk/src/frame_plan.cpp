@@ -107,7 +107,8 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         const MeshPlan plan = planLightVolume(e, volume);
         set(c.meshParams, float(plan.cellsU), float(plan.cellsV), float(plan.strideNumerator),
             float(plan.strideDenominator));
-        set(c.meshLod, volume.targetRayResolution, volume.flatTolerance, 0.0f, 0.0f);
+        set(c.meshLod, volume.targetRayResolution, volume.flatTolerance,
+            volume.prefilterShadowMap ? 1.0f : 0.0f, 0.0f);
     }
     return c;
 }

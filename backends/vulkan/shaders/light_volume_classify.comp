@@ -52,6 +52,13 @@ void main() {
     gridLine(first.y, cells.y, texels.y, clipMin.y, v0, f);
     gridLine(last.y, cells.y, texels.y, clipMax.y, v1, f);
     v1 = min(v1 + (f > 0.0 ? 1 : 0), texels.y - 1);
+    // A pre-filtered grid's vertices also read the stride - 1 texels beyond (prefilteredDepth).
+    int stride = int(light.meshParams.z + 0.5) / int(light.meshParams.w + 0.5);
+    int reach = light.meshLod.z > 0.5 && stride >= 2 ? stride - 1 : 0;
+    u0 = max(u0 - reach, 0);
+    v0 = max(v0 - reach, 0);
+    u1 = min(u1 + reach, texels.x - 1);
+    v1 = min(v1 + reach, texels.y - 1);
 
     // Range and flatness: the plane through three corner texels, every texel within tolerance.
     float d00 = biasedTexel(ivec2(u0, v0));

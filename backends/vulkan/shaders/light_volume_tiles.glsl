@@ -54,6 +54,19 @@ float biasedDepth(int iu, float fu, int iv, float fv) {
     return mix(mix(d00, d10, fu), mix(d01, d11, fu), fv);
 }
 
+// The tent-filtered depth around texel centre (iu, iv) for a whole stride N >= 2: weights
+// (N - |k|) / N per axis over |k| < N, edge-clamped (backend.h, meshLod.z).
+float prefilteredDepth(int iu, int iv, int stride) {
+    ivec2 texels = elementTexels();
+    float sum = 0.0;
+    for (int kv = 1 - stride; kv < stride; ++kv)
+        for (int ku = 1 - stride; ku < stride; ++ku) {
+            ivec2 t = clamp(ivec2(iu + ku, iv + kv), ivec2(0), texels - 1);
+            sum += float((stride - abs(ku)) * (stride - abs(kv))) * biasedTexel(t);
+        }
+    return sum / float(stride * stride * stride * stride);
+}
+
 // Grid vertex (column, row) in element clip space: on the surface, or on the far plane.
 vec3 gridVertex(ivec2 line, bool onFarPlane) {
     ivec2 cells = gridCells(), texels = elementTexels();
@@ -62,7 +75,11 @@ vec3 gridVertex(ivec2 line, bool onFarPlane) {
     float fu, fv;
     gridLine(line.x, cells.x, texels.x, p.x, iu, fu);
     gridLine(line.y, cells.y, texels.y, p.y, iv, fv);
-    p.z = onFarPlane ? farDepth() : biasedDepth(iu, fu, iv, fv);
+    int stride = int(light.meshParams.z + 0.5) / int(light.meshParams.w + 0.5);
+    bool prefilter = light.meshLod.z > 0.5 && stride >= 2;
+    p.z = onFarPlane   ? farDepth()
+          : prefilter ? prefilteredDepth(iu, iv, stride)
+                      : biasedDepth(iu, fu, iv, fv);
     return p;
 }
 

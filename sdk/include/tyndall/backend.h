@@ -63,7 +63,8 @@ struct GpuLightConstants {
     float meshParams[4];
     // Tile classification (VolumeMesh::TiledHeightfield): x = target screen length of a cell,
     // pixels of the scene target (0: no view-dependent coarsening), y = flatTolerance (shadow
-    // depth units), zw = 0
+    // depth units), z = 1 when a grid stride of 2 texels or more takes tent-filtered depths
+    // (VolumeDesc::prefilterShadowMap), w = 0
     float meshLod[4];
 };
 
@@ -112,7 +113,9 @@ enum class VolumeMesh : uint32_t {
     // stride = strideNumerator / strideDenominator texels (1/2, 1, 2, 4 ...), so with a whole stride
     // every interior line is a texel centre (likewise for v). Each vertex sits at the canonical
     // (bilinear, edge-clamped) stored depth at its position plus the depth bias, clamped to the
-    // far plane.
+    // far plane; with a whole stride N >= 2 and meshLod.z = 1, at the tent-filtered depth instead:
+    // the separable weights (N - |k|) / N² over the texels i0 + k, |k| < N, edge-clamped, around
+    // its centre i0 (a partition of unity over the lines, so the mean depth is kept).
     //
     // Tiles. The grid is cut into tiles of kVolumeTileCells × kVolumeTileCells cells (the last
     // row and column of tiles may be narrower), tilesU × tilesV of them. A per-light compute pass

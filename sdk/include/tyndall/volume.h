@@ -34,6 +34,16 @@ struct VolumeDesc {
     // only exactly planar tiles.
     float flatTolerance = 1e-6f;
     TessellationQuality tessellationQuality = TessellationQuality::Medium;
+    // Where the grid's stride is 2 texels or more (TessellationQuality::Low, or a cap), place each
+    // vertex at the tent-filtered stored depth over its stride (the talk's shadow-map pre-filter)
+    // instead of point-sampling every stride-th texel: occluders smaller than a cell (texel-sized
+    // leaves at a low sun) then shade the medium by their coverage, the mean shadowed length along
+    // the light being kept, instead of aliasing in and out with the view and the sun. No effect
+    // at a stride of one texel or less. Off by default and in the presets: measured at Low on
+    // 320 × 180 it lowers sunset_woods' p99 error from 2745 % to 100 % and its relMSE from 16.9 to
+    // 6.4, but the mean depth it puts across a building's edge shades a ramp behind it, and the
+    // default town scene's SMAPE rises from 6.4 % to 25 % (docs/accuracy.md).
+    bool prefilterShadowMap = false;
 };
 
 } // namespace tyndall
