@@ -9,6 +9,7 @@ add_library(tyndall_core STATIC
   src/status.cpp
   src/validation.cpp
   src/frame_plan.cpp
+  src/pipeline/low_resolution.cpp
 )
 add_library(tyndall::core ALIAS tyndall_core)
 target_include_directories(tyndall_core PUBLIC include PRIVATE src)

@@ -11,9 +11,11 @@ endif()
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
-                    ${shader_dir}/scene_distance.glsl)
+                    ${shader_dir}/scene_distance.glsl ${shader_dir}/low_resolution.glsl)
 set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
-                   shadow_volume_mesh.frag composite.frag)
+                   shadow_volume_mesh.frag composite.frag
+                   # the low-resolution pipeline (src/pipeline/)
+                   scene_distance_copy.frag distance_downsample.frag temporal_filter.frag)
 set(shader_headers)
 foreach(source ${shader_sources})
   string(REPLACE "." "_" name ${source}) # fullscreen.vert -> fullscreen_vert
@@ -35,6 +37,11 @@ add_library(tyndall_vulkan STATIC
   src/passes.cpp
   src/resources.cpp
   src/timings.cpp
+  src/pipeline/targets.cpp
+  src/pipeline/depth_copy.cpp
+  src/pipeline/resolve.cpp
+  src/pipeline/temporal.cpp
+  src/pipeline/composite.cpp
   ${shader_headers}
 )
 add_library(tyndall::vulkan ALIAS tyndall_vulkan)

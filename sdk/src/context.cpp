@@ -5,6 +5,7 @@
 #include <new>
 
 #include "frame_plan.h"
+#include "pipeline/low_resolution.h"
 #include "validation.h"
 
 namespace tyndall {
@@ -21,16 +22,12 @@ struct Context {
     Float3 eye; // the viewer's, for rebasing each light into the camera-relative frame
     bool mediumScatters = false; // some phase term has a non-zero density this frame
     TextureHandle sceneDepth = nullptr;
+    detail::TemporalState temporal;
 };
 
 namespace {
 
 using detail::Validator;
-
-uint32_t downsampled(uint32_t size, DownsampleMode mode) {
-    const uint32_t divisor = mode == DownsampleMode::Quarter ? 4 : mode == DownsampleMode::Half ? 2 : 1;
-    return (size + divisor - 1) / divisor;
-}
 
 void* allocateHost(const AllocationCallbacks& a, size_t size, size_t alignment) {
     if (a.allocate) return a.allocate(size, alignment, a.userData);
@@ -102,8 +99,8 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     Context* context = new (memory) Context;
     context->desc = desc;
     context->diagnostics = diagnostics;
-    context->accumulationWidth = downsampled(desc.framebufferWidth, desc.downsample);
-    context->accumulationHeight = downsampled(desc.framebufferHeight, desc.downsample);
+    context->accumulationWidth = detail::accumulationSize(desc.framebufferWidth, desc.downsample);
+    context->accumulationHeight = detail::accumulationSize(desc.framebufferHeight, desc.downsample);
 
     BackendResourceDesc resources;
     resources.framebufferWidth = desc.framebufferWidth;
@@ -146,7 +143,14 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
         !checkHandle(context, sceneDepth, "beginAccumulation.sceneDepth") || !v.ok())
         return Status::InvalidArgument;
 
-    context->view = detail::makeViewConstants(viewer, medium);
+    // The low-resolution pipeline: the engine's jitter out, the temporal filter's own in.
+    ViewerDesc unjittered = viewer;
+    unjittered.viewProjection = detail::removeEngineJitter(viewer.viewProjection, viewer);
+    context->view = detail::makeViewConstants(unjittered, medium);
+    float jitterX = 0.0f, jitterY = 0.0f;
+    detail::beginTemporalFrame(&context->temporal, context->desc.temporalFilter, viewer, &jitterX,
+                               &jitterY);
+    detail::setAccumulationView(&context->view, context->desc.downsample, jitterX, jitterY, viewer);
     context->eye = viewer.eyePosition;
     context->mediumScatters = false;
     for (uint32_t i = 0; i < medium.phaseTermCount; ++i) {
@@ -227,8 +231,9 @@ Status endAccumulation(Context* context, CommandList cmd) {
     if (!checkHandle(context, cmd, "endAccumulation.cmd")) return Status::InvalidArgument;
     PassDesc pass;
     pass.kind = PassKind::EndAccumulation;
-    pass.stage = TimingStage::RenderVolume;
-    pass.timestampAfter = 2;
+    // Its MSAA resolve belongs to filter & composite (the talk's stages).
+    pass.stage = TimingStage::FilterComposite;
+    pass.timestampBefore = 2;
     pass.view = &context->view;
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     context->state = FrameState::Accumulated;
@@ -246,9 +251,19 @@ Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarge
         !checkHandle(context, sceneDepth, "applyLighting.sceneDepth") || !v.ok())
         return Status::InvalidArgument;
 
-    const GpuCompositeConstants constants = detail::makeCompositeConstants(
+    GpuCompositeConstants constants = detail::makeCompositeConstants(
         postprocess, context->accumulationWidth, context->accumulationHeight);
+    detail::setPipelineComposite(&constants, postprocess, context->desc.downsample,
+                                 context->temporal);
     PassDesc pass;
+    if (context->desc.temporalFilter) {
+        pass.kind = PassKind::TemporalFilter;
+        pass.stage = TimingStage::FilterComposite;
+        pass.view = &context->view;
+        pass.composite = &constants;
+        if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+        pass = PassDesc{};
+    }
     pass.kind = PassKind::Composite;
     pass.stage = TimingStage::FilterComposite;
     pass.timestampAfter = 3;
@@ -257,6 +272,7 @@ Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarge
     pass.sceneDepth = sceneDepth;
     pass.sceneTarget = sceneTarget;
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    if (context->desc.temporalFilter) detail::endTemporalFrame(&context->temporal);
     context->state = FrameState::Idle;
     return Status::Ok;
 }

@@ -124,6 +124,9 @@ void validate(Validator& v, const ViewerDesc& d) {
     v.finite("ViewerDesc.eyePosition", d.eyePosition);
     if (d.viewport.width == 0) v.fail("ViewerDesc.viewport.width", "= 0, must be > 0");
     if (d.viewport.height == 0) v.fail("ViewerDesc.viewport.height", "= 0, must be > 0");
+    v.range("ViewerDesc.jitterX", d.jitterX, -1.0f, 1.0f, false, false);
+    v.range("ViewerDesc.jitterY", d.jitterY, -1.0f, 1.0f, false, false);
+    v.invertible("ViewerDesc.previousViewProjection", d.previousViewProjection);
     v.positive("ViewerDesc.zNear", d.zNear);
     v.positive("ViewerDesc.zFar", d.zFar);
     if (std::isfinite(d.zNear) && std::isfinite(d.zFar) && d.zFar <= d.zNear)

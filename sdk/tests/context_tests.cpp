@@ -80,7 +80,8 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
     for (size_t i = 0; i < std::size(expected); ++i) CHECK(backend.passes[i].pass.kind == expected[i]);
     CHECK(backend.passes[0].pass.timestampBefore == 0);
     CHECK(backend.passes[0].pass.timestampAfter == 1);
-    CHECK(backend.passes[4].pass.timestampAfter == 2);
+    CHECK(backend.passes[4].pass.timestampBefore == 2); // the MSAA resolve counts as filter
+    CHECK(backend.passes[4].pass.stage == TimingStage::FilterComposite);
     CHECK(backend.passes[5].pass.timestampAfter == 3);
     CHECK(backend.passes[5].pass.stage == TimingStage::FilterComposite);
     CHECK(backend.passes[2].pass.shadowMap == &shadowTexture);

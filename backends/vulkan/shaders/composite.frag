@@ -1,28 +1,71 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Composite with dual-source blending, colour blend (ONE, SRC1_COLOR):
+// Composite, the one full-screen pass at framebuffer resolution, dual-source blending, colour
+// blend (ONE, SRC1_COLOR):
 //   result = out0 + scene * out1 = blend (L + fog) + scene ((1 - blend) + blend T),
-// T = e^{-sigma_t d}, fog = fogLight sigma_s (1 - e^{-sigma_t d}) / sigma_t (isotropic ambient).
+// T = e^{-sigma_t d}, fog = fogLight sigma_s (1 - e^{-sigma_t d}) / sigma_t (isotropic ambient),
+// d the pixel's own distance (binding 3: the depth copy at framebuffer resolution, so T and fog
+// are exact per pixel) and L upsampled from the accumulation (or the temporal filter's output).
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_COMPOSITE
 TYNDALL_DECLARE_SCENE_DEPTH
 TYNDALL_DECLARE_ACCUMULATION
+TYNDALL_DECLARE_ACCUMULATION_DISTANCE
 #include "scattering.glsl"
-#include "scene_distance.glsl"
+#include "low_resolution.glsl"
 
 layout(location = 0, index = 0) out vec4 outRadiance;
 layout(location = 0, index = 1) out vec4 outTransmittance;
 
+// L at framebuffer pixel `pixel` of distance d. Accumulation pixel i's sample sits at framebuffer
+// position f (i + 0.5), so the pixel centre lies at u = (pixel + 0.5) / f - 0.5 in accumulation
+// texel-centre units, within half a texel of its own block's centre: the bilinear footprint is
+// inside the 3 x 3 blocks around it, whose tent weights max(0, 1 - |u - i|) are exactly bilinear.
+// Bilateral multiplies each by exp(-(|d_i - d| / (scale d))^2): samples on another surface (a
+// silhouette) drop out; if all do, the sample nearest in distance stands in.
+vec3 upsample(ivec2 pixel, float d) {
+    int f = int(composite.upsample.y + 0.5);
+    if (f == 1) return texelFetch(accumulation, pixel, 0).rgb;
+    ivec2 lo, hi;
+    accumulationTapRange(lo, hi);
+    ivec2 block = pixel / f;
+    int quality = int(composite.upsample.x + 0.5);
+    if (quality == 0) return texelFetch(accumulation, clamp(block, lo, hi), 0).rgb;
+    vec2 u = (vec2(pixel) + 0.5) / float(f) - 0.5;
+    float invScale = 1.0 / (composite.upsample.z * max(d, 1e-6));
+    vec3 sum = vec3(0.0);
+    ivec2 nearest = clamp(block, lo, hi);
+    float weights = 0.0, nearestGap = 3.4e38;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x) {
+            ivec2 tap = block + ivec2(x, y);
+            ivec2 texel = clamp(tap, lo, hi); // clamp-to-edge sampling
+            vec2 tent = max(vec2(0.0), 1.0 - abs(u - vec2(tap)));
+            float w = tent.x * tent.y;
+            if (quality == 2) {
+                // The fallback looks at all 9: next to a silhouette, the 2 x 2 footprint may hold
+                // only blocks whose minimum took the foreground.
+                float gap = abs(texelFetch(accumulationDistance, texel, 0).r - d);
+                float r = gap * invScale;
+                w *= exp(-r * r);
+                if (gap < nearestGap) nearestGap = gap, nearest = texel;
+            }
+            if (w <= 0.0) continue;
+            sum += w * texelFetch(accumulation, texel, 0).rgb;
+            weights += w;
+        }
+    // Bilinear weights sum to 1; 1e-4 of that means every sample was on another surface.
+    return weights > 1e-4 ? sum / weights : texelFetch(accumulation, nearest, 0).rgb;
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec3 rayDir;
-    float d = sceneDistance(pixel, rayDir);
+    float d = texelFetch(sceneDepth, pixel, 0).r;
     vec3 sigmaT = view.extinction.rgb;
     vec3 T = exp(-sigmaT * d);
     vec3 fog = composite.fogLight.rgb * totalScattering() * transmittanceIntegral(sigmaT, d);
-    // Full-resolution accumulation: its pixel (x, y) is the scene target's pixel (x, y).
-    vec3 L = texelFetch(accumulation, pixel, 0).rgb;
+    vec3 L = upsample(pixel, d);
     float blend = composite.blend.x;
     outRadiance = vec4(blend * (L + fog), 0.0);
     outTransmittance = vec4(vec3(1.0 - blend) + blend * T, 1.0);

@@ -1,6 +1,6 @@
 // Mirrors the GPU constant blocks of sdk/include/tyndall/backend.h member for member (std140:
 // vec4 and mat4 only, so the C++ structs are uploaded verbatim; backend_state.h static_asserts
-// their sizes: 336, 224 and 48 bytes) and the descriptor bindings every pipeline shares (one push
+// their sizes: 368, 224 and 144 bytes) and the descriptor bindings every pipeline shares (one push
 // descriptor set, bindings fixed here and in resources.cpp).
 
 struct ViewConstants {
@@ -13,6 +13,8 @@ struct ViewConstants {
     vec4 phaseScattering[4];    // sigma_s rgb, w = PhaseFunction
     vec4 phaseParams[4];        // x = g (Henyey-Greenstein)
     vec4 mediumParams;          // x = phase term count
+    vec4 accumulation;          // x = downsample factor f, y = 1 / f, zw = jitter (accumulation px)
+    vec4 engineJitter;          // xy = the engine's jitter (framebuffer px), removed from the matrices
 };
 
 struct LightConstants {
@@ -30,6 +32,9 @@ struct CompositeConstants {
     vec4 fogLight;     // rgb ambient radiance of the fog (0: off)
     vec4 blend;        // x = blendFactor, y = temporalFactor, z = filterThreshold
     vec4 accumulation; // width, height, 1/width, 1/height
+    vec4 upsample;     // x = UpsampleQuality (0 point, 1 bilinear, 2 bilateral), y = f, z = bilateral scale
+    mat4 previousViewProjection; // previous unjittered clip of this frame's camera-relative positions
+    vec4 history;      // xyz = previous eye (camera-relative), w = 1 when the history is valid
 };
 
 #define TYNDALL_BINDING_VIEW 0
@@ -38,6 +43,8 @@ struct CompositeConstants {
 #define TYNDALL_BINDING_SCENE_DEPTH 3
 #define TYNDALL_BINDING_SHADOW_MAP 4
 #define TYNDALL_BINDING_ACCUMULATION 5
+#define TYNDALL_BINDING_ACCUMULATION_DISTANCE 6
+#define TYNDALL_BINDING_HISTORY 7
 
 // Each shader declares only the bindings it reads (the backend pushes exactly those).
 #define TYNDALL_DECLARE_VIEW                                                                       \
@@ -48,9 +55,19 @@ struct CompositeConstants {
     layout(std140, set = 0, binding = TYNDALL_BINDING_COMPOSITE) uniform CompositeBlock {         \
         CompositeConstants composite;                                                              \
     };
+// Binding 3 holds, by pass: the engine's depth (BeginAccumulation's depth copy), the scene
+// distance at accumulation resolution (R32F, metres; the accumulation passes: read it through
+// sceneDistance in scene_distance.glsl), at framebuffer resolution (the composite and the
+// distance downsample).
 #define TYNDALL_DECLARE_SCENE_DEPTH                                                                \
     layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D sceneDepth;
 #define TYNDALL_DECLARE_SHADOW_MAP                                                                 \
     layout(set = 0, binding = TYNDALL_BINDING_SHADOW_MAP) uniform sampler2D shadowMap;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
+// The scene distance at accumulation resolution, for the temporal filter and the composite.
+#define TYNDALL_DECLARE_ACCUMULATION_DISTANCE                                                      \
+    layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION_DISTANCE) uniform sampler2D accumulationDistance;
+// The previous frame's temporal filter output: rgb = in-scattering, a = its scene distance.
+#define TYNDALL_DECLARE_HISTORY                                                                    \
+    layout(set = 0, binding = TYNDALL_BINDING_HISTORY) uniform sampler2D history;

@@ -66,10 +66,12 @@ vec3 directionalF(vec3 intensity, vec3 lightDir, vec3 rayDir, float d) {
     return intensity * scatteringPhase(cosTheta) * transmittanceIntegral(view.extinction.rgb, d);
 }
 
-// The world position of a pixel centre at clip depth `depth` (docs/conventions.md), with `pixel`
-// in pixels of the scene target.
-vec3 unprojectPixel(ivec2 pixel, float depth) {
-    vec2 ndc = (vec2(pixel) + 0.5 - view.viewport.xy) / view.viewport.zw * 2.0 - 1.0;
-    vec4 p = view.inverseViewProjection * vec4(ndc, depth, 1.0);
-    return p.xyz / p.w;
+// The normalized direction eye -> scene of the view ray through a framebuffer position (pixels,
+// not rounded; a pixel centre is (x + 0.5, y + 0.5)). Rays of a perspective view start at the eye,
+// so any depth on the ray gives it; 0.5 is finite for standard, reversed and infinite-far
+// projections alike.
+vec3 viewRayThrough(vec2 framebufferPosition) {
+    vec2 ndc = (framebufferPosition - view.viewport.xy) / view.viewport.zw * 2.0 - 1.0;
+    vec4 p = view.inverseViewProjection * vec4(ndc, 0.5, 1.0);
+    return normalize(p.xyz / p.w - view.eyePosition.xyz);
 }

@@ -7,15 +7,16 @@
 #include <vulkan/vulkan.h>
 
 #include "functions.h"
+#include "pipeline/low_resolution.h"
 #include "tyndall/backend.h"
 #include "tyndall/context.h"
 #include "tyndall/vulkan/backend_vulkan.h"
 
 namespace tyndall::vk::detail {
 
-static_assert(sizeof(GpuViewConstants) == 336, "constants.glsl mirrors GpuViewConstants");
+static_assert(sizeof(GpuViewConstants) == 368, "constants.glsl mirrors GpuViewConstants");
 static_assert(sizeof(GpuLightConstants) == 224, "constants.glsl mirrors GpuLightConstants");
-static_assert(sizeof(GpuCompositeConstants) == 48, "constants.glsl mirrors GpuCompositeConstants");
+static_assert(sizeof(GpuCompositeConstants) == 144, "constants.glsl mirrors GpuCompositeConstants");
 
 // Offsets of the three blocks in the constant buffer: multiples of 256, the largest
 // minUniformBufferOffsetAlignment the specification allows.
@@ -75,6 +76,8 @@ struct Backend {
     CompositePipeline compositePipelines[kMaxCompositeFormats];
     uint32_t compositePipelineCount = 0;
 
+    LowResolution low; // pipeline/low_resolution.h
+
     VkQueryPool queryPool = VK_NULL_HANDLE;
     TimestampFrame frames[kMaxFramesInFlight];
     uint32_t frameIndex = 0;
@@ -95,5 +98,19 @@ Status readTimings(void* userData, FrameTimings* outTimings);
 
 // Creates (once per format) the composite pipeline for a scene target of this format.
 Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out);
+
+// Shared by resources.cpp and pipeline/ (defined in resources.cpp).
+enum class Blend { Additive, Composite, None };
+struct PipelineDesc {
+    VkShaderModule vertex, fragment;
+    VkFormat format;
+    Blend blend;
+    bool depthClamp;
+    VkPrimitiveTopology topology;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out);
+Status createModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out);
+Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out);
 
 } // namespace tyndall::vk::detail

@@ -28,6 +28,8 @@ const char* passName(PassKind kind) {
         return "EndAccumulation";
     case PassKind::Composite:
         return "Composite";
+    case PassKind::TemporalFilter:
+        return "TemporalFilter";
     }
     return "unknown pass";
 }
@@ -127,7 +129,7 @@ VkImageMemoryBarrier2 engineImageBarrier(const Texture& t, VkPipelineStageFlags2
 
 // Earlier blends into the accumulation (another rendering instance) before this pass blends.
 VkImageMemoryBarrier2 accumulationAttachmentBarrier(const Backend& b) {
-    return imageBarrier(b.accumulation, VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
+    return imageBarrier(accumulationRenderImage(b), VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAttachmentStage,
                         kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
@@ -147,23 +149,6 @@ void beginRendering(const Backend& b, VkCommandBuffer cmd, VkImageView view, VkI
     info.colorAttachmentCount = 1;
     info.pColorAttachments = &attachment;
     b.vk.vkCmdBeginRendering(cmd, &info);
-}
-
-// The viewport every pass draws with: the rectangle, positive height (framebuffer y grows with
-// NDC y), depth range [0, 1].
-VkViewport viewportOf(const VkRect2D& rect) {
-    return {float(rect.offset.x),
-            float(rect.offset.y),
-            float(rect.extent.width),
-            float(rect.extent.height),
-            0.0f,
-            1.0f};
-}
-
-void setViewport(const Backend& b, VkCommandBuffer cmd, const VkRect2D& rect) {
-    const VkViewport v = viewportOf(rect);
-    b.vk.vkCmdSetViewport(cmd, 0, 1, &v);
-    b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
 }
 
 // Pushes the descriptors of the bindings in constants.glsl that are given (null: not used).
@@ -202,21 +187,32 @@ void pushDescriptors(const Backend& b, VkCommandBuffer cmd, const PassDesc& pass
 }
 
 Status beginAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{b, pass};
+    c.require(pass.view != nullptr, "view constants must be set");
+    const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
+    checkSceneDepth(c, depth);
+    if (!c.ok) return Status::InvalidArgument;
     // A new ring entry: this frame's slots are reset before anything writes them.
     b.frameIndex = (b.frameIndex + 1) % b.info.framesInFlight;
     b.frames[b.frameIndex] = {++b.frameSerial, 0};
     if (b.queryPool)
         b.vk.vkCmdResetQueryPool(cmd, b.queryPool, b.frameIndex * kTimestampSlots, kTimestampSlots);
     writeTimestamp(b, cmd, pass.timestampBefore);
+    updateConstants(b, cmd, pass);
+    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
+    const VkImageMemoryBarrier2 depthRead = engineImageBarrier(
+        *depth, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    pipelineBarrier(b.vk, cmd, &constants, 1, &depthRead, 1);
+    recordDepthCopy(b, cmd, pass, *depth, viewportRect(b, *pass.view));
     // The previous frame's contents are discarded (UNDEFINED) once its composite read them.
     const VkImageMemoryBarrier2 toAttachment =
-        imageBarrier(b.accumulation, VK_IMAGE_ASPECT_COLOR_BIT,
+        imageBarrier(accumulationRenderImage(b), VK_IMAGE_ASPECT_COLOR_BIT,
                      kAttachmentStage | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      kAttachmentStage, kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     pipelineBarrier(b.vk, cmd, nullptr, 0, &toAttachment, 1);
-    const VkRect2D all{{0, 0}, {b.framebufferWidth, b.framebufferHeight}};
-    beginRendering(b, cmd, b.accumulationView, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+    const VkRect2D all{{0, 0}, {b.low.width, b.low.height}};
+    beginRendering(b, cmd, accumulationRenderView(b), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_CLEAR, all);
     b.vk.vkCmdEndRendering(cmd);
     b.accumulationState = AccumulationState::Accumulating;
@@ -236,7 +232,8 @@ uint32_t heightfieldInstanceCount(uint32_t cellsV) {
 
 // The mesh's facing rule relies on this (shadow_volume_mesh.vert): +1 when a triangle whose
 // winding normal cross(W1 - W0, W2 - W0) faces the eye is front-facing for this view, the viewport
-// of viewportOf and the pipeline's VK_FRONT_FACE_COUNTER_CLOCKWISE, -1 when it is back-facing;
+// of accumulationViewport (pipeline/; positive height: framebuffer y grows with NDC y) and the
+// pipeline's VK_FRONT_FACE_COUNTER_CLOCKWISE, -1 when it is back-facing;
 // 0 for a view so degenerate that the test triangle cannot tell. For a projection whose rays start
 // at the eye (the clip x, y, w rows vanish at the eye) the answer is the same for every triangle's
 // part in front of the eye, the only part clipping keeps (depth clamping drops the z planes, not
@@ -291,8 +288,8 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     c.require(b.accumulationState == AccumulationState::Accumulating,
               "recorded outside BeginAccumulation ... EndAccumulation");
     c.require(pass.view && pass.light, "view and light constants must be set");
-    const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
-    checkSceneDepth(c, depth);
+    // The scene distance comes from BeginAccumulation's depth copy (pipeline/), not sceneDepth.
+    const Texture* depth = &b.low.accumulationDistanceTexture;
     const bool mesh = pass.kind == PassKind::ShadowVolumeMesh;
     const Texture* shadow = nullptr;
     if (mesh) {
@@ -321,8 +318,10 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                       "light.shadowRect must lie inside the shadow map");
         }
     }
-    const VkRect2D rect = c.ok ? viewportRect(b, *pass.view) : VkRect2D{};
-    const float facing = mesh && c.ok ? eyeFacingIsFront(*pass.view, viewportOf(rect)) : 0.0f;
+    VkViewport viewport{};
+    VkRect2D rect{};
+    if (c.ok) accumulationViewport(b, *pass.view, &viewport, &rect);
+    const float facing = mesh && c.ok ? eyeFacingIsFront(*pass.view, viewport) : 0.0f;
     if (mesh && c.ok)
         c.require(facing != 0.0f, "view.viewProjection and view.inverseViewProjection do not "
                                   "project a triangle ahead of the eye (degenerate view)");
@@ -336,22 +335,20 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     writeTimestamp(b, cmd, pass.timestampBefore);
     updateConstants(b, cmd, pass);
     const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    VkImageMemoryBarrier2 images[3] = {accumulationAttachmentBarrier(b),
-                                       engineImageBarrier(*depth,
-                                                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
+    VkImageMemoryBarrier2 images[2] = {accumulationAttachmentBarrier(b)};
     if (shadow)
-        images[2] = engineImageBarrier(*shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+        images[1] = engineImageBarrier(*shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
                                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    pipelineBarrier(b.vk, cmd, &constants, 1, images, shadow ? 3 : 2);
+    pipelineBarrier(b.vk, cmd, &constants, 1, images, shadow ? 2 : 1);
 
-    const VkRect2D all{{0, 0}, {b.framebufferWidth, b.framebufferHeight}};
-    beginRendering(b, cmd, b.accumulationView, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+    const VkRect2D all{{0, 0}, {b.low.width, b.low.height}};
+    beginRendering(b, cmd, accumulationRenderView(b), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
     b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                            mesh ? b.volumePipeline : b.scatteringPipeline);
     pushDescriptors(b, cmd, pass, depth, shadow, false);
-    setViewport(b, cmd, rect);
+    b.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
+    b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
         b.vk.vkCmdPushConstants(cmd, b.pipelineLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof facing,
                                 &facing);
@@ -370,12 +367,7 @@ Status endAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                    "recorded without BeginAccumulation"))
         return Status::InvalidState;
     writeTimestamp(b, cmd, pass.timestampBefore);
-    const VkImageMemoryBarrier2 toRead = imageBarrier(
-        b.accumulation, VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
-        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    pipelineBarrier(b.vk, cmd, nullptr, 0, &toRead, 1);
+    recordResolve(b, cmd);
     b.accumulationState = AccumulationState::Readable;
     writeTimestamp(b, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -387,6 +379,7 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                    "recorded before EndAccumulation"))
         return Status::InvalidState;
     c.require(pass.view && pass.composite, "view and composite constants must be set");
+    // Passed for backends that read it; this one reads the depth copy's distance instead.
     const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
     checkSceneDepth(c, depth);
     const auto* target = static_cast<const Texture*>(pass.sceneTarget);
@@ -407,19 +400,27 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     writeTimestamp(b, cmd, pass.timestampBefore);
     updateConstants(b, cmd, pass);
     const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    const VkImageMemoryBarrier2 images[2] = {
-        engineImageBarrier(*target, kAttachmentStage, kAttachmentAccess),
-        engineImageBarrier(*depth, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
-    pipelineBarrier(b.vk, cmd, &constants, 1, images, 2);
+    const VkImageMemoryBarrier2 image = engineImageBarrier(*target, kAttachmentStage,
+                                                           kAttachmentAccess);
+    pipelineBarrier(b.vk, cmd, &constants, 1, &image, 1);
+    recordComposite(b, cmd, pass, pipeline, *target, viewportRect(b, *pass.view));
+    writeTimestamp(b, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
 
-    const VkRect2D rect = viewportRect(b, *pass.view);
-    beginRendering(b, cmd, target->view, target->layout, VK_ATTACHMENT_LOAD_OP_LOAD, rect);
-    b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    pushDescriptors(b, cmd, pass, depth, nullptr, true);
-    setViewport(b, cmd, rect);
-    b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
-    b.vk.vkCmdEndRendering(cmd);
+Status temporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{b, pass};
+    if (!c.require(b.accumulationState == AccumulationState::Readable,
+                   "recorded before EndAccumulation"))
+        return Status::InvalidState;
+    c.require(b.low.temporal, "the context's resources were created without temporalHistory");
+    c.require(pass.view && pass.composite, "view and composite constants must be set");
+    if (!c.ok) return Status::InvalidArgument;
+    writeTimestamp(b, cmd, pass.timestampBefore);
+    updateConstants(b, cmd, pass);
+    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
+    pipelineBarrier(b.vk, cmd, &constants, 1, nullptr, 0);
+    recordTemporalFilter(b, cmd, pass);
     writeTimestamp(b, cmd, pass.timestampAfter);
     return Status::Ok;
 }
@@ -447,6 +448,8 @@ Status recordPass(void* userData, CommandList cmdList, const PassDesc& pass) {
         return endAccumulation(b, cmd, pass);
     case PassKind::Composite:
         return composite(b, cmd, pass);
+    case PassKind::TemporalFilter:
+        return temporalFilter(b, cmd, pass);
     }
     b.report(Severity::Error,
              "vulkan backend: unknown PassKind " + std::to_string(uint32_t(pass.kind)));

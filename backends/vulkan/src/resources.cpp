@@ -23,7 +23,9 @@ bool findMemoryType(const Backend& b, uint32_t typeBits, VkMemoryPropertyFlags f
     return false;
 }
 
-Status allocate(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out) {
+} // namespace
+
+Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = req.size;
     if (!findMemoryType(b, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
@@ -35,6 +37,8 @@ Status allocate(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out
     const VkResult r = b.vk.vkAllocateMemory(b.info.device, &info, b.info.allocator, out);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkAllocateMemory", r);
 }
+
+namespace {
 
 Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
     const Functions& vk = b.vk;
@@ -52,7 +56,7 @@ Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
     if (r != VK_SUCCESS) return b.fail("vkCreateImage (accumulation)", r);
     VkMemoryRequirements req;
     vk.vkGetImageMemoryRequirements(b.info.device, b.accumulation, &req);
-    if (Status s = allocate(b, req, &b.accumulationMemory); s != Status::Ok) return s;
+    if (Status s = allocateDeviceMemory(b, req, &b.accumulationMemory); s != Status::Ok) return s;
     r = vk.vkBindImageMemory(b.info.device, b.accumulation, b.accumulationMemory, 0);
     if (r != VK_SUCCESS) return b.fail("vkBindImageMemory (accumulation)", r);
 
@@ -75,7 +79,7 @@ Status createConstantBuffer(Backend& b) {
     if (r != VK_SUCCESS) return b.fail("vkCreateBuffer (constants)", r);
     VkMemoryRequirements req;
     vk.vkGetBufferMemoryRequirements(b.info.device, b.constants, &req);
-    if (Status s = allocate(b, req, &b.constantsMemory); s != Status::Ok) return s;
+    if (Status s = allocateDeviceMemory(b, req, &b.constantsMemory); s != Status::Ok) return s;
     r = vk.vkBindBufferMemory(b.info.device, b.constants, b.constantsMemory, 0);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkBindBufferMemory (constants)", r);
 }
@@ -94,9 +98,9 @@ Status createLayouts(Backend& b) {
     VkResult r = vk.vkCreateSampler(b.info.device, &sampler, b.info.allocator, &b.pointSampler);
     if (r != VK_SUCCESS) return b.fail("vkCreateSampler", r);
 
-    // Bindings as in constants.glsl: 0-2 constant blocks, 3-5 textures.
-    VkDescriptorSetLayoutBinding bindings[6];
-    for (uint32_t i = 0; i < 6; ++i) {
+    // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures.
+    VkDescriptorSetLayoutBinding bindings[8];
+    for (uint32_t i = 0; i < 8; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
         bindings[i].descriptorType =
@@ -107,7 +111,7 @@ Status createLayouts(Backend& b) {
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 6;
+    set.bindingCount = 8;
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(b.info.device, &set, b.info.allocator, &b.setLayout);
     if (r != VK_SUCCESS) return b.fail("vkCreateDescriptorSetLayout", r);
@@ -124,6 +128,8 @@ Status createLayouts(Backend& b) {
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreatePipelineLayout", r);
 }
 
+} // namespace
+
 Status createModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out) {
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = bytes;
@@ -131,6 +137,8 @@ Status createModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModu
     const VkResult r = b.vk.vkCreateShaderModule(b.info.device, &info, b.info.allocator, out);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateShaderModule", r);
 }
+
+namespace {
 
 Status createModules(Backend& b) {
     const struct {
@@ -149,15 +157,7 @@ Status createModules(Backend& b) {
     return Status::Ok;
 }
 
-enum class Blend { Additive, Composite };
-
-struct PipelineDesc {
-    VkShaderModule vertex, fragment;
-    VkFormat format;
-    Blend blend;
-    bool depthClamp;
-    VkPrimitiveTopology topology;
-};
+} // namespace
 
 Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
     VkPipelineShaderStageCreateInfo stages[2] = {
@@ -193,10 +193,10 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{
         VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    multisample.rasterizationSamples = d.samples;
 
     VkPipelineColorBlendAttachmentState attachment{};
-    attachment.blendEnable = VK_TRUE;
+    attachment.blendEnable = d.blend == Blend::None ? VK_FALSE : VK_TRUE;
     attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                 VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     attachment.colorBlendOp = VK_BLEND_OP_ADD;
@@ -242,6 +242,8 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
                                                       b.info.allocator, out);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateGraphicsPipelines", r);
 }
+
+namespace {
 
 // Queries must be reset once before any vkGetQueryPoolResults; doing it here with a one-time
 // submission keeps readTimings free of special cases (and needs no hostQueryReset feature).
@@ -305,22 +307,7 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
         b.report(Severity::Error, "vulkan backend: framebuffer size must be > 0");
         return Status::InvalidArgument;
     }
-    if (desc.accumulationWidth != desc.framebufferWidth ||
-        desc.accumulationHeight != desc.framebufferHeight) {
-        b.report(Severity::Error,
-                 "vulkan backend: downsampled accumulation (DownsampleMode Half or "
-                 "Quarter) is not implemented yet; use DownsampleMode::Full");
-        return Status::Unsupported;
-    }
-    if (desc.msaaSamples != 1) {
-        b.report(Severity::Error,
-                 "vulkan backend: msaaSamples = " + std::to_string(desc.msaaSamples) +
-                     ", only 1 is implemented so far");
-        return Status::Unsupported;
-    }
-    if (desc.temporalHistory)
-        b.report(Severity::Warning, "vulkan backend: the temporal filter is not implemented yet; "
-                                    "frames are composited unfiltered");
+    if (Status s = checkLowResolution(b, desc); s != Status::Ok) return s;
     b.framebufferWidth = desc.framebufferWidth;
     b.framebufferHeight = desc.framebufferHeight;
 
@@ -332,17 +319,20 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
     if (Status s = createModules(b); s != Status::Ok) return s;
     if (Status s = createPipeline(b,
                                   {b.fullscreenVert, b.scatteringFrag, kAccumulationFormat,
-                                   Blend::Additive, false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                   Blend::Additive, false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
+                                   b.low.samples},
                                   &b.scatteringPipeline);
         s != Status::Ok)
         return s;
     if (Status s = createPipeline(
             b,
             {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive, true,
-             VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP}, // a strip per instance, no restart
+             VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // a strip per instance, no restart
+             b.low.samples},
             &b.volumePipeline);
         s != Status::Ok)
         return s;
+    if (Status s = createLowResolution(b, desc); s != Status::Ok) return s;
     if (b.timestampsSupported)
         if (Status s = createQueryPool(b, b.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;
@@ -407,6 +397,7 @@ void destroyResources(void* userData) {
     const VkDevice device = b.info.device;
     const VkAllocationCallbacks* a = b.info.allocator;
     // Vulkan's destroy calls ignore null handles.
+    destroyLowResolution(b);
     for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
         vk.vkDestroyPipeline(device, b.compositePipelines[i].pipeline, a);
     vk.vkDestroyPipeline(device, b.volumePipeline, a);

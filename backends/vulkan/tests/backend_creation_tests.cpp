@@ -57,16 +57,32 @@ TEST_CASE("createBackend rejects a device without a required feature", "[creatio
     gpu.finish();
 }
 
-TEST_CASE("the context rejects unimplemented resource requests with a clear message",
+TEST_CASE("the context rejects a sample count the device does not support, naming the field",
           "[creation]") {
     test::Gpu gpu;
+    // The counts the device renders the accumulation format with (lavapipe: 1 and 4).
+    VkImageFormatProperties properties{};
+    REQUIRE(vkGetPhysicalDeviceImageFormatProperties(
+                gpu.device.physicalDevice, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_TYPE_2D,
+                VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0,
+                &properties) == VK_SUCCESS);
+    const VkSampleCountFlags supported =
+        properties.sampleCounts & gpu.device.properties.limits.framebufferColorSampleCounts;
+    uint32_t unsupported = 0;
+    for (uint32_t n : {2u, 8u})
+        if (!(supported & n) && !unsupported) unsupported = n;
+    if (!unsupported) {
+        WARN("the device supports 2 and 8 samples: nothing to reject");
+        gpu.finish();
+        return;
+    }
     test::MessageLog log;
     BackendInterface table;
     REQUIRE(vk::createBackend(gpu.initInfo(), &table) == Status::Ok);
     ContextDesc desc;
     desc.framebufferWidth = 64;
     desc.framebufferHeight = 32;
-    desc.msaaSamples = 4;
+    desc.msaaSamples = unsupported;
     desc.backend = table;
     desc.messageCallback = test::MessageLog::callback;
     desc.messageUserData = &log;

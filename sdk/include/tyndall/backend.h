@@ -23,7 +23,10 @@ using CommandList = void*;
 // An engine texture, as the backend defines it (a tyndall::vk::Texture* for Vulkan).
 using TextureHandle = const void*;
 
-constexpr uint32_t kBackendInterfaceVersion = 2; // 2: MeshPlan draws instanced strips
+// 2: MeshPlan draws instanced strips. 3: the low-resolution pipeline (BeginAccumulation writes the
+// distance targets, EndAccumulation resolves MSAA, TemporalFilter, Composite upsamples; the
+// accumulation* / engineJitter view fields and the upsample / reprojection composite fields).
+constexpr uint32_t kBackendInterfaceVersion = 3;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
@@ -44,6 +47,17 @@ struct GpuViewConstants {
     float phaseScattering[4][4];     // per phase term: σs rgb (m⁻¹), w = PhaseFunction as float
     float phaseParams[4][4];         // per phase term: x = g (Henyey-Greenstein), yzw = 0
     float mediumParams[4];           // x = phaseTermCount, yzw = 0
+    // The low-resolution pipeline (sdk/src/pipeline/). Accumulation pixel (i, j) covers the
+    // framebuffer pixels [f i, f i + f) x [f j, f j + f) and is shaded for the view ray through
+    // the framebuffer position f (i + 0.5 + jitterX, j + 0.5 + jitterY).
+    // x = f, the downsample factor (1, 2 or 4), y = 1 / f, zw = this frame's jitter of the
+    // accumulation samples in accumulation pixels, each in [-0.5, 0.5) (0 without the temporal
+    // filter).
+    float accumulation[4];
+    // xy = the engine's own jitter (ViewerDesc::jitterX/Y) in framebuffer pixels, already removed
+    // from viewProjection: its depth texel (x, y) is un-projected at (x + 0.5, y + 0.5) - xy.
+    // zw = 0.
+    float engineJitter[4];
 };
 
 // Per light (one renderVolume call).
@@ -67,30 +81,57 @@ struct GpuCompositeConstants {
     float fogLight[4];     // rgb ambient radiance for fog (0 when fog is off), w = 0
     float blend[4];        // x = blendFactor, y = temporalFactor, z = filterThreshold, w = 0
     float accumulation[4]; // accumulation size: width, height, 1/width, 1/height
+    // x = UpsampleQuality as float, y = the downsample factor f, z = the bilateral weight's
+    // relative distance scale (a low-resolution sample whose distance differs from the pixel's by
+    // z · its distance weighs e^-1 of its bilinear weight), w = 0.
+    float upsample[4];
+    // Temporal filter: the previous frame's unjittered world → clip, rebased to this frame's
+    // camera-relative frame (takes positions relative to this frame's eye).
+    float previousViewProjection[16];
+    // xyz = the previous frame's eye relative to this frame's eye, metres; w = 1 when the history
+    // holds the previous frame (0: first frame, camera cut, resetHistory).
+    float history[4];
 };
 
 // ---- Passes -------------------------------------------------------------------------------------
 
 enum class PassKind : uint32_t {
-    // Start of a frame: clear the accumulation target (rgb = in-scattered radiance, same unit as
-    // the output). Reads: nothing. A backend that keeps per-frame state (timestamp rings) advances
-    // it here.
+    // Start of a frame: read the engine's scene depth once and write the scene distance targets
+    // (the talk's depth copy): the distance from the eye of each framebuffer pixel's depth sample,
+    // metres, at full resolution (for the composite) and at accumulation resolution (for the
+    // accumulation passes; per accumulation pixel the minimum over its f x f block, so that
+    // foreground silhouettes are kept), then clear the accumulation target (rgb = in-scattered
+    // radiance, same unit as the output). Reads: sceneDepth. Uses view constants. A backend that
+    // keeps per-frame state (timestamp rings) advances it here.
     BeginAccumulation,
-    // Full-screen: add +F(d) per pixel, d = distance to the scene depth (or zFar for sky pixels).
-    // Reads: sceneDepth. Writes: accumulation (additive). Uses view + light constants.
+    // Full-screen over the accumulation (its resolution, MSAA samples and the scaled, jittered
+    // viewport of GpuViewConstants::accumulation): add +F(d) per accumulation pixel, d = its
+    // scene distance (the accumulation-resolution distance target; the far plane for sky pixels).
+    // Reads: the distance target (sceneDepth is not read). Writes: accumulation (additive). Uses
+    // view + light constants.
     ScatteringToSceneDepth,
     // Rasterize the closed mesh of a light's shadowed region; each fragment adds +F(min(t, d))
     // where the ray enters the region and -F(min(t, d)) where it leaves (whether the outward
     // normal faces the eye; see docs/backend-contract.md for deciding it from the winding).
-    // Reads: sceneDepth, shadowMap (texelFetch at texel centres). Writes: accumulation
-    // (additive). Uses view + light constants and mesh.
+    // Reads: the accumulation-resolution distance target, shadowMap (texelFetch at texel
+    // centres). Writes: accumulation (additive), rasterized like ScatteringToSceneDepth. Uses
+    // view + light constants and mesh.
     ShadowVolumeMesh,
-    // End of the accumulation: make it readable by the filter and composite passes (later also
-    // the MSAA resolve). Draws nothing.
+    // End of the accumulation: resolve the MSAA samples (average) when msaaSamples > 1 and make
+    // the accumulation readable by the filter and composite passes. Draws nothing. Counted in
+    // FilterComposite (timestamp 2 is written before it).
     EndAccumulation,
     // Full-screen over the scene target: out = scene · T + L with dual-source blending, T =
-    // e^{-σt d}. Reads: accumulation, sceneDepth. Writes: sceneTarget.
+    // e^{-σt d}, L upsampled from the accumulation (or the temporal filter's output) per
+    // GpuCompositeConstants::upsample, d the full-resolution distance target. Reads: accumulation,
+    // the distance targets. Writes: sceneTarget. (sceneDepth is passed but not read.)
     Composite,
+    // Only with BackendResourceDesc::temporalHistory, between EndAccumulation and Composite:
+    // blends the accumulation with the history reprojected by previousViewProjection (rejected
+    // where its distance differs by more than filterThreshold relative, clamped to the 3 x 3
+    // neighbourhood of the accumulation), weight temporalFactor, into the next history, which
+    // Composite then reads instead of the accumulation. Uses view + composite constants.
+    TemporalFilter,
 };
 
 // Which column of FrameTimings a pass is counted in.
@@ -144,7 +185,10 @@ struct PassDesc {
     TextureHandle sceneTarget = nullptr; // Composite
 };
 
-// What the backend must allocate for a context (accumulation target, later MSAA and history).
+// What the backend must allocate for a context: the accumulation target (accumulationWidth ×
+// accumulationHeight, msaaSamples samples, plus a single-sample resolve target when > 1), the
+// scene distance targets (framebuffer and accumulation size) and, with temporalHistory, two
+// history targets at accumulation size.
 struct BackendResourceDesc {
     uint32_t framebufferWidth = 0, framebufferHeight = 0;
     uint32_t accumulationWidth = 0, accumulationHeight = 0;

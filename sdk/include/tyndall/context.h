@@ -37,9 +37,14 @@ struct ContextDesc {
     uint32_t headerVersion = TYNDALL_VERSION; // leave as is: checked against the library
     uint32_t framebufferWidth = 0;            // pixels of the scene target, [1, 16384]
     uint32_t framebufferHeight = 0;           // pixels of the scene target, [1, 16384]
+    // Accumulation resolution: Full, Half (ceil(width / 2) x ceil(height / 2)) or Quarter.
     DownsampleMode downsample = DownsampleMode::Full;
-    uint32_t msaaSamples = 1;                 // accumulation samples: 1, 2, 4 or 8
-    bool temporalFilter = false;              // keep history buffers for the temporal filter
+    // Accumulation samples: 1, 2, 4 or 8, of which the backend accepts those its device supports
+    // for the accumulation format (Vulkan on lavapipe: 1 and 4); resolved before the composite.
+    uint32_t msaaSamples = 1;
+    // The temporal filter of the accumulation (its own jitter, reprojection and history; see
+    // ViewerDesc's temporal fields and PostprocessDesc::temporalFactor).
+    bool temporalFilter = false;
     // The backend that executes the plans (e.g. from tyndall::vk::createBackend). Copied; the
     // backend's userData must outlive the context.
     BackendInterface backend;

@@ -8,13 +8,17 @@ namespace tyndall {
 enum class UpsampleQuality : uint32_t { Point, Bilinear, Bilateral };
 
 struct PostprocessDesc {
-    // The temporal filter and the upsampling belong to the low-resolution pipeline. Until it lands
-    // the accumulation is at full resolution: these three fields are validated and passed to the
-    // backend (GpuCompositeConstants), and change nothing yet.
-    // Weight of the history in the temporal filter, [0, 1): 0 disables the filter.
+    // Temporal filter (only with ContextDesc::temporalFilter). Weight of the history, [0, 1): 0
+    // composites the current (jittered) frame alone, 0.9 averages about the last 10 frames.
     float temporalFactor = 0.0f;
-    // Relative change above which the history sample is rejected, > 0.
+    // Relative change of the scene distance above which a history sample is rejected (a
+    // disocclusion), > 0: |d_history - d_expected| > filterThreshold · d_expected. The history's
+    // colour is also clamped to the 3 x 3 neighbourhood of the current frame.
     float filterThreshold = 0.2f;
+    // How the accumulation is brought to full resolution (ContextDesc::downsample Half or
+    // Quarter; at Full every quality reads the pixel's own accumulation texel): Point takes the
+    // accumulation pixel covering the pixel, Bilinear interpolates the 2 x 2 nearest, Bilateral
+    // also weighs each by how close its scene distance is to the pixel's (keeps silhouettes).
     UpsampleQuality upsampleQuality = UpsampleQuality::Bilateral;
     // Fog: in-scattering of a uniform ambient light (no shadows) added on top, W·m⁻²·sr⁻¹.
     bool fog = false;

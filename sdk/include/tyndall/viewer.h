@@ -7,8 +7,7 @@ namespace tyndall {
 
 struct ViewerDesc {
     // View → clip, Vulkan conventions (see types.h); must be invertible. View rays are rebuilt
-    // from viewProjection; the projection alone serves the temporal filter's reprojection and
-    // jitter handling of the low-resolution pipeline.
+    // from viewProjection (the projection is validated, kept for future use).
     Float4x4 projection;
     // World → clip (projection * view). Must be invertible; view rays are un-projected with it.
     Float4x4 viewProjection;
@@ -22,6 +21,22 @@ struct ViewerDesc {
     float zFar = 1000.0f;
     // true when the depth buffer stores 1 at the near plane and 0 at the far plane.
     bool reversedZ = false;
+
+    // ---- Temporal filter of the low-resolution buffer (ContextDesc::temporalFilter) ----
+    // The engine's own sub-pixel jitter (its TAA), already contained in projection and
+    // viewProjection: the offset of the projected image in pixels of the scene target (+x right,
+    // +y down, i.e. an NDC offset of 2 · jitter / viewport size), each in [-1, 1]; 0 when the
+    // engine does not jitter. Tyndall removes it (its accumulation is unjittered or jittered by
+    // its own sequence) and still reads the depth at the engine's jittered pixel centres.
+    float jitterX = 0.0f;
+    float jitterY = 0.0f;
+    // The previous frame's world → clip (projection * view) WITHOUT jitter; must be invertible.
+    // Only read with the temporal filter, and ignored on the first frame and with resetHistory.
+    // Assumed to have the same viewport as this frame.
+    Float4x4 previousViewProjection;
+    // A camera cut (or any discontinuity of the view or scene): the temporal filter drops its
+    // history and restarts its jitter sequence, so nothing of earlier frames shows.
+    bool resetHistory = false;
 };
 
 } // namespace tyndall

@@ -1,0 +1,83 @@
+// The Vulkan backend's low-resolution pipeline (ARCHITECTURE.md §3, `pipeline/`): the scene
+// distance targets written by the depth copy, the MSAA accumulation and its resolve, the temporal
+// filter's history, and the upsampling composite. Resources live in Backend::low
+// (createResources → destroyResources); the recorders are called by passes.cpp.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "tyndall/backend.h"
+#include "tyndall/vulkan/backend_vulkan.h"
+
+namespace tyndall::vk::detail {
+
+struct Backend;
+
+constexpr VkFormat kDistanceFormat = VK_FORMAT_R32_SFLOAT; // metres from the eye
+
+// A Tyndall-owned image with one view.
+struct Target {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    uint32_t width = 0, height = 0;
+};
+
+struct LowResolution {
+    uint32_t factor = 1; // framebuffer pixels per accumulation pixel along each axis
+    uint32_t width = 0, height = 0; // accumulation size
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    bool temporal = false;
+
+    // Scene distance at framebuffer resolution (the composite) and at accumulation resolution
+    // (the accumulation passes; the same image when factor == 1).
+    Target distance, accumulationDistance;
+    // The accumulation passes bind this at TYNDALL_BINDING_SCENE_DEPTH (shader-read layout from
+    // BeginAccumulation on); a Texture so the mesh pass's descriptor code takes it as it took the
+    // engine's depth.
+    Texture accumulationDistanceTexture;
+    // MSAA accumulation (samples > 1), resolved into Backend::accumulation at EndAccumulation.
+    Target multisampled;
+    // Temporal filter: history[current] is this frame's output, the other the previous frame's.
+    Target history[2];
+    VkImageLayout historyLayout[2] = {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_UNDEFINED};
+    uint32_t current = 0;
+    bool filtered = false; // this frame's TemporalFilter ran: Composite reads history[current]
+
+    VkShaderModule distanceFrag = VK_NULL_HANDLE, downsampleFrag = VK_NULL_HANDLE,
+                   temporalFrag = VK_NULL_HANDLE;
+    VkPipeline distancePipeline = VK_NULL_HANDLE, downsamplePipeline = VK_NULL_HANDLE,
+               temporalPipeline = VK_NULL_HANDLE;
+};
+
+// createResources: checks the requested resolution and sample count against the device, then
+// creates the targets and the pipeline's own pipelines (after the shared layout exists).
+Status checkLowResolution(Backend& b, const BackendResourceDesc& desc);
+Status createLowResolution(Backend& b, const BackendResourceDesc& desc);
+void destroyLowResolution(Backend& b);
+
+// The image the accumulation passes render into (multisampled or not).
+VkImage accumulationRenderImage(const Backend& b);
+VkImageView accumulationRenderView(const Backend& b);
+// The accumulation passes' viewport and scissor: the view's viewport divided by the factor and
+// shifted by minus this frame's jitter (so the pixel centre (i + 0.5, j + 0.5) rasterizes the
+// view at the jittered sample position scene_distance.glsl un-projects), the scissor the
+// accumulation pixels whose blocks meet the viewport.
+void accumulationViewport(const Backend& b, const GpuViewConstants& view, VkViewport* viewport,
+                          VkRect2D* scissor);
+
+// BeginAccumulation's depth copy: sceneDepth → distance (framebuffer) → accumulationDistance
+// (block minimum), both left in SHADER_READ_ONLY_OPTIMAL for the frame.
+void recordDepthCopy(Backend& b, VkCommandBuffer cmd, const PassDesc& pass, const Texture& depth,
+                     const VkRect2D& viewportRect);
+// EndAccumulation: MSAA resolve (when samples > 1) and the accumulation made readable.
+void recordResolve(Backend& b, VkCommandBuffer cmd);
+// TemporalFilter (constants already uploaded): accumulation + history[previous] →
+// history[current], which the frame's Composite then reads.
+void recordTemporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass);
+// Composite: the one full-screen pass (upsampling, transmittance, fog, dual-source blend) onto
+// the engine's target, with `pipeline` the target format's.
+void recordComposite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass, VkPipeline pipeline,
+                     const Texture& target, const VkRect2D& viewportRect);
+
+} // namespace tyndall::vk::detail

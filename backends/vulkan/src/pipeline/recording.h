@@ -1,0 +1,117 @@
+// Small recording helpers of the low-resolution pipeline's passes (pipeline/*.cpp).
+#pragma once
+
+#include "../backend_state.h"
+#include "../barriers.h"
+
+namespace tyndall::vk::detail {
+
+// Push descriptors of the bindings in constants.glsl, collected then pushed in one call.
+struct Descriptors {
+    VkWriteDescriptorSet writes[8];
+    VkDescriptorBufferInfo buffers[3];
+    VkDescriptorImageInfo images[5];
+    uint32_t count = 0, bufferCount = 0, imageCount = 0;
+
+    void buffer(const Backend& b, uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
+        buffers[bufferCount] = {b.constants, offset, size};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &buffers[bufferCount++];
+        writes[count++] = w;
+    }
+    void view(const Backend& b) { buffer(b, 0, kViewOffset, sizeof(GpuViewConstants)); }
+    void composite(const Backend& b) {
+        buffer(b, 2, kCompositeOffset, sizeof(GpuCompositeConstants));
+    }
+    void image(uint32_t binding, VkImageView view, VkImageLayout layout) {
+        images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.pImageInfo = &images[imageCount++];
+        writes[count++] = w;
+    }
+    void shaderRead(uint32_t binding, VkImageView view) {
+        image(binding, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    }
+    void push(const Backend& b, VkCommandBuffer cmd) const {
+        b.vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.pipelineLayout, 0,
+                                       count, writes);
+    }
+};
+
+// Binding numbers (constants.glsl).
+constexpr uint32_t kBindingSceneDepth = 3;
+constexpr uint32_t kBindingAccumulation = 5;
+constexpr uint32_t kBindingAccumulationDistance = 6;
+constexpr uint32_t kBindingHistory = 7;
+
+constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkAccessFlags2 kColorReadWrite =
+    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+
+// A Tyndall target rewritten this frame: its previous contents are discarded once earlier
+// fragment-shader reads of it are done.
+inline VkImageMemoryBarrier2 discardToAttachment(VkImage image) {
+    return imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                        0, VK_IMAGE_LAYOUT_UNDEFINED, kColorOutput, kColorReadWrite,
+                        VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+}
+// Attachment writes made readable by later fragment shaders.
+inline VkImageMemoryBarrier2 attachmentToShaderRead(VkImage image) {
+    return imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, kColorOutput,
+                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                        VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+// One full-screen triangle (fullscreen.vert) into `view` over `area`, with `pipeline`.
+inline void drawFullscreen(const Backend& b, VkCommandBuffer cmd, VkImageView view,
+                           VkImageLayout layout, const VkRect2D& area, VkPipeline pipeline,
+                           const Descriptors& descriptors) {
+    if (area.extent.width == 0 || area.extent.height == 0) return; // a view outside the target
+    VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    attachment.imageView = view;
+    attachment.imageLayout = layout;
+    // Every pixel of `area` is written (no blending) or blended onto the engine's target: LOAD
+    // keeps what lies outside the area and what the blend reads.
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = area;
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &attachment;
+    b.vk.vkCmdBeginRendering(cmd, &info);
+    b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    descriptors.push(b, cmd);
+    const VkViewport viewport{float(area.offset.x),      float(area.offset.y),
+                              float(area.extent.width), float(area.extent.height),
+                              0.0f,                     1.0f};
+    b.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
+    b.vk.vkCmdSetScissor(cmd, 0, 1, &area);
+    b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    b.vk.vkCmdEndRendering(cmd);
+}
+
+// The accumulation pixels whose f x f blocks meet the framebuffer rectangle `rect`.
+inline VkRect2D accumulationBlocks(const Backend& b, const VkRect2D& rect) {
+    const uint32_t f = b.low.factor;
+    const uint32_t x0 = uint32_t(rect.offset.x) / f, y0 = uint32_t(rect.offset.y) / f;
+    uint32_t x1 = (uint32_t(rect.offset.x) + rect.extent.width + f - 1) / f;
+    uint32_t y1 = (uint32_t(rect.offset.y) + rect.extent.height + f - 1) / f;
+    x1 = x1 < b.low.width ? x1 : b.low.width;
+    y1 = y1 < b.low.height ? y1 : b.low.height;
+    VkRect2D r;
+    r.offset = {int32_t(x0), int32_t(y0)};
+    r.extent = {x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0};
+    return r;
+}
+
+} // namespace tyndall::vk::detail
