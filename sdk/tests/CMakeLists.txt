@@ -3,6 +3,7 @@ add_executable(tyndall_core_tests
   validation_tests.cpp
   context_tests.cpp
   frame_plan_tests.cpp
+  pipeline_tests.cpp
   recording_backend.h
 )
 target_link_libraries(tyndall_core_tests PRIVATE tyndall_core Catch2::Catch2WithMain glm::glm)

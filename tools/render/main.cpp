@@ -31,6 +31,9 @@ const char* kUsage = R"(usage: tyndall-render [options]
                       side: stage times, their ratio to the first, error against the truth
   --size WxH          override the scene camera's image size (e.g. 1920x1080)
   --repeat N          render N frames and print the median stage timings (default 1)
+  --downsample M      accumulation resolution: full | half | quarter (default: the preset's)
+  --msaa N            accumulation samples, e.g. 1 or 4 (default: the preset's)
+  --upsample U        point | bilinear | bilateral (default: the preset's)
   --exposure E        preview exposure (default: automatic, shared by all previews)
   --no-truth          skip the ground-truth integrator
   --validation        enable the Vulkan validation layer and fail on any message
@@ -44,6 +47,9 @@ struct Options {
     std::vector<Quality> qualities = {Quality::Ultra};
     uint32_t width = 0, height = 0;
     uint32_t repeat = 1;
+    int downsample = -1;  // DownsampleMode, -1: the preset's
+    uint32_t msaa = 0;    // 0: the preset's
+    int upsample = -1;    // UpsampleQuality, -1: the preset's
     float exposure = 0.0f;
     bool truth = true;
     bool validation = false;
@@ -115,6 +121,23 @@ int parseArgs(int argc, char** argv, Options* o) {
             if (!value(&v) || (o->repeat = uint32_t(std::strtoul(v.c_str(), nullptr, 10))) == 0 ||
                 o->repeat > 1000)
                 return usageError("--repeat takes a count in [1, 1000]");
+        } else if (arg == "--downsample") {
+            const char* names[] = {"full", "half", "quarter"};
+            o->downsample = -1;
+            if (value(&v))
+                for (int k = 0; k < 3; ++k)
+                    if (v == names[k]) o->downsample = k;
+            if (o->downsample < 0) return usageError("--downsample takes full, half or quarter");
+        } else if (arg == "--msaa") {
+            if (!value(&v) || (o->msaa = uint32_t(std::strtoul(v.c_str(), nullptr, 10))) == 0)
+                return usageError("--msaa takes a sample count (1, 2, 4 or 8)");
+        } else if (arg == "--upsample") {
+            const char* names[] = {"point", "bilinear", "bilateral"};
+            o->upsample = -1;
+            if (value(&v))
+                for (int k = 0; k < 3; ++k)
+                    if (v == names[k]) o->upsample = k;
+            if (o->upsample < 0) return usageError("--upsample takes point, bilinear or bilateral");
         } else if (arg == "--exposure") {
             if (!value(&v) || !(std::strtof(v.c_str(), nullptr) > 0.0f))
                 return usageError("--exposure takes a number > 0");
@@ -152,11 +175,16 @@ struct Measured {
 };
 
 bool renderQuality(vk::headless::Device& device, vk::headless::FrameInputs in, Quality quality,
-                   uint32_t w, uint32_t h, uint32_t repeat, Measured* out, std::string* error) {
+                   uint32_t w, uint32_t h, const Options& o, Measured* out, std::string* error) {
+    const uint32_t repeat = o.repeat;
     in.volume = presetVolume(quality);
     in.postprocess = presetPostprocess(quality);
+    if (o.upsample >= 0) in.postprocess.upsampleQuality = UpsampleQuality(o.upsample);
+    ContextDesc desc = presetContext(quality, w, h);
+    if (o.downsample >= 0) desc.downsample = DownsampleMode(o.downsample);
+    if (o.msaa) desc.msaaSamples = o.msaa;
     vk::headless::FrameRenderer renderer;
-    if (!renderer.create(device, presetContext(quality, w, h), error)) return false;
+    if (!renderer.create(device, desc, error)) return false;
     std::vector<double> begin, volume, composite, total, cpu;
     for (uint32_t k = 0; k < repeat; ++k) {
         if (!renderer.renderSeparated(in, &out->frame, error)) return false;
@@ -238,7 +266,7 @@ int main(int argc, char** argv) {
     // ratios (absolute times of a CPU rasterizer are noisy).
     std::vector<Measured> runs(o.qualities.size());
     for (size_t i = 0; i < runs.size(); ++i) {
-        if (!renderQuality(device, in, o.qualities[i], w, h, o.repeat, &runs[i], &error))
+        if (!renderQuality(device, in, o.qualities[i], w, h, o, &runs[i], &error))
             return fail(error);
         const Measured& m = runs[i];
         if (m.median.valid)

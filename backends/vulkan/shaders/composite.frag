@@ -20,10 +20,9 @@ layout(location = 0, index = 1) out vec4 outTransmittance;
 
 // L at framebuffer pixel `pixel` of distance d. Accumulation pixel i's sample sits at framebuffer
 // position f (i + 0.5), so the pixel centre lies at u = (pixel + 0.5) / f - 0.5 in accumulation
-// texel-centre units, within half a texel of its own block's centre: the bilinear footprint is
-// inside the 3 x 3 blocks around it, whose tent weights max(0, 1 - |u - i|) are exactly bilinear.
-// Bilateral multiplies each by exp(-(|d_i - d| / (scale d))^2): samples on another surface (a
-// silhouette) drop out; if all do, the sample nearest in distance stands in.
+// texel-centre units; Bilinear weighs the 2 x 2 around u. Bilateral multiplies each weight by
+// exp(-(|d_i - d| / (scale d))^2): samples on another surface (a silhouette) drop out; if all do,
+// the sample nearest in distance stands in.
 vec3 upsample(ivec2 pixel, float d) {
     int f = int(composite.upsample.y + 0.5);
     if (f == 1) return texelFetch(accumulation, pixel, 0).rgb;
@@ -33,30 +32,35 @@ vec3 upsample(ivec2 pixel, float d) {
     int quality = int(composite.upsample.x + 0.5);
     if (quality == 0) return texelFetch(accumulation, clamp(block, lo, hi), 0).rgb;
     vec2 u = (vec2(pixel) + 0.5) / float(f) - 0.5;
+    ivec2 base = ivec2(floor(u));
+    vec2 t = u - vec2(base);
     float invScale = 1.0 / (composite.upsample.z * max(d, 1e-6));
     vec3 sum = vec3(0.0);
-    ivec2 nearest = clamp(block, lo, hi);
-    float weights = 0.0, nearestGap = 3.4e38;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x) {
-            ivec2 tap = block + ivec2(x, y);
-            ivec2 texel = clamp(tap, lo, hi); // clamp-to-edge sampling
-            vec2 tent = max(vec2(0.0), 1.0 - abs(u - vec2(tap)));
-            float w = tent.x * tent.y;
+    float weights = 0.0;
+    for (int y = 0; y <= 1; ++y)
+        for (int x = 0; x <= 1; ++x) {
+            ivec2 texel = clamp(base + ivec2(x, y), lo, hi); // clamp-to-edge sampling
+            float w = (x == 1 ? t.x : 1.0 - t.x) * (y == 1 ? t.y : 1.0 - t.y);
             if (quality == 2) {
-                // The fallback looks at all 9: next to a silhouette, the 2 x 2 footprint may hold
-                // only blocks whose minimum took the foreground.
-                float gap = abs(texelFetch(accumulationDistance, texel, 0).r - d);
-                float r = gap * invScale;
+                float r = (texelFetch(accumulationDistance, texel, 0).r - d) * invScale;
                 w *= exp(-r * r);
-                if (gap < nearestGap) nearestGap = gap, nearest = texel;
             }
-            if (w <= 0.0) continue;
             sum += w * texelFetch(accumulation, texel, 0).rgb;
             weights += w;
         }
-    // Bilinear weights sum to 1; 1e-4 of that means every sample was on another surface.
-    return weights > 1e-4 ? sum / weights : texelFetch(accumulation, nearest, 0).rgb;
+    // Bilinear weights sum to 1; 1e-4 of that means every sample was on another surface. Then the
+    // nearest in distance among the 3 x 3 blocks around the pixel's own stands in: next to a
+    // silhouette the 2 x 2 footprint may hold only blocks whose minimum took the foreground.
+    if (weights > 1e-4) return sum / weights;
+    ivec2 nearest = clamp(block, lo, hi);
+    float nearestGap = 3.4e38;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x) {
+            ivec2 texel = clamp(block + ivec2(x, y), lo, hi);
+            float gap = abs(texelFetch(accumulationDistance, texel, 0).r - d);
+            if (gap < nearestGap) nearestGap = gap, nearest = texel;
+        }
+    return texelFetch(accumulation, nearest, 0).rgb;
 }
 
 void main() {

@@ -142,6 +142,12 @@ Renderer::Renderer(Gpu& gpu, uint32_t width, uint32_t height) {
     REQUIRE(renderer_.create(gpu.device, desc, &error));
 }
 
+Renderer::Renderer(Gpu& gpu, const ContextDesc& desc) {
+    std::string error;
+    INFO(error);
+    REQUIRE(renderer_.create(gpu.device, desc, &error));
+}
+
 namespace {
 
 vk::headless::FrameInputs frameInputs(const Frame& frame) {

@@ -76,6 +76,9 @@ struct Frame {
 class Renderer {
   public:
     Renderer(Gpu& gpu, uint32_t width, uint32_t height);
+    // With the low-resolution pipeline's settings (downsample, msaaSamples, temporalFilter) of
+    // `desc`, which also gives the size.
+    Renderer(Gpu& gpu, const ContextDesc& desc);
     // Renders `frame` onto a target holding `scene` (3 channels) and returns the composite.
     image::Image render(const Frame& frame, const image::Image& scene);
     FrameTimings timings();
