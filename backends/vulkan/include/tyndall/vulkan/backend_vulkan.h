@@ -34,9 +34,9 @@
 //
 // Implemented so far: directional lights, Single and CascadedAtlas shadow maps (an atlas element
 // is read through GpuLightConstants::shadowRect; the core plans cascades in a later version and
-// today sends Single only), accumulation at full resolution (DownsampleMode::Full) with msaaSamples = 1; the rest is reported as
-// Unsupported (temporalFilter is accepted with a warning and not applied). One backend serves one
-// context at a time.
+// today sends Single only), accumulation at Full, Half and Quarter resolution with the sample
+// counts the device renders R32G32B32A32_SFLOAT with (others are reported as Unsupported), the
+// temporal filter. One backend serves one context at a time.
 //
 // Synchronization. Before each pass the backend inserts, on every engine image the pass uses, an
 // image barrier with oldLayout == newLayout == Texture::layout whose first scope is
