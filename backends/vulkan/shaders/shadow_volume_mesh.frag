@@ -15,7 +15,7 @@ TYNDALL_DECLARE_SCENE_DEPTH
 #include "scattering.glsl"
 #include "scene_distance.glsl"
 
-layout(location = 0) in vec3 inWorld;
+layout(location = 0) centroid in vec3 inWorld; // centroid: see shadow_volume_mesh.vert
 layout(location = 1) flat in float inFrontSign;
 layout(location = 0) out vec4 outScattering;
 

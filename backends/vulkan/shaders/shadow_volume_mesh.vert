@@ -52,7 +52,9 @@ layout(push_constant) uniform MeshPushConstants {
     uint level;             // kDrawTileRows: the level of the tiles drawn
 } meshPush;
 
-layout(location = 0) out vec3 outWorld;
+// centroid: with MSAA accumulation a fragment covering only some samples takes its position
+// (and so t) on the triangle, not at a pixel centre outside it.
+layout(location = 0) centroid out vec3 outWorld;
 layout(location = 1) flat out float outFrontSign; // the strip's frontSign, see above
 
 uint tileLevel(ivec2 tile) { return tiles.data[tile.y * tileCount().x + tile.x]; }

@@ -7,15 +7,16 @@
 #include <vulkan/vulkan.h>
 
 #include "functions.h"
+#include "pipeline/low_resolution.h"
 #include "tyndall/backend.h"
 #include "tyndall/context.h"
 #include "tyndall/vulkan/backend_vulkan.h"
 
 namespace tyndall::vk::detail {
 
-static_assert(sizeof(GpuViewConstants) == 336, "constants.glsl mirrors GpuViewConstants");
+static_assert(sizeof(GpuViewConstants) == 368, "constants.glsl mirrors GpuViewConstants");
 static_assert(sizeof(GpuLightConstants) == 240, "constants.glsl mirrors GpuLightConstants");
-static_assert(sizeof(GpuCompositeConstants) == 48, "constants.glsl mirrors GpuCompositeConstants");
+static_assert(sizeof(GpuCompositeConstants) == 144, "constants.glsl mirrors GpuCompositeConstants");
 
 // Offsets of the three blocks in the constant buffer: multiples of 256, the largest
 // minUniformBufferOffsetAlignment the specification allows.
@@ -81,6 +82,8 @@ struct Backend {
     CompositePipeline compositePipelines[kMaxCompositeFormats];
     uint32_t compositePipelineCount = 0;
 
+    LowResolution low; // pipeline/low_resolution.h
+
     VkQueryPool queryPool = VK_NULL_HANDLE;
     TimestampFrame frames[kMaxFramesInFlight];
     uint32_t frameIndex = 0;
@@ -111,5 +114,18 @@ void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint 
 
 // Creates (once per format) the composite pipeline for a scene target of this format.
 Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out);
+
+// Shared by resources.cpp and pipeline/ (defined in resources.cpp).
+enum class Blend { Additive, Composite, None };
+struct PipelineDesc {
+    VkShaderModule vertex, fragment;
+    VkFormat format;
+    Blend blend;
+    bool depthClamp;
+    VkPrimitiveTopology topology;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out);
+Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out);
 
 } // namespace tyndall::vk::detail

@@ -11,9 +11,6 @@
 #include "shadow_volume_mesh_vert.h"
 
 namespace tyndall::vk::detail {
-namespace {
-Status allocate(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out);
-} // namespace
 
 Status createDeviceBuffer(Backend& b, VkDeviceSize size, VkBufferUsageFlags usage, const char* what,
                           VkBuffer* buffer, VkDeviceMemory* memory) {
@@ -26,7 +23,7 @@ Status createDeviceBuffer(Backend& b, VkDeviceSize size, VkBufferUsageFlags usag
     if (r != VK_SUCCESS) return b.fail((std::string("vkCreateBuffer (") + what + ")").c_str(), r);
     VkMemoryRequirements req;
     vk.vkGetBufferMemoryRequirements(b.info.device, *buffer, &req);
-    if (Status s = allocate(b, req, memory); s != Status::Ok) return s;
+    if (Status s = allocateDeviceMemory(b, req, memory); s != Status::Ok) return s;
     r = vk.vkBindBufferMemory(b.info.device, *buffer, *memory, 0);
     return r == VK_SUCCESS ? Status::Ok
                            : b.fail((std::string("vkBindBufferMemory (") + what + ")").c_str(), r);
@@ -53,7 +50,9 @@ bool findMemoryType(const Backend& b, uint32_t typeBits, VkMemoryPropertyFlags f
     return false;
 }
 
-Status allocate(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out) {
+} // namespace
+
+Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = req.size;
     if (!findMemoryType(b, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
@@ -65,6 +64,8 @@ Status allocate(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out
     const VkResult r = b.vk.vkAllocateMemory(b.info.device, &info, b.info.allocator, out);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkAllocateMemory", r);
 }
+
+namespace {
 
 Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
     const Functions& vk = b.vk;
@@ -82,7 +83,7 @@ Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
     if (r != VK_SUCCESS) return b.fail("vkCreateImage (accumulation)", r);
     VkMemoryRequirements req;
     vk.vkGetImageMemoryRequirements(b.info.device, b.accumulation, &req);
-    if (Status s = allocate(b, req, &b.accumulationMemory); s != Status::Ok) return s;
+    if (Status s = allocateDeviceMemory(b, req, &b.accumulationMemory); s != Status::Ok) return s;
     r = vk.vkBindImageMemory(b.info.device, b.accumulation, b.accumulationMemory, 0);
     if (r != VK_SUCCESS) return b.fail("vkBindImageMemory (accumulation)", r);
 
@@ -115,22 +116,22 @@ Status createLayouts(Backend& b) {
     VkResult r = vk.vkCreateSampler(b.info.device, &sampler, b.info.allocator, &b.pointSampler);
     if (r != VK_SUCCESS) return b.fail("vkCreateSampler", r);
 
-    // Bindings as in constants.glsl: 0-2 constant blocks, 3-5 textures, 6 the light volume's tiles.
-    VkDescriptorSetLayoutBinding bindings[7];
-    for (uint32_t i = 0; i < 7; ++i) {
+    // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's tiles.
+    VkDescriptorSetLayoutBinding bindings[9];
+    for (uint32_t i = 0; i < 9; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
         bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                     : i < 6 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                     : i < 8 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
                                              : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                                  VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i >= 3 && i < 6 ? &b.pointSampler : nullptr;
+        bindings[i].pImmutableSamplers = i >= 3 && i < 8 ? &b.pointSampler : nullptr;
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 7;
+    set.bindingCount = 9;
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(b.info.device, &set, b.info.allocator, &b.setLayout);
     if (r != VK_SUCCESS) return b.fail("vkCreateDescriptorSetLayout", r);
@@ -164,15 +165,7 @@ Status createModules(Backend& b) {
     return Status::Ok;
 }
 
-enum class Blend { Additive, Composite };
-
-struct PipelineDesc {
-    VkShaderModule vertex, fragment;
-    VkFormat format;
-    Blend blend;
-    bool depthClamp;
-    VkPrimitiveTopology topology;
-};
+} // namespace
 
 Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
     VkPipelineShaderStageCreateInfo stages[2] = {
@@ -208,10 +201,10 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{
         VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    multisample.rasterizationSamples = d.samples;
 
     VkPipelineColorBlendAttachmentState attachment{};
-    attachment.blendEnable = VK_TRUE;
+    attachment.blendEnable = d.blend == Blend::None ? VK_FALSE : VK_TRUE;
     attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                 VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     attachment.colorBlendOp = VK_BLEND_OP_ADD;
@@ -257,6 +250,8 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
                                                       b.info.allocator, out);
     return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateGraphicsPipelines", r);
 }
+
+namespace {
 
 // Queries must be reset once before any vkGetQueryPoolResults; doing it here with a one-time
 // submission keeps readTimings free of special cases (and needs no hostQueryReset feature).
@@ -320,22 +315,7 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
         b.report(Severity::Error, "vulkan backend: framebuffer size must be > 0");
         return Status::InvalidArgument;
     }
-    if (desc.accumulationWidth != desc.framebufferWidth ||
-        desc.accumulationHeight != desc.framebufferHeight) {
-        b.report(Severity::Error,
-                 "vulkan backend: downsampled accumulation (DownsampleMode Half or "
-                 "Quarter) is not implemented yet; use DownsampleMode::Full");
-        return Status::Unsupported;
-    }
-    if (desc.msaaSamples != 1) {
-        b.report(Severity::Error,
-                 "vulkan backend: msaaSamples = " + std::to_string(desc.msaaSamples) +
-                     ", only 1 is implemented so far");
-        return Status::Unsupported;
-    }
-    if (desc.temporalHistory)
-        b.report(Severity::Warning, "vulkan backend: the temporal filter is not implemented yet; "
-                                    "frames are composited unfiltered");
+    if (Status s = checkLowResolution(b, desc); s != Status::Ok) return s;
     b.framebufferWidth = desc.framebufferWidth;
     b.framebufferHeight = desc.framebufferHeight;
 
@@ -347,24 +327,27 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
     if (Status s = createModules(b); s != Status::Ok) return s;
     if (Status s = createPipeline(b,
                                   {b.fullscreenVert, b.scatteringFrag, kAccumulationFormat,
-                                   Blend::Additive, false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                   Blend::Additive, false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
+                                   b.low.samples},
                                   &b.scatteringPipeline);
         s != Status::Ok)
         return s;
     if (Status s = createPipeline(
             b,
             {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive, true,
-             VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP}, // a strip per instance, no restart
+             VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // a strip per instance, no restart
+             b.low.samples},
             &b.volumePipeline);
         s != Status::Ok)
         return s;
     if (Status s = createPipeline(b,
                                   {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive,
-                                   true, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                   true, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST, b.low.samples},
                                   &b.volumeFanPipeline);
         s != Status::Ok)
         return s;
     if (Status s = createLightVolume(b); s != Status::Ok) return s;
+    if (Status s = createLowResolution(b, desc); s != Status::Ok) return s;
     if (b.timestampsSupported)
         if (Status s = createQueryPool(b, b.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;
@@ -429,6 +412,7 @@ void destroyResources(void* userData) {
     const VkDevice device = b.info.device;
     const VkAllocationCallbacks* a = b.info.allocator;
     // Vulkan's destroy calls ignore null handles.
+    destroyLowResolution(b);
     for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
         vk.vkDestroyPipeline(device, b.compositePipelines[i].pipeline, a);
     destroyLightVolume(b);
