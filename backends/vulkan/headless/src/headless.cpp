@@ -288,6 +288,12 @@ bool Device::create(const DeviceOptions& options, std::string* error) {
     enabled_ = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enabled13_};
     enabled_.features.dualSrcBlend = options.disableDualSrcBlend ? VK_FALSE : VK_TRUE;
     enabled_.features.depthClamp = options.disableDepthClamp ? VK_FALSE : VK_TRUE;
+    // Not required by the backend: tools (tyndall-bench) count the light volume's primitives and
+    // fragments with a pipeline-statistics query where the device offers one. Read it back from
+    // initInfo().enabledFeatures before creating such a query.
+    VkPhysicalDeviceFeatures supported{};
+    vkGetPhysicalDeviceFeatures(physicalDevice, &supported);
+    enabled_.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
     const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &enabled_};
     deviceInfo.queueCreateInfoCount = 1;

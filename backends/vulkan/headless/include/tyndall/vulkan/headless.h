@@ -1,6 +1,7 @@
 // A headless Vulkan "engine" for tests and tools: an instance (optionally with the Khronos
 // validation layer and a messenger that counts its warnings and errors), a device with what the
-// Vulkan backend requires, a command pool, and images made from tyndall::image::Image. Not part of
+// Vulkan backend requires (plus pipelineStatisticsQuery where the device has it, for tools that
+// count primitives and fragments), a command pool, and images made from tyndall::image::Image. Not part of
 // the backend: the backend adopts an engine's objects and never creates its own.
 //
 // Ownership: a Device owns everything it creates; DeviceImage objects must be destroyed (with

@@ -1,0 +1,494 @@
+// tyndall-bench: the cost model's benchmark (ARCHITECTURE.md §3, docs/benchmark.md). Per
+// conformance case and quality preset: GPU stage times and host frame time, their ratio to one
+// full-screen reference pass measured in the same run, the light volume's primitive and fragment
+// counts, and the in-scatter's error against the ground truth; then a summary per preset.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench_results.h"
+#include "preset_frames.h"
+#include "reference_pass.h"
+#include "tyndall/image/image.h"
+#include "tyndall/image/metrics.h"
+#include "tyndall/presets.h"
+#include "tyndall/scene/baker.h"
+#include "tyndall/scene/scene.h"
+#include "tyndall/suite/bless.h"
+#include "tyndall/suite/case_data.h"
+#include "tyndall/suite/manifest.h"
+#include "tyndall/truth/integrator.h"
+#include "tyndall/vulkan/headless.h"
+
+namespace {
+
+using namespace tyndall;
+using namespace tyndall::bench;
+
+const char* kUsage = R"(usage: tyndall-bench [options]
+  --cases a,b,c       cases to run (default: every case under the cases folder)
+  --cases-dir DIR     the conformance cases (default conformance/cases)
+  --quality Q         low | medium | high | ultra | all, or a comma list (default all)
+  --size WxH          frame size (default 1920x1080); inputs are baked from the scene at that size
+                      and the ground truth is integrated there (cached, see --cache)
+  --stored-size       use each case's stored size, stored inputs and stored reference instead
+  --repeat N          measured frames per preset and case, [1, 1000] (default 5)
+  --warmup N          frames per preset rendered first and not measured, [0, 100] (default 1)
+  --cache DIR         ground-truth cache (default out/bench/cache)
+  --json PATH         also write the figures as JSON
+  --validation        enable the Vulkan validation layer and fail on any message
+Prints one row per case and preset, and the reference pass's row per case; docs/benchmark.md
+says what each column means.
+)";
+
+struct Options {
+    std::string casesDir = "conformance/cases";
+    std::vector<std::string> cases;
+    std::vector<Quality> qualities = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
+    uint32_t width = 1920, height = 1080;
+    bool sizeGiven = false;
+    bool storedSize = false;
+    uint32_t repeat = 5, warmup = 1;
+    std::string cache = "out/bench/cache";
+    std::string json;
+    bool validation = false;
+};
+
+int usageError(const std::string& text) {
+    std::fprintf(stderr, "tyndall-bench: %s\n%s", text.c_str(), kUsage);
+    return 2;
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    size_t start = 0;
+    while (start <= s.size()) {
+        const size_t end = std::min(s.find(',', start), s.size());
+        out.push_back(s.substr(start, end - start));
+        start = end + 1;
+    }
+    return out;
+}
+
+bool parseCount(const std::string& s, uint32_t lo, uint32_t hi, uint32_t* out) {
+    char* end = nullptr;
+    const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
+    *out = uint32_t(v);
+    return true;
+}
+
+// Returns 0 to go on, -1 to exit 0 (help), else the exit code.
+int parseArgs(int argc, char** argv, Options* o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        std::string v;
+        auto value = [&]() {
+            if (i + 1 >= argc) return false;
+            v = argv[++i];
+            return true;
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kUsage, stdout);
+            return -1;
+        } else if (arg == "--cases") {
+            if (!value() || v.empty())
+                return usageError("--cases needs a comma list of case names");
+            o->cases = splitList(v);
+            for (const std::string& c : o->cases)
+                if (c.empty()) return usageError("--cases: empty name in '" + v + "'");
+        } else if (arg == "--cases-dir") {
+            if (!value()) return usageError("--cases-dir needs a folder");
+            o->casesDir = v;
+        } else if (arg == "--quality") {
+            if (!value())
+                return usageError("--quality needs low, medium, high, ultra, all or a list");
+            o->qualities.clear();
+            if (v == "all") {
+                o->qualities = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
+            } else {
+                for (const std::string& name : splitList(v)) {
+                    Quality q;
+                    if (!suite::parsePresetName(name, &q))
+                        return usageError("--quality: unknown preset '" + name +
+                                          "' (low, medium, high, ultra, all)");
+                    if (std::find(o->qualities.begin(), o->qualities.end(), q) ==
+                        o->qualities.end())
+                        o->qualities.push_back(q);
+                }
+                // Rows in the presets' own order, whatever order the list named them in.
+                std::sort(o->qualities.begin(), o->qualities.end());
+            }
+        } else if (arg == "--size") {
+            unsigned w = 0, h = 0;
+            char tail = 0;
+            if (!value() || std::sscanf(v.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 ||
+                h == 0 || w > 16384 || h > 16384)
+                return usageError("--size takes WxH, each in [1, 16384], e.g. 1920x1080");
+            o->width = w, o->height = h, o->sizeGiven = true;
+        } else if (arg == "--stored-size") {
+            o->storedSize = true;
+        } else if (arg == "--repeat") {
+            if (!value() || !parseCount(v, 1, 1000, &o->repeat))
+                return usageError("--repeat takes a count in [1, 1000]");
+        } else if (arg == "--warmup") {
+            if (!value() || !parseCount(v, 0, 100, &o->warmup))
+                return usageError("--warmup takes a count in [0, 100]");
+        } else if (arg == "--cache") {
+            if (!value() || v.empty()) return usageError("--cache needs a folder");
+            o->cache = v;
+        } else if (arg == "--json") {
+            if (!value() || v.empty()) return usageError("--json needs a path");
+            o->json = v;
+        } else if (arg == "--validation") {
+            o->validation = true;
+        } else {
+            return usageError("unknown option '" + arg + "'");
+        }
+    }
+    if (o->storedSize && o->sizeGiven)
+        return usageError("--size and --stored-size exclude each other");
+    return 0;
+}
+
+int fail(const std::string& text) {
+    std::fprintf(stderr, "tyndall-bench: %s\n", text.c_str());
+    return 1;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+std::string bytesOf(const image::Image& image) {
+    return std::string(reinterpret_cast<const char*>(image.data.data()),
+                       image.data.size() * sizeof(float));
+}
+
+// One case's frame inputs on the host and the in-scatter its frames are compared with.
+struct CaseInputs {
+    std::string name;
+    scene::Scene scene;
+    ViewerDesc viewer;
+    image::Image depth;
+    std::vector<image::Image> shadowMaps;   // parallel to scene.lights (empty: unshadowed)
+    std::vector<ShadowMapDesc> shadowDescs; // parallel to scene.lights
+    image::Image truthInScatter;
+    std::string truthSource;
+    double truthSeconds = 0.0;
+    double eps = 0.0;
+};
+
+// The truth at a size other than the stored one: from the cache when a file for exactly these
+// inputs is there, else integrated and stored. The key hashes everything the truth depends on
+// (the integrator's version and tolerance, the scene text, the baked depth and shadow maps), so a
+// changed baker, scene or integrator misses the cache rather than reading a stale truth.
+bool truthAtSize(const Options& o, const std::string& sceneText, CaseInputs* c,
+                 std::string* error) {
+    const truth::Options truthOptions;
+    std::string key = std::string(truth::kIntegratorVersion) + "\n" +
+                      std::to_string(truthOptions.relativeTolerance) + "\n" + sceneText;
+    key += bytesOf(c->depth);
+    for (const image::Image& map : c->shadowMaps)
+        key += bytesOf(map);
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx",
+                  static_cast<unsigned long long>(suite::fnv1a64(key)));
+    const std::filesystem::path dir = std::filesystem::path(o.cache) / c->name;
+    const std::string path = (dir / (std::to_string(c->depth.width) + "x" +
+                                     std::to_string(c->depth.height) + "-" + hash +
+                                     "-inscatter.exr"))
+                                 .string();
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) {
+        std::string readError;
+        if (image::readExr(path, &c->truthInScatter, &readError) &&
+            c->truthInScatter.width == c->depth.width &&
+            c->truthInScatter.height == c->depth.height && c->truthInScatter.channels == 3) {
+            c->truthSource = "cache";
+            return true;
+        }
+        std::fprintf(stderr, "tyndall-bench: %s: ignoring the unreadable cache file %s%s\n",
+                     c->name.c_str(), path.c_str(),
+                     readError.empty() ? "" : (": " + readError).c_str());
+    }
+    std::fprintf(stderr, "%s: integrating the ground truth at %ux%u ...\n", c->name.c_str(),
+                 c->depth.width, c->depth.height);
+    truth::Result truth;
+    if (!suite::integrateTruth(c->scene, c->viewer, c->depth, c->shadowMaps, c->shadowDescs,
+                               truthOptions, &truth, error))
+        return false;
+    c->truthInScatter = std::move(truth.inScatter);
+    c->truthSource = "integrated";
+    c->truthSeconds = truth.seconds;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        *error = "--cache: cannot create '" + dir.string() + "': " + ec.message();
+        return false;
+    }
+    // Float, so a cached truth compares exactly as the freshly integrated one.
+    return image::writeExr(path, c->truthInScatter, image::ExrPixel::Float, error);
+}
+
+bool prepareCase(const Options& o, const std::string& name, CaseInputs* c, std::string* error) {
+    c->name = name;
+    if (o.storedSize) {
+        suite::CaseData data;
+        if (!suite::loadCase(o.casesDir, name, &data, error)) return false;
+        c->scene = std::move(data.scene);
+        c->viewer = scene::viewerDesc(c->scene.camera);
+        c->depth = std::move(data.depth);
+        c->shadowMaps = std::move(data.shadowMaps);
+        c->shadowDescs = std::move(data.shadowDescs);
+        c->truthInScatter = std::move(data.inScatter);
+        c->truthSource = "stored reference";
+        c->eps = data.manifest.eps;
+        return true;
+    }
+    const std::filesystem::path dir = std::filesystem::path(o.casesDir) / name;
+    std::string sceneText;
+    suite::Manifest manifest;
+    if (!suite::readTextFile((dir / suite::kSceneFile).string(), &sceneText, error) ||
+        !scene::parseScene(sceneText, (dir / suite::kSceneFile).string(), &c->scene, error) ||
+        !suite::loadManifest((dir / suite::kManifestFile).string(), &manifest, error))
+        return false;
+    c->scene.camera.width = o.width;
+    c->scene.camera.height = o.height;
+    std::fprintf(stderr, "%s: baking the inputs at %ux%u ...\n", name.c_str(), o.width, o.height);
+    scene::BakedScene baked = scene::bake(c->scene);
+    c->viewer = baked.viewer;
+    c->depth = std::move(baked.depth);
+    for (scene::BakedLight& light : baked.lights) {
+        c->shadowMaps.push_back(std::move(light.shadowMap));
+        c->shadowDescs.push_back(light.shadowDesc);
+    }
+    if (!truthAtSize(o, sceneText, c, error)) return false;
+    // The case's own radiance floor: it scales with the scene's radiance, not with the frame size.
+    c->eps = manifest.eps > 0.0 ? manifest.eps : suite::radianceFloor(c->truthInScatter);
+    return true;
+}
+
+std::string deviceLine(const vk::headless::Device& device, bool validation) {
+    const VkPhysicalDeviceProperties& p = device.properties;
+    return std::string(p.deviceName) + ", Vulkan " +
+           std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
+           std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + "." +
+           std::to_string(VK_API_VERSION_PATCH(p.apiVersion)) + ", driver " +
+           std::to_string(p.driverVersion) +
+           (validation ? ", validation layer on" : ", validation layer off");
+}
+
+// Device images of one case, destroyed with it.
+struct CaseImages {
+    vk::headless::Device& device;
+    vk::headless::DeviceImage depth;
+    std::vector<vk::headless::DeviceImage> shadowMaps;
+    std::vector<vk::headless::DeviceImage> targets; // one per preset
+    explicit CaseImages(vk::headless::Device& d) : device(d) {}
+    ~CaseImages() {
+        vkDeviceWaitIdle(device.device);
+        vk::headless::destroyImage(device, &depth);
+        for (auto& image : shadowMaps)
+            vk::headless::destroyImage(device, &image);
+        for (auto& image : targets)
+            vk::headless::destroyImage(device, &image);
+    }
+};
+
+// Renders one case: warm-up frames, then `repeat` measured rounds. A round renders the reference
+// pass and every preset once, each in its own submission waited for before the next; the order
+// rotates by one slot per round so that no preset always follows the same neighbour. The
+// targets are cleared to black before the last round, so its composite is L alone (the
+// composite's blend is scene · T + L).
+bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c,
+             CaseResult* result, std::string* error) {
+    const uint32_t w = c.depth.width, h = c.depth.height;
+    result->name = c.name;
+    result->width = w;
+    result->height = h;
+    result->truthSource = c.truthSource;
+    result->truthSeconds = c.truthSeconds;
+    result->eps = c.eps;
+
+    CaseImages images(device);
+    const image::Image black(w, h, 3, 0.0f);
+    if (!vk::headless::createDepthImage(device, c.depth,
+                                        VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                                        &images.depth, error))
+        return false;
+    images.shadowMaps.resize(c.scene.lights.size());
+    BenchFrame frame;
+    frame.viewer = c.viewer;
+    frame.medium = c.scene.medium;
+    frame.depth = &images.depth;
+    for (size_t i = 0; i < c.scene.lights.size(); ++i) {
+        BenchLight light;
+        light.light = c.scene.lights[i].light;
+        if (c.shadowDescs[i].elementCount > 0) {
+            if (!vk::headless::createDepthImage(device, c.shadowMaps[i],
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                &images.shadowMaps[i], error))
+                return false;
+            light.shadowMap = &images.shadowMaps[i];
+            light.shadowDesc = c.shadowDescs[i];
+        }
+        frame.lights.push_back(light);
+    }
+    images.targets.resize(o.qualities.size());
+    std::vector<std::unique_ptr<PresetFrames>> presets;
+    for (size_t i = 0; i < o.qualities.size(); ++i) {
+        if (!vk::headless::createColorTarget(device, black, &images.targets[i], error))
+            return false;
+        presets.push_back(std::make_unique<PresetFrames>());
+        if (!presets.back()->create(device, o.qualities[i], w, h, error)) return false;
+    }
+    ReferencePass reference;
+    if (!reference.create(device, w, h, error) || !reference.setDepth(images.depth, error))
+        return false;
+
+    struct Samples {
+        std::vector<double> begin, volume, composite, total, host;
+        FrameTimings last;
+        PipelineCounts counts;
+    };
+    std::vector<Samples> samples(presets.size());
+    std::vector<double> refGpu, refHost;
+    const size_t slots = presets.size() + 1; // slot 0: the reference pass
+    const uint32_t rounds = o.warmup + o.repeat;
+    for (uint32_t round = 0; round < rounds; ++round) {
+        const bool measured = round >= o.warmup;
+        if (round + 1 == rounds)
+            for (const auto& target : images.targets)
+                if (!vk::headless::upload(device, target, black, error)) return false;
+        for (size_t k = 0; k < slots; ++k) {
+            const size_t slot = (k + round) % slots;
+            double hostMs = 0.0;
+            if (slot == 0) {
+                if (!submitTimed(device, [&](VkCommandBuffer cmd) { reference.record(cmd); },
+                                 &hostMs, error))
+                    return false;
+                double gpuMs = NAN;
+                if (reference.timestampsSupported() && !reference.gpuMs(&gpuMs, error))
+                    return false;
+                if (measured) refGpu.push_back(gpuMs), refHost.push_back(hostMs);
+                continue;
+            }
+            PresetFrames& preset = *presets[slot - 1];
+            const vk::headless::DeviceImage& target = images.targets[slot - 1];
+            const auto record = [&](VkCommandBuffer cmd) { preset.record(cmd, frame, target); };
+            if (!submitTimed(device, record, &hostMs, error))
+                return false;
+            Samples& s = samples[slot - 1];
+            if (!preset.finishFrame(&s.last, &s.counts, error)) return false;
+            if (!measured) continue;
+            s.host.push_back(hostMs);
+            if (!s.last.valid) continue;
+            s.begin.push_back(s.last.beginMs);
+            s.volume.push_back(s.last.renderVolumeMs);
+            s.composite.push_back(s.last.filterCompositeMs);
+            s.total.push_back(s.last.totalMs);
+        }
+    }
+    result->referenceGpuValid = reference.timestampsSupported();
+    result->referenceMs = median(refGpu);
+    result->referenceHostMs = median(refHost);
+
+    for (size_t i = 0; i < presets.size(); ++i) {
+        const Samples& s = samples[i];
+        PresetResult p;
+        p.preset = o.qualities[i];
+        p.frames = uint32_t(s.total.size());
+        p.gpuValid = !s.total.empty();
+        p.beginMs = median(s.begin);
+        p.renderVolumeMs = median(s.volume);
+        p.filterCompositeMs = median(s.composite);
+        p.totalMs = median(s.total);
+        p.hostMs = median(s.host);
+        p.ratio = p.gpuValid && result->referenceGpuValid && result->referenceMs > 0.0
+                      ? p.totalMs / result->referenceMs
+                      : NAN;
+        p.hostRatio = result->referenceHostMs > 0.0 ? p.hostMs / result->referenceHostMs : NAN;
+        p.counts = s.counts;
+        image::Image inScatter;
+        if (!vk::headless::readback(device, images.targets[i], 3, &inScatter, error) ||
+            !image::computeMetrics(inScatter, c.truthInScatter, c.eps, &p.error, error))
+            return false;
+        result->presets.push_back(p);
+    }
+    return true;
+}
+
+std::string commandLine(int argc, char** argv) {
+    std::string text = "tyndall-bench";
+    for (int i = 1; i < argc; ++i)
+        text += std::string(" ") + argv[i];
+    return text;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    if (int code = parseArgs(argc, argv, &o); code != 0) return code < 0 ? 0 : code;
+
+    std::string error;
+    std::vector<std::string> names;
+    if (!suite::listCases(o.casesDir, &names, &error)) return fail("--cases-dir: " + error);
+    if (!o.cases.empty()) {
+        for (const std::string& name : o.cases)
+            if (std::find(names.begin(), names.end(), name) == names.end())
+                return usageError("--cases: no case '" + name + "' in " + o.casesDir);
+        names = o.cases;
+    }
+    if (names.empty()) return fail("no cases under " + o.casesDir);
+
+    vk::headless::Device device;
+    vk::headless::DeviceOptions deviceOptions;
+    deviceOptions.validation = o.validation;
+    if (!device.create(deviceOptions, &error)) return fail("Vulkan: " + error);
+
+    BenchRun run;
+    run.device = deviceLine(device, o.validation);
+    run.command = commandLine(argc, argv);
+    run.size = o.storedSize ? "stored" : std::to_string(o.width) + "x" + std::to_string(o.height);
+    run.repeat = o.repeat;
+    run.warmup = o.warmup;
+    const VkPhysicalDeviceFeatures2* enabled = device.initInfo().enabledFeatures;
+    run.statistics = enabled && enabled->features.pipelineStatisticsQuery;
+    std::printf("device: %s\n", run.device.c_str());
+    std::printf("size: %s, %zu case(s), %zu preset(s), pipeline statistics %s\n", run.size.c_str(),
+                names.size(), o.qualities.size(), run.statistics ? "on" : "unavailable");
+    std::fflush(stdout);
+
+    for (const std::string& name : names) {
+        CaseInputs inputs;
+        if (!prepareCase(o, name, &inputs, &error)) return fail(name + ": " + error);
+        const auto start = std::chrono::steady_clock::now();
+        CaseResult result;
+        if (!runCase(o, device, inputs, &result, &error)) return fail(name + ": " + error);
+        std::fprintf(stderr, "%s: %ux%u, truth from %s, frames rendered in %.1f s\n",
+                     name.c_str(), result.width, result.height, result.truthSource.c_str(),
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                         .count());
+        run.cases.push_back(std::move(result));
+    }
+    if (o.validation && device.validationMessages > 0)
+        return fail("the validation layer reported " + std::to_string(device.validationMessages) +
+                    " message(s)");
+
+    const std::vector<PresetSummary> summary = summarize(run);
+    printTable(stdout, run, summary);
+    if (!o.json.empty()) {
+        if (!writeJson(o.json, run, summary, &error)) return fail("--json: " + error);
+        std::printf("\nwrote %s\n", o.json.c_str());
+    }
+    return 0;
+}

@@ -1,0 +1,6 @@
+#version 450
+// The reference pass's full-screen triangle: three vertices from gl_VertexIndex, no vertex input.
+void main() {
+    const vec2 uv = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
+    gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
+}
