@@ -102,6 +102,8 @@ void printTable(FILE* out, const BenchRun& run, const std::vector<PresetSummary>
     std::fprintf(out, "\nGPU stage and host times: medians of %u frames (after %u warm-up), "
                       "ratio = total / one full-screen reference pass\n",
                  run.repeat, run.warmup);
+    std::fprintf(out, "host load average (1 min): %s before, %s after\n",
+                 fixed(run.loadBefore, 2).c_str(), fixed(run.loadAfter, 2).c_str());
     row(out, nameWidth, header, widths);
     for (const CaseResult& c : run.cases) {
         const std::string name =
@@ -165,6 +167,8 @@ bool writeJson(const std::string& path, const BenchRun& run,
     doc.add("repeat", Value::fromUnsigned(run.repeat));
     doc.add("warmup", Value::fromUnsigned(run.warmup));
     doc.add("pipelineStatistics", Value::fromBool(run.statistics));
+    doc.add("loadAverageBefore", number(run.loadBefore));
+    doc.add("loadAverageAfter", number(run.loadAfter));
     Value cases = Value::makeArray();
     for (const CaseResult& c : run.cases) {
         Value cv = Value::makeObject();

@@ -2,6 +2,7 @@
 // aligned table on stdout and the JSON file. Plain data; the tool fills it, nothing here measures.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -48,6 +49,9 @@ struct BenchRun {
     std::string size;    // "WxH" or "stored"
     uint32_t repeat = 0, warmup = 0;
     bool statistics = false; // pipeline-statistics queries were available
+    // The host's 1-minute load average before the first case and after the last (NaN: unknown):
+    // other work on the machine slows a CPU rasterizer's frames unevenly.
+    double loadBefore = NAN, loadAfter = NAN;
     std::vector<CaseResult> cases;
 };
 

@@ -426,6 +426,18 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     return true;
 }
 
+// The host's 1-minute load average (/proc/loadavg), NaN where there is none. On a CPU
+// rasterizer every other process on the machine competes with the frames; the run states it.
+double loadAverage() {
+    FILE* file = std::fopen("/proc/loadavg", "r");
+    double load = NAN;
+    if (file) {
+        if (std::fscanf(file, "%lf", &load) != 1) load = NAN;
+        std::fclose(file);
+    }
+    return load;
+}
+
 std::string commandLine(int argc, char** argv) {
     std::string text = "tyndall-bench";
     for (int i = 1; i < argc; ++i)
@@ -463,6 +475,7 @@ int main(int argc, char** argv) {
     run.warmup = o.warmup;
     const VkPhysicalDeviceFeatures2* enabled = device.initInfo().enabledFeatures;
     run.statistics = enabled && enabled->features.pipelineStatisticsQuery;
+    run.loadBefore = loadAverage();
     std::printf("device: %s\n", run.device.c_str());
     std::printf("size: %s, %zu case(s), %zu preset(s), pipeline statistics %s\n", run.size.c_str(),
                 names.size(), o.qualities.size(), run.statistics ? "on" : "unavailable");
@@ -484,6 +497,7 @@ int main(int argc, char** argv) {
         return fail("the validation layer reported " + std::to_string(device.validationMessages) +
                     " message(s)");
 
+    run.loadAfter = loadAverage();
     const std::vector<PresetSummary> summary = summarize(run);
     printTable(stdout, run, summary);
     if (!o.json.empty()) {
