@@ -303,9 +303,9 @@ struct CaseImages {
     }
 };
 
-// Renders one case: warm-up frames, then `repeat` measured rounds. A round renders the reference
-// pass and every preset once, each in its own submission waited for before the next; the order
-// rotates by one slot per round so that no preset always follows the same neighbour. The
+// Renders one case: warm-up rounds, then `repeat` measured rounds. A round renders every preset
+// once, each frame preceded by one reference pass, each in its own submission waited for before
+// the next; the presets' order rotates by one per round so that none always comes first. The
 // targets are cleared to black before the last round, so its composite is L alone (the
 // composite's blend is scene · T + L).
 bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c,
@@ -361,32 +361,31 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     };
     std::vector<Samples> samples(presets.size());
     std::vector<double> refGpu, refHost;
-    const size_t slots = presets.size() + 1; // slot 0: the reference pass
+    const size_t n = presets.size();
     const uint32_t rounds = o.warmup + o.repeat;
     for (uint32_t round = 0; round < rounds; ++round) {
         const bool measured = round >= o.warmup;
         if (round + 1 == rounds)
             for (const auto& target : images.targets)
                 if (!vk::headless::upload(device, target, black, error)) return false;
-        for (size_t k = 0; k < slots; ++k) {
-            const size_t slot = (k + round) % slots;
+        for (size_t k = 0; k < n; ++k) {
+            // A reference pass before every preset frame: its samples are spread over the round
+            // as the frames are, so a change of the machine's load between the start and the end
+            // of a round reaches the reference as it reaches the frames.
             double hostMs = 0.0;
-            if (slot == 0) {
-                if (!submitTimed(device, [&](VkCommandBuffer cmd) { reference.record(cmd); },
-                                 &hostMs, error))
-                    return false;
-                double gpuMs = NAN;
-                if (reference.timestampsSupported() && !reference.gpuMs(&gpuMs, error))
-                    return false;
-                if (measured) refGpu.push_back(gpuMs), refHost.push_back(hostMs);
-                continue;
-            }
-            PresetFrames& preset = *presets[slot - 1];
-            const vk::headless::DeviceImage& target = images.targets[slot - 1];
-            const auto record = [&](VkCommandBuffer cmd) { preset.record(cmd, frame, target); };
-            if (!submitTimed(device, record, &hostMs, error))
+            if (!submitTimed(device, [&](VkCommandBuffer cmd) { reference.record(cmd); }, &hostMs,
+                             error))
                 return false;
-            Samples& s = samples[slot - 1];
+            double gpuMs = NAN;
+            if (reference.timestampsSupported() && !reference.gpuMs(&gpuMs, error)) return false;
+            if (measured) refGpu.push_back(gpuMs), refHost.push_back(hostMs);
+
+            const size_t slot = (k + round) % n;
+            PresetFrames& preset = *presets[slot];
+            const vk::headless::DeviceImage& target = images.targets[slot];
+            const auto record = [&](VkCommandBuffer cmd) { preset.record(cmd, frame, target); };
+            if (!submitTimed(device, record, &hostMs, error)) return false;
+            Samples& s = samples[slot];
             if (!preset.finishFrame(&s.last, &s.counts, error)) return false;
             if (!measured) continue;
             s.host.push_back(hostMs);
