@@ -1,9 +1,12 @@
-// What each preset trades. So far the pipeline accumulates at full resolution without MSAA or
-// temporal filtering, so the presets differ in the light-volume mesh: the mesh is what costs
-// (vertices and fill), coarser meshes lose occluders smaller than a cell, and finer ones shrink
-// the error of drawing the bilinear shadow surface as triangles. For a 512² shadow map: Low 128
-// cells per side, Medium 258, High 513 (a vertex per texel), Ultra 1024 (2 × 2 per texel). The
-// downsampled, MSAA and temporal settings join the presets with the low-resolution pipeline.
+// What each preset trades (the measured front: docs/benchmark.md). Two things cost: the pixels
+// the light volume covers, times its overdraw, and the triangles it is drawn with. The
+// accumulation resolution divides the first (the talk: the library runs at 1/2 to 1/4
+// resolution, bilateral upsampling keeping silhouettes); the tiled mesh's view-dependent levels
+// (targetRayResolution) and flat tiles cut the second, the grid density (tessellationQuality) sets
+// the detail it can keep. Ultra is the reference the others trade against: full resolution, a grid
+// line on every texel centre and midway, nothing coarsened. The temporal filter stays off in the
+// presets: it needs the engine's previous view-projection every frame (ViewerDesc), so turning
+// it on is the engine's decision; presetPostprocess sets the factor it then uses.
 #include "tyndall/presets.h"
 
 namespace tyndall {
@@ -18,11 +21,16 @@ const char* toString(Quality quality) {
     return "Unknown";
 }
 
-ContextDesc presetContext(Quality, uint32_t framebufferWidth, uint32_t framebufferHeight) {
+ContextDesc presetContext(Quality quality, uint32_t framebufferWidth, uint32_t framebufferHeight) {
     ContextDesc desc;
     desc.framebufferWidth = framebufferWidth;
     desc.framebufferHeight = framebufferHeight;
-    desc.downsample = DownsampleMode::Full;
+    switch (quality) {
+    case Quality::Low: desc.downsample = DownsampleMode::Quarter; break;
+    case Quality::Medium: desc.downsample = DownsampleMode::Half; break;
+    case Quality::High: desc.downsample = DownsampleMode::Half; break;
+    case Quality::Ultra: desc.downsample = DownsampleMode::Full; break;
+    }
     desc.msaaSamples = 1;
     desc.temporalFilter = false;
     return desc;
@@ -47,7 +55,7 @@ VolumeDesc presetVolume(Quality quality) {
         desc.flatTolerance = 4e-6f;
         break;
     case Quality::High:
-        desc.tessellationQuality = TessellationQuality::Medium;
+        desc.tessellationQuality = TessellationQuality::High;
         desc.targetRayResolution = 1.0f;
         desc.flatTolerance = 1e-6f;
         break;
@@ -60,9 +68,17 @@ VolumeDesc presetVolume(Quality quality) {
     return desc;
 }
 
-PostprocessDesc presetPostprocess(Quality) {
+PostprocessDesc presetPostprocess(Quality quality) {
+    // The history weight used where the engine turns the temporal filter on: the coarser the
+    // accumulation, the more a sub-pixel jitter moves its samples, the longer the history it
+    // needs to average them (the talk: a 1-pixel flicker becomes 4 x 4 at quarter resolution).
     PostprocessDesc desc;
-    desc.temporalFactor = 0.0f;
+    switch (quality) {
+    case Quality::Low: desc.temporalFactor = 0.9f; break;
+    case Quality::Medium: desc.temporalFactor = 0.85f; break;
+    case Quality::High: desc.temporalFactor = 0.8f; break;
+    case Quality::Ultra: desc.temporalFactor = 0.0f; break; // full resolution: no jitter to hide
+    }
     desc.upsampleQuality = UpsampleQuality::Bilateral;
     desc.blendFactor = 1.0f;
     return desc;

@@ -190,8 +190,8 @@ TEST_CASE("presets trade mesh density and view-dependent coarsening monotonicall
     const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
     ShadowMapElement element;
     element.width = element.height = 512;
-    // Low: a line on every other texel centre; Medium and High on each; Ultra midway too.
-    const uint32_t expectedCells[] = {256 + 2, 511 + 2, 511 + 2, 2 * 511 + 2};
+    // Low: a line on every other texel centre; Medium on each; High and Ultra midway too.
+    const uint32_t expectedCells[] = {256 + 2, 511 + 2, 2 * 511 + 2, 2 * 511 + 2};
     for (size_t i = 0; i < std::size(order); ++i)
         CHECK(tyndall::detail::planLightVolume(element, presetVolume(order[i])).cellsU ==
               expectedCells[i]);
@@ -201,6 +201,10 @@ TEST_CASE("presets trade mesh density and view-dependent coarsening monotonicall
         // A longer target cell coarsens more; 0 turns the coarsening off.
         CHECK(finer.targetRayResolution <= coarser.targetRayResolution);
         CHECK(finer.flatTolerance <= coarser.flatTolerance);
+        // Accumulation resolution never drops from one preset to the next one up.
+        CHECK(uint32_t(presetContext(order[i], 1920, 1080).downsample) <=
+              uint32_t(presetContext(order[i - 1], 1920, 1080).downsample));
     }
+    CHECK(presetContext(Quality::Ultra, 1920, 1080).downsample == DownsampleMode::Full);
     CHECK(presetVolume(Quality::Ultra).targetRayResolution == 0.0f); // exact: never coarsened
 }

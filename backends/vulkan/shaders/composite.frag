@@ -4,12 +4,12 @@
 // blend (ONE, SRC1_COLOR):
 //   result = out0 + scene * out1 = blend (L + fog) + scene ((1 - blend) + blend T),
 // T = e^{-sigma_t d}, fog = fogLight sigma_s (1 - e^{-sigma_t d}) / sigma_t (isotropic ambient),
-// d the pixel's own distance (binding 3: the depth copy at framebuffer resolution, so T and fog
-// are exact per pixel) and L upsampled from the accumulation (or the temporal filter's output).
+// d the pixel's own distance (un-projected from the engine's depth at binding 3, so T and fog are
+// exact per pixel) and L upsampled from the accumulation (or the temporal filter's output).
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_COMPOSITE
-TYNDALL_DECLARE_SCENE_DEPTH
+layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D engineDepth;
 TYNDALL_DECLARE_ACCUMULATION
 TYNDALL_DECLARE_ACCUMULATION_DISTANCE
 #include "scattering.glsl"
@@ -65,7 +65,7 @@ vec3 upsample(ivec2 pixel, float d) {
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float d = texelFetch(sceneDepth, pixel, 0).r;
+    float d = engineDepthDistance(pixel, texelFetch(engineDepth, pixel, 0).r);
     vec3 sigmaT = view.extinction.rgb;
     vec3 T = exp(-sigmaT * d);
     vec3 fog = composite.fogLight.rgb * totalScattering() * transmittanceIntegral(sigmaT, d);

@@ -1,7 +1,10 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// BeginAccumulation, accumulation resolution (factor f > 1): the scene distance of accumulation
-// pixel (i, j) is the MINIMUM over its f x f block of framebuffer distances (clamped to the view).
+// BeginAccumulation's depth copy at accumulation resolution (factor f > 1), the one pass that
+// reads the engine's depth: the scene distance of accumulation pixel (i, j) is the MINIMUM over
+// its f x f block of the depth texels' distances (clamped to the view). One invocation per
+// accumulation pixel, so the frame's fixed cost at 1/2 or 1/4 resolution is a fraction of a
+// full-screen pass; the composite un-projects its own pixel's depth.
 // Why the minimum: a block straddling a silhouette then takes the foreground, so no low-resolution
 // sample integrates the long ray behind a thin or near occluder into pixels of that occluder
 // (which would glow). Background pixels next to the silhouette lose their block but find
@@ -9,7 +12,8 @@
 // find their own. (An average would invent a distance belonging to neither surface.)
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
-TYNDALL_DECLARE_SCENE_DEPTH // the framebuffer-resolution distance
+layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D engineDepth;
+#include "low_resolution.glsl"
 
 layout(location = 0) out float outDistance;
 
@@ -21,6 +25,9 @@ void main() {
     float d = 3.4e38;
     for (int y = 0; y < f; ++y)
         for (int x = 0; x < f; ++x)
-            d = min(d, texelFetch(sceneDepth, clamp(first + ivec2(x, y), lo, hi), 0).r);
+        {
+            ivec2 texel = clamp(first + ivec2(x, y), lo, hi);
+            d = min(d, engineDepthDistance(texel, texelFetch(engineDepth, texel, 0).r));
+        }
     outDistance = d;
 }

@@ -10,3 +10,13 @@ void accumulationTapRange(out ivec2 lo, out ivec2 hi) {
     hi = ivec2(ceil(last - 0.5)) - 1;
     hi = max(hi, lo);
 }
+
+// The distance eye -> scene point of the engine's depth texel `pixel` (framebuffer pixels). The
+// depth was rendered with the engine's jitter, so it is un-projected at its pixel centre minus
+// that jitter with the unjittered matrices.
+float engineDepthDistance(ivec2 pixel, float depth) {
+    vec2 position = vec2(pixel) + 0.5 - view.engineJitter.xy;
+    vec2 ndc = (position - view.viewport.xy) / view.viewport.zw * 2.0 - 1.0;
+    vec4 p = view.inverseViewProjection * vec4(ndc, depth, 1.0);
+    return length(p.xyz / p.w - view.eyePosition.xyz);
+}

@@ -338,7 +338,7 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                    "recorded before EndAccumulation"))
         return Status::InvalidState;
     c.require(pass.view && pass.composite, "view and composite constants must be set");
-    // Passed for backends that read it; this one reads the depth copy's distance instead.
+    // The composite un-projects its own pixels' depth (T and fog exact per pixel).
     const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
     checkSceneDepth(c, depth);
     const auto* target = static_cast<const Texture*>(pass.sceneTarget);
@@ -359,10 +359,12 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     writeTimestamp(b, cmd, pass.timestampBefore);
     updateConstants(b, cmd, pass);
     const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    const VkImageMemoryBarrier2 image = engineImageBarrier(*target, kAttachmentStage,
-                                                           kAttachmentAccess);
-    pipelineBarrier(b.vk, cmd, &constants, 1, &image, 1);
-    recordComposite(b, cmd, pass, pipeline, *target, viewportRect(b, *pass.view));
+    const VkImageMemoryBarrier2 images[2] = {
+        engineImageBarrier(*target, kAttachmentStage, kAttachmentAccess),
+        engineImageBarrier(*depth, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
+    pipelineBarrier(b.vk, cmd, &constants, 1, images, 2);
+    recordComposite(b, cmd, pass, pipeline, *target, *depth, viewportRect(b, *pass.view));
     writeTimestamp(b, cmd, pass.timestampAfter);
     return Status::Ok;
 }

@@ -347,7 +347,7 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
         s != Status::Ok)
         return s;
     if (Status s = createLightVolume(b); s != Status::Ok) return s;
-    if (Status s = createLowResolution(b, desc); s != Status::Ok) return s;
+    if (Status s = createLowResolution(b); s != Status::Ok) return s;
     if (b.timestampsSupported)
         if (Status s = createQueryPool(b, b.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;

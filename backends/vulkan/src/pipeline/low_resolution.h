@@ -29,9 +29,9 @@ struct LowResolution {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool temporal = false;
 
-    // Scene distance at framebuffer resolution (the composite) and at accumulation resolution
-    // (the accumulation passes; the same image when factor == 1).
-    Target distance, accumulationDistance;
+    // Scene distance at accumulation resolution, written by the depth copy, read by the
+    // accumulation passes, the temporal filter and the bilateral upsampling.
+    Target accumulationDistance;
     // The accumulation passes bind this at TYNDALL_BINDING_SCENE_DEPTH (shader-read layout from
     // BeginAccumulation on); a Texture so the mesh pass's descriptor code takes it as it took the
     // engine's depth.
@@ -46,14 +46,13 @@ struct LowResolution {
 
     VkShaderModule distanceFrag = VK_NULL_HANDLE, downsampleFrag = VK_NULL_HANDLE,
                    temporalFrag = VK_NULL_HANDLE;
-    VkPipeline distancePipeline = VK_NULL_HANDLE, downsamplePipeline = VK_NULL_HANDLE,
-               temporalPipeline = VK_NULL_HANDLE;
+    VkPipeline depthCopyPipeline = VK_NULL_HANDLE, temporalPipeline = VK_NULL_HANDLE;
 };
 
 // createResources: checks the requested resolution and sample count against the device, then
 // creates the targets and the pipeline's own pipelines (after the shared layout exists).
 Status checkLowResolution(Backend& b, const BackendResourceDesc& desc);
-Status createLowResolution(Backend& b, const BackendResourceDesc& desc);
+Status createLowResolution(Backend& b);
 void destroyLowResolution(Backend& b);
 
 // The image the accumulation passes render into (multisampled or not).
@@ -66,8 +65,9 @@ VkImageView accumulationRenderView(const Backend& b);
 void accumulationViewport(const Backend& b, const GpuViewConstants& view, VkViewport* viewport,
                           VkRect2D* scissor);
 
-// BeginAccumulation's depth copy: sceneDepth → distance (framebuffer) → accumulationDistance
-// (block minimum), both left in SHADER_READ_ONLY_OPTIMAL for the frame.
+// BeginAccumulation's depth copy: sceneDepth → accumulationDistance (the block minimum when
+// downsampled) in one pass at accumulation resolution, left in SHADER_READ_ONLY_OPTIMAL for the
+// frame.
 void recordDepthCopy(Backend& b, VkCommandBuffer cmd, const PassDesc& pass, const Texture& depth,
                      const VkRect2D& viewportRect);
 // EndAccumulation: MSAA resolve (when samples > 1) and the accumulation made readable.
@@ -78,6 +78,7 @@ void recordTemporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass)
 // Composite: the one full-screen pass (upsampling, transmittance, fog, dual-source blend) onto
 // the engine's target, with `pipeline` the target format's.
 void recordComposite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass, VkPipeline pipeline,
-                     const Texture& target, const VkRect2D& viewportRect);
+                     const Texture& target, const Texture& sceneDepth,
+                     const VkRect2D& viewportRect);
 
 } // namespace tyndall::vk::detail

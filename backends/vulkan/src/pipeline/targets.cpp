@@ -97,20 +97,16 @@ Status checkLowResolution(Backend& b, const BackendResourceDesc& desc) {
     return Status::Ok;
 }
 
-Status createLowResolution(Backend& b, const BackendResourceDesc& desc) {
+Status createLowResolution(Backend& b) {
     LowResolution& low = b.low;
     const VkSampleCountFlagBits one = VK_SAMPLE_COUNT_1_BIT;
-    if (Status s = createTarget(b, desc.framebufferWidth, desc.framebufferHeight, kDistanceFormat,
-                                one, "scene distance", &low.distance);
+    // The accumulation passes' scene distance, at accumulation resolution (the composite
+    // un-projects its own pixels' depth, so no framebuffer-sized copy is kept).
+    if (Status s = createTarget(b, low.width, low.height, kDistanceFormat, one,
+                                "accumulation distance", &low.accumulationDistance);
         s != Status::Ok)
         return s;
-    if (low.factor > 1) {
-        if (Status s = createTarget(b, low.width, low.height, kDistanceFormat, one,
-                                    "accumulation distance", &low.accumulationDistance);
-            s != Status::Ok)
-            return s;
-    }
-    const Target& accumulationDistance = low.factor > 1 ? low.accumulationDistance : low.distance;
+    const Target& accumulationDistance = low.accumulationDistance;
     low.accumulationDistanceTexture = {accumulationDistance.image, accumulationDistance.view,
                                        kDistanceFormat, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                        low.width, low.height};
@@ -138,17 +134,13 @@ Status createLowResolution(Backend& b, const BackendResourceDesc& desc) {
     for (const auto& m : modules)
         if (Status s = createShaderModule(b, m.code, m.bytes, m.module); s != Status::Ok) return s;
     const VkPrimitiveTopology list = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    if (Status s = createPipeline(b, {b.fullscreenVert, low.distanceFrag, kDistanceFormat,
-                                      Blend::None, false, list},
-                                  &low.distancePipeline);
+    // One depth-copy pipeline: the plain copy at factor 1, the block minimum otherwise.
+    if (Status s = createPipeline(b, {b.fullscreenVert,
+                                      low.factor > 1 ? low.downsampleFrag : low.distanceFrag,
+                                      kDistanceFormat, Blend::None, false, list},
+                                  &low.depthCopyPipeline);
         s != Status::Ok)
         return s;
-    if (low.factor > 1)
-        if (Status s = createPipeline(b, {b.fullscreenVert, low.downsampleFrag, kDistanceFormat,
-                                          Blend::None, false, list},
-                                      &low.downsamplePipeline);
-            s != Status::Ok)
-            return s;
     if (low.temporal)
         if (Status s = createPipeline(b, {b.fullscreenVert, low.temporalFrag, kAccumulationFormat,
                                           Blend::None, false, list},
@@ -160,11 +152,11 @@ Status createLowResolution(Backend& b, const BackendResourceDesc& desc) {
 
 void destroyLowResolution(Backend& b) {
     LowResolution& low = b.low;
-    for (VkPipeline p : {low.distancePipeline, low.downsamplePipeline, low.temporalPipeline})
+    for (VkPipeline p : {low.depthCopyPipeline, low.temporalPipeline})
         b.vk.vkDestroyPipeline(b.info.device, p, b.info.allocator);
     for (VkShaderModule m : {low.distanceFrag, low.downsampleFrag, low.temporalFrag})
         b.vk.vkDestroyShaderModule(b.info.device, m, b.info.allocator);
-    for (Target* t : {&low.distance, &low.accumulationDistance, &low.multisampled,
+    for (Target* t : {&low.accumulationDistance, &low.multisampled,
                       &low.history[0], &low.history[1]})
         destroyTarget(b, *t);
     low = LowResolution{};
