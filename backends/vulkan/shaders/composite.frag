@@ -15,6 +15,11 @@ TYNDALL_DECLARE_ACCUMULATION_DISTANCE
 #include "scattering.glsl"
 #include "low_resolution.glsl"
 
+// Specialization constants (resources.cpp, compositePipeline): the accumulation factor and the
+// UpsampleQuality, so only the chosen upsampling is compiled in.
+layout(constant_id = 0) const int kFactor = 1;
+layout(constant_id = 1) const int kUpsampleQuality = 2;
+
 layout(location = 0, index = 0) out vec4 outRadiance;
 layout(location = 0, index = 1) out vec4 outTransmittance;
 
@@ -24,12 +29,12 @@ layout(location = 0, index = 1) out vec4 outTransmittance;
 // exp(-(|d_i - d| / (scale d))^2): samples on another surface (a silhouette) drop out; if all do,
 // the sample nearest in distance stands in.
 vec3 upsample(ivec2 pixel, float d) {
-    int f = int(composite.upsample.y + 0.5);
+    const int f = kFactor;
     if (f == 1) return texelFetch(accumulation, pixel, 0).rgb;
     ivec2 lo, hi;
     accumulationTapRange(lo, hi);
     ivec2 block = pixel / f;
-    int quality = int(composite.upsample.x + 0.5);
+    const int quality = kUpsampleQuality;
     if (quality == 0) return texelFetch(accumulation, clamp(block, lo, hi), 0).rgb;
     vec2 u = (vec2(pixel) + 0.5) / float(f) - 0.5;
     ivec2 base = ivec2(floor(u));
@@ -51,15 +56,20 @@ vec3 upsample(ivec2 pixel, float d) {
     // Bilinear weights sum to 1; 1e-4 of that means every sample was on another surface. Then the
     // nearest in distance among the 3 x 3 blocks around the pixel's own stands in: next to a
     // silhouette the 2 x 2 footprint may hold only blocks whose minimum took the foreground.
-    if (weights > 1e-4) return sum / weights;
+    if (quality != 2 || weights > 1e-4) return sum / weights;
+    // Written as a loop of at most one pass: a SIMD CPU rasterizer (lavapipe) runs an if-block
+    // for every lane under a mask, but leaves a loop as soon as no lane needs it, so pixels away
+    // from silhouettes do not pay for the search. GPUs treat both forms alike.
     ivec2 nearest = clamp(block, lo, hi);
-    float nearestGap = 3.4e38;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x) {
-            ivec2 texel = clamp(block + ivec2(x, y), lo, hi);
-            float gap = abs(texelFetch(accumulationDistance, texel, 0).r - d);
-            if (gap < nearestGap) nearestGap = gap, nearest = texel;
-        }
+    for (int pass = 0; pass < 1 && weights <= 1e-4; ++pass) {
+        float nearestGap = 3.4e38;
+        for (int y = -1; y <= 1; ++y)
+            for (int x = -1; x <= 1; ++x) {
+                ivec2 texel = clamp(block + ivec2(x, y), lo, hi);
+                float gap = abs(texelFetch(accumulationDistance, texel, 0).r - d);
+                if (gap < nearestGap) nearestGap = gap, nearest = texel;
+            }
+    }
     return texelFetch(accumulation, nearest, 0).rgb;
 }
 

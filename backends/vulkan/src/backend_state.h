@@ -38,6 +38,7 @@ struct TimestampFrame {
 
 struct CompositePipeline {
     VkFormat format = VK_FORMAT_UNDEFINED;
+    UpsampleQuality quality = UpsampleQuality::Point;
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
@@ -79,7 +80,7 @@ struct Backend {
     VkPipeline classifyPipeline = VK_NULL_HANDLE;
     VkBuffer volumeTiles = VK_NULL_HANDLE;
     VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
-    CompositePipeline compositePipelines[kMaxCompositeFormats];
+    CompositePipeline compositePipelines[kMaxCompositeFormats * 3]; // × UpsampleQuality
     uint32_t compositePipelineCount = 0;
 
     LowResolution low; // pipeline/low_resolution.h
@@ -112,8 +113,10 @@ void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint 
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles);
 
-// Creates (once per format) the composite pipeline for a scene target of this format.
-Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out);
+// Creates (once per format and upsampling quality) the composite pipeline for a scene target of
+// this format: the accumulation factor and the quality are specialization constants, so a CPU
+// rasterizer that shades every branch under a mask runs only the chosen upsampling.
+Status compositePipeline(Backend& b, VkFormat format, UpsampleQuality quality, VkPipeline* out);
 
 // Shared by resources.cpp and pipeline/ (defined in resources.cpp).
 enum class Blend { Additive, Composite, None };
@@ -124,6 +127,7 @@ struct PipelineDesc {
     bool depthClamp;
     VkPrimitiveTopology topology;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    const VkSpecializationInfo* fragmentSpecialization = nullptr;
 };
 Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out);
 Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out);

@@ -354,7 +354,9 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
     }
     if (!c.ok) return Status::InvalidArgument;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (Status s = compositePipeline(b, target->format, &pipeline); s != Status::Ok) return s;
+    const auto quality = UpsampleQuality(uint32_t(pass.composite->upsample[0] + 0.5f));
+    if (Status s = compositePipeline(b, target->format, quality, &pipeline); s != Status::Ok)
+        return s;
 
     writeTimestamp(b, cmd, pass.timestampBefore);
     updateConstants(b, cmd, pass);

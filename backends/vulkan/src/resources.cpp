@@ -177,6 +177,7 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = d.fragment;
     stages[1].pName = "main";
+    stages[1].pSpecializationInfo = d.fragmentSpecialization;
 
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -355,13 +356,22 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
 
 } // namespace
 
-Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out) {
-    for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
-        if (b.compositePipelines[i].format == format) {
-            *out = b.compositePipelines[i].pipeline;
+Status compositePipeline(Backend& b, VkFormat format, UpsampleQuality quality, VkPipeline* out) {
+    uint32_t formats = 0;
+    for (uint32_t i = 0; i < b.compositePipelineCount; ++i) {
+        const CompositePipeline& p = b.compositePipelines[i];
+        if (p.format == format && p.quality == quality) {
+            *out = p.pipeline;
             return Status::Ok;
         }
-    if (b.compositePipelineCount == kMaxCompositeFormats) {
+        bool seen = false;
+        for (uint32_t k = 0; k < i; ++k) seen = seen || b.compositePipelines[k].format == p.format;
+        formats += seen ? 0 : 1;
+    }
+    bool knownFormat = false;
+    for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
+        knownFormat = knownFormat || b.compositePipelines[i].format == format;
+    if (!knownFormat && formats == kMaxCompositeFormats) {
         b.report(Severity::Error, "vulkan backend: more than " +
                                       std::to_string(kMaxCompositeFormats) +
                                       " scene-target formats used with one context");
@@ -375,14 +385,20 @@ Status compositePipeline(Backend& b, VkFormat format, VkPipeline* out) {
                                       ") does not support blended colour attachments");
         return Status::Unsupported;
     }
+    // composite.frag: constant_id 0 = the accumulation factor, 1 = the upsampling quality.
+    const int32_t constants[2] = {int32_t(b.low.factor), int32_t(quality)};
+    const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)},
+                                                 {1, sizeof(int32_t), sizeof(int32_t)}};
+    const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
     VkPipeline pipeline = VK_NULL_HANDLE;
     if (Status s = createPipeline(b,
                                   {b.fullscreenVert, b.compositeFrag, format, Blend::Composite,
-                                   false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST},
+                                   false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
+                                   VK_SAMPLE_COUNT_1_BIT, &specialization},
                                   &pipeline);
         s != Status::Ok)
         return s;
-    b.compositePipelines[b.compositePipelineCount++] = {format, pipeline};
+    b.compositePipelines[b.compositePipelineCount++] = {format, quality, pipeline};
     *out = pipeline;
     return Status::Ok;
 }
