@@ -47,6 +47,7 @@ struct CompositeConstants {
 #define TYNDALL_BINDING_ACCUMULATION_DISTANCE 6
 #define TYNDALL_BINDING_HISTORY 7
 #define TYNDALL_BINDING_VOLUME_TILES 8
+#define TYNDALL_BINDING_LIGHT_FACTOR 9
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
 // (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
@@ -85,9 +86,15 @@ struct DrawIndirect {
         DrawIndirect draws[8];                                                                     \
         uint data[];                                                                               \
     } tiles;
+// The directional light's per-pixel factor K (backends/vulkan/src/lights/directional.h).
+#define TYNDALL_DECLARE_LIGHT_FACTOR                                                               \
+    layout(set = 0, binding = TYNDALL_BINDING_LIGHT_FACTOR) uniform sampler2D lightFactor;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
 // The scene distance at accumulation resolution, for the temporal filter and the composite.
+// The directional light's per-pixel factor K (backends/vulkan/src/lights/directional.h).
+#define TYNDALL_DECLARE_LIGHT_FACTOR                                                               \
+    layout(set = 0, binding = TYNDALL_BINDING_LIGHT_FACTOR) uniform sampler2D lightFactor;
 #define TYNDALL_DECLARE_ACCUMULATION_DISTANCE                                                      \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION_DISTANCE) uniform sampler2D accumulationDistance;
 // The previous frame's temporal filter output: rgb = in-scattering, a = its scene distance.

@@ -1,17 +1,20 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// ScatteringToSceneDepth: +F(d) per pixel, d = the scene distance. Additive (ONE, ONE).
+// ScatteringToSceneDepth: +F(d) per pixel, d = the scene distance, F = K (1 - e^{-σt d}) / σt with
+// the light's per-pixel factor K (directional_factor.frag). Additive (ONE, ONE).
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_SCENE_DEPTH
+TYNDALL_DECLARE_LIGHT_FACTOR
 #include "scattering.glsl"
 #include "scene_distance.glsl"
 
 layout(location = 0) out vec4 outScattering;
 
 void main() {
-    vec3 rayDir;
-    float d = sceneDistance(ivec2(gl_FragCoord.xy), rayDir);
-    outScattering = vec4(directionalF(light.intensity.rgb, light.direction.xyz, rayDir, d), 0.0);
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float d = texelFetch(sceneDepth, pixel, 0).r;
+    vec3 K = texelFetch(lightFactor, pixel, 0).rgb;
+    outScattering = vec4(K * transmittanceIntegral(view.extinction.rgb, d), 0.0);
 }

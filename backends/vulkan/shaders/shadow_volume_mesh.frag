@@ -6,12 +6,14 @@
 // backend's per-pass eyeFacingIsFront). The rasterizer's facing is the winding of the same snapped
 // triangle whose coverage it produces, so the +F and -F of one closed surface always pair up.
 // t comes from the world position (the pipeline clamps depth instead of clipping at the near
-// plane), d is the scene distance of the pixel; the ray direction is the pixel's, the same as in
-// ScatteringToSceneDepth, so terms beyond the scene cancel exactly.
+// plane), d is the scene distance of the pixel; F = K (1 - e^{-σt t}) / σt with the light's
+// per-pixel factor K (directional_factor.frag: the pixel's ray, the same as in
+// ScatteringToSceneDepth), so terms beyond the scene cancel exactly.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_SCENE_DEPTH
+TYNDALL_DECLARE_LIGHT_FACTOR
 #include "scattering.glsl"
 #include "scene_distance.glsl"
 
@@ -20,11 +22,13 @@ layout(location = 1) flat in float inFrontSign;
 layout(location = 0) out vec4 outScattering;
 
 void main() {
-    vec3 rayDir;
-    float d = sceneDistance(ivec2(gl_FragCoord.xy), rayDir);
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float d = texelFetch(sceneDepth, pixel, 0).r;
     vec3 toFace = inWorld - view.eyePosition.xyz;
     float tau = min(length(toFace), d);
     float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
-    outScattering =
-        vec4(sign * directionalF(light.intensity.rgb, light.direction.xyz, rayDir, tau), 0.0);
+    // The same K and the same transmittance integral as ScatteringToSceneDepth's, so a face
+    // beyond the scene (tau = d) cancels its term exactly.
+    vec3 K = texelFetch(lightFactor, pixel, 0).rgb;
+    outScattering = vec4(sign * K * transmittanceIntegral(view.extinction.rgb, tau), 0.0);
 }

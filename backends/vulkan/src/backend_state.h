@@ -79,6 +79,10 @@ struct Backend {
     VkShaderModule classifyComp = VK_NULL_HANDLE;
     VkPipeline classifyPipeline = VK_NULL_HANDLE;
     VkBuffer volumeTiles = VK_NULL_HANDLE;
+    // The directional solver's per-pixel factor (lights/directional.h).
+    Target lightFactor;
+    VkShaderModule lightFactorFrag = VK_NULL_HANDLE;
+    VkPipeline lightFactorPipeline = VK_NULL_HANDLE;
     VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
     CompositePipeline compositePipelines[kMaxCompositeFormats * 3]; // × UpsampleQuality
     uint32_t compositePipelineCount = 0;
@@ -111,7 +115,7 @@ Status createShaderModule(Backend& b, const uint32_t* code, size_t bytes, VkShad
 // Pushes the descriptors of the bindings in constants.glsl that are given (null / false: unused).
 void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
-                     bool accumulation, bool volumeTiles);
+                     bool accumulation, bool volumeTiles, bool lightFactor);
 
 // Creates (once per format and upsampling quality) the composite pipeline for a scene target of
 // this format: the accumulation factor and the quality are specialization constants, so a CPU

@@ -6,6 +6,7 @@
 
 #include "backend_state.h"
 #include "barriers.h"
+#include "lights/directional.h"
 #include "volume/light_volume.h"
 
 namespace tyndall::vk::detail {
@@ -300,6 +301,9 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
             *shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     pipelineBarrier(b.vk, cmd, &constants, 1, images, shadow ? 2 : 1);
+    // The light's per-pixel factor, before its first accumulation pass (the core always records
+    // ScatteringToSceneDepth first); the mesh pass of the same light reads it too.
+    if (!mesh) recordDirectionalFactor(b, cmd, viewportRect(b, *pass.view));
     if (mesh) classifyLightVolume(b, cmd, pass, *shadow);
 
     const VkRect2D all{{0, 0}, {b.low.width, b.low.height}};
@@ -307,7 +311,7 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
     b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                            mesh ? b.volumePipeline : b.scatteringPipeline);
-    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh);
+    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true);
     b.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
@@ -393,10 +397,10 @@ Status temporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
 // Pushes the descriptors of the bindings in constants.glsl that are given (null: not used).
 void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
-                     bool accumulation, bool volumeTiles) {
-    VkWriteDescriptorSet writes[7];
+                     bool accumulation, bool volumeTiles, bool lightFactor) {
+    VkWriteDescriptorSet writes[8];
     VkDescriptorBufferInfo buffers[3];
-    VkDescriptorImageInfo images[3];
+    VkDescriptorImageInfo images[4];
     uint32_t count = 0, bufferCount = 0, imageCount = 0;
     const auto addBuffer = [&](uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
         buffers[bufferCount] = {b.constants, offset, size};
@@ -422,6 +426,7 @@ void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint 
     if (sceneDepth) addImage(3, sceneDepth->view, sceneDepth->layout);
     if (shadowMap) addImage(4, shadowMap->view, shadowMap->layout);
     if (accumulation) addImage(5, b.accumulationView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    if (lightFactor) addImage(9, b.lightFactor.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     VkDescriptorBufferInfo tiles{b.volumeTiles, 0, VK_WHOLE_SIZE};
     if (volumeTiles) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

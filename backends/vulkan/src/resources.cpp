@@ -3,6 +3,7 @@
 #include <string>
 
 #include "backend_state.h"
+#include "lights/directional.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
 #include "fullscreen_vert.h"
@@ -116,22 +117,23 @@ Status createLayouts(Backend& b) {
     VkResult r = vk.vkCreateSampler(b.info.device, &sampler, b.info.allocator, &b.pointSampler);
     if (r != VK_SUCCESS) return b.fail("vkCreateSampler", r);
 
-    // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's tiles.
-    VkDescriptorSetLayoutBinding bindings[9];
-    for (uint32_t i = 0; i < 9; ++i) {
+    // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
+    // tiles, 9 the directional light factor.
+    VkDescriptorSetLayoutBinding bindings[10];
+    for (uint32_t i = 0; i < 10; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
         bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                     : i < 8 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
-                                             : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                                     : i == 8 ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                              : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                                  VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i >= 3 && i < 8 ? &b.pointSampler : nullptr;
+        bindings[i].pImmutableSamplers = i >= 3 && i != 8 ? &b.pointSampler : nullptr;
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 9;
+    set.bindingCount = 10;
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(b.info.device, &set, b.info.allocator, &b.setLayout);
     if (r != VK_SUCCESS) return b.fail("vkCreateDescriptorSetLayout", r);
@@ -348,6 +350,7 @@ Status create(Backend& b, const BackendResourceDesc& desc) {
         s != Status::Ok)
         return s;
     if (Status s = createLightVolume(b); s != Status::Ok) return s;
+    if (Status s = createDirectionalSolver(b); s != Status::Ok) return s;
     if (Status s = createLowResolution(b); s != Status::Ok) return s;
     if (b.timestampsSupported)
         if (Status s = createQueryPool(b, b.info.framesInFlight); s != Status::Ok) return s;
@@ -432,6 +435,7 @@ void destroyResources(void* userData) {
     for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
         vk.vkDestroyPipeline(device, b.compositePipelines[i].pipeline, a);
     destroyLightVolume(b);
+    destroyDirectionalSolver(b);
     vk.vkDestroyPipeline(device, b.volumeFanPipeline, a);
     vk.vkDestroyPipeline(device, b.volumePipeline, a);
     vk.vkDestroyPipeline(device, b.scatteringPipeline, a);

@@ -23,6 +23,11 @@ struct Target {
     uint32_t width = 0, height = 0;
 };
 
+// A colour target of Tyndall's own (sampled when single-sampled); `name` in failure messages.
+Status createTarget(Backend& b, uint32_t width, uint32_t height, VkFormat format,
+                    VkSampleCountFlagBits samples, const char* name, Target* out);
+void destroyTarget(Backend& b, Target& t);
+
 struct LowResolution {
     uint32_t factor = 1; // framebuffer pixels per accumulation pixel along each axis
     uint32_t width = 0, height = 0; // accumulation size

@@ -9,8 +9,6 @@
 #include "temporal_filter_frag.h"
 
 namespace tyndall::vk::detail {
-namespace {
-
 Status createTarget(Backend& b, uint32_t width, uint32_t height, VkFormat format,
                     VkSampleCountFlagBits samples, const char* name, Target* out) {
     const Functions& vk = b.vk;
@@ -50,6 +48,8 @@ void destroyTarget(Backend& b, Target& t) {
     b.vk.vkFreeMemory(b.info.device, t.memory, b.info.allocator);
     t = Target{};
 }
+
+namespace {
 
 // The sample counts the device renders R32G32B32A32_SFLOAT colour attachments with.
 VkSampleCountFlags supportedSamples(const Backend& b) {

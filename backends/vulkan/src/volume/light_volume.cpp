@@ -81,7 +81,8 @@ void classifyLightVolume(Backend& b, VkCommandBuffer cmd, const PassDesc& pass,
     pipelineBarrier(b.vk, cmd, &toClassify, 1, nullptr, 0);
 
     b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, b.classifyPipeline);
-    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass, nullptr, &shadowMap, false, true);
+    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass, nullptr, &shadowMap, false, true,
+                    false);
     const uint32_t tiles = pass.mesh.tilesU * pass.mesh.tilesV;
     b.vk.vkCmdDispatch(cmd, (tiles + 63) / 64, 1, 1);
 
