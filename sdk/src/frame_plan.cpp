@@ -5,29 +5,11 @@
 
 #include <glm/glm.hpp>
 
+#include "matrix_conversion.h"
 #include "volume/light_volume_plan.h"
 
 namespace tyndall::detail {
 namespace {
-
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) out[c][r] = m.m[c * 4 + r];
-    return out;
-}
-
-Float4x4 fromGlm(const glm::dmat4& m) {
-    Float4x4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) out.m[c * 4 + r] = float(m[c][r]);
-    return out;
-}
-
-void copy(float (&dst)[16], const glm::dmat4& src) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) dst[c * 4 + r] = float(src[c][r]);
-}
 
 // world → clip matrices rebased to take camera-relative positions: M · translate(eye), in double
 // so the large translations cancel before anything is rounded to float.

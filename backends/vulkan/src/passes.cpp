@@ -6,6 +6,7 @@
 
 #include "backend_state.h"
 #include "barriers.h"
+#include "pipeline/recording.h"
 #include "lights/directional.h"
 #include "volume/light_volume.h"
 
@@ -394,49 +395,21 @@ Status temporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
 
 } // namespace
 
-// Pushes the descriptors of the bindings in constants.glsl that are given (null: not used).
 void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles, bool lightFactor) {
-    VkWriteDescriptorSet writes[8];
-    VkDescriptorBufferInfo buffers[3];
-    VkDescriptorImageInfo images[4];
-    uint32_t count = 0, bufferCount = 0, imageCount = 0;
-    const auto addBuffer = [&](uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
-        buffers[bufferCount] = {b.constants, offset, size};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &buffers[bufferCount++];
-        writes[count++] = w;
-    };
-    const auto addImage = [&](uint32_t binding, VkImageView view, VkImageLayout layout) {
-        images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w.pImageInfo = &images[imageCount++];
-        writes[count++] = w;
-    };
-    if (pass.view) addBuffer(0, kViewOffset, sizeof(GpuViewConstants));
-    if (pass.light) addBuffer(1, kLightOffset, sizeof(GpuLightConstants));
-    if (pass.composite) addBuffer(2, kCompositeOffset, sizeof(GpuCompositeConstants));
-    if (sceneDepth) addImage(3, sceneDepth->view, sceneDepth->layout);
-    if (shadowMap) addImage(4, shadowMap->view, shadowMap->layout);
-    if (accumulation) addImage(5, b.accumulationView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    if (lightFactor) addImage(9, b.lightFactor.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    VkDescriptorBufferInfo tiles{b.volumeTiles, 0, VK_WHOLE_SIZE};
-    if (volumeTiles) {
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = 8; // TYNDALL_BINDING_VOLUME_TILES
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w.pBufferInfo = &tiles;
-        writes[count++] = w;
-    }
-    b.vk.vkCmdPushDescriptorSetKHR(cmd, bindPoint, b.pipelineLayout, 0, count, writes);
+    Descriptors d;
+    if (pass.view) d.view(b);
+    if (pass.light) d.light(b);
+    if (pass.composite) d.composite(b);
+    if (sceneDepth) d.image(kBindingSceneDepth, sceneDepth->view, sceneDepth->layout);
+    if (shadowMap) d.image(kBindingShadowMap, shadowMap->view, shadowMap->layout);
+    if (accumulation) d.shaderRead(kBindingAccumulation, b.accumulationView);
+    if (lightFactor) d.shaderRead(kBindingLightFactor, b.lightFactor.view);
+    if (volumeTiles)
+        d.buffer(b.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
+                 VK_WHOLE_SIZE);
+    d.push(b, cmd, bindPoint);
 }
 
 Status recordPass(void* userData, CommandList cmdList, const PassDesc& pass) {

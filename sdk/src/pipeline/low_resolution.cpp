@@ -4,22 +4,9 @@
 
 #include <glm/glm.hpp>
 
+#include "../matrix_conversion.h"
+
 namespace tyndall::detail {
-namespace {
-
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) out[c][r] = m.m[c * 4 + r];
-    return out;
-}
-
-void copy(float (&dst)[16], const glm::dmat4& src) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) dst[c * 4 + r] = float(src[c][r]);
-}
-
-} // namespace
 
 uint32_t downsampleFactor(DownsampleMode mode) {
     return mode == DownsampleMode::Quarter ? 4 : mode == DownsampleMode::Half ? 2 : 1;

@@ -33,7 +33,7 @@ void recordDirectionalFactor(Backend& b, VkCommandBuffer cmd, const VkRect2D& vi
     pipelineBarrier(b.vk, cmd, nullptr, 0, &discard, 1);
     Descriptors d;
     d.view(b);
-    d.buffer(b, 1, kLightOffset, sizeof(GpuLightConstants));
+    d.light(b);
     drawFullscreen(b, cmd, b.lightFactor.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    accumulationBlocks(b, viewportRect), b.lightFactorPipeline, d);
     const VkImageMemoryBarrier2 readable = attachmentToShaderRead(b.lightFactor.image);

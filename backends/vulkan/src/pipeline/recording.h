@@ -6,23 +6,29 @@
 
 namespace tyndall::vk::detail {
 
-// Push descriptors of the bindings in constants.glsl, collected then pushed in one call.
+// Push descriptors of the bindings in constants.glsl, collected then pushed in one call (every
+// pass of the backend builds its set with this).
 struct Descriptors {
-    VkWriteDescriptorSet writes[8];
-    VkDescriptorBufferInfo buffers[3];
-    VkDescriptorImageInfo images[5];
+    VkWriteDescriptorSet writes[10];
+    VkDescriptorBufferInfo buffers[4];
+    VkDescriptorImageInfo images[6];
     uint32_t count = 0, bufferCount = 0, imageCount = 0;
 
-    void buffer(const Backend& b, uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
-        buffers[bufferCount] = {b.constants, offset, size};
+    void buffer(VkBuffer buffer, uint32_t binding, VkDescriptorType type, VkDeviceSize offset,
+                VkDeviceSize size) {
+        buffers[bufferCount] = {buffer, offset, size};
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = binding;
         w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.descriptorType = type;
         w.pBufferInfo = &buffers[bufferCount++];
         writes[count++] = w;
     }
+    void buffer(const Backend& b, uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
+        buffer(b.constants, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, offset, size);
+    }
     void view(const Backend& b) { buffer(b, 0, kViewOffset, sizeof(GpuViewConstants)); }
+    void light(const Backend& b) { buffer(b, 1, kLightOffset, sizeof(GpuLightConstants)); }
     void composite(const Backend& b) {
         buffer(b, 2, kCompositeOffset, sizeof(GpuCompositeConstants));
     }
@@ -38,17 +44,20 @@ struct Descriptors {
     void shaderRead(uint32_t binding, VkImageView view) {
         image(binding, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
-    void push(const Backend& b, VkCommandBuffer cmd) const {
-        b.vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.pipelineLayout, 0,
-                                       count, writes);
+    void push(const Backend& b, VkCommandBuffer cmd,
+              VkPipelineBindPoint bindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS) const {
+        b.vk.vkCmdPushDescriptorSetKHR(cmd, bindPoint, b.pipelineLayout, 0, count, writes);
     }
 };
 
 // Binding numbers (constants.glsl).
 constexpr uint32_t kBindingSceneDepth = 3;
+constexpr uint32_t kBindingShadowMap = 4;
 constexpr uint32_t kBindingAccumulation = 5;
 constexpr uint32_t kBindingAccumulationDistance = 6;
 constexpr uint32_t kBindingHistory = 7;
+constexpr uint32_t kBindingVolumeTiles = 8;
+constexpr uint32_t kBindingLightFactor = 9;
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kColorReadWrite =
