@@ -28,6 +28,7 @@ bool computeMetrics(const Image& test, const Image& ref, double eps, Metrics* me
     // Sums in double over at most a few million samples: the rounding error stays far below
     // any tolerance a case would set.
     double smapeSum = 0.0, relMseSum = 0.0;
+    uint64_t offCount = 0;
     for (size_t i = 0; i < count; ++i) {
         const double y = ref.data[i];
         if (!std::isfinite(y))
@@ -40,13 +41,17 @@ bool computeMetrics(const Image& test, const Image& ref, double eps, Metrics* me
         const double difference = std::fabs(x - y);
         smapeSum += difference / (std::fabs(x) + std::fabs(y) + eps);
         relMseSum += difference * difference / (y * y + eps);
-        relativeErrors.push_back(difference / (std::fabs(y) + eps));
+        const double relative = difference / (std::fabs(y) + eps);
+        relativeErrors.push_back(relative);
+        offCount += relative > kOffRelativeError;
         result.maxAbsError = std::max(result.maxAbsError, difference);
     }
     result.sampleCount = relativeErrors.size();
     if (result.sampleCount > 0) {
         result.smape = smapeSum / double(result.sampleCount);
         result.relMse = relMseSum / double(result.sampleCount);
+        result.fractionOff = double(offCount) / double(result.sampleCount);
+        result.relErrorP50 = percentile(relativeErrors, 50.0);
         result.relErrorP99 = percentile(std::move(relativeErrors), kRelErrorPercentile);
     }
     *metrics = result;

@@ -24,7 +24,27 @@ TEST_CASE("metrics of a known image pair") {
     CHECK(m.smape == Approx(0.75 / 3.0).epsilon(1e-15));
     CHECK(m.relMse == Approx(1.0 / 3.0).epsilon(1e-15));
     CHECK(m.relErrorP99 == 0.5); // ranks 1.98 lies between two samples of 0.5
+    CHECK(m.relErrorP50 == 0.5); // the median of {0, 1/2, 1/2}
+    CHECK(m.fractionOff == Approx(2.0 / 3.0).epsilon(1e-15)); // two of three above 1 %
     CHECK(m.maxAbsError == 1.0);
+}
+
+TEST_CASE("the median and the off fraction tell errors on a few samples from a scale error") {
+    // 100 samples of 1 (eps 1e-3): the first 30 wrong by a factor 2, the rest exact; then all of
+    // them 10 % too bright. The median is 0 for the first (fewer than half are off) and 10 % for
+    // the second, whatever the mean says.
+    Image ref(100, 1, 1, 1.0f), local = ref, bright = ref;
+    for (uint32_t x = 0; x < 30; ++x)
+        local.at(x, 0) = 2.0f;
+    for (float& v : bright.data)
+        v *= 1.1f;
+    Metrics m;
+    REQUIRE(computeMetrics(local, ref, 1e-3, &m, nullptr));
+    CHECK(m.relErrorP50 == 0.0);
+    CHECK(m.fractionOff == Approx(0.3).epsilon(1e-12));
+    REQUIRE(computeMetrics(bright, ref, 1e-3, &m, nullptr));
+    CHECK(m.relErrorP50 == Approx(0.1 / 1.001).epsilon(1e-6));
+    CHECK(m.fractionOff == 1.0);
 }
 
 TEST_CASE("identical images have zero error") {
@@ -34,6 +54,8 @@ TEST_CASE("identical images have zero error") {
     CHECK(m.smape == 0.0);
     CHECK(m.relMse == 0.0);
     CHECK(m.relErrorP99 == 0.0);
+    CHECK(m.relErrorP50 == 0.0);
+    CHECK(m.fractionOff == 0.0);
     CHECK(m.maxAbsError == 0.0);
     CHECK(m.sampleCount == 18);
 }

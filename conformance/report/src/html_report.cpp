@@ -136,6 +136,11 @@ std::string caseSection(const std::filesystem::path& folder, const CaseResult& c
     out += row("relMSE", number(c.relMse), boundText(t.relMse), boundStatus(c.relMse, t.relMse));
     out += row("p99 relative error", number(c.p99RelativeError), boundText(t.p99RelativeError),
                boundStatus(c.p99RelativeError, t.p99RelativeError));
+    out += row("median relative error", number(c.p50RelativeError),
+               boundText(t.p50RelativeError),
+               boundStatus(c.p50RelativeError, t.p50RelativeError));
+    out += row("samples off by more than 1 %", number(c.fractionOff), "not checked",
+               BoundStatus::NotChecked);
     out += row("max absolute error", number(c.maxAbsoluteError), boundText(t.maxAbsoluteError),
                boundStatus(c.maxAbsoluteError, t.maxAbsoluteError));
     out += row("NaN/Inf count", std::to_string(c.nanInfCount),

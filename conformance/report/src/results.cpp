@@ -39,6 +39,8 @@ void checkTolerances(CaseResult& result) {
     checkBound("SMAPE", result.smape, bounds.smape, failures);
     checkBound("relMSE", result.relMse, bounds.relMse, failures);
     checkBound("p99 relative error", result.p99RelativeError, bounds.p99RelativeError, failures);
+    checkBound("median relative error", result.p50RelativeError, bounds.p50RelativeError,
+               failures);
     checkBound("max absolute error", result.maxAbsoluteError, bounds.maxAbsoluteError, failures);
     if (countBoundStatus(result.nanInfCount, bounds.maxNanInf, kNanInfNotChecked) ==
         BoundStatus::Exceeded)

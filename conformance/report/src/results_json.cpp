@@ -38,6 +38,7 @@ Value tolerancesValue(const Tolerances& t) {
     v.add("smape", Value::fromNumber(t.smape));
     v.add("relMse", Value::fromNumber(t.relMse));
     v.add("p99RelativeError", Value::fromNumber(t.p99RelativeError));
+    v.add("p50RelativeError", Value::fromNumber(t.p50RelativeError));
     v.add("maxAbsoluteError", Value::fromNumber(t.maxAbsoluteError));
     v.add("maxNanInf", Value::fromUnsigned(t.maxNanInf));
     v.add("temporalMeanChange", Value::fromNumber(t.temporalMeanChange));
@@ -54,6 +55,8 @@ Value caseValue(const CaseResult& c) {
     v.add("smape", Value::fromNumber(c.smape));
     v.add("relMse", Value::fromNumber(c.relMse));
     v.add("p99RelativeError", Value::fromNumber(c.p99RelativeError));
+    v.add("p50RelativeError", Value::fromNumber(c.p50RelativeError));
+    v.add("fractionOff", Value::fromNumber(c.fractionOff));
     v.add("maxAbsoluteError", Value::fromNumber(c.maxAbsoluteError));
     v.add("nanInfCount", Value::fromUnsigned(c.nanInfCount));
     v.add("hasFlip", Value::fromBool(c.hasFlip));
@@ -186,10 +189,12 @@ bool readTemporal(const Value& v, const std::string& path, TemporalStability* t,
 
 bool readTolerances(const Value& v, const std::string& path, Tolerances* t, std::string* error) {
     ObjectReader r(v, path, error);
-    return r.expectKeys({"smape", "relMse", "p99RelativeError", "maxAbsoluteError", "maxNanInf",
-                         "temporalMeanChange", "temporalP99Change"}) &&
+    return r.expectKeys({"smape", "relMse", "p99RelativeError", "p50RelativeError",
+                         "maxAbsoluteError", "maxNanInf", "temporalMeanChange",
+                         "temporalP99Change"}) &&
            r.read("smape", &t->smape) && r.read("relMse", &t->relMse) &&
            r.read("p99RelativeError", &t->p99RelativeError) &&
+           r.read("p50RelativeError", &t->p50RelativeError) &&
            r.read("maxAbsoluteError", &t->maxAbsoluteError) && r.read("maxNanInf", &t->maxNanInf) &&
            r.read("temporalMeanChange", &t->temporalMeanChange) &&
            r.read("temporalP99Change", &t->temporalP99Change);
@@ -198,7 +203,8 @@ bool readTolerances(const Value& v, const std::string& path, Tolerances* t, std:
 bool readCase(const Value& v, const std::string& path, CaseResult* c, std::string* error) {
     ObjectReader r(v, path, error);
     if (!r.expectKeys({"caseName",    "note",           "preset",           "backend",
-                       "smape",       "relMse",         "p99RelativeError", "maxAbsoluteError",
+                       "smape",       "relMse",         "p99RelativeError", "p50RelativeError",
+                       "fractionOff", "maxAbsoluteError",
                        "nanInfCount", "hasFlip",        "flipMean",         "gpu",
                        "cpuMs",       "temporal",       "tolerances",       "passed",
                        "failures",    "referenceImage", "resultImage",      "differenceImage"}))
@@ -207,6 +213,8 @@ bool readCase(const Value& v, const std::string& path, CaseResult* c, std::strin
           r.read("preset", &c->preset) && r.read("backend", &c->backend) &&
           r.read("smape", &c->smape) && r.read("relMse", &c->relMse) &&
           r.read("p99RelativeError", &c->p99RelativeError) &&
+          r.read("p50RelativeError", &c->p50RelativeError) &&
+          r.read("fractionOff", &c->fractionOff) &&
           r.read("maxAbsoluteError", &c->maxAbsoluteError) &&
           r.read("nanInfCount", &c->nanInfCount) && r.read("hasFlip", &c->hasFlip) &&
           r.read("flipMean", &c->flipMean) &&

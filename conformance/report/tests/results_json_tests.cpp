@@ -23,6 +23,9 @@ RunResult trickyRun() {
     a.relMse = std::numeric_limits<double>::quiet_NaN();
     a.p99RelativeError = std::numeric_limits<double>::infinity(); // written null, read NaN
     a.maxAbsoluteError = 0.1 + 0.2;                               // needs all 17 digits
+    a.p50RelativeError = 0.001;
+    a.fractionOff = 1.0 / 3.0;
+    a.tolerances.p50RelativeError = 0.01;
     a.nanInfCount = std::numeric_limits<uint64_t>::max();
     a.hasFlip = true;
     a.flipMean = 5e-324; // the smallest subnormal
@@ -52,6 +55,9 @@ void checkSameCase(const CaseResult& a, const CaseResult& b) {
     CHECK(sameDouble(a.smape, b.smape));
     CHECK(sameDouble(a.relMse, b.relMse));
     CHECK(sameDouble(a.maxAbsoluteError, b.maxAbsoluteError));
+    CHECK(sameDouble(a.p50RelativeError, b.p50RelativeError));
+    CHECK(sameDouble(a.fractionOff, b.fractionOff));
+    CHECK(sameDouble(a.tolerances.p50RelativeError, b.tolerances.p50RelativeError));
     CHECK(a.nanInfCount == b.nanInfCount);
     CHECK(a.hasFlip == b.hasFlip);
     CHECK(sameDouble(a.flipMean, b.flipMean));
@@ -136,9 +142,9 @@ TEST_CASE("results JSON: wrong documents are rejected naming the field, line and
     CHECK(readError(edited("\"format\": \"tyndall-conformance-results\"",
                            "\"format\": \"something-else\"")) ==
           "line 2, column 13: format: expected \"tyndall-conformance-results\"");
-    CHECK(readError(edited("\"formatVersion\": 1", "\"formatVersion\": 2")) ==
-          "line 3, column 20: formatVersion: version 2 is not supported (this reader knows "
-          "version 1)");
+    CHECK(readError(edited("\"formatVersion\": 2", "\"formatVersion\": 1")) ==
+          "line 3, column 20: formatVersion: version 1 is not supported (this reader knows "
+          "version 2)");
     const std::string wrongType = readError(edited("\"smape\": 0.01,", "\"smape\": \"0.01\","));
     CHECK(wrongType.find("cases[0].tolerances.smape: expected a number or null") !=
           std::string::npos);

@@ -11,7 +11,7 @@ using namespace tyndall::report;
 
 TEST_CASE("checkTolerances: within every bound passes") {
     CaseResult c = sampleCase("a", "high", 1.0, 0.005);
-    c.tolerances = {0.01, 0.01, 0.05, 0.5, 0, 0.01, 0.1};
+    c.tolerances = {0.01, 0.01, 0.05, 0.05, 0.5, 0, 0.01, 0.1};
     c.temporal = {true, 8, 0.01, 0.02};
     c.failures = {"stale"};
     c.passed = false;
@@ -24,15 +24,17 @@ TEST_CASE("checkTolerances: each metric out of bounds gets its own exact message
     CaseResult c = sampleCase("a", "high", 1.0, 0.0132);
     c.relMse = 0.25;
     c.p99RelativeError = 0.5;
+    c.p50RelativeError = 0.03;
     c.maxAbsoluteError = 2.0;
     c.nanInfCount = 3;
     c.temporal = {true, 8, 0.02, 0.3};
-    c.tolerances = {0.01, 0.1, 0.05, 1.5, 0, 0.01, 0.1};
+    c.tolerances = {0.01, 0.1, 0.05, 0.02, 1.5, 0, 0.01, 0.1};
     checkTolerances(c);
     CHECK_FALSE(c.passed);
     CHECK(c.failures ==
           std::vector<std::string>{"SMAPE 0.0132 > 0.01", "relMSE 0.25 > 0.1",
-                                   "p99 relative error 0.5 > 0.05", "max absolute error 2 > 1.5",
+                                   "p99 relative error 0.5 > 0.05",
+                                   "median relative error 0.03 > 0.02", "max absolute error 2 > 1.5",
                                    "NaN/Inf count 3 > 0", "temporal mean change 0.02 > 0.01",
                                    "temporal p99 change 0.3 > 0.1"});
 }

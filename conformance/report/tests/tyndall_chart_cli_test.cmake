@@ -4,20 +4,21 @@ file(MAKE_DIRECTORY "${WORK}/out")
 set(case_json [=[
     {
       "caseName": "sun <shafts>", "note": "", "preset": "high", "backend": "vulkan",
-      "smape": 0.004, "relMse": 0.001, "p99RelativeError": 0.02, "maxAbsoluteError": 0.1,
+      "smape": 0.004, "relMse": 0.001, "p99RelativeError": 0.02, "p50RelativeError": 0.0001,
+      "fractionOff": 0.001, "maxAbsoluteError": 0.1,
       "nanInfCount": 0, "hasFlip": false, "flipMean": null,
       "gpu": {"beginMs": 0.1, "renderVolumeMs": 1.2, "filterCompositeMs": 0.3,
               "totalMs": 1.7, "valid": true},
       "cpuMs": 0.2,
       "temporal": {"measured": false, "frames": 0, "meanChange": 0, "p99Change": 0},
-      "tolerances": {"smape": 0.01, "relMse": -1, "p99RelativeError": -1,
+      "tolerances": {"smape": 0.01, "relMse": -1, "p99RelativeError": -1, "p50RelativeError": -1,
                      "maxAbsoluteError": -1, "maxNanInf": 0, "temporalMeanChange": -1,
                      "temporalP99Change": -1},
       "passed": true, "failures": [],
       "referenceImage": "missing-reference.png", "resultImage": "", "differenceImage": ""
     }]=])
 file(WRITE "${WORK}/results.json" "{
-  \"format\": \"tyndall-conformance-results\", \"formatVersion\": 1,
+  \"format\": \"tyndall-conformance-results\", \"formatVersion\": 2,
   \"tyndallVersion\": \"0.1.0\", \"backend\": \"vulkan\", \"device\": \"test\",
   \"startedAt\": \"2016-03-16T14:05:00Z\",
   \"cases\": [${case_json}]

@@ -77,6 +77,8 @@ bool parseTolerance(ManifestStatement& st, Manifest* manifest) {
             ok = st.bound(key, &t.bounds.smape, true);
         else if (key == "p99")
             ok = st.bound(key, &t.bounds.p99RelativeError, true);
+        else if (key == "p50")
+            ok = st.bound(key, &t.bounds.p50RelativeError, true);
         else if (key == "relmse")
             ok = st.bound(key, &t.bounds.relMse, true);
         else if (key == "max_abs")
@@ -308,7 +310,8 @@ std::string formatManifest(const Manifest& m) {
     for (const PresetTolerances& t : m.tolerances) {
         const report::Tolerances& b = t.bounds;
         out += std::string("tolerance ") + presetName(t.preset) + " smape " + formatBound(b.smape) +
-               " p99 " + formatBound(b.p99RelativeError) + " relmse " + formatBound(b.relMse) +
+               " p99 " + formatBound(b.p99RelativeError) + " p50 " +
+               formatBound(b.p50RelativeError) + " relmse " + formatBound(b.relMse) +
                " max_abs " + formatBound(b.maxAbsoluteError) + " nan_inf " +
                (b.maxNanInf == report::kNanInfNotChecked ? "off" : std::to_string(b.maxNanInf)) +
                " transmittance_max_abs " + formatBound(t.transmittanceMaxAbs) +
@@ -327,7 +330,8 @@ bool operator==(const Manifest& a, const Manifest& b) {
         const PresetTolerances &x = a.tolerances[i], &y = b.tolerances[i];
         const report::Tolerances &p = x.bounds, &q = y.bounds;
         if (x.preset != y.preset || !sameBound(p.smape, q.smape) ||
-            !sameBound(p.p99RelativeError, q.p99RelativeError) || !sameBound(p.relMse, q.relMse) ||
+            !sameBound(p.p99RelativeError, q.p99RelativeError) ||
+            !sameBound(p.p50RelativeError, q.p50RelativeError) || !sameBound(p.relMse, q.relMse) ||
             !sameBound(p.maxAbsoluteError, q.maxAbsoluteError) || p.maxNanInf != q.maxNanInf ||
             !sameBound(x.transmittanceMaxAbs, y.transmittanceMaxAbs) ||
             !sameBound(p.temporalMeanChange, q.temporalMeanChange) ||

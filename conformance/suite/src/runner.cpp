@@ -292,6 +292,8 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             r.smape = m.smape;
             r.relMse = m.relMse;
             r.p99RelativeError = m.relErrorP99;
+            r.p50RelativeError = m.relErrorP50;
+            r.fractionOff = m.fractionOff;
             r.maxAbsoluteError = m.maxAbsError;
             r.nanInfCount = m.nonFiniteCount;
             r.gpu = out.gpu;
@@ -363,7 +365,8 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                 std::string line = "[" + std::to_string(index) + "/" + std::to_string(total) +
                                    "] " + name + " " + r.preset + ": " +
                                    (r.passed ? "pass" : "FAIL") + "  SMAPE " + percent(r.smape) +
-                                   "  p99 " + percent(r.p99RelativeError);
+                                   "  p99 " + percent(r.p99RelativeError) + "  p50 " +
+                                   percent(r.p50RelativeError) + "  off " + percent(r.fractionOff);
                 char text[200];
                 std::snprintf(text, sizeof text, "  T max %.2g", tMax);
                 line += text;

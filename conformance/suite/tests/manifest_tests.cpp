@@ -20,6 +20,7 @@ Manifest sample() {
     ultra.preset = Quality::Ultra;
     ultra.bounds.smape = 0.01;
     ultra.bounds.p99RelativeError = 0.05;
+    ultra.bounds.p50RelativeError = 0.01;
     ultra.bounds.maxAbsoluteError = 0.0;
     ultra.bounds.temporalMeanChange = 0.04;
     ultra.bounds.temporalP99Change = 0.1;

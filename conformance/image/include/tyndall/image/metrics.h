@@ -17,11 +17,17 @@ namespace tyndall::image {
 
 // The percentile reported as Metrics::relErrorP99.
 constexpr double kRelErrorPercentile = 99.0;
+// The relative error |x - y| / (|y| + eps) above which Metrics::fractionOff counts a sample: 1 %,
+// 16 times the float floor of an exact result against a half reference (2^-11 rounding of the
+// reference plus ~1e-4 of fp32 un-projection, docs/conformance.md).
+constexpr double kOffRelativeError = 0.01;
 
 struct Metrics {
     double smape = 0.0;          // mean |x - y| / (|x| + |y| + eps), in [0, 1]
     double relMse = 0.0;         // mean (x - y)² / (y² + eps)
     double relErrorP99 = 0.0;    // kRelErrorPercentile-th percentile of |x - y| / (|y| + eps)
+    double relErrorP50 = 0.0;    // the median of the same: the error of the typical sample
+    double fractionOff = 0.0;    // fraction of the samples with |x - y| / (|y| + eps) > kOffRelativeError
     double maxAbsError = 0.0;    // max |x - y|, image units
     uint64_t nonFiniteCount = 0; // NaN or ±Inf samples in the test image
     uint64_t sampleCount = 0;    // finite samples the other metrics were taken over

@@ -32,6 +32,7 @@ struct Tolerances {
     double smape = -1.0;              // bound on CaseResult::smape, [0, 1]
     double relMse = -1.0;             // bound on CaseResult::relMse
     double p99RelativeError = -1.0;   // bound on CaseResult::p99RelativeError
+    double p50RelativeError = -1.0;   // bound on CaseResult::p50RelativeError
     double maxAbsoluteError = -1.0;   // bound on CaseResult::maxAbsoluteError, image units
     uint64_t maxNanInf = 0;           // bound on CaseResult::nanInfCount; kNanInfNotChecked: none
     double temporalMeanChange = -1.0; // bound on TemporalStability::meanChange
@@ -56,6 +57,8 @@ struct CaseResult {
     double smape = 0.0; // [0, 1]
     double relMse = 0.0;
     double p99RelativeError = 0.0; // 99th percentile of |x - y| / (|y| + eps)
+    double p50RelativeError = 0.0; // median of the same: the typical sample's error
+    double fractionOff = 0.0;      // fraction of samples whose relative error exceeds 1 %
     double maxAbsoluteError = 0.0; // image units (W·m⁻²·sr⁻¹)
     uint64_t nanInfCount = 0;      // non-finite samples in the result
     bool hasFlip = false;          // false: HDR-FLIP was not available, flipMean means nothing

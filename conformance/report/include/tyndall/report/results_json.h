@@ -1,6 +1,6 @@
 // The results file: a RunResult as JSON, written by the runner and read by tyndall-chart.
 //
-// The document is one object: "format": "tyndall-conformance-results", "formatVersion": 1, then
+// The document is one object: "format": "tyndall-conformance-results", "formatVersion": 2, then
 // the RunResult's fields under their C++ names ("cases" an array of CaseResult objects, whose
 // "gpu", "temporal" and "tolerances" are nested objects). Doubles are written in the shortest
 // form that reads back as the same value; NaN and ±Inf are written as null and read back as NaN.
@@ -14,7 +14,8 @@
 namespace tyndall::report {
 
 constexpr const char* kResultsFormat = "tyndall-conformance-results";
-constexpr int kResultsFormatVersion = 1;
+// 2: the median relative error, the off fraction and their bound.
+constexpr int kResultsFormatVersion = 2;
 
 std::string toJson(const RunResult& run);
 
