@@ -9,6 +9,7 @@ add_library(tyndall_suite STATIC
   src/suite_support.cpp
   src/runner.cpp
   src/flip.cpp
+  src/derive.cpp
 )
 add_library(tyndall::suite ALIAS tyndall_suite)
 target_include_directories(tyndall_suite PUBLIC include PRIVATE src)

@@ -5,6 +5,15 @@
 
 namespace tyndall::image {
 
+float displayValue(float value, float exposure) {
+    const float exposed = value * exposure;
+    if (std::isnan(exposed)) return 0.0f;
+    if (std::isinf(exposed)) return exposed > 0.0f ? 1.0f : 0.0f;
+    const float positive = std::max(exposed, 0.0f);
+    const float toned = positive / (1.0f + positive);
+    return toned <= 0.0031308f ? 12.92f * toned : 1.055f * std::pow(toned, 1.0f / 2.4f) - 0.055f;
+}
+
 float autoExposure(const Image& image) {
     if (image.channels == 0) return 1.0f;
     // The log average (geometric mean) keeps a few very bright pixels (the sun's halo in HDR

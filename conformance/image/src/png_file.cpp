@@ -92,10 +92,6 @@ unsigned char quantize(float value) {
     return static_cast<unsigned char>(std::lround(clamped * 255.0f));
 }
 
-float srgbEncode(float linear) {
-    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
-
 // Writes `image` as PNG after mapping every sample through `map`. Two-channel images become RGB
 // with blue 0, so R and G keep their meaning.
 template <class Map>
@@ -125,13 +121,7 @@ bool writePngPreview(const std::string& path, const Image& image, float exposure
                      std::string* error) {
     if (!std::isfinite(exposure) || exposure < 0.0f)
         return fail(error, path, "exposure must be finite and >= 0");
-    auto toneMap = [exposure](float value) {
-        const float exposed = value * exposure;
-        if (std::isnan(exposed)) return 0.0f;
-        if (std::isinf(exposed)) return exposed > 0.0f ? 1.0f : 0.0f;
-        const float positive = std::max(exposed, 0.0f);
-        return srgbEncode(positive / (1.0f + positive));
-    };
+    auto toneMap = [exposure](float value) { return displayValue(value, exposure); };
     return writeMapped(path, image, toneMap, false, error);
 }
 

@@ -156,12 +156,16 @@ std::string caseSection(const std::filesystem::path& folder, const CaseResult& c
     const std::string notMeasured = "not measured";
     out += row("frames compared", s.measured ? std::to_string(s.frames) : notMeasured, "",
                BoundStatus::NotChecked);
-    out += row("mean change", s.measured ? number(s.meanChange) : notMeasured,
+    out += row("mean change on the display", s.measured ? number(s.meanChange) : notMeasured,
                boundText(t.temporalMeanChange),
                temporalBoundStatus(s.measured, s.meanChange, t.temporalMeanChange));
-    out += row("p99 change", s.measured ? number(s.p99Change) : notMeasured,
+    out += row("p99 change on the display", s.measured ? number(s.p99Change) : notMeasured,
                boundText(t.temporalP99Change),
                temporalBoundStatus(s.measured, s.p99Change, t.temporalP99Change));
+    out += row("truth's own mean change", s.measured ? number(s.truthMeanChange) : notMeasured,
+               "", BoundStatus::NotChecked);
+    out += row("truth's own p99 change", s.measured ? number(s.truthP99Change) : notMeasured, "",
+               BoundStatus::NotChecked);
     out += "</table></div>\n";
 
     out += "<div><h3>Frame time (ms)</h3><table>\n";

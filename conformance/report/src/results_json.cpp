@@ -30,6 +30,8 @@ Value temporalValue(const TemporalStability& t) {
     v.add("frames", Value::fromUnsigned(t.frames));
     v.add("meanChange", Value::fromNumber(t.meanChange));
     v.add("p99Change", Value::fromNumber(t.p99Change));
+    v.add("truthMeanChange", Value::fromNumber(t.truthMeanChange));
+    v.add("truthP99Change", Value::fromNumber(t.truthP99Change));
     return v;
 }
 
@@ -182,9 +184,12 @@ bool readStageTimes(const Value& v, const std::string& path, StageTimes* t, std:
 bool readTemporal(const Value& v, const std::string& path, TemporalStability* t,
                   std::string* error) {
     ObjectReader r(v, path, error);
-    return r.expectKeys({"measured", "frames", "meanChange", "p99Change"}) &&
+    return r.expectKeys({"measured", "frames", "meanChange", "p99Change", "truthMeanChange",
+                         "truthP99Change"}) &&
            r.read("measured", &t->measured) && r.read("frames", &t->frames) &&
-           r.read("meanChange", &t->meanChange) && r.read("p99Change", &t->p99Change);
+           r.read("meanChange", &t->meanChange) && r.read("p99Change", &t->p99Change) &&
+           r.read("truthMeanChange", &t->truthMeanChange) &&
+           r.read("truthP99Change", &t->truthP99Change);
 }
 
 bool readTolerances(const Value& v, const std::string& path, Tolerances* t, std::string* error) {

@@ -2,6 +2,7 @@
 //   list   the cases, their tags and notes
 //   bless  bake the scenes, store inputs and ground-truth references, update the provenance
 //   run    render the stored inputs through a backend and compare with the references
+//   derive-tolerances  measure low/medium/high and rewrite their bounds by the documented rule
 // docs/conformance.md has the details. Exit status: 0 all passed, 1 a case failed or the
 // backend's checking reported a problem, 2 the suite could not run (usage, files, device).
 #include <cstdio>
@@ -13,6 +14,7 @@
 
 #include "tyndall/suite/bless.h"
 #include "tyndall/suite/case_data.h"
+#include "tyndall/suite/derive.h"
 #include "tyndall/suite/runner.h"
 #include "tyndall/suite/vulkan_suite_backend.h"
 
@@ -28,6 +30,10 @@ const char* kUsage =
     "  list   [--cases DIR]                  the cases with their tags and notes\n"
     "  bless  [--case NAME]... [--cases DIR] bake inputs, make references, update provenance\n"
     "  run    [options]                      render the cases and compare with the references\n"
+    "  derive-tolerances [--case NAME]... [--cases DIR] [--no-validation]\n"
+    "                                        run low, medium and high (8 jittered frames) and\n"
+    "                                        rewrite their tolerance lines by the rule of\n"
+    "                                        docs/conformance.md (cases tagged 'exact' are kept)\n"
     "\n"
     "run options:\n"
     "  --backend vulkan        the backend to render with (the only one built in)\n"
@@ -107,6 +113,60 @@ int bless(const std::string& casesDir, const std::vector<std::string>& requested
     return 0;
 }
 
+// Runs the selected cases at low, medium and high through the Vulkan backend and rewrites their
+// tolerance lines (and `rationale derived` lines) by the rule; everything else is kept.
+int deriveCommand(RunOptions options, bool validation) {
+    std::string error;
+    VulkanSuiteBackend backend;
+    if (!backend.create(validation, &error)) return fatal("vulkan: " + error);
+    options.presets = {Quality::Low, Quality::Medium, Quality::High};
+    options.temporalFrames = 8; // as --full: the flicker bounds are derived from what it measures
+    options.outDir.clear();
+    if (options.caseNames.empty() && !listCases(options.casesDir, &options.caseNames, &error))
+        return fatal(error);
+    report::RunResult run;
+    RunSummary summary;
+    const bool ran = runSuite(backend, options, &run, &summary, &error);
+    const std::vector<std::string> late = backend.finish();
+    if (!ran) return fatal(error);
+    for (const std::string& p : late)
+        std::fprintf(stderr, "vulkan at device destruction: %s\n", p.c_str());
+    for (const std::string& name : options.caseNames) {
+        const std::string path =
+            (std::filesystem::path(options.casesDir) / name / kManifestFile).string();
+        Manifest manifest;
+        if (!loadManifest(path, &manifest, &error)) return fatal(error);
+        if (hasTag(manifest, "exact")) {
+            std::printf("kept    %-24s (tagged exact: its bounds are 0 by argument)\n",
+                        name.c_str());
+            continue;
+        }
+        std::vector<DerivedTolerances> derived;
+        for (const report::CaseResult& r : run.cases) {
+            if (r.caseName != name) continue;
+            Quality q;
+            if (!parsePresetName(r.preset, &q)) return fatal(name + ": preset " + r.preset);
+            DerivedTolerances d;
+            if (!deriveTolerances(r, q, tolerancesFor(manifest, q), &d, &error))
+                return fatal(error);
+            derived.push_back(d);
+        }
+        std::string text;
+        if (!readTextFile(path, &text, &error)) return fatal(error);
+        const std::string updated = replaceDerivedLines(text, derived);
+        Manifest check;
+        if (!parseManifest(updated, path, &check, &error))
+            return fatal("derived manifest does not parse (a defect): " + error);
+        if (!writeTextFile(path, updated, &error)) return fatal(error);
+        std::printf("derived %-24s\n", name.c_str());
+        for (const DerivedTolerances& d : derived)
+            std::printf("    %s", formatTolerance(d.tolerances).c_str());
+    }
+    std::printf("review: git diff %s; then tyndall-conformance run --full must pass\n",
+                options.casesDir.c_str());
+    return late.empty() ? 0 : 1;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -139,6 +199,8 @@ int main(int argc, char** argv) {
         } else if (arg == "--threads") {
             if (!value(&v) || !parseCount(v, &threads))
                 return usageError("--threads needs a number");
+        } else if (command == "derive-tolerances" && arg == "--no-validation") {
+            validation = false;
         } else if (command != "run") {
             return usageError("unknown option '" + arg + "' for '" + command + "'");
         } else if (arg == "--backend") {
@@ -177,6 +239,7 @@ int main(int argc, char** argv) {
 
     if (command == "list") return list(options.casesDir);
     if (command == "bless") return bless(options.casesDir, options.caseNames, options.threads);
+    if (command == "derive-tolerances") return deriveCommand(options, validation);
     if (command != "run") return usageError("unknown command '" + command + "'");
 
     if (backendName != "vulkan")

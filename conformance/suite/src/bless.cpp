@@ -4,6 +4,8 @@
 #include <system_error>
 
 #include "suite_support.h"
+#include "tyndall/image/temporal_stability.h"
+#include "tyndall/suite/derive.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/suite/case_data.h"
 
@@ -50,11 +52,13 @@ Manifest defaultManifest(const std::string& sceneText) {
         PresetTolerances t;
         t.preset = q;
         t.transmittanceMaxAbs = 1e-3;
+        // Ultra by the exactness argument of docs/conformance.md; the coarse presets check only
+        // NaN/Inf and T until `tyndall-conformance derive-tolerances` writes theirs.
         if (q == Quality::Ultra) {
             t.bounds.smape = 0.01;
             t.bounds.p99RelativeError = 0.05;
-            t.bounds.temporalMeanChange = 0.04;
-            t.bounds.temporalP99Change = 0.10;
+            t.bounds.p50RelativeError = kMedianBound;
+            t.bounds.temporalMeanChange = roundUp2(kMeanFlickerSteps * image::kDisplayStep);
         }
         m.tolerances.push_back(t);
     }

@@ -307,9 +307,15 @@ std::string formatManifest(const Manifest& m) {
         out += "\n";
     }
     if (m.eps > 0.0) out += formatMetric(m);
-    for (const PresetTolerances& t : m.tolerances) {
-        const report::Tolerances& b = t.bounds;
-        out += std::string("tolerance ") + presetName(t.preset) + " smape " + formatBound(b.smape) +
+    for (const PresetTolerances& t : m.tolerances)
+        out += formatTolerance(t);
+    if (m.provenance.present) out += formatProvenance(m.provenance);
+    return out;
+}
+
+std::string formatTolerance(const PresetTolerances& t) {
+    const report::Tolerances& b = t.bounds;
+    return std::string("tolerance ") + presetName(t.preset) + " smape " + formatBound(b.smape) +
                " p99 " + formatBound(b.p99RelativeError) + " p50 " +
                formatBound(b.p50RelativeError) + " relmse " + formatBound(b.relMse) +
                " max_abs " + formatBound(b.maxAbsoluteError) + " nan_inf " +
@@ -317,9 +323,6 @@ std::string formatManifest(const Manifest& m) {
                " transmittance_max_abs " + formatBound(t.transmittanceMaxAbs) +
                " temporal_mean_excess " + formatBound(b.temporalMeanChange) +
                " temporal_p99_excess " + formatBound(b.temporalP99Change) + "\n";
-    }
-    if (m.provenance.present) out += formatProvenance(m.provenance);
-    return out;
 }
 
 bool operator==(const Manifest& a, const Manifest& b) {

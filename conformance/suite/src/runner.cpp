@@ -53,15 +53,21 @@ struct JitteredFrame {
     image::Image depth, colour;
 };
 
-// What every preset of a case shares: the jittered inputs and the truth's own temporal change.
+// What every preset of a case shares: the jittered inputs, what the in-scatter of each measured
+// frame is added to on the display, and the truth's own temporal change.
 struct TemporalTruth {
     bool ready = false;
     std::vector<JitteredFrame> frames; // warm-up frames first
+    // Per measured frame, the re-baked scene colour times the truth's transmittance: with the
+    // in-scatter added it is the composite a viewer sees. The truth's T serves for the backend's
+    // frames too (they render the in-scatter only); T is checked per frame to 1e-3 and does not
+    // depend on the light volume, so the temporal change measured is the in-scatter's.
+    std::vector<image::Image> backgrounds;
     image::TemporalStability truth;
 };
 
 bool prepareTemporal(const CaseData& c, uint32_t warmup, uint32_t measured, unsigned threads,
-                     TemporalTruth* out, std::string* error) {
+                     float exposure, TemporalTruth* out, std::string* error) {
     scene::Scene jittered = c.scene;
     // The camera alone is re-baked: a light without a shadow setup bakes no map.
     for (scene::SceneLight& light : jittered.lights)
@@ -80,11 +86,16 @@ bool prepareTemporal(const CaseData& c, uint32_t warmup, uint32_t measured, unsi
             if (!integrateTruth(c.scene, frame.viewer, frame.depth, c.shadowMaps, c.shadowDescs,
                                 options, &result, error))
                 return fail(error, c.name + ": ground truth of a jittered frame: " + *error);
+            image::Image background = frame.colour;
+            for (size_t i = 0; i < background.data.size(); ++i)
+                background.data[i] *= result.transmittance.data[i];
+            out->backgrounds.push_back(std::move(background));
             truthFrames.push_back(std::move(result.inScatter));
         }
         out->frames.push_back(std::move(frame));
     }
-    if (!image::computeTemporalStability(truthFrames, c.manifest.eps, &out->truth, error))
+    if (!image::computeTemporalStability(truthFrames, out->backgrounds, exposure, &out->truth,
+                                         error))
         return false;
     out->ready = true;
     return true;
@@ -257,8 +268,9 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             // Temporal stability: warm-up frames, then jittered frames of the static scene.
             std::vector<image::Image> frames;
             if (temporalFrames >= 2) {
-                if (!temporal.ready && !prepareTemporal(c, options.warmupFrames, temporalFrames,
-                                                        options.threads, &temporal, error)) {
+                if (!temporal.ready &&
+                    !prepareTemporal(c, options.warmupFrames, temporalFrames, options.threads,
+                                     float(exposure), &temporal, error)) {
                     backend.endSequence();
                     return false;
                 }
@@ -314,12 +326,15 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
 
             if (!frames.empty()) {
                 image::TemporalStability s;
-                if (!image::computeTemporalStability(frames, c.manifest.eps, &s, error))
+                if (!image::computeTemporalStability(frames, temporal.backgrounds, float(exposure),
+                                                     &s, error))
                     return fail(error, name + ": " + *error);
                 r.temporal.measured = true;
                 r.temporal.frames = uint32_t(frames.size());
                 r.temporal.meanChange = s.meanChange;
                 r.temporal.p99Change = s.p99Change;
+                r.temporal.truthMeanChange = temporal.truth.meanChange;
+                r.temporal.truthP99Change = temporal.truth.p99Change;
                 // The manifest bounds the flicker beyond the truth's own change under the jitter.
                 if (t.bounds.temporalMeanChange >= 0.0)
                     t.bounds.temporalMeanChange += temporal.truth.meanChange;
@@ -371,8 +386,14 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                 std::snprintf(text, sizeof text, "  T max %.2g", tMax);
                 line += text;
                 if (r.temporal.measured) {
-                    line += "  temporal mean " + percent(r.temporal.meanChange) + " (truth " +
-                            percent(temporal.truth.meanChange) + ")";
+                    // In 8-bit display steps, the unit of the temporal bounds' argument.
+                    std::snprintf(text, sizeof text,
+                                  "  temporal mean %.3g p99 %.3g steps (truth %.3g, %.3g)",
+                                  r.temporal.meanChange / image::kDisplayStep,
+                                  r.temporal.p99Change / image::kDisplayStep,
+                                  temporal.truth.meanChange / image::kDisplayStep,
+                                  temporal.truth.p99Change / image::kDisplayStep);
+                    line += text;
                 }
                 if (r.hasFlip) {
                     std::snprintf(text, sizeof text, "  FLIP %.4f", r.flipMean);

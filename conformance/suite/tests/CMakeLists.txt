@@ -1,14 +1,23 @@
-add_executable(tyndall_suite_tests manifest_tests.cpp suite_backend_tests.cpp)
+add_executable(tyndall_suite_tests manifest_tests.cpp suite_backend_tests.cpp derive_tests.cpp
+                                   temporal_flicker_tests.cpp)
 target_link_libraries(tyndall_suite_tests PRIVATE tyndall_suite Catch2::Catch2WithMain)
 target_compile_definitions(tyndall_suite_tests PRIVATE
   TYNDALL_CASES_DIR="${PROJECT_SOURCE_DIR}/conformance/cases")
 tyndall_warnings(tyndall_suite_tests)
 catch_discover_tests(tyndall_suite_tests TEST_PREFIX "suite: ")
 
-# The fast subset: cases tagged `fast` at the ultra preset, temporal stability over a few frames,
-# through the Vulkan backend under the validation layer. Fails on any failed case.
+# Through the Vulkan backend (lavapipe on CI): the bounds of the fast cases catch a bright backend.
+add_executable(tyndall_suite_vulkan_tests bright_backend_tests.cpp)
+target_link_libraries(tyndall_suite_vulkan_tests PRIVATE tyndall_suite_vulkan
+                                                         Catch2::Catch2WithMain)
+target_compile_definitions(tyndall_suite_vulkan_tests PRIVATE
+  TYNDALL_CASES_DIR="${PROJECT_SOURCE_DIR}/conformance/cases")
+tyndall_warnings(tyndall_suite_vulkan_tests)
+catch_discover_tests(tyndall_suite_vulkan_tests TEST_PREFIX "suite: " PROPERTIES TIMEOUT 300)
+# The fast subset: cases tagged `fast` (320 x 180) at every preset, temporal stability over a few
+# frames, through the Vulkan backend under the validation layer. Fails on any failed case.
 add_test(NAME "conformance: fast subset"
-  COMMAND tyndall-conformance run --tag fast --cases ${PROJECT_SOURCE_DIR}/conformance/cases
+  COMMAND tyndall-conformance run --tag fast --preset all --cases ${PROJECT_SOURCE_DIR}/conformance/cases
           --out ${CMAKE_BINARY_DIR}/conformance-fast)
 set_tests_properties("conformance: fast subset" PROPERTIES TIMEOUT 300)
 # Without --full the other presets and the long temporal sequence are skipped, and the run says so.

@@ -36,6 +36,10 @@ bool readExr(const std::string& path, Image* image, std::string* error);
 // RGBA image's alpha is dropped (a transparent preview would hide the radiance). NaN shows black.
 bool writePngPreview(const std::string& path, const Image& image, float exposure,
                      std::string* error);
+// The preview's mapping of one linear sample to the display, before 8-bit quantization: the
+// sRGB encoding of t / (1 + t), t = max(value · exposure, 0), in [0, 1]; NaN gives 0 and +Inf 1.
+// writePngPreview writes round(255 · displayValue); the temporal stability measures change in it.
+float displayValue(float value, float exposure);
 // An exposure for writePngPreview that maps the image's log-average luminance (Rec. 709 weights,
 // finite pixels only) to 0.5 before the tone curve, i.e. a mid-grey key. 1 for an empty or black
 // image. Use one exposure for images that are to be compared side by side.

@@ -39,12 +39,18 @@ struct Tolerances {
     double temporalP99Change = -1.0;  // bound on TemporalStability::p99Change
 };
 
-// Frame-to-frame change over jittered frames of a static scene after warm-up.
+// Frame-to-frame change over jittered frames of a static scene after warm-up, on the display
+// (tyndall::image::computeTemporalStability: the preview's exposure and tone curve, [0, 1], one
+// 8-bit step = 1/255).
 struct TemporalStability {
     bool measured = false; // false: the other fields mean nothing
     uint32_t frames = 0;   // frames compared (frames - 1 consecutive pairs)
     double meanChange = 0.0;
     double p99Change = 0.0;
+    // The ground truth's own change under the same jitter (edges move, so the truth changes too);
+    // the temporal bounds are this plus the manifest's excess.
+    double truthMeanChange = 0.0;
+    double truthP99Change = 0.0;
 };
 
 // One case rendered with one quality preset on one backend, compared with its stored reference.

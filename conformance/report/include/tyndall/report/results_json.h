@@ -14,7 +14,8 @@
 namespace tyndall::report {
 
 constexpr const char* kResultsFormat = "tyndall-conformance-results";
-// 2: the median relative error, the off fraction and their bound.
+// 2: the median relative error, the off fraction and their bound; the temporal change is on the
+// display (it was a relative radiance change in 1).
 constexpr int kResultsFormatVersion = 2;
 
 std::string toJson(const RunResult& run);

@@ -55,6 +55,8 @@ bool parseManifest(const std::string& text, const std::string& sourceName, Manif
 bool loadManifest(const std::string& path, Manifest* manifest, std::string* error);
 // Text that parseManifest reads back equal (doubles in their shortest exact form).
 std::string formatManifest(const Manifest& manifest);
+// One `tolerance` statement with every field, ending in a newline.
+std::string formatTolerance(const PresetTolerances& tolerances);
 
 bool operator==(const Manifest& a, const Manifest& b);
 bool operator!=(const Manifest& a, const Manifest& b);

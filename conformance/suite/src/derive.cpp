@@ -1,0 +1,97 @@
+#include "tyndall/suite/derive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "suite_support.h"
+#include "tyndall/image/metrics.h"
+#include "tyndall/image/temporal_stability.h"
+#include "tyndall/scene/statement.h"
+
+namespace tyndall::suite {
+
+double roundUp2(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) return v;
+    const int exponent = int(std::floor(std::log10(v))) - 1;
+    // Divide by an exact power of ten so that e.g. 55 / 1000 prints as 0.055.
+    if (exponent < 0) {
+        const double scale = std::pow(10.0, -exponent);
+        double digits = std::ceil(v * scale - 1e-9);
+        return digits / scale;
+    }
+    const double scale = std::pow(10.0, exponent);
+    return std::ceil(v / scale - 1e-9) * scale;
+}
+
+bool deriveTolerances(const report::CaseResult& measured, Quality preset,
+                      const PresetTolerances* current, DerivedTolerances* derived,
+                      std::string* error) {
+    if (!measured.temporal.measured)
+        return fail(error, measured.caseName + " " + presetName(preset) +
+                               ": temporal stability was not measured (derive needs it)");
+    PresetTolerances t;
+    t.preset = preset;
+    t.transmittanceMaxAbs = current ? current->transmittanceMaxAbs : 1e-3;
+    report::Tolerances& b = t.bounds;
+    b.maxNanInf = 0;
+    const double f = measured.fractionOff;
+    // The median is at the float floor while fewer than half the samples are off.
+    b.p50RelativeError = kBoundaryGrowth * f < 0.5 ? kMedianBound : -1.0;
+    // The 99th percentile is at most kOffRelativeError while fewer than 1 % are off.
+    b.p99RelativeError = kBoundaryGrowth * f < 0.01 ? kP99Bound : -1.0;
+    const double smape = roundUp2(kSmapeFloor + kBoundaryGrowth * measured.smape);
+    b.smape = smape <= kGrossSmape ? smape : -1.0;
+    const double meanExcess = measured.temporal.meanChange - measured.temporal.truthMeanChange;
+    const double p99Excess = measured.temporal.p99Change - measured.temporal.truthP99Change;
+    const double meanBound = roundUp2(kMeanFlickerSteps * image::kDisplayStep);
+    b.temporalMeanChange = meanExcess <= meanBound ? meanBound : -1.0;
+    b.temporalP99Change = -1.0;
+
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "derived %s: %.3g %% of samples off by > 1 %%, SMAPE %.3g %%, flicker beyond "
+                  "the truth's %+.2f (mean) %+.2f (p99, not checked) display steps%s%s%s%s",
+                  presetName(preset), 100.0 * f, 100.0 * measured.smape,
+                  meanExcess / image::kDisplayStep, p99Excess / image::kDisplayStep,
+                  b.p50RelativeError < 0.0 ? "; median off: 25 % or more off" : "",
+                  b.p99RelativeError < 0.0 ? "; p99 off: 0.5 % or more off" : "",
+                  b.smape < 0.0 ? "; SMAPE off: with its margin beyond the gross bound" : "",
+                  b.temporalMeanChange < 0.0 ? "; temporal mean off: VISIBLE flicker" : "");
+    derived->tolerances = t;
+    derived->rationale = text;
+    return true;
+}
+
+std::string replaceDerivedLines(const std::string& text,
+                                const std::vector<DerivedTolerances>& derived) {
+    std::string block;
+    for (const DerivedTolerances& d : derived)
+        block += "rationale " + d.rationale + "\n";
+    for (const DerivedTolerances& d : derived)
+        block += formatTolerance(d.tolerances);
+    std::istringstream stream(text);
+    std::string line, out;
+    bool placed = false;
+    while (std::getline(stream, line)) {
+        const std::vector<std::string> tokens = scene::splitTokens(line.substr(0, line.find('#')));
+        bool replaced = tokens.size() >= 2 && tokens[0] == "rationale" && tokens[1] == "derived";
+        if (tokens.size() >= 2 && tokens[0] == "tolerance") {
+            Quality q;
+            if (parsePresetName(tokens[1], &q))
+                for (const DerivedTolerances& d : derived)
+                    replaced = replaced || d.tolerances.preset == q;
+        }
+        if (!replaced) {
+            out += line + "\n";
+        } else if (!placed) {
+            out += block;
+            placed = true;
+        }
+    }
+    if (!placed) out += block;
+    return out;
+}
+
+} // namespace tyndall::suite
