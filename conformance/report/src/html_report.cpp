@@ -136,6 +136,11 @@ std::string caseSection(const std::filesystem::path& folder, const CaseResult& c
     out += row("relMSE", number(c.relMse), boundText(t.relMse), boundStatus(c.relMse, t.relMse));
     out += row("p99 relative error", number(c.p99RelativeError), boundText(t.p99RelativeError),
                boundStatus(c.p99RelativeError, t.p99RelativeError));
+    out += row("median relative error", number(c.p50RelativeError),
+               boundText(t.p50RelativeError),
+               boundStatus(c.p50RelativeError, t.p50RelativeError));
+    out += row("samples off by more than 1 %", number(c.fractionOff), "not checked",
+               BoundStatus::NotChecked);
     out += row("max absolute error", number(c.maxAbsoluteError), boundText(t.maxAbsoluteError),
                boundStatus(c.maxAbsoluteError, t.maxAbsoluteError));
     out += row("NaN/Inf count", std::to_string(c.nanInfCount),
@@ -151,12 +156,16 @@ std::string caseSection(const std::filesystem::path& folder, const CaseResult& c
     const std::string notMeasured = "not measured";
     out += row("frames compared", s.measured ? std::to_string(s.frames) : notMeasured, "",
                BoundStatus::NotChecked);
-    out += row("mean change", s.measured ? number(s.meanChange) : notMeasured,
+    out += row("mean change on the display", s.measured ? number(s.meanChange) : notMeasured,
                boundText(t.temporalMeanChange),
                temporalBoundStatus(s.measured, s.meanChange, t.temporalMeanChange));
-    out += row("p99 change", s.measured ? number(s.p99Change) : notMeasured,
+    out += row("p99 change on the display", s.measured ? number(s.p99Change) : notMeasured,
                boundText(t.temporalP99Change),
                temporalBoundStatus(s.measured, s.p99Change, t.temporalP99Change));
+    out += row("truth's own mean change", s.measured ? number(s.truthMeanChange) : notMeasured,
+               "", BoundStatus::NotChecked);
+    out += row("truth's own p99 change", s.measured ? number(s.truthP99Change) : notMeasured, "",
+               BoundStatus::NotChecked);
     out += "</table></div>\n";
 
     out += "<div><h3>Frame time (ms)</h3><table>\n";

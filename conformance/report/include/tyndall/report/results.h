@@ -32,18 +32,25 @@ struct Tolerances {
     double smape = -1.0;              // bound on CaseResult::smape, [0, 1]
     double relMse = -1.0;             // bound on CaseResult::relMse
     double p99RelativeError = -1.0;   // bound on CaseResult::p99RelativeError
+    double p50RelativeError = -1.0;   // bound on CaseResult::p50RelativeError
     double maxAbsoluteError = -1.0;   // bound on CaseResult::maxAbsoluteError, image units
     uint64_t maxNanInf = 0;           // bound on CaseResult::nanInfCount; kNanInfNotChecked: none
     double temporalMeanChange = -1.0; // bound on TemporalStability::meanChange
     double temporalP99Change = -1.0;  // bound on TemporalStability::p99Change
 };
 
-// Frame-to-frame change over jittered frames of a static scene after warm-up.
+// Frame-to-frame change over jittered frames of a static scene after warm-up, on the display
+// (tyndall::image::computeTemporalStability: the preview's exposure and tone curve, [0, 1], one
+// 8-bit step = 1/255).
 struct TemporalStability {
     bool measured = false; // false: the other fields mean nothing
     uint32_t frames = 0;   // frames compared (frames - 1 consecutive pairs)
     double meanChange = 0.0;
     double p99Change = 0.0;
+    // The ground truth's own change under the same jitter (edges move, so the truth changes too);
+    // the temporal bounds are this plus the manifest's excess.
+    double truthMeanChange = 0.0;
+    double truthP99Change = 0.0;
 };
 
 // One case rendered with one quality preset on one backend, compared with its stored reference.
@@ -56,6 +63,8 @@ struct CaseResult {
     double smape = 0.0; // [0, 1]
     double relMse = 0.0;
     double p99RelativeError = 0.0; // 99th percentile of |x - y| / (|y| + eps)
+    double p50RelativeError = 0.0; // median of the same: the typical sample's error
+    double fractionOff = 0.0;      // fraction of samples whose relative error exceeds 1 %
     double maxAbsoluteError = 0.0; // image units (W·m⁻²·sr⁻¹)
     uint64_t nanInfCount = 0;      // non-finite samples in the result
     bool hasFlip = false;          // false: HDR-FLIP was not available, flipMean means nothing
