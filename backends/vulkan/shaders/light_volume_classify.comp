@@ -96,19 +96,25 @@ void main() {
         } else if (planar) {
             level = uint(kTileLevels - 1);
         } else if (light.meshLod.x > 0.0) {
-            // Screen size of the surface's box; any corner near or behind the eye: full detail.
-            vec2 lo2 = vec2(1e30), hi2 = vec2(-1e30);
+            // The screen length of the tile's sides, measured on its shallowest and its deepest
+            // surface plane: cells are cut along u and v, never along the depth, so a column seen
+            // along its length (a low sun ahead) is measured by its cross-section, not by its
+            // depth extent. Any corner near or behind the eye: full detail.
+            vec2 pixel[8];
             bool ahead = true;
             for (int i = 0; i < 8; ++i) {
                 ahead = ahead && surface[i].w > 1e-4 * abs(surface[i].z) + 1e-6;
-                vec2 ndc = surface[i].xy / max(surface[i].w, 1e-6);
-                lo2 = min(lo2, ndc);
-                hi2 = max(hi2, ndc);
+                pixel[i] = surface[i].xy / max(surface[i].w, 1e-6) * 0.5 * view.viewport.zw;
             }
             if (ahead) {
-                vec2 pixels = (hi2 - lo2) * 0.5 * view.viewport.zw;
+                float side = 0.0;
+                for (int plane = 0; plane < 8; plane += 4)
+                    side = max(side, max(max(distance(pixel[plane], pixel[plane + 1]),
+                                             distance(pixel[plane + 2], pixel[plane + 3])),
+                                         max(distance(pixel[plane], pixel[plane + 2]),
+                                             distance(pixel[plane + 1], pixel[plane + 3]))));
                 // Cells the tile needs so that none looks longer than the target.
-                float wanted = max(pixels.x, pixels.y) / light.meshLod.x;
+                float wanted = side / light.meshLod.x;
                 int l = 0;
                 while (l < kTileLevels - 1 && float(kTileCells >> (l + 1)) >= wanted) ++l;
                 level = uint(l);
