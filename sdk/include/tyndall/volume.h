@@ -20,9 +20,10 @@ enum class TessellationQuality : uint32_t {
 // VolumeMesh::TiledHeightfield).
 struct VolumeDesc {
     // Target screen length of a light-volume cell, pixels of the scene target, [0, 64]: tiles whose
-    // cells would look smaller are drawn with coarser cells (never coarser than one quad per tile).
-    // 0 keeps every tile that is not flat at the density of tessellationQuality.
-    float targetRayResolution = 12.0f;
+    // cells would look smaller are drawn with coarser cells (never coarser than one quad per tile),
+    // moving shadow boundaries by up to about that many pixels. 0 (the default: exact) keeps every
+    // tile that is not flat at the density of tessellationQuality; the presets set it.
+    float targetRayResolution = 0.0f;
     // Upper bound on the grid's cells per side, [1, 8192] (at least 3 are drawn). When the
     // tessellationQuality's grid would exceed it, the texel stride between grid lines doubles until
     // it fits, so the lines stay on texel centres.
