@@ -125,10 +125,16 @@ Accumulation expectedAccumulation(const test::Frame& frame, uint32_t f, const Pl
     a.f = f, a.width = (kWidth + f - 1) / f, a.height = (kHeight + f - 1) / f;
     for (uint32_t j = 0; j < a.height; ++j)
         for (uint32_t i = 0; i < a.width; ++i) {
-            double d = 1e30;
+            // The depth copy's rule (distance_downsample.frag): the distance of the block's
+            // nearest texel by depth (the first of equals, in row order).
+            const bool reversed = frame.viewer.reversedZ;
+            uint32_t nx = i * f, ny = j * f;
             for (uint32_t y = j * f; y < std::min(kHeight, j * f + f); ++y)
-                for (uint32_t x = i * f; x < std::min(kWidth, i * f + f); ++x)
-                    d = std::min(d, test::pixelRay(frame.viewer, frame.depth, x, y).distance);
+                for (uint32_t x = i * f; x < std::min(kWidth, i * f + f); ++x) {
+                    const float depth = frame.depth.at(x, y), best = frame.depth.at(nx, ny);
+                    if (reversed ? depth > best : depth < best) nx = x, ny = y;
+                }
+            const double d = test::pixelRay(frame.viewer, frame.depth, nx, ny).distance;
             const glm::dvec3 dir = rayThrough(frame, (i + 0.5 + jitterX) * f, (j + 0.5 + jitterY) * f);
             a.value.push_back(inScatter(frame, dir, d, plane));
             a.distance.push_back(d);
