@@ -156,6 +156,8 @@ std::string caseSection(const std::filesystem::path& folder, const CaseResult& c
     const std::string notMeasured = "not measured";
     out += row("frames compared", s.measured ? std::to_string(s.frames) : notMeasured, "",
                BoundStatus::NotChecked);
+    out += row("temporal filter", s.measured ? (s.filtered ? "on" : "off") : notMeasured, "",
+               BoundStatus::NotChecked);
     out += row("mean change on the display", s.measured ? number(s.meanChange) : notMeasured,
                boundText(t.temporalMeanChange),
                temporalBoundStatus(s.measured, s.meanChange, t.temporalMeanChange));

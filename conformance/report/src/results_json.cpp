@@ -28,6 +28,7 @@ Value temporalValue(const TemporalStability& t) {
     Value v = Value::makeObject();
     v.add("measured", Value::fromBool(t.measured));
     v.add("frames", Value::fromUnsigned(t.frames));
+    v.add("filtered", Value::fromBool(t.filtered));
     v.add("meanChange", Value::fromNumber(t.meanChange));
     v.add("p99Change", Value::fromNumber(t.p99Change));
     v.add("truthMeanChange", Value::fromNumber(t.truthMeanChange));
@@ -184,9 +185,10 @@ bool readStageTimes(const Value& v, const std::string& path, StageTimes* t, std:
 bool readTemporal(const Value& v, const std::string& path, TemporalStability* t,
                   std::string* error) {
     ObjectReader r(v, path, error);
-    return r.expectKeys({"measured", "frames", "meanChange", "p99Change", "truthMeanChange",
-                         "truthP99Change"}) &&
+    return r.expectKeys({"measured", "frames", "filtered", "meanChange", "p99Change",
+                         "truthMeanChange", "truthP99Change"}) &&
            r.read("measured", &t->measured) && r.read("frames", &t->frames) &&
+           r.read("filtered", &t->filtered) &&
            r.read("meanChange", &t->meanChange) && r.read("p99Change", &t->p99Change) &&
            r.read("truthMeanChange", &t->truthMeanChange) &&
            r.read("truthP99Change", &t->truthP99Change);

@@ -29,7 +29,7 @@ RunResult trickyRun() {
     a.nanInfCount = std::numeric_limits<uint64_t>::max();
     a.hasFlip = true;
     a.flipMean = 5e-324; // the smallest subnormal
-    a.temporal = {true, 16, 0.002, 0.04, 0.001, 0.03};
+    a.temporal = {true, 16, 0.002, 0.04, 0.001, 0.03, true};
     a.tolerances.maxNanInf = kNanInfNotChecked;
     a.tolerances.temporalP99Change = 0.05;
     a.failures = {"SMAPE 0.0123 > 0.01", "line\nbreak"};
@@ -69,6 +69,7 @@ void checkSameCase(const CaseResult& a, const CaseResult& b) {
     CHECK(sameDouble(a.cpuMs, b.cpuMs));
     CHECK(a.temporal.measured == b.temporal.measured);
     CHECK(a.temporal.frames == b.temporal.frames);
+    CHECK(a.temporal.filtered == b.temporal.filtered);
     CHECK(sameDouble(a.temporal.meanChange, b.temporal.meanChange));
     CHECK(sameDouble(a.temporal.p99Change, b.temporal.p99Change));
     CHECK(sameDouble(a.temporal.truthMeanChange, b.temporal.truthMeanChange));

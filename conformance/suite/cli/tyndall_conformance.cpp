@@ -44,6 +44,8 @@ const char* kUsage =
     "  --full                  every preset, temporal stability over 8 frames\n"
     "  --temporal-frames N     jittered frames for temporal stability (0: off; default 4, 8\n"
     "                          with --full)\n"
+    "  --temporal-filter       temporal stability with ContextDesc::temporalFilter on, as an\n"
+    "                          engine runs it (jitter, previous view-projection, reset, warm-up)\n"
     "  --out DIR               results.json, chart.svg, report.html, images (default\n"
     "                          out/conformance)\n"
     "  --no-validation         without the Vulkan validation layer (the run says so)\n"
@@ -225,6 +227,8 @@ int main(int argc, char** argv) {
             if (!value(&v) || !parseCount(v, &options.temporalFrames) ||
                 options.temporalFrames == 1)
                 return usageError("--temporal-frames needs 0 or a count >= 2");
+        } else if (arg == "--temporal-filter") {
+            options.temporalFilter = true;
         } else if (arg == "--out") {
             if (!value(&options.outDir)) return usageError("--out needs a folder");
         } else if (arg == "--no-validation") {

@@ -49,7 +49,8 @@ double maxAbsDifference(const image::Image& a, const image::Image& b, uint64_t* 
 // One jittered frame of a case: its viewer and the inputs re-baked under the jitter (shadow maps
 // do not depend on the camera: the stored ones are used).
 struct JitteredFrame {
-    ViewerDesc viewer;
+    ViewerDesc viewer; // the jittered camera's (jitter inside its matrices, jitterX/Y 0)
+    float jitterX = 0.0f, jitterY = 0.0f; // scene::Camera::jitterX/Y, pixels
     image::Image depth, colour;
 };
 
@@ -80,7 +81,8 @@ bool prepareTemporal(const CaseData& c, uint32_t warmup, uint32_t measured, unsi
         jittered.camera.jitterX = float(halton(k + 1, 2) - 0.5);
         jittered.camera.jitterY = float(halton(k + 1, 3) - 0.5);
         scene::BakedScene baked = scene::bake(jittered, threads);
-        JitteredFrame frame{baked.viewer, std::move(baked.depth), std::move(baked.colour)};
+        JitteredFrame frame{baked.viewer, jittered.camera.jitterX, jittered.camera.jitterY,
+                            std::move(baked.depth), std::move(baked.colour)};
         if (k >= warmup) {
             truth::Result result;
             if (!integrateTruth(c.scene, frame.viewer, frame.depth, c.shadowMaps, c.shadowDescs,
@@ -133,7 +135,29 @@ std::string percent(double v) {
     return text;
 }
 
+// What an engine with TAA passes with the temporal filter on, for jittered frame j of a static
+// camera: the jittered matrices it rendered its depth with (the baker's), the jitter itself in
+// the SDK's terms (scene::Camera and ViewerDesc agree: the image moves by +jitter pixels, an NDC
+// offset of 2 · jitter / size; beginAccumulation takes it out of the matrices), and the previous
+// frame's unjittered view-projection, which for a static camera is this frame's unjittered one.
+ViewerDesc filteredViewer(const JitteredFrame& j, const Float4x4& unjitteredViewProjection,
+                          bool first) {
+    ViewerDesc viewer = j.viewer;
+    viewer.jitterX = j.jitterX;
+    viewer.jitterY = j.jitterY;
+    viewer.previousViewProjection = unjitteredViewProjection;
+    viewer.resetHistory = first;
+    return viewer;
+}
+
 } // namespace
+
+uint32_t filterWarmupFrames(float temporalFactor) {
+    const double a = double(temporalFactor);
+    if (!(a > 0.0)) return 0;
+    if (!(a < 1.0)) return 0; // invalid (the SDK rejects it); nothing converges
+    return uint32_t(std::ceil(std::log(kFilterSettledWeight) / std::log(a)));
+}
 
 double halton(uint32_t index, uint32_t base) {
     double result = 0.0, f = 1.0;
@@ -245,7 +269,7 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             std::vector<std::string> extraFailures;
 
             const uint32_t w = c.scene.camera.width, h = c.scene.camera.height;
-            if (!backend.beginSequence(w, h, preset, error))
+            if (!backend.beginSequence(w, h, preset, false, error))
                 return fail(error, name + " " + r.preset + ": " + backend.name() + ": " + *error);
             SuiteOutputs out;
             const SuiteFrame frame =
@@ -274,10 +298,34 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                     backend.endSequence();
                     return false;
                 }
-                for (size_t k = 0; k < temporal.frames.size(); ++k) {
+                // Without the filter each frame is independent: the prepared frames once, the
+                // last temporalFrames measured. With it, a sequence of its own (the accuracy frame
+                // above stays the preset's unfiltered result) replays the prepared jitter
+                // sequence, periodic like an engine's TAA jitter, until at least
+                // filterWarmupFrames frames precede the measured ones (the last pass's).
+                size_t passes = 1;
+                if (options.temporalFilter) {
+                    backend.endSequence();
+                    for (const std::string& problem : backend.takeProblems())
+                        extraFailures.push_back(backend.name() + ": " + problem);
+                    if (!backend.beginSequence(w, h, preset, true, error))
+                        return fail(error, name + " " + r.preset + ": " + backend.name() +
+                                               " (temporal filter): " + *error);
+                    const size_t settle =
+                        filterWarmupFrames(presetPostprocess(preset).temporalFactor);
+                    const size_t before = options.warmupFrames, period = temporal.frames.size();
+                    if (settle > before) passes += (settle - before + period - 1) / period;
+                }
+                const Float4x4 unjittered = scene::viewerDesc(c.scene.camera).viewProjection;
+                for (size_t n = 0; n < passes * temporal.frames.size(); ++n) {
+                    const size_t k = n % temporal.frames.size();
                     const JitteredFrame& j = temporal.frames[k];
                     SuiteOutputs jitteredOut;
-                    SuiteFrame jitteredFrame = frameOf(c, j.viewer, j.depth, j.colour);
+                    SuiteFrame jitteredFrame =
+                        frameOf(c,
+                                options.temporalFilter ? filteredViewer(j, unjittered, n == 0)
+                                                       : j.viewer,
+                                j.depth, j.colour);
                     jitteredFrame.inScatterOnly = true;
                     if (!backend.renderFrame(jitteredFrame, &jitteredOut, error)) {
                         backend.endSequence();
@@ -290,7 +338,7 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                                                ": a jittered frame's in-scatter is not a 3-channel "
                                                "image of the frame's size");
                     }
-                    if (k >= options.warmupFrames)
+                    if (n / temporal.frames.size() == passes - 1 && k >= options.warmupFrames)
                         frames.push_back(std::move(jitteredOut.inScatter));
                 }
             }
@@ -331,6 +379,7 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                     return fail(error, name + ": " + *error);
                 r.temporal.measured = true;
                 r.temporal.frames = uint32_t(frames.size());
+                r.temporal.filtered = options.temporalFilter;
                 r.temporal.meanChange = s.meanChange;
                 r.temporal.p99Change = s.p99Change;
                 r.temporal.truthMeanChange = temporal.truth.meanChange;
@@ -388,7 +437,8 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                 if (r.temporal.measured) {
                     // In 8-bit display steps, the unit of the temporal bounds' argument.
                     std::snprintf(text, sizeof text,
-                                  "  temporal mean %.3g p99 %.3g steps (truth %.3g, %.3g)",
+                                  "  temporal%s mean %.3g p99 %.3g steps (truth %.3g, %.3g)",
+                                  r.temporal.filtered ? " (filtered)" : "",
                                   r.temporal.meanChange / image::kDisplayStep,
                                   r.temporal.p99Change / image::kDisplayStep,
                                   temporal.truth.meanChange / image::kDisplayStep,

@@ -45,10 +45,11 @@ std::string VulkanSuiteBackend::device() const {
 }
 
 bool VulkanSuiteBackend::beginSequence(uint32_t width, uint32_t height, Quality preset,
-                                       std::string* error) {
+                                       bool temporalFilter, std::string* error) {
     endSequence();
-    if (!state_->renderer.create(state_->device, presetContext(preset, width, height), error))
-        return false;
+    ContextDesc desc = presetContext(preset, width, height);
+    desc.temporalFilter = temporalFilter;
+    if (!state_->renderer.create(state_->device, desc, error)) return false;
     state_->volume = presetVolume(preset);
     state_->postprocess = presetPostprocess(preset);
     state_->inSequence = true;
@@ -72,7 +73,8 @@ bool VulkanSuiteBackend::renderFrame(const SuiteFrame& frame, SuiteOutputs* out,
     inputs.postprocess = state_->postprocess;
     vk::headless::FrameOutputs outputs;
     if (frame.inScatterOnly) {
-        // L alone is the composite onto black: one frame instead of renderSeparated's three.
+        // L alone is the composite onto black: one frame instead of renderSeparated's three
+        // (with the temporal filter each frame advances the history once, as in an engine).
         const image::Image black(frame.depth->width, frame.depth->height, 3, 0.0f);
         if (!state_->renderer.render(inputs, black, &outputs.inScatter, error) ||
             !state_->renderer.timings(&outputs.timings, error))

@@ -6,8 +6,10 @@ target_compile_definitions(tyndall_suite_tests PRIVATE
 tyndall_warnings(tyndall_suite_tests)
 catch_discover_tests(tyndall_suite_tests TEST_PREFIX "suite: ")
 
-# Through the Vulkan backend (lavapipe on CI): the bounds of the fast cases catch a bright backend.
-add_executable(tyndall_suite_vulkan_tests bright_backend_tests.cpp)
+# Through the Vulkan backend (lavapipe on CI): the bounds of the fast cases catch a bright backend;
+# sunset_woods with the temporal filter on stays within the truth's p99 change + 1 %.
+add_executable(tyndall_suite_vulkan_tests bright_backend_tests.cpp
+                                          temporal_filter_tests.cpp)
 target_link_libraries(tyndall_suite_vulkan_tests PRIVATE tyndall_suite_vulkan
                                                          Catch2::Catch2WithMain)
 target_compile_definitions(tyndall_suite_vulkan_tests PRIVATE

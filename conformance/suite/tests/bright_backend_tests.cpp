@@ -19,8 +19,9 @@ class ScaledBackend : public SuiteBackend {
     ScaledBackend(VulkanSuiteBackend& inner, float scale) : inner_(inner), scale_(scale) {}
     std::string name() const override { return inner_.name() + " x" + std::to_string(scale_); }
     std::string device() const override { return inner_.device(); }
-    bool beginSequence(uint32_t w, uint32_t h, Quality q, std::string* error) override {
-        return inner_.beginSequence(w, h, q, error);
+    bool beginSequence(uint32_t w, uint32_t h, Quality q, bool temporalFilter,
+                       std::string* error) override {
+        return inner_.beginSequence(w, h, q, temporalFilter, error);
     }
     bool renderFrame(const SuiteFrame& frame, SuiteOutputs* out, std::string* error) override {
         if (!inner_.renderFrame(frame, out, error)) return false;

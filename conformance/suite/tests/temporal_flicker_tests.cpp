@@ -31,7 +31,7 @@ class TruthBackend : public SuiteBackend {
         : case_(c), flicker_(flicker), noise_(noise) {}
     std::string name() const override { return "truth"; }
     std::string device() const override { return "the ground-truth integrator"; }
-    bool beginSequence(uint32_t, uint32_t, Quality, std::string*) override {
+    bool beginSequence(uint32_t, uint32_t, Quality, bool, std::string*) override {
         jittered_ = 0;
         return true;
     }

@@ -51,6 +51,7 @@ struct TemporalStability {
     // the temporal bounds are this plus the manifest's excess.
     double truthMeanChange = 0.0;
     double truthP99Change = 0.0;
+    bool filtered = false; // rendered with the temporal filter on (run --temporal-filter)
 };
 
 // One case rendered with one quality preset on one backend, compared with its stored reference.

@@ -25,6 +25,12 @@ struct RunOptions {
     // temporal bounds are then not checked, and the case result says so). < 0: 4, or 8 with full.
     int temporalFrames = -1;
     uint32_t warmupFrames = 2;
+    // Temporal stability with ContextDesc::temporalFilter on, the way an engine runs it: one
+    // sequence of its own per case and preset (the accuracy frame stays the preset's unfiltered
+    // result), each frame's viewer carrying the engine's jitter (jitterX/Y), the previous
+    // unjittered view-projection and resetHistory on the first frame; the jitter sequence is
+    // replayed until the filter has settled (filterWarmupFrames) before the measured frames.
+    bool temporalFilter = false;
     // The HDR-FLIP helper (tools/hdr_flip.py); empty: <casesDir>/../../tools/hdr_flip.py.
     std::string flipScript;
     FILE* progress = stderr; // one line per case and preset; null: quiet
@@ -47,5 +53,13 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
 // The radical inverse of `index` in `base` (the Halton sequence), in [0, 1). The jitter of
 // temporal frame k is (halton(k + 1, 2) - 0.5, halton(k + 1, 3) - 0.5) pixels.
 double halton(uint32_t index, uint32_t base);
+
+// Frames the temporal filter runs before its output is measured, for a history weight
+// temporalFactor = a in [0, 1): history' = mix(current, history, a), so after n frames the state
+// the history restarted from weighs a^n in the output (the neighbourhood clamp only lowers it).
+// The least n with a^n <= 1 % (kFilterSettledWeight), the unit the temporal bounds are stated in:
+// 44 frames at a = 0.9 (Low), 29 at 0.85 (Medium), 21 at 0.8 (High), 0 at a = 0.
+constexpr double kFilterSettledWeight = 0.01;
+uint32_t filterWarmupFrames(float temporalFactor);
 
 } // namespace tyndall::suite

@@ -36,7 +36,8 @@ struct SuiteFrame {
     const image::Image* colour = nullptr; // 3 channels, linear scene radiance
     std::vector<SuiteLight> lights;
     // Only SuiteOutputs::inScatter is used (the jittered frames of temporal stability): a
-    // backend may leave the other outputs empty and skip the work for them.
+    // backend may leave the other outputs empty and skip the work for them. In a temporalFilter
+    // sequence every frame is inScatterOnly.
     bool inScatterOnly = false;
 };
 
@@ -61,8 +62,13 @@ class SuiteBackend {
     // backend applies presetContext/presetVolume/presetPostprocess of it, or its own engine's
     // equivalent). State that carries from frame to frame (temporal history) lives for the
     // sequence: the suite renders warm-up and jittered frames of one case in one sequence.
+    // temporalFilter: ContextDesc::temporalFilter on (the presets keep it off), with the preset's
+    // PostprocessDesc::temporalFactor; the frames' viewers then carry what an engine passes with
+    // it (its jitter in jitterX/Y, the previous unjittered view-projection, resetHistory on the
+    // first frame), and every frame must advance the history exactly once (render the in-scatter
+    // as ONE frame composited onto black, not as several frames of the same inputs).
     virtual bool beginSequence(uint32_t width, uint32_t height, Quality preset,
-                               std::string* error) = 0;
+                               bool temporalFilter, std::string* error) = 0;
     // Renders one frame of the sequence; every output has the frame's size.
     virtual bool renderFrame(const SuiteFrame& frame, SuiteOutputs* out, std::string* error) = 0;
     virtual void endSequence() = 0;

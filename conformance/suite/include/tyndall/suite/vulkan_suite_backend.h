@@ -26,7 +26,7 @@ class VulkanSuiteBackend : public SuiteBackend {
 
     std::string name() const override { return "vulkan"; }
     std::string device() const override;
-    bool beginSequence(uint32_t width, uint32_t height, Quality preset,
+    bool beginSequence(uint32_t width, uint32_t height, Quality preset, bool temporalFilter,
                        std::string* error) override;
     bool renderFrame(const SuiteFrame& frame, SuiteOutputs* out, std::string* error) override;
     void endSequence() override;
