@@ -402,7 +402,11 @@ TEST_CASE("a camera cut with resetHistory shows nothing of the frames before it"
     const double withReset = cutTo(true), withoutReset = cutTo(false);
     INFO("largest relative difference from a fresh context's first frame: with reset "
          << withReset << ", without " << withoutReset);
-    CHECK(withReset < 1e-6); // the same frame as the first one after creation
+    // The same frame as the first one after creation. Both halves of the reset are needed, as
+    // checked by disabling each in beginTemporalFrame (sdk/src/pipeline/low_resolution.cpp):
+    // ignoring resetHistory gives 0.091 here (= without), dropping only the history (the jitter
+    // sequence not restarted) 0.016, restarting only the jitter (the history kept) 0.074.
+    CHECK(withReset < 1e-6);
     CHECK(withoutReset > 1e-3); // what the reset prevents: the clamped history still shows
     gpu.finish();
 }
