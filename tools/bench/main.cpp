@@ -373,8 +373,9 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
             // as the frames are, so a change of the machine's load between the start and the end
             // of a round reaches the reference as it reaches the frames.
             double hostMs = 0.0;
-            if (!submitTimed(device, [&](VkCommandBuffer cmd) { reference.record(cmd); }, &hostMs,
-                             error))
+            // hostMs: from vkQueueSubmit to the fence (recording and allocation excluded).
+            if (!device.submitAndWait([&](VkCommandBuffer cmd) { reference.record(cmd); }, error,
+                                      &hostMs))
                 return false;
             double gpuMs = NAN;
             if (reference.timestampsSupported() && !reference.gpuMs(&gpuMs, error)) return false;
@@ -384,7 +385,7 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
             PresetFrames& preset = *presets[slot];
             const vk::headless::DeviceImage& target = images.targets[slot];
             const auto record = [&](VkCommandBuffer cmd) { preset.record(cmd, frame, target); };
-            if (!submitTimed(device, record, &hostMs, error)) return false;
+            if (!device.submitAndWait(record, error, &hostMs)) return false;
             Samples& s = samples[slot];
             if (!preset.finishFrame(&s.last, &s.counts, error)) return false;
             if (!measured) continue;

@@ -23,48 +23,6 @@ constexpr VkQueryPipelineStatisticFlags kStatistics =
 
 } // namespace
 
-bool submitTimed(vk::headless::Device& device, const std::function<void(VkCommandBuffer)>& record,
-                 double* hostMs, std::string* error) {
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = device.commandPool;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkResult r = vkAllocateCommandBuffers(device.device, &alloc, &cmd);
-    if (r != VK_SUCCESS) return fail(error, "vkAllocateCommandBuffers", r);
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VkFence fence = VK_NULL_HANDLE;
-    const char* step = "vkBeginCommandBuffer";
-    r = vkBeginCommandBuffer(cmd, &begin);
-    if (r == VK_SUCCESS) {
-        record(cmd);
-        step = "vkEndCommandBuffer";
-        r = vkEndCommandBuffer(cmd);
-    }
-    if (r == VK_SUCCESS) {
-        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        step = "vkCreateFence";
-        r = vkCreateFence(device.device, &fenceInfo, nullptr, &fence);
-    }
-    const auto start = std::chrono::steady_clock::now();
-    if (r == VK_SUCCESS) {
-        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        submit.commandBufferCount = 1;
-        submit.pCommandBuffers = &cmd;
-        step = "vkQueueSubmit";
-        r = vkQueueSubmit(device.queue, 1, &submit, fence);
-    }
-    if (r == VK_SUCCESS) {
-        step = "vkWaitForFences";
-        r = vkWaitForFences(device.device, 1, &fence, VK_TRUE, UINT64_MAX);
-    }
-    *hostMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    vkDestroyFence(device.device, fence, nullptr);
-    vkFreeCommandBuffers(device.device, device.commandPool, 1, &cmd);
-    return r == VK_SUCCESS || fail(error, step, r);
-}
 
 void PresetFrames::onMessage(Severity severity, const char* text, void* user) {
     if (severity == Severity::Warning || severity == Severity::Error)

@@ -45,12 +45,6 @@ struct BenchFrame {
     std::vector<BenchLight> lights;
 };
 
-// Records `record` into a fresh primary command buffer, submits it and waits for its fence;
-// *hostMs is the host's wall time from vkQueueSubmit to the fence's wait returning (recording,
-// allocation and the fence's creation excluded).
-bool submitTimed(vk::headless::Device& device, const std::function<void(VkCommandBuffer)>& record,
-                 double* hostMs, std::string* error);
-
 class PresetFrames {
   public:
     PresetFrames() = default;

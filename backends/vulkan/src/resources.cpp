@@ -69,32 +69,14 @@ Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDevic
 namespace {
 
 Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
-    const Functions& vk = b.vk;
-    VkImageCreateInfo image{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    image.imageType = VK_IMAGE_TYPE_2D;
-    image.format = kAccumulationFormat;
-    image.extent = {width, height, 1};
-    image.mipLevels = 1;
-    image.arrayLayers = 1;
-    image.samples = VK_SAMPLE_COUNT_1_BIT;
-    image.tiling = VK_IMAGE_TILING_OPTIMAL;
-    image.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-    image.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VkResult r = vk.vkCreateImage(b.info.device, &image, b.info.allocator, &b.accumulation);
-    if (r != VK_SUCCESS) return b.fail("vkCreateImage (accumulation)", r);
-    VkMemoryRequirements req;
-    vk.vkGetImageMemoryRequirements(b.info.device, b.accumulation, &req);
-    if (Status s = allocateDeviceMemory(b, req, &b.accumulationMemory); s != Status::Ok) return s;
-    r = vk.vkBindImageMemory(b.info.device, b.accumulation, b.accumulationMemory, 0);
-    if (r != VK_SUCCESS) return b.fail("vkBindImageMemory (accumulation)", r);
-
-    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view.image = b.accumulation;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = kAccumulationFormat;
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    r = vk.vkCreateImageView(b.info.device, &view, b.info.allocator, &b.accumulationView);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateImageView (accumulation)", r);
+    // Handles of a partial creation are kept too: destroyResources releases them.
+    Target t;
+    const Status s = createTarget(b, width, height, kAccumulationFormat, VK_SAMPLE_COUNT_1_BIT,
+                                  "accumulation", &t);
+    b.accumulation = t.image;
+    b.accumulationMemory = t.memory;
+    b.accumulationView = t.view;
+    return s;
 }
 
 Status createConstantBuffer(Backend& b) {

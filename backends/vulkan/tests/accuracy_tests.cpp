@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "baked_frame.h"
 #include "test_support.h"
 #include "tyndall/image/metrics.h"
 #include "tyndall/scene/baker.h"
@@ -86,14 +87,7 @@ void compareWithTruth(const scene::Scene& s, bool eyeLit) {
     INFO(error);
     REQUIRE(truth::integrate(inputs, options, &reference, &error));
 
-    test::Frame frame;
-    frame.viewer = baked.viewer;
-    frame.medium = s.medium;
-    frame.depth = baked.depth;
-    frame.light = s.lights[0].light;
-    frame.shadowed = true;
-    frame.shadowDesc = bakedLight.shadowDesc;
-    frame.shadowMap = bakedLight.shadowMap;
+    test::Frame frame = test::bakedFrame(s, baked);
     test::Gpu gpu;
     test::Separated result;
     {
@@ -151,14 +145,7 @@ TEST_CASE("stage timings of the town", "[.][benchmark]") {
         s.camera.width = height * 16 / 9;
         s.camera.height = height;
         const scene::BakedScene baked = scene::bake(s);
-        test::Frame frame;
-        frame.viewer = baked.viewer;
-        frame.medium = s.medium;
-        frame.depth = baked.depth;
-        frame.light = s.lights[0].light;
-        frame.shadowed = true;
-        frame.shadowDesc = baked.lights[0].shadowDesc;
-        frame.shadowMap = baked.lights[0].shadowMap;
+        test::Frame frame = test::bakedFrame(s, baked);
         test::Gpu gpu;
         {
             test::Renderer renderer(gpu, s.camera.width, s.camera.height);

@@ -14,6 +14,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "baked_frame.h"
 #include "test_support.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/scene/scene.h"
@@ -61,14 +62,7 @@ TEST_CASE("the tiled light volume is closed at every level mix: 0 <= L <= F(d)",
     s.camera.height = 180;
     const scene::BakedScene baked = scene::bake(s);
 
-    test::Frame frame;
-    frame.viewer = baked.viewer;
-    frame.medium = s.medium;
-    frame.depth = baked.depth;
-    frame.light = s.lights[0].light;
-    frame.shadowed = true;
-    frame.shadowDesc = baked.lights[0].shadowDesc;
-    frame.shadowMap = baked.lights[0].shadowMap;
+    test::Frame frame = test::bakedFrame(s, baked);
 
     test::Gpu gpu;
     {

@@ -1,5 +1,6 @@
 #include "tyndall/vulkan/headless.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -344,7 +345,8 @@ InitInfo Device::initInfo() const {
     return info;
 }
 
-bool Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record, std::string* error) {
+bool Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record, std::string* error,
+                           double* hostMs) {
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     alloc.commandPool = commandPool;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -367,6 +369,7 @@ bool Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record, s
         step = "vkCreateFence";
         r = vkCreateFence(device, &fenceInfo, nullptr, &fence);
     }
+    const auto start = std::chrono::steady_clock::now();
     if (r == VK_SUCCESS) {
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
         submit.commandBufferCount = 1;
@@ -378,6 +381,9 @@ bool Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record, s
         step = "vkWaitForFences";
         r = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
     }
+    if (hostMs)
+        *hostMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                      .count();
     vkDestroyFence(device, fence, nullptr);
     vkFreeCommandBuffers(device, commandPool, 1, &cmd);
     return r == VK_SUCCESS || fail(error, step, r);

@@ -48,7 +48,10 @@ class Device {
     InitInfo initInfo() const;
 
     // Records `record` into a fresh primary command buffer, submits it and waits.
-    bool submitAndWait(const std::function<void(VkCommandBuffer)>& record, std::string* error);
+    // Records with `record` into a fresh command buffer, submits it and waits for its fence.
+    // hostMs (optional): the host time from submission to the fence, milliseconds.
+    bool submitAndWait(const std::function<void(VkCommandBuffer)>& record, std::string* error,
+                       double* hostMs = nullptr);
 
     VkInstance instance = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
