@@ -37,15 +37,16 @@ ContextDesc presetContext(Quality quality, uint32_t framebufferWidth, uint32_t f
 }
 
 VolumeDesc presetVolume(Quality quality) {
-    // The grid density sets what the volume can represent (Low loses occluders thinner than two
-    // texels); targetRayResolution sets how far the view may coarsen it where cells look small;
+    // The grid density sets what the volume can represent (a line on every other texel centre,
+    // TessellationQuality::Low, loses occluders thinner than two texels; on a 1080p view that
+    // cost Low up to 5x the error of Medium's grid for 15 % of its time, docs/benchmark.md); targetRayResolution sets how far the view may coarsen it where cells look small;
     // flatTolerance how far from a plane a tile may be and still be drawn as one quad. Ultra never
     // coarsens a tile that is not flat: it is the preset that keeps the method exact.
     VolumeDesc desc;
     desc.maxMeshResolution = kMaxVolumeMeshCells;
     switch (quality) {
     case Quality::Low:
-        desc.tessellationQuality = TessellationQuality::Low;
+        desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 8.0f;
         desc.flatTolerance = 1e-5f;
         break;
