@@ -28,7 +28,7 @@ ContextDesc presetContext(Quality quality, uint32_t framebufferWidth, uint32_t f
     switch (quality) {
     case Quality::Low: desc.downsample = DownsampleMode::Quarter; break;
     case Quality::Medium: desc.downsample = DownsampleMode::Half; break;
-    case Quality::High: desc.downsample = DownsampleMode::Half; break;
+    case Quality::High: desc.downsample = DownsampleMode::Full; break;
     case Quality::Ultra: desc.downsample = DownsampleMode::Full; break;
     }
     desc.msaaSamples = 1;
@@ -56,7 +56,7 @@ VolumeDesc presetVolume(Quality quality) {
         desc.flatTolerance = 4e-6f;
         break;
     case Quality::High:
-        desc.tessellationQuality = TessellationQuality::High;
+        desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 1.0f;
         desc.flatTolerance = 1e-6f;
         break;

@@ -190,8 +190,8 @@ TEST_CASE("presets trade mesh density and view-dependent coarsening monotonicall
     const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
     ShadowMapElement element;
     element.width = element.height = 512;
-    // Low and Medium: a line on every texel centre; High and Ultra midway too.
-    const uint32_t expectedCells[] = {511 + 2, 511 + 2, 2 * 511 + 2, 2 * 511 + 2};
+    // Low, Medium and High: a line on every texel centre; Ultra midway too.
+    const uint32_t expectedCells[] = {511 + 2, 511 + 2, 511 + 2, 2 * 511 + 2};
     for (size_t i = 0; i < std::size(order); ++i)
         CHECK(tyndall::detail::planLightVolume(element, presetVolume(order[i])).cellsU ==
               expectedCells[i]);
