@@ -68,10 +68,13 @@ vec3 directionalF(vec3 intensity, vec3 lightDir, vec3 rayDir, float d) {
 
 // The normalized direction eye -> scene of the view ray through a framebuffer position (pixels,
 // not rounded; a pixel centre is (x + 0.5, y + 0.5)). Rays of a perspective view start at the eye,
-// so any depth on the ray gives it; 0.5 is finite for standard, reversed and infinite-far
-// projections alike.
+// so any point of the ray gives it; the far plane's (depth 1, or 0 reversed), kept homogeneous:
+// q = w (p, 1) with w > 0 for every point ahead of the eye, so q.xyz - q.w eye points along the
+// ray also when the far plane is at infinity (q.w = 0). Not a point near the eye: its
+// un-projection cancels digits (a depth of 0.5, 0.2 m ahead, cost far_from_origin 0.11 % SMAPE).
 vec3 viewRayThrough(vec2 framebufferPosition) {
     vec2 ndc = (framebufferPosition - view.viewport.xy) / view.viewport.zw * 2.0 - 1.0;
-    vec4 p = view.inverseViewProjection * vec4(ndc, 0.5, 1.0);
-    return normalize(p.xyz / p.w - view.eyePosition.xyz);
+    float farDepth = view.depthParams.z > 0.5 ? 0.0 : 1.0;
+    vec4 q = view.inverseViewProjection * vec4(ndc, farDepth, 1.0);
+    return normalize(q.xyz - q.w * view.eyePosition.xyz);
 }
