@@ -18,16 +18,8 @@ test::Frame wallFrame(glm::dvec3 eye) {
     test::Frame f;
     f.viewer = test::makeViewer(eye, eye + glm::dvec3(0, 0, -1), 60.0, kWidth, kHeight, 1.0, 100.0);
     f.depth = test::planeDepth(f.viewer, {0, 0, 1}, -20.0);
-    f.medium.absorption = {0.01f, 0.012f, 0.015f};
-    f.medium.phaseTermCount = 2;
-    f.medium.phaseTerms[0].function = PhaseFunction::Rayleigh;
-    f.medium.phaseTerms[0].density = {0.01f, 0.02f, 0.04f};
-    f.medium.phaseTerms[1].function = PhaseFunction::HenyeyGreenstein;
-    f.medium.phaseTerms[1].density = {0.03f, 0.03f, 0.03f};
-    f.medium.phaseTerms[1].eccentricity = 0.6f;
-    f.light.type = LightType::Directional;
-    f.light.intensity = {10.0f, 9.0f, 8.0f};
-    f.light.directional.direction = {0.3f, -1.0f, 0.2f};
+    f.medium = test::hazyMedium();
+    f.light = test::testSun();
     return f;
 }
 

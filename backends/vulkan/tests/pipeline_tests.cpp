@@ -33,16 +33,8 @@ test::Frame wallFrame(glm::dvec3 eye, double wallDistance = 20.0, uint32_t nearC
         for (uint32_t y = 0; y < kHeight; ++y)
             for (uint32_t x = 0; x < nearColumns; ++x) f.depth.at(x, y) = near.at(x, y);
     }
-    f.medium.absorption = {0.01f, 0.012f, 0.015f};
-    f.medium.phaseTermCount = 2;
-    f.medium.phaseTerms[0].function = PhaseFunction::Rayleigh;
-    f.medium.phaseTerms[0].density = {0.01f, 0.02f, 0.04f};
-    f.medium.phaseTerms[1].function = PhaseFunction::HenyeyGreenstein;
-    f.medium.phaseTerms[1].density = {0.03f, 0.03f, 0.03f};
-    f.medium.phaseTerms[1].eccentricity = 0.6f;
-    f.light.type = LightType::Directional;
-    f.light.intensity = {10.0f, 9.0f, 8.0f};
-    f.light.directional.direction = {0.3f, -1.0f, 0.2f};
+    f.medium = test::hazyMedium();
+    f.light = test::testSun();
     f.viewer.previousViewProjection = f.viewer.viewProjection; // a static camera
     return f;
 }

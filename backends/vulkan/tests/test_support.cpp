@@ -133,6 +133,26 @@ glm::dvec3 directionalF(const MediumDesc& medium, const LightDesc& light, glm::d
             light.intensity.z * s.b * g(t.b)};
 }
 
+MediumDesc hazyMedium() {
+    MediumDesc m;
+    m.absorption = {0.01f, 0.012f, 0.015f};
+    m.phaseTermCount = 2;
+    m.phaseTerms[0].function = PhaseFunction::Rayleigh;
+    m.phaseTerms[0].density = {0.01f, 0.02f, 0.04f};
+    m.phaseTerms[1].function = PhaseFunction::HenyeyGreenstein;
+    m.phaseTerms[1].density = {0.03f, 0.03f, 0.03f};
+    m.phaseTerms[1].eccentricity = 0.6f;
+    return m;
+}
+
+LightDesc testSun() {
+    LightDesc l;
+    l.type = LightType::Directional;
+    l.intensity = {10.0f, 9.0f, 8.0f};
+    l.directional.direction = {0.3f, -1.0f, 0.2f};
+    return l;
+}
+
 Renderer::Renderer(Gpu& gpu, uint32_t width, uint32_t height) {
     ContextDesc desc;
     desc.framebufferWidth = width;

@@ -59,6 +59,11 @@ Ray pixelRay(const ViewerDesc& viewer, const image::Image& depth, uint32_t x, ui
 glm::dvec3 directionalF(const MediumDesc& medium, const LightDesc& light, glm::dvec3 rayDir,
                         double d);
 
+// The frame tests' medium (a hazy mix of Rayleigh and Henyey-Greenstein, g = 0.6) and sun (from
+// above and to the side, irradiance (10, 9, 8)).
+MediumDesc hazyMedium();
+LightDesc testSun();
+
 // One frame's inputs.
 struct Frame {
     ViewerDesc viewer;
