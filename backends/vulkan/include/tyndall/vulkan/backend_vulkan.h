@@ -38,6 +38,13 @@
 // counts the device renders R32G32B32A32_SFLOAT with (others are reported as Unsupported), the
 // temporal filter. One backend serves one context at a time.
 //
+// Device memory per context, beyond the accumulation, distance, light-factor and history targets
+// (accumulation-sized): the light volume's tile buffer, sized once for the largest grid the core
+// plans (kMaxVolumeMeshCells² cells in kVolumeTileCells² tiles: 7.3 MB, 7.0 MiB), reused by every
+// light of a frame. Each light records one compute dispatch (the tile classification, reading
+// the shadow map) before its light-volume draws; the vertex stage reads that buffer as a storage
+// buffer and the draws take their counts from it (vkCmdDrawIndirect).
+//
 // Synchronization. Before each pass the backend inserts, on every engine image the pass uses, an
 // image barrier with oldLayout == newLayout == Texture::layout whose first scope is
 // ALL_COMMANDS / MEMORY_WRITE: whatever wrote the image earlier in submission order on this queue
