@@ -13,8 +13,6 @@ TYNDALL_DECLARE_LIGHT_FACTOR
 layout(location = 0) out vec4 outScattering;
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float d = texelFetch(sceneDepth, pixel, 0).r;
-    vec3 K = texelFetch(lightFactor, pixel, 0).rgb;
-    outScattering = vec4(K * transmittanceIntegral(view.extinction.rgb, d), 0.0);
+    vec4 factor = texelFetch(lightFactor, ivec2(gl_FragCoord.xy), 0); // K, scene distance
+    outScattering = vec4(factor.rgb * transmittanceIntegral(view.extinction.rgb, factor.w), 0.0);
 }

@@ -22,13 +22,11 @@ layout(location = 1) flat in float inFrontSign;
 layout(location = 0) out vec4 outScattering;
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float d = texelFetch(sceneDepth, pixel, 0).r;
+    // K and the scene distance d in one fetch; the same K, d and transmittance integral as
+    // ScatteringToSceneDepth's, so a face beyond the scene (tau = d) cancels its term exactly.
+    vec4 factor = texelFetch(lightFactor, ivec2(gl_FragCoord.xy), 0);
     vec3 toFace = inWorld - view.eyePosition.xyz;
-    float tau = min(length(toFace), d);
+    float tau = min(length(toFace), factor.w);
     float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
-    // The same K and the same transmittance integral as ScatteringToSceneDepth's, so a face
-    // beyond the scene (tau = d) cancels its term exactly.
-    vec3 K = texelFetch(lightFactor, pixel, 0).rgb;
-    outScattering = vec4(sign * K * transmittanceIntegral(view.extinction.rgb, tau), 0.0);
+    outScattering = vec4(sign * factor.rgb * transmittanceIntegral(view.extinction.rgb, tau), 0.0);
 }

@@ -34,6 +34,7 @@ void recordDirectionalFactor(Backend& b, VkCommandBuffer cmd, const VkRect2D& vi
     Descriptors d;
     d.view(b);
     d.light(b);
+    d.shaderRead(kBindingSceneDepth, b.low.accumulationDistance.view);
     drawFullscreen(b, cmd, b.lightFactor.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    accumulationBlocks(b, viewportRect), b.lightFactorPipeline, d);
     const VkImageMemoryBarrier2 readable = attachmentToShaderRead(b.lightFactor.image);

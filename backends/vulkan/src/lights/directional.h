@@ -1,7 +1,7 @@
 // The directional light's solver (ARCHITECTURE.md §1: F(d) = E Σ σs,i p_i(θ) (1 - e^{-σt d}) / σt,
 // θ constant along a ray). Its angular part K = E Σ σs,i p_i(θ) depends on the pixel's ray alone,
-// so it is evaluated once per accumulation pixel and light, into a target of its own, before the
-// light's accumulation passes; ScatteringToSceneDepth and every face of the light volume then
+// so it is evaluated once per accumulation pixel and light, into a target of its own (with the
+// pixel's scene distance in w: one fetch per fragment), before the light's accumulation passes; ScatteringToSceneDepth and every face of the light volume then
 // only multiply K by the transmittance integral at their distance. On a fragment-bound volume
 // (several faces per pixel) that removes the phase functions and the ray from the hot shader.
 #pragma once
