@@ -58,14 +58,6 @@ vec3 transmittanceIntegral(vec3 sigma, float d) {
                 transmittanceIntegral(sigma.b, d));
 }
 
-// F(d) of a directional light: the in-scattering of the unshadowed interval [0, d] of a view ray
-// with direction `rayDir` (eye -> scene, normalized). cos theta = dot(l, -v) is constant along the
-// ray, so F(d) = E sum_i sigma_s,i p_i(cos theta) (1 - e^{-sigma_t d}) / sigma_t per channel.
-vec3 directionalF(vec3 intensity, vec3 lightDir, vec3 rayDir, float d) {
-    float cosTheta = clamp(dot(lightDir, -rayDir), -1.0, 1.0);
-    return intensity * scatteringPhase(cosTheta) * transmittanceIntegral(view.extinction.rgb, d);
-}
-
 // The normalized direction eye -> scene of the view ray through a framebuffer position (pixels,
 // not rounded; a pixel centre is (x + 0.5, y + 0.5)). Rays of a perspective view start at the eye,
 // so any point of the ray gives it; the far plane's (depth 1, or 0 reversed), kept homogeneous:

@@ -5,10 +5,8 @@
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
-TYNDALL_DECLARE_SCENE_DEPTH
 TYNDALL_DECLARE_LIGHT_FACTOR
 #include "scattering.glsl"
-#include "scene_distance.glsl"
 
 layout(location = 0) out vec4 outScattering;
 

@@ -12,10 +12,8 @@
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
-TYNDALL_DECLARE_SCENE_DEPTH
 TYNDALL_DECLARE_LIGHT_FACTOR
 #include "scattering.glsl"
-#include "scene_distance.glsl"
 
 layout(location = 0) centroid in vec3 inWorld; // centroid: see shadow_volume_mesh.vert
 layout(location = 1) flat in float inFrontSign;

@@ -49,8 +49,7 @@ struct LowResolution {
     uint32_t current = 0;
     bool filtered = false; // this frame's TemporalFilter ran: Composite reads history[current]
 
-    VkShaderModule distanceFrag = VK_NULL_HANDLE, downsampleFrag = VK_NULL_HANDLE,
-                   temporalFrag = VK_NULL_HANDLE;
+    VkShaderModule depthCopyFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
     VkPipeline depthCopyPipeline = VK_NULL_HANDLE, temporalPipeline = VK_NULL_HANDLE;
 };
 

@@ -122,25 +122,25 @@ Status createLowResolution(Backend& b) {
                 s != Status::Ok)
                 return s;
 
-    const struct {
-        const uint32_t* code;
-        size_t bytes;
-        VkShaderModule* module;
-    } modules[] = {
-        {scene_distance_copy_frag, sizeof scene_distance_copy_frag, &low.distanceFrag},
-        {distance_downsample_frag, sizeof distance_downsample_frag, &low.downsampleFrag},
-        {temporal_filter_frag, sizeof temporal_filter_frag, &low.temporalFrag},
-    };
-    for (const auto& m : modules)
-        if (Status s = createShaderModule(b, m.code, m.bytes, m.module); s != Status::Ok) return s;
+    // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
+    const bool blocks = low.factor > 1;
+    if (Status s = createShaderModule(
+            b, blocks ? distance_downsample_frag : scene_distance_copy_frag,
+            blocks ? sizeof distance_downsample_frag : sizeof scene_distance_copy_frag,
+            &low.depthCopyFrag);
+        s != Status::Ok)
+        return s;
     const VkPrimitiveTopology list = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    // One depth-copy pipeline: the plain copy at factor 1, the block minimum otherwise.
-    if (Status s = createPipeline(b, {b.fullscreenVert,
-                                      low.factor > 1 ? low.downsampleFrag : low.distanceFrag,
+    if (Status s = createPipeline(b, {b.fullscreenVert, low.depthCopyFrag,
                                       kDistanceFormat, Blend::None, false, list},
                                   &low.depthCopyPipeline);
         s != Status::Ok)
         return s;
+    if (low.temporal)
+        if (Status s = createShaderModule(b, temporal_filter_frag, sizeof temporal_filter_frag,
+                                          &low.temporalFrag);
+            s != Status::Ok)
+            return s;
     if (low.temporal)
         if (Status s = createPipeline(b, {b.fullscreenVert, low.temporalFrag, kAccumulationFormat,
                                           Blend::None, false, list},
@@ -154,7 +154,7 @@ void destroyLowResolution(Backend& b) {
     LowResolution& low = b.low;
     for (VkPipeline p : {low.depthCopyPipeline, low.temporalPipeline})
         b.vk.vkDestroyPipeline(b.info.device, p, b.info.allocator);
-    for (VkShaderModule m : {low.distanceFrag, low.downsampleFrag, low.temporalFrag})
+    for (VkShaderModule m : {low.depthCopyFrag, low.temporalFrag})
         b.vk.vkDestroyShaderModule(b.info.device, m, b.info.allocator);
     for (Target* t : {&low.accumulationDistance, &low.multisampled,
                       &low.history[0], &low.history[1]})
