@@ -12,11 +12,14 @@
 namespace tyndall {
 
 // Calls must come in the order of the talk's workflow; the state says what may come next.
-enum class FrameState { Idle, Accumulating, Accumulated };
+// Failed: a pass of this frame failed to record; only beginAccumulation may follow.
+enum class FrameState { Idle, Accumulating, Accumulated, Failed };
 
 struct Context {
     ContextDesc desc;
+    void* resources = nullptr; // the backend's for this context (BackendInterface)
     detail::Diagnostics diagnostics;
+    uint32_t lightCount = 0; // lights of this frame that recorded passes
     uint32_t accumulationWidth = 0, accumulationHeight = 0;
     FrameState state = FrameState::Idle;
     GpuViewConstants view{};
@@ -45,7 +48,9 @@ Status checkState(const Context* context, FrameState expected, const char* call)
     if (context->state == expected) return Status::Ok;
     static const char* names[] = {"idle (after applyLighting or before the first frame)",
                                   "accumulating (after beginAccumulation)",
-                                  "accumulated (after endAccumulation)"};
+                                  "accumulated (after endAccumulation)",
+                                  "in an abandoned frame (a pass failed to record; "
+                                  "beginAccumulation starts the next frame)"};
     context->diagnostics.report(Severity::Error,
                                 std::string(call) + ": called while the context is " +
                                     names[int(context->state)] + ", but it needs it " +
@@ -53,13 +58,24 @@ Status checkState(const Context* context, FrameState expected, const char* call)
     return Status::InvalidState;
 }
 
+// The frame's passes so far are incomplete: the backend drops its per-frame state and the context
+// waits for the next beginAccumulation.
+void abandonFrame(Context* context) {
+    const BackendInterface& b = context->desc.backend;
+    if (b.abandonFrame) b.abandonFrame(b.userData, context->resources);
+    context->state = FrameState::Failed;
+}
+
 Status record(Context* context, CommandList cmd, const PassDesc& pass) {
-    const Status status = context->desc.backend.recordPass(context->desc.backend.userData, cmd, pass);
-    if (status != Status::Ok)
-        context->diagnostics.report(Severity::Error, std::string("backend '") +
-                                                         context->desc.backend.name +
+    const BackendInterface& b = context->desc.backend;
+    const Status status = b.recordPass(b.userData, context->resources, cmd, pass);
+    if (status != Status::Ok) {
+        context->diagnostics.report(Severity::Error, std::string("backend '") + b.name +
                                                          "' failed to record a pass: " +
-                                                         toString(status));
+                                                         toString(status) +
+                                                         "; the frame is abandoned");
+        abandonFrame(context);
+    }
     return status;
 }
 
@@ -110,9 +126,15 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     resources.accumulationHeight = context->accumulationHeight;
     resources.msaaSamples = desc.msaaSamples;
     resources.temporalHistory = desc.temporalFilter;
+    resources.maxLightsPerFrame = desc.maxLightsPerFrame;
     resources.messageCallback = desc.messageCallback;
     resources.messageUserData = desc.messageUserData;
-    const Status status = b.createResources(b.userData, resources);
+    Status status = b.createResources(b.userData, resources, &context->resources);
+    if (status == Status::Ok && !context->resources) {
+        diagnostics.report(Severity::Error, std::string("backend '") + b.name +
+                                                "' returned no resources from createResources");
+        status = Status::BackendError;
+    }
     if (status != Status::Ok) {
         diagnostics.report(Severity::Error, std::string("backend '") + b.name +
                                                 "' could not create its resources: " +
@@ -127,7 +149,7 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
 
 void destroyContext(Context* context) {
     if (!context) return;
-    context->desc.backend.destroyResources(context->desc.backend.userData);
+    context->desc.backend.destroyResources(context->desc.backend.userData, context->resources);
     const AllocationCallbacks allocator = context->desc.allocator;
     context->~Context();
     freeHost(allocator, context);
@@ -135,8 +157,16 @@ void destroyContext(Context* context) {
 
 Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneDepth,
                          const ViewerDesc& viewer, const MediumDesc& medium) {
-    if (Status s = checkState(context, FrameState::Idle, "beginAccumulation"); s != Status::Ok)
-        return s;
+    if (!context) return Status::InvalidArgument;
+    // Always a fresh frame: one left open (a call failed validation, or the engine skipped the
+    // rest) is abandoned, one that failed to record was already.
+    if (context->state == FrameState::Accumulating || context->state == FrameState::Accumulated) {
+        context->diagnostics.report(Severity::Warning,
+                                    "beginAccumulation: the previous frame was not finished "
+                                    "(no applyLighting); it is abandoned");
+        abandonFrame(context);
+    }
+    context->state = FrameState::Idle;
     Validator v(context->diagnostics);
     detail::validate(v, viewer);
     detail::validate(v, medium);
@@ -159,6 +189,7 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
         context->mediumScatters = context->mediumScatters || d.x > 0 || d.y > 0 || d.z > 0;
     }
     context->sceneDepth = sceneDepth;
+    context->lightCount = 0;
     PassDesc pass;
     pass.kind = PassKind::BeginAccumulation;
     pass.stage = TimingStage::Begin;
@@ -201,6 +232,14 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     const Float3& power = light.intensity;
     if (!context->mediumScatters || (power.x == 0 && power.y == 0 && power.z == 0))
         return Status::Ok;
+    if (context->lightCount == context->desc.maxLightsPerFrame) {
+        context->diagnostics.report(Severity::Error,
+                                    "renderVolume: this frame already rendered "
+                                    "ContextDesc.maxLightsPerFrame = " +
+                                        std::to_string(context->desc.maxLightsPerFrame) +
+                                        " lights; the light is skipped");
+        return Status::InvalidState;
+    }
 
     const GpuLightConstants constants =
         detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume,
@@ -210,6 +249,7 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     pass.view = &context->view;
     pass.light = &constants;
     pass.sceneDepth = context->sceneDepth;
+    pass.lightIndex = context->lightCount++;
 
     // The scattering up to the scene depth counts every ray as lit; the shadow volume's faces then
     // subtract what its shadowed intervals would have added.
@@ -281,8 +321,9 @@ Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarge
 Status getFrameTimings(Context* context, FrameTimings* outTimings) {
     if (!context || !outTimings) return Status::InvalidArgument;
     *outTimings = FrameTimings{};
-    if (!context->desc.backend.readTimings) return Status::Unsupported;
-    return context->desc.backend.readTimings(context->desc.backend.userData, outTimings);
+    const BackendInterface& b = context->desc.backend;
+    if (!b.readTimings) return Status::Unsupported;
+    return b.readTimings(b.userData, context->resources, outTimings);
 }
 
 } // namespace tyndall

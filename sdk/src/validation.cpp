@@ -114,6 +114,9 @@ void validate(Validator& v, const ContextDesc& d) {
     if (d.msaaSamples != 1 && d.msaaSamples != 2 && d.msaaSamples != 4 && d.msaaSamples != 8)
         v.fail("ContextDesc.msaaSamples",
                "= " + std::to_string(d.msaaSamples) + ", must be 1, 2, 4 or 8");
+    if (d.maxLightsPerFrame < 1 || d.maxLightsPerFrame > 1024)
+        v.fail("ContextDesc.maxLightsPerFrame",
+               "= " + std::to_string(d.maxLightsPerFrame) + ", must be in [1, 1024]");
     const AllocationCallbacks& a = d.allocator;
     const bool none = !a.allocate && !a.free;
     const bool all = a.allocate && a.free;

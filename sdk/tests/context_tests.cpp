@@ -137,9 +137,107 @@ TEST_CASE("calls out of order are rejected and leave the frame usable") {
     CHECK(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::InvalidState);
     CHECK(backend.passes.empty());
     REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
-    CHECK(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::InvalidState);
+    CHECK(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::InvalidState);
     REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
     REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
+}
+
+TEST_CASE("beginAccumulation always starts a clean frame, abandoning one left open") {
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    Context* ctx = recorded.context;
+    RecordingBackend& backend = recorded.backend;
+    int depth = 0, target = 0, cmdStorage = 0;
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
+    CHECK(backend.abandonedFrames == 0);
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
+    CHECK(backend.abandonedFrames == 1);
+    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+    // Left accumulated (say applyLighting failed validation): the next frame still begins.
+    CHECK(applyLighting(ctx, &cmdStorage, nullptr, &depth, PostprocessDesc{}) ==
+          Status::InvalidArgument);
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
+    CHECK(backend.abandonedFrames == 2);
+    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+    REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
+}
+
+TEST_CASE("a pass that fails to record abandons the frame; the next frame is clean") {
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    Context* ctx = recorded.context;
+    RecordingBackend& backend = recorded.backend;
+    MessageLog& log = recorded.log;
+    int depth = 0, shadowTexture = 0, target = 0, cmdStorage = 0;
+    MediumDesc medium;
+    medium.phaseTermCount = 1;
+    medium.phaseTerms[0].density = {0.01f, 0.01f, 0.01f};
+    const VolumeDesc volume = presetVolume(Quality::High);
+    // Mid-light: the light's ScatteringToSceneDepth is recorded, its mesh pass fails.
+    backend.failNext = true;
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
+    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, shadow(16), LightDesc{}, volume) ==
+          Status::BackendError);
+    CHECK(log.mentions("the frame is abandoned"));
+    CHECK(backend.abandonedFrames == 1);
+    // The rest of the abandoned frame is refused, by state.
+    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, shadow(16), LightDesc{}, volume) ==
+          Status::InvalidState);
+    CHECK(endAccumulation(ctx, &cmdStorage) == Status::InvalidState);
+    CHECK(log.mentions("abandoned frame"));
+
+    backend.passes.clear();
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
+    REQUIRE(renderVolume(ctx, &cmdStorage, &shadowTexture, shadow(16), LightDesc{}, volume) ==
+            Status::Ok);
+    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+    REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
+    // The clean frame: begin, both passes of light 0, end, composite.
+    REQUIRE(backend.passes.size() == 5);
+    CHECK(backend.passes[1].pass.kind == PassKind::ScatteringToSceneDepth);
+    CHECK(backend.passes[1].pass.lightIndex == 0);
+    CHECK(backend.passes[2].pass.kind == PassKind::ShadowVolumeMesh);
+    CHECK(backend.passes[2].pass.lightIndex == 0);
+    CHECK(backend.abandonedFrames == 1);
+}
+
+TEST_CASE("lights are numbered per frame and limited by maxLightsPerFrame") {
+    RecordingBackend backend;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.maxLightsPerFrame = 3;
+    desc.backend = backend.table();
+    MessageLog log;
+    desc.messageCallback = &MessageLog::callback;
+    desc.messageUserData = &log;
+    Context* ctx = nullptr;
+    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    CHECK(backend.resources.maxLightsPerFrame == 3);
+    int depth = 0, target = 0, cmdStorage = 0;
+    MediumDesc medium;
+    medium.phaseTermCount = 1;
+    medium.phaseTerms[0].density = {0.01f, 0.01f, 0.01f};
+    LightDesc dark;
+    dark.intensity = {0, 0, 0};
+    for (int frame = 0; frame < 2; ++frame) {
+        backend.passes.clear();
+        REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
+        // A dark light scatters nothing: no passes, no slot.
+        REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), dark, VolumeDesc{}) ==
+                Status::Ok);
+        for (int i = 0; i < 3; ++i)
+            REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), LightDesc{}, VolumeDesc{}) ==
+                    Status::Ok);
+        CHECK(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), LightDesc{}, VolumeDesc{}) ==
+              Status::InvalidState);
+        CHECK(log.mentions("ContextDesc.maxLightsPerFrame"));
+        // The refused light recorded nothing and the frame goes on.
+        REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+        REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
+        REQUIRE(backend.passes.size() == 6);
+        for (uint32_t i = 0; i < 3; ++i)
+            CHECK(backend.passes[1 + i].pass.lightIndex == i);
+    }
+    destroyContext(ctx);
 }
 
 TEST_CASE("null handles are rejected by name") {

@@ -22,27 +22,42 @@ struct RecordingBackend {
     bool created = false, destroyed = false;
     Status createStatus = Status::Ok;
     std::vector<RecordedPass> passes;
+    uint32_t abandonedFrames = 0;
+    // recordPass fails (BackendError) for the pass of this kind, once; then records normally.
+    bool failNext = false;
+    PassKind failKind = PassKind::ShadowVolumeMesh;
 
     BackendInterface table() {
         BackendInterface b;
         b.version = kBackendInterfaceVersion;
         b.name = "recording";
         b.userData = this;
-        b.createResources = [](void* user, const BackendResourceDesc& desc) {
+        b.createResources = [](void* user, const BackendResourceDesc& desc, void** out) {
             auto* self = static_cast<RecordingBackend*>(user);
             self->resources = desc;
             self->created = true;
+            *out = self->createStatus == Status::Ok ? self : nullptr;
             return self->createStatus;
         };
-        b.destroyResources = [](void* user) { static_cast<RecordingBackend*>(user)->destroyed = true; };
-        b.recordPass = [](void* user, CommandList, const PassDesc& pass) {
+        b.destroyResources = [](void* user, void*) {
+            static_cast<RecordingBackend*>(user)->destroyed = true;
+        };
+        b.abandonFrame = [](void* user, void*) {
+            ++static_cast<RecordingBackend*>(user)->abandonedFrames;
+        };
+        b.recordPass = [](void* user, void*, CommandList, const PassDesc& pass) {
+            auto* self = static_cast<RecordingBackend*>(user);
+            if (self->failNext && pass.kind == self->failKind) {
+                self->failNext = false;
+                return Status::BackendError;
+            }
             RecordedPass r;
             r.pass = pass;
             if (pass.view) r.view = *pass.view;
             if (pass.light) r.light = *pass.light, r.hasLight = true;
             // Pointers are only valid during the call: keep copies, never the pointers.
             r.pass.view = nullptr, r.pass.light = nullptr, r.pass.composite = nullptr;
-            static_cast<RecordingBackend*>(user)->passes.push_back(r);
+            self->passes.push_back(r);
             return Status::Ok;
         };
         return b;

@@ -173,6 +173,8 @@ TEST_CASE("bad context descriptors are rejected by name") {
         {"ContextDesc.framebufferWidth", Status::InvalidArgument, [](ContextDesc& d) { d.framebufferWidth = 0; }},
         {"ContextDesc.framebufferHeight", Status::InvalidArgument, [](ContextDesc& d) { d.framebufferHeight = 20000; }},
         {"ContextDesc.msaaSamples", Status::InvalidArgument, [](ContextDesc& d) { d.msaaSamples = 3; }},
+        {"ContextDesc.maxLightsPerFrame", Status::InvalidArgument, [](ContextDesc& d) { d.maxLightsPerFrame = 0; }},
+        {"ContextDesc.maxLightsPerFrame", Status::InvalidArgument, [](ContextDesc& d) { d.maxLightsPerFrame = 1025; }},
         {"ContextDesc.allocator", Status::InvalidArgument, [](ContextDesc& d) { d.allocator.free = [](void*, void*) {}; }},
         {"ContextDesc.headerVersion", Status::VersionMismatch, [](ContextDesc& d) { d.headerVersion = TYNDALL_MAKE_VERSION(7, 0, 0); }},
         {"ContextDesc.backend.version", Status::VersionMismatch, [](ContextDesc& d) { d.backend.version = 99; }},

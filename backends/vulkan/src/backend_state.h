@@ -1,5 +1,10 @@
-// The Vulkan backend's state: what createBackend learns about the device, and the resources one
-// context owns (createResources → destroyResources).
+// The Vulkan backend's state, in two rooms:
+// - Device (the table's userData): what createBackend learns about the engine's device and the
+//   objects every context shares: sampler, layouts, shader modules and the pipelines, created at
+//   backend creation or, for those a context's configuration selects (sample count, accumulation
+//   factor), at the creation of the first context that needs them.
+// - View (one per context, createResources → destroyResources): its targets, its constant ring,
+//   its tile buffer and timestamps, and copies of the shared handles it records with.
 #pragma once
 
 #include <string>
@@ -18,16 +23,23 @@ static_assert(sizeof(GpuViewConstants) == 368, "constants.glsl mirrors GpuViewCo
 static_assert(sizeof(GpuLightConstants) == 240, "constants.glsl mirrors GpuLightConstants");
 static_assert(sizeof(GpuCompositeConstants) == 144, "constants.glsl mirrors GpuCompositeConstants");
 
-// Offsets of the three blocks in the constant buffer: multiples of 256, the largest
-// minUniformBufferOffsetAlignment the specification allows.
-constexpr VkDeviceSize kViewOffset = 0;
-constexpr VkDeviceSize kLightOffset = 512;
-constexpr VkDeviceSize kCompositeOffset = 1024;
-constexpr VkDeviceSize kConstantBufferSize = 1280;
+// A frame's slot of the constant ring: the view block, the composite block, then one block per
+// light. Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
+// specification allows.
+constexpr VkDeviceSize kConstantAlignment = 256;
+constexpr VkDeviceSize kViewBlockBytes = 512;
+constexpr VkDeviceSize kCompositeBlockBytes = 256;
+constexpr VkDeviceSize kLightBlockBytes = 256;
+static_assert(sizeof(GpuViewConstants) <= kViewBlockBytes &&
+                  sizeof(GpuCompositeConstants) <= kCompositeBlockBytes &&
+                  sizeof(GpuLightConstants) <= kLightBlockBytes,
+              "each block fits its slot");
 
 constexpr VkFormat kAccumulationFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint32_t kMaxFramesInFlight = 16;
-constexpr uint32_t kMaxCompositeFormats = 8; // scene-target formats with a composite pipeline
+constexpr uint32_t kUpsampleQualities = 3; // UpsampleQuality: Point, Bilinear, Bilateral
+constexpr uint32_t kSampleCountSlots = 4;  // 1, 2, 4, 8 samples
+constexpr uint32_t kFactorSlots = 3;       // accumulation factor 1, 2, 4
 
 enum class AccumulationState { Undefined, Accumulating, Readable };
 
@@ -36,63 +48,13 @@ struct TimestampFrame {
     uint32_t writtenSlots = 0; // bit i: slot i was recorded this frame
 };
 
-struct CompositePipeline {
-    VkFormat format = VK_FORMAT_UNDEFINED;
-    UpsampleQuality quality = UpsampleQuality::Point;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-};
-
-struct Backend {
+// What Device and View both need to create objects and report failures.
+struct Common {
     InitInfo info;
     Functions vk;
     VkPhysicalDeviceMemoryProperties memoryProperties{};
-    bool timestampsSupported = false;
-    uint64_t timestampMask = 0;     // the valid bits of a timestamp
-    double timestampPeriodNs = 1.0; // nanoseconds per tick
-
-    // ---- per context (createResources) ----
-    bool resourcesCreated = false;
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;
-    uint32_t framebufferWidth = 0, framebufferHeight = 0;
-
-    VkImage accumulation = VK_NULL_HANDLE;
-    VkDeviceMemory accumulationMemory = VK_NULL_HANDLE;
-    VkImageView accumulationView = VK_NULL_HANDLE;
-    AccumulationState accumulationState = AccumulationState::Undefined;
-
-    VkBuffer constants = VK_NULL_HANDLE;
-    VkDeviceMemory constantsMemory = VK_NULL_HANDLE;
-
-    VkSampler pointSampler = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-    VkShaderModule fullscreenVert = VK_NULL_HANDLE;
-    VkShaderModule scatteringFrag = VK_NULL_HANDLE;
-    VkShaderModule volumeVert = VK_NULL_HANDLE;
-    VkShaderModule volumeFrag = VK_NULL_HANDLE;
-    VkShaderModule compositeFrag = VK_NULL_HANDLE;
-    VkPipeline scatteringPipeline = VK_NULL_HANDLE;
-    VkPipeline volumePipeline = VK_NULL_HANDLE;     // strips: tile rows, walls, far quads
-    VkPipeline volumeFanPipeline = VK_NULL_HANDLE;  // triangle lists: the border tiles' far fans
-    // The light volume's tile classification (volume/light_volume.h).
-    VkShaderModule classifyComp = VK_NULL_HANDLE;
-    VkPipeline classifyPipeline = VK_NULL_HANDLE;
-    VkBuffer volumeTiles = VK_NULL_HANDLE;
-    // The directional solver's per-pixel factor (lights/directional.h).
-    Target lightFactor;
-    VkShaderModule lightFactorFrag = VK_NULL_HANDLE;
-    VkPipeline lightFactorPipeline = VK_NULL_HANDLE;
-    VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
-    CompositePipeline compositePipelines[kMaxCompositeFormats * 3]; // × UpsampleQuality
-    uint32_t compositePipelineCount = 0;
-
-    LowResolution low; // pipeline/low_resolution.h
-
-    VkQueryPool queryPool = VK_NULL_HANDLE;
-    TimestampFrame frames[kMaxFramesInFlight];
-    uint32_t frameIndex = 0;
-    uint64_t frameSerial = 0;
 
     void report(Severity severity, const std::string& text) const {
         if (messageCallback) messageCallback(severity, text.c_str(), messageUserData);
@@ -101,28 +63,129 @@ struct Backend {
     Status fail(const char* what, VkResult result) const;
 };
 
+// The pipelines that draw into the accumulation, one set per sample count.
+struct AccumulationPipelines {
+    VkPipeline scattering = VK_NULL_HANDLE;
+    VkPipeline volume = VK_NULL_HANDLE;    // strips: tile rows, walls, far quads
+    VkPipeline volumeFan = VK_NULL_HANDLE; // triangle lists: the border tiles' far fans
+};
+
+// The composite pipelines of one scene-target format (InitInfo::sceneTargetFormats) and
+// accumulation factor, one per UpsampleQuality.
+struct CompositePipelines {
+    VkPipeline byQuality[kUpsampleQualities] = {};
+};
+
+struct Device : Common {
+    bool timestampsSupported = false;
+    uint64_t timestampMask = 0;     // the valid bits of a timestamp
+    double timestampPeriodNs = 1.0; // nanoseconds per tick
+    uint32_t maxImageDimension2D = 0;
+    VkSampleCountFlags accumulationSampleCounts = 0; // what the accumulation format renders with
+    VkFormat sceneTargetFormats[kMaxSceneTargetFormats] = {};
+    uint32_t sceneTargetFormatCount = 0;
+    uint32_t viewCount = 0; // contexts whose resources exist
+
+    VkSampler pointSampler = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,
+                   volumeVert = VK_NULL_HANDLE, volumeFrag = VK_NULL_HANDLE,
+                   compositeFrag = VK_NULL_HANDLE, classifyComp = VK_NULL_HANDLE,
+                   lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
+                   distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
+    // Created with the backend: they depend on no context's configuration.
+    VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
+    VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
+    VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
+    // Created by the first context that needs them, kept until destroyBackend.
+    VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
+    AccumulationPipelines accumulation[kSampleCountSlots];
+    CompositePipelines composite[kMaxSceneTargetFormats][kFactorSlots];
+};
+
+// The handles a view records with, copied from its Device at createResources.
+struct ViewPipelines {
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    AccumulationPipelines accumulation;
+    VkPipeline classify = VK_NULL_HANDLE, lightFactor = VK_NULL_HANDLE,
+               depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
+    const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
+};
+
+// The constant ring: framesInFlight slots of one host-visible, coherent buffer, each written by
+// the host while recording its frame (the frame that used it framesInFlight frames earlier has
+// completed: InitInfo::framesInFlight).
+struct ConstantRing {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    unsigned char* mapped = nullptr;
+    VkDeviceSize frameBytes = 0;
+    uint32_t maxLights = 0;
+    // This frame's slot and what of it is written.
+    VkDeviceSize frameOffset = 0;
+    bool compositeWritten = false;
+    uint32_t lightsWritten = 0; // lights [0, lightsWritten) have their block
+    uint32_t currentLight = 0;  // the light whose block the current pass binds
+
+    VkDeviceSize viewOffset() const { return frameOffset; }
+    VkDeviceSize compositeOffset() const { return frameOffset + kViewBlockBytes; }
+    VkDeviceSize lightOffset(uint32_t light) const {
+        return frameOffset + kViewBlockBytes + kCompositeBlockBytes + light * kLightBlockBytes;
+    }
+};
+
+struct View : Common {
+    Device* device = nullptr;
+    ViewPipelines pipelines;
+    uint32_t framebufferWidth = 0, framebufferHeight = 0; // the context's maximum size
+    uint32_t compositeFormatCount = 0;                    // of device->sceneTargetFormats
+
+    Target accumulationTarget; // single-sample accumulation (the resolve target with MSAA)
+    VkImage accumulation = VK_NULL_HANDLE;
+    VkImageView accumulationView = VK_NULL_HANDLE;
+    AccumulationState accumulationState = AccumulationState::Undefined;
+
+    ConstantRing constants;
+    VkBuffer volumeTiles = VK_NULL_HANDLE; // volume/light_volume.h
+    VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
+    bool volumeTilesUsed = false; // a light of this frame classified into it
+    Target lightFactor;           // lights/directional.h
+    bool lightFactorUsed = false; // a light of this frame wrote it
+    LowResolution low;            // pipeline/low_resolution.h
+
+    VkQueryPool queryPool = VK_NULL_HANDLE;
+    TimestampFrame frames[kMaxFramesInFlight];
+    uint32_t frameIndex = 0;
+    uint64_t frameSerial = 0;
+};
+
 // The table entries (resources.cpp, passes.cpp, timings.cpp).
-Status createResources(void* userData, const BackendResourceDesc& desc);
-void destroyResources(void* userData);
-Status recordPass(void* userData, CommandList cmd, const PassDesc& pass);
-Status readTimings(void* userData, FrameTimings* outTimings);
+Status createResources(void* userData, const BackendResourceDesc& desc, void** outResources);
+void destroyResources(void* userData, void* resources);
+Status recordPass(void* userData, void* resources, CommandList cmd, const PassDesc& pass);
+Status readTimings(void* userData, void* resources, FrameTimings* outTimings);
+void abandonFrame(void* userData, void* resources);
+
+// Device-level objects (resources.cpp): created by createBackend, released by destroyBackend.
+Status createDeviceObjects(Device& d);
+void destroyDeviceObjects(Device& d);
 
 // A device-local buffer bound to its own memory; `what` names it in failure messages.
-Status createDeviceBuffer(Backend& b, VkDeviceSize size, VkBufferUsageFlags usage, const char* what,
-                          VkBuffer* buffer, VkDeviceMemory* memory);
-Status createShaderModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out);
+Status createDeviceBuffer(const Common& c, VkDeviceSize size, VkBufferUsageFlags usage,
+                          const char* what, VkBuffer* buffer, VkDeviceMemory* memory);
+Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes, VkShaderModule* out);
+// Memory of a type with `required` (and, where one exists, `preferred` too).
+Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
+                      VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred,
+                      VkDeviceMemory* out);
 
 // Pushes the descriptors of the bindings in constants.glsl that are given (null / false: unused).
-void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
+void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles, bool lightFactor);
 
-// Creates (once per format and upsampling quality) the composite pipeline for a scene target of
-// this format: the accumulation factor and the quality are specialization constants, so a CPU
-// rasterizer that shades every branch under a mask runs only the chosen upsampling.
-Status compositePipeline(Backend& b, VkFormat format, UpsampleQuality quality, VkPipeline* out);
-
-// Shared by resources.cpp and pipeline/ (defined in resources.cpp).
+// Shared by resources.cpp and the rooms that own pipelines.
 enum class Blend { Additive, Composite, None };
 struct PipelineDesc {
     VkShaderModule vertex, fragment;
@@ -133,7 +196,6 @@ struct PipelineDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     const VkSpecializationInfo* fragmentSpecialization = nullptr;
 };
-Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out);
-Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out);
+Status createPipeline(const Device& d, const PipelineDesc& desc, VkPipeline* out);
 
 } // namespace tyndall::vk::detail

@@ -12,7 +12,7 @@
 namespace tyndall::vk {
 namespace {
 
-using detail::Backend;
+using detail::Device;
 
 struct Reporter {
     const InitInfo& info;
@@ -50,7 +50,7 @@ Features enabledFeatures(const VkPhysicalDeviceFeatures2& chain) {
     return f;
 }
 
-Status checkDevice(const InitInfo& info, Backend& b, const Reporter& fail) {
+Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
     const detail::Functions& vk = b.vk;
     VkPhysicalDeviceProperties properties;
     vk.vkGetPhysicalDeviceProperties(info.physicalDevice, &properties);
@@ -125,6 +125,38 @@ Status checkDevice(const InitInfo& info, Backend& b, const Reporter& fail) {
     b.timestampMask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
     b.timestampPeriodNs = double(properties.limits.timestampPeriod);
     vk.vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &b.memoryProperties);
+    b.maxImageDimension2D = properties.limits.maxImageDimension2D;
+
+    // The sample counts the device renders the accumulation format with.
+    VkImageFormatProperties accumulation{};
+    b.accumulationSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+    if (vk.vkGetPhysicalDeviceImageFormatProperties(
+            info.physicalDevice, detail::kAccumulationFormat, VK_IMAGE_TYPE_2D,
+            VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0,
+            &accumulation) == VK_SUCCESS)
+        b.accumulationSampleCounts =
+            accumulation.sampleCounts & properties.limits.framebufferColorSampleCounts;
+
+    // The scene-target formats: each composited onto with a blend.
+    if (info.sceneTargetFormatCount < 1 || info.sceneTargetFormatCount > kMaxSceneTargetFormats ||
+        !info.sceneTargetFormats)
+        return fail(Status::InvalidArgument,
+                    "InitInfo::sceneTargetFormats must list 1 to " +
+                        std::to_string(kMaxSceneTargetFormats) +
+                        " formats (the scene targets applyLighting composites onto); count = " +
+                        std::to_string(info.sceneTargetFormatCount));
+    for (uint32_t i = 0; i < info.sceneTargetFormatCount; ++i) {
+        const VkFormat f = info.sceneTargetFormats[i];
+        VkFormatProperties target;
+        vk.vkGetPhysicalDeviceFormatProperties(info.physicalDevice, f, &target);
+        if (!(target.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
+            return fail(Status::Unsupported,
+                        "InitInfo::sceneTargetFormats[" + std::to_string(i) + "] (VkFormat " +
+                            std::to_string(int(f)) +
+                            ") does not support blended colour attachments");
+        b.sceneTargetFormats[i] = f;
+    }
+    b.sceneTargetFormatCount = info.sceneTargetFormatCount;
     return Status::Ok;
 }
 
@@ -144,10 +176,13 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
                     "InitInfo::framesInFlight = " + std::to_string(info.framesInFlight) +
                         ", must lie in [1, " + std::to_string(detail::kMaxFramesInFlight) + "]");
 
-    Backend* b = new (std::nothrow) Backend;
+    Device* b = new (std::nothrow) Device;
     if (!b) return fail(Status::OutOfMemory, "host allocation failed");
     b->info = info;
     b->info.enabledFeatures = nullptr; // read during this call only
+    b->info.sceneTargetFormats = nullptr;
+    b->messageCallback = info.messageCallback;
+    b->messageUserData = info.messageUserData;
     const PFN_vkGetInstanceProcAddr gipa =
         info.getInstanceProcAddr ? info.getInstanceProcAddr : vkGetInstanceProcAddr;
     Status status = Status::Ok;
@@ -165,6 +200,12 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
         delete b;
         return status;
     }
+    status = detail::createDeviceObjects(*b);
+    if (status != Status::Ok) {
+        detail::destroyDeviceObjects(*b); // ignores what was not created
+        delete b;
+        return status;
+    }
 
     out->version = kBackendInterfaceVersion;
     out->name = "vulkan";
@@ -173,28 +214,23 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
     out->destroyResources = detail::destroyResources;
     out->recordPass = detail::recordPass;
     out->readTimings = detail::readTimings;
+    out->abandonFrame = detail::abandonFrame;
     return Status::Ok;
 }
 
 void destroyBackend(BackendInterface* backend) {
     if (!backend) return;
-    if (auto* b = static_cast<Backend*>(backend->userData)) {
-        // A context the engine forgot to destroy: release its objects rather than leak them.
-        if (b->resourcesCreated) detail::destroyResources(b);
+    if (auto* b = static_cast<Device*>(backend->userData)) {
+        // Contexts must be destroyed first (their resources use the shared pipelines).
+        if (b->viewCount != 0)
+            b->report(Severity::Error, "tyndall::vk::destroyBackend: " +
+                                           std::to_string(b->viewCount) +
+                                           " context(s) still use this backend; destroy them "
+                                           "first (their resources are leaked)");
+        detail::destroyDeviceObjects(*b);
         delete b;
     }
     *backend = BackendInterface{};
 }
 
-namespace detail {
-
-Status Backend::fail(const char* what, VkResult result) const {
-    report(Severity::Error, std::string("vulkan backend: ") + what + " failed (VkResult " +
-                                std::to_string(int(result)) + ")");
-    return result == VK_ERROR_OUT_OF_HOST_MEMORY || result == VK_ERROR_OUT_OF_DEVICE_MEMORY
-               ? Status::OutOfMemory
-               : Status::BackendError;
-}
-
-} // namespace detail
 } // namespace tyndall::vk

@@ -31,6 +31,8 @@ namespace tyndall::vk::detail {
     X(vkDestroyBuffer)                                                                             \
     X(vkGetBufferMemoryRequirements)                                                               \
     X(vkBindBufferMemory)                                                                          \
+    X(vkMapMemory)                                                                                 \
+    X(vkUnmapMemory)                                                                               \
     X(vkCreateSampler)                                                                             \
     X(vkDestroySampler)                                                                            \
     X(vkCreateShaderModule)                                                                        \

@@ -1,7 +1,9 @@
 // recordPass: one PassDesc into the engine's command buffer. Every pass follows the same steps:
-// check its inputs, timestamp, update the constant blocks it reads, make the engine's images and
-// the accumulation ready (barriers), draw, timestamp.
+// check its inputs, timestamp, write the constant blocks it reads into the frame's ring slot (the
+// first pass that carries each), make Tyndall's own targets ready (barriers; the engine's images
+// are the engine's to synchronize, backend_vulkan.h), draw, timestamp.
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "backend_state.h"
@@ -13,9 +15,6 @@
 namespace tyndall::vk::detail {
 namespace {
 
-constexpr VkPipelineStageFlags2 kShaderStages = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
-                                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-                                               VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kAttachmentAccess =
     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
@@ -40,12 +39,12 @@ const char* passName(PassKind kind) {
 
 // Collects a pass's checks so every failure names the pass and the field.
 struct Checker {
-    const Backend& b;
+    const View& v;
     const PassDesc& pass;
     bool ok = true;
     bool require(bool condition, const std::string& what) {
         if (!condition && ok)
-            b.report(Severity::Error,
+            v.report(Severity::Error,
                      std::string("vulkan backend, ") + passName(pass.kind) + ": " + what);
         ok = ok && condition;
         return condition;
@@ -70,76 +69,74 @@ const Texture* checkDepthTexture(Checker& c, TextureHandle handle, const char* n
     return t;
 }
 
-void checkSceneDepth(Checker& c, const Texture* depth) {
-    if (!depth) return;
-    c.require(depth->width >= c.b.framebufferWidth && depth->height >= c.b.framebufferHeight,
-              "sceneDepth must cover the framebuffer (" + std::to_string(c.b.framebufferWidth) +
-                  " x " + std::to_string(c.b.framebufferHeight) + " pixels)");
+// The engine texture must cover the view's rectangle of the framebuffer.
+void checkCovers(Checker& c, const Texture* t, const char* name, const GpuViewConstants* view) {
+    if (!t || !view) return;
+    const double right = double(view->viewport[0]) + double(view->viewport[2]);
+    const double bottom = double(view->viewport[1]) + double(view->viewport[3]);
+    c.require(double(t->width) >= right && double(t->height) >= bottom,
+              std::string(name) + " (" + std::to_string(t->width) + " x " +
+                  std::to_string(t->height) + ") must cover the viewport (to " +
+                  std::to_string(uint32_t(right)) + ", " + std::to_string(uint32_t(bottom)) + ")");
 }
 
-// The viewer's viewport, clamped to the framebuffer (the accumulation has its size).
-VkRect2D viewportRect(const Backend& b, const GpuViewConstants& view) {
-    const auto clampTo = [](float v, uint32_t hi) {
-        return v <= 0.0f ? 0u : v >= float(hi) ? hi : uint32_t(v);
-    };
-    VkRect2D r;
-    r.offset.x = int32_t(clampTo(view.viewport[0], b.framebufferWidth));
-    r.offset.y = int32_t(clampTo(view.viewport[1], b.framebufferHeight));
-    r.extent.width = clampTo(view.viewport[2], b.framebufferWidth - uint32_t(r.offset.x));
-    r.extent.height = clampTo(view.viewport[3], b.framebufferHeight - uint32_t(r.offset.y));
-    return r;
+bool isDepthFormat(VkFormat format) {
+    return (aspectsOf(format) & VK_IMAGE_ASPECT_DEPTH_BIT) != 0;
 }
 
-void writeTimestamp(Backend& b, VkCommandBuffer cmd, uint32_t slot) {
-    if (slot == kNoTimestamp || !b.queryPool) return;
+void writeTimestamp(View& v, VkCommandBuffer cmd, uint32_t slot) {
+    if (slot == kNoTimestamp || !v.queryPool) return;
     // ALL_COMMANDS: the stamp is taken once all earlier work has finished, so consecutive slots
-    // bracket exactly the work recorded between them.
-    b.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, b.queryPool,
-                              b.frameIndex * kTimestampSlots + slot);
-    b.frames[b.frameIndex].writtenSlots |= 1u << slot;
+    // bracket exactly the work recorded between them (a timestamp, not a barrier: nothing waits).
+    v.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, v.queryPool,
+                              v.frameIndex * kTimestampSlots + slot);
+    v.frames[v.frameIndex].writtenSlots |= 1u << slot;
 }
 
-// The constant blocks the pass reads, uploaded in the command buffer. The barrier before waits
-// for every earlier reader (in this or any earlier submitted command buffer) of the buffer; the
-// one after makes the new contents visible to the shaders.
-void updateConstants(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
-    const VkBufferMemoryBarrier2 before =
-        bufferBarrier(b.constants, kShaderStages, 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                      VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    pipelineBarrier(b.vk, cmd, &before, 1, nullptr, 0);
-    if (pass.view)
-        b.vk.vkCmdUpdateBuffer(cmd, b.constants, kViewOffset, sizeof(GpuViewConstants), pass.view);
-    if (pass.light)
-        b.vk.vkCmdUpdateBuffer(cmd, b.constants, kLightOffset, sizeof(GpuLightConstants),
-                               pass.light);
-    if (pass.composite)
-        b.vk.vkCmdUpdateBuffer(cmd, b.constants, kCompositeOffset, sizeof(GpuCompositeConstants),
-                               pass.composite);
-}
-
-VkBufferMemoryBarrier2 constantsReadable(const Backend& b) {
-    return bufferBarrier(b.constants, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaderStages,
-                         VK_ACCESS_2_UNIFORM_READ_BIT);
-}
-
-// Prior writes to an engine image, by anything earlier in submission order, become visible to
-// `dstStage`; the image stays in its layout.
-VkImageMemoryBarrier2 engineImageBarrier(const Texture& t, VkPipelineStageFlags2 dstStage,
-                                         VkAccessFlags2 dstAccess) {
-    return imageBarrier(t.image, aspectsOf(t.format), VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                        VK_ACCESS_2_MEMORY_WRITE_BIT, t.layout, dstStage, dstAccess, t.layout);
+// The pass's constant blocks, each written once per frame into the frame's slot of the ring by
+// the host (visible to the GPU at submission; no command, no barrier). The view block is written
+// by BeginAccumulation, each light's by its first pass, the composite block by the first pass that
+// carries it (PassDesc::lightIndex says the core sends the same blocks to every pass).
+Status writeConstants(View& v, const PassDesc& pass) {
+    ConstantRing& ring = v.constants;
+    if (pass.kind == PassKind::BeginAccumulation) {
+        ring.frameOffset = ring.frameBytes * v.frameIndex;
+        ring.compositeWritten = false;
+        ring.lightsWritten = 0;
+        std::memcpy(ring.mapped + ring.viewOffset(), pass.view, sizeof(GpuViewConstants));
+    }
+    if (pass.light) {
+        if (pass.lightIndex >= ring.maxLights) {
+            v.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
+                                          ": lightIndex " + std::to_string(pass.lightIndex) +
+                                          " >= maxLightsPerFrame " +
+                                          std::to_string(ring.maxLights));
+            return Status::InvalidArgument;
+        }
+        if (pass.lightIndex >= ring.lightsWritten) {
+            std::memcpy(ring.mapped + ring.lightOffset(pass.lightIndex), pass.light,
+                        sizeof(GpuLightConstants));
+            ring.lightsWritten = pass.lightIndex + 1;
+        }
+        ring.currentLight = pass.lightIndex;
+    }
+    if (pass.composite && !ring.compositeWritten) {
+        std::memcpy(ring.mapped + ring.compositeOffset(), pass.composite,
+                    sizeof(GpuCompositeConstants));
+        ring.compositeWritten = true;
+    }
+    return Status::Ok;
 }
 
 // Earlier blends into the accumulation (another rendering instance) before this pass blends.
-VkImageMemoryBarrier2 accumulationAttachmentBarrier(const Backend& b) {
-    return imageBarrier(accumulationRenderImage(b), VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
+VkImageMemoryBarrier2 accumulationAttachmentBarrier(const View& v) {
+    return imageBarrier(accumulationRenderImage(v), VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAttachmentStage,
                         kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
 }
 
-void beginRendering(const Backend& b, VkCommandBuffer cmd, VkImageView view, VkImageLayout layout,
+void beginRendering(const View& v, VkCommandBuffer cmd, VkImageView view, VkImageLayout layout,
                     VkAttachmentLoadOp load, const VkRect2D& area) {
     VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     attachment.imageView = view;
@@ -152,42 +149,41 @@ void beginRendering(const Backend& b, VkCommandBuffer cmd, VkImageView view, VkI
     info.layerCount = 1;
     info.colorAttachmentCount = 1;
     info.pColorAttachments = &attachment;
-    b.vk.vkCmdBeginRendering(cmd, &info);
+    v.vk.vkCmdBeginRendering(cmd, &info);
 }
 
-Status beginAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
-    Checker c{b, pass};
+Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
     c.require(pass.view != nullptr, "view constants must be set");
     const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
-    checkSceneDepth(c, depth);
+    checkCovers(c, depth, "sceneDepth", pass.view);
     if (!c.ok) return Status::InvalidArgument;
     // A new ring entry: this frame's slots are reset before anything writes them.
-    b.frameIndex = (b.frameIndex + 1) % b.info.framesInFlight;
-    b.frames[b.frameIndex] = {++b.frameSerial, 0};
-    if (b.queryPool)
-        b.vk.vkCmdResetQueryPool(cmd, b.queryPool, b.frameIndex * kTimestampSlots, kTimestampSlots);
-    writeTimestamp(b, cmd, pass.timestampBefore);
-    updateConstants(b, cmd, pass);
-    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    const VkImageMemoryBarrier2 depthRead = engineImageBarrier(
-        *depth, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    pipelineBarrier(b.vk, cmd, &constants, 1, &depthRead, 1);
-    recordDepthCopy(b, cmd, pass, *depth, viewportRect(b, *pass.view));
-    // The previous frame's contents are discarded (UNDEFINED) once its composite read them.
+    v.frameIndex = (v.frameIndex + 1) % v.info.framesInFlight;
+    v.frames[v.frameIndex] = {++v.frameSerial, 0};
+    if (v.queryPool)
+        v.vk.vkCmdResetQueryPool(cmd, v.queryPool, v.frameIndex * kTimestampSlots, kTimestampSlots);
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    v.lightFactorUsed = v.volumeTilesUsed = false;
+    recordDepthCopy(v, cmd, pass, *depth, viewportRect(v, *pass.view));
+    // The previous frame's contents are discarded (UNDEFINED) once its resolve or composite read
+    // them.
     const VkImageMemoryBarrier2 toAttachment =
-        imageBarrier(accumulationRenderImage(b), VK_IMAGE_ASPECT_COLOR_BIT,
-                     kAttachmentStage | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     kAttachmentStage, kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    pipelineBarrier(b.vk, cmd, nullptr, 0, &toAttachment, 1);
-    const VkRect2D all{{0, 0}, {b.low.width, b.low.height}};
-    beginRendering(b, cmd, accumulationRenderView(b), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        imageBarrier(accumulationRenderImage(v), VK_IMAGE_ASPECT_COLOR_BIT,
+                     kAttachmentStage | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                     VK_IMAGE_LAYOUT_UNDEFINED, kAttachmentStage, kAttachmentAccess,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &toAttachment, 1);
+    const VkRect2D all{{0, 0}, {v.low.width, v.low.height}};
+    beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_CLEAR, all);
-    b.vk.vkCmdEndRendering(cmd);
-    b.accumulationState = AccumulationState::Accumulating;
-    writeTimestamp(b, cmd, pass.timestampAfter);
+    v.vk.vkCmdEndRendering(cmd);
+    v.accumulationState = AccumulationState::Accumulating;
+    writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
+
 
 // The mesh's facing rule relies on this (shadow_volume_mesh.vert): +1 when a triangle whose
 // winding normal cross(W1 - W0, W2 - W0) faces the eye is front-facing for this view, the viewport
@@ -242,17 +238,21 @@ float eyeFacingIsFront(const GpuViewConstants& view, const VkViewport& viewport)
     return (area > 0.0) == (facing > 0.0) ? 1.0f : -1.0f;
 }
 
-Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
-    Checker c{b, pass};
-    c.require(b.accumulationState == AccumulationState::Accumulating,
+Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
+    c.require(v.accumulationState == AccumulationState::Accumulating,
               "recorded outside BeginAccumulation ... EndAccumulation");
     c.require(pass.view && pass.light, "view and light constants must be set");
     // The scene distance comes from BeginAccumulation's depth copy (pipeline/), not sceneDepth.
-    const Texture* depth = &b.low.accumulationDistanceTexture;
+    const Texture* depth = &v.low.accumulationDistanceTexture;
     const bool mesh = pass.kind == PassKind::ShadowVolumeMesh;
     const Texture* shadow = nullptr;
     if (mesh) {
         shadow = checkDepthTexture(c, pass.shadowMap, "shadowMap");
+        if (shadow)
+            c.require(isDepthFormat(shadow->format),
+                      "shadowMap.format must be a depth format (VkFormat " +
+                          std::to_string(int(shadow->format)) + " is not)");
         c.require(pass.shadowLayout == ShadowMapLayout::Single ||
                       pass.shadowLayout == ShadowMapLayout::CascadedAtlas,
                   "only Single and CascadedAtlas shadow maps are implemented");
@@ -277,76 +277,83 @@ Status accumulate(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                           shadow && rect[0] + rect[2] <= float(shadow->width) &&
                           rect[1] + rect[3] <= float(shadow->height),
                       "light.shadowRect must lie inside the shadow map");
+            // A Single map's element is the whole texture: a description of another size would
+            // read the wrong texels.
+            if (pass.shadowLayout == ShadowMapLayout::Single && shadow)
+                c.require(rect[0] == 0.0f && rect[1] == 0.0f && rect[2] == float(shadow->width) &&
+                              rect[3] == float(shadow->height),
+                          "ShadowMapDesc (" + std::to_string(uint32_t(rect[2])) + " x " +
+                              std::to_string(uint32_t(rect[3])) +
+                              " texels) must describe the whole Single shadow map (" +
+                              std::to_string(shadow->width) + " x " +
+                              std::to_string(shadow->height) + ")");
         }
     }
     VkViewport viewport{};
     VkRect2D rect{};
-    if (c.ok) accumulationViewport(b, *pass.view, &viewport, &rect);
+    if (c.ok) accumulationViewport(v, *pass.view, &viewport, &rect);
     const float facing = mesh && c.ok ? eyeFacingIsFront(*pass.view, viewport) : 0.0f;
     if (mesh && c.ok)
         c.require(facing != 0.0f, "view.viewProjection and view.inverseViewProjection do not "
                                   "project a triangle ahead of the eye (degenerate view)");
     if (!c.ok) return Status::InvalidArgument;
     if (pass.light->intensity[3] != float(LightType::Directional)) {
-        b.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
+        v.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
                                       ": only directional lights are implemented");
         return Status::Unsupported;
     }
 
-    writeTimestamp(b, cmd, pass.timestampBefore);
-    updateConstants(b, cmd, pass);
-    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    VkImageMemoryBarrier2 images[2] = {accumulationAttachmentBarrier(b)};
-    if (shadow)
-        images[1] = engineImageBarrier(
-            *shadow, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    pipelineBarrier(b.vk, cmd, &constants, 1, images, shadow ? 2 : 1);
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
     // The light's per-pixel factor, before its first accumulation pass (the core always records
     // ScatteringToSceneDepth first); the mesh pass of the same light reads it too.
-    if (!mesh) recordDirectionalFactor(b, cmd, viewportRect(b, *pass.view));
-    if (mesh) classifyLightVolume(b, cmd, pass, *shadow);
+    if (!mesh) recordDirectionalFactor(v, cmd, viewportRect(v, *pass.view));
+    if (mesh) classifyLightVolume(v, cmd, pass, *shadow);
+    const VkImageMemoryBarrier2 blendAfter = accumulationAttachmentBarrier(v);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &blendAfter, 1);
 
-    const VkRect2D all{{0, 0}, {b.low.width, b.low.height}};
-    beginRendering(b, cmd, accumulationRenderView(b), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+    const VkRect2D all{{0, 0}, {v.low.width, v.low.height}};
+    beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
-    b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                           mesh ? b.volumePipeline : b.scatteringPipeline);
-    pushDescriptors(b, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true);
-    b.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
-    b.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
+    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                           mesh ? v.pipelines.accumulation.volume
+                                : v.pipelines.accumulation.scattering);
+    pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true);
+    v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
+    v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
-        drawLightVolume(b, cmd, pass.mesh, facing);
+        drawLightVolume(v, cmd, pass.mesh, facing);
     } else {
-        b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+        v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }
-    b.vk.vkCmdEndRendering(cmd);
-    writeTimestamp(b, cmd, pass.timestampAfter);
+    v.vk.vkCmdEndRendering(cmd);
+    writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
 
-Status endAccumulation(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
-    Checker c{b, pass};
-    if (!c.require(b.accumulationState == AccumulationState::Accumulating,
+Status endAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
+    if (!c.require(v.accumulationState == AccumulationState::Accumulating,
                    "recorded without BeginAccumulation"))
         return Status::InvalidState;
-    writeTimestamp(b, cmd, pass.timestampBefore);
-    recordResolve(b, cmd);
-    b.accumulationState = AccumulationState::Readable;
-    writeTimestamp(b, cmd, pass.timestampAfter);
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    recordResolve(v, cmd);
+    v.accumulationState = AccumulationState::Readable;
+    writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
 
-Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
-    Checker c{b, pass};
-    if (!c.require(b.accumulationState == AccumulationState::Readable,
+Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
+    if (!c.require(v.accumulationState == AccumulationState::Readable,
                    "recorded before EndAccumulation"))
         return Status::InvalidState;
     c.require(pass.view && pass.composite, "view and composite constants must be set");
     // The composite un-projects its own pixels' depth (T and fog exact per pixel).
     const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
-    checkSceneDepth(c, depth);
+    checkCovers(c, depth, "sceneDepth", pass.view);
     const auto* target = static_cast<const Texture*>(pass.sceneTarget);
+    VkPipeline pipeline = VK_NULL_HANDLE;
     if (c.require(target != nullptr, "sceneTarget must not be null")) {
         c.require(target->image && target->view, "sceneTarget: image and view must be set");
         c.require(target->layout == VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL ||
@@ -354,91 +361,99 @@ Status composite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
                       target->layout == VK_IMAGE_LAYOUT_GENERAL,
                   "sceneTarget.layout must be COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or "
                   "GENERAL");
-        c.require(target->width >= b.framebufferWidth && target->height >= b.framebufferHeight,
-                  "sceneTarget must cover the framebuffer");
+        checkCovers(c, target, "sceneTarget", pass.view);
+        // The pipelines were created with the context for InitInfo::sceneTargetFormats.
+        uint32_t format = 0;
+        while (format < v.compositeFormatCount && v.device->sceneTargetFormats[format] != target->format)
+            ++format;
+        const uint32_t quality =
+            pass.composite ? uint32_t(pass.composite->upsample[0] + 0.5f) : kUpsampleQualities;
+        c.require(format < v.compositeFormatCount,
+                  "sceneTarget.format (VkFormat " + std::to_string(int(target->format)) +
+                      ") is not one of InitInfo::sceneTargetFormats");
+        c.require(quality < kUpsampleQualities, "composite.upsample.x is not an UpsampleQuality");
+        if (c.ok) pipeline = v.pipelines.composite[format].byQuality[quality];
     }
     if (!c.ok) return Status::InvalidArgument;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    const auto quality = UpsampleQuality(uint32_t(pass.composite->upsample[0] + 0.5f));
-    if (Status s = compositePipeline(b, target->format, quality, &pipeline); s != Status::Ok)
-        return s;
 
-    writeTimestamp(b, cmd, pass.timestampBefore);
-    updateConstants(b, cmd, pass);
-    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    const VkImageMemoryBarrier2 images[2] = {
-        engineImageBarrier(*target, kAttachmentStage, kAttachmentAccess),
-        engineImageBarrier(*depth, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT)};
-    pipelineBarrier(b.vk, cmd, &constants, 1, images, 2);
-    recordComposite(b, cmd, pass, pipeline, *target, *depth, viewportRect(b, *pass.view));
-    writeTimestamp(b, cmd, pass.timestampAfter);
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    recordComposite(v, cmd, pass, pipeline, *target, *depth, viewportRect(v, *pass.view));
+    writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
 
-Status temporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass) {
-    Checker c{b, pass};
-    if (!c.require(b.accumulationState == AccumulationState::Readable,
+Status temporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
+    if (!c.require(v.accumulationState == AccumulationState::Readable,
                    "recorded before EndAccumulation"))
         return Status::InvalidState;
-    c.require(b.low.temporal, "the context's resources were created without temporalHistory");
+    c.require(v.low.temporal, "the context's resources were created without temporalHistory");
     c.require(pass.view && pass.composite, "view and composite constants must be set");
     if (!c.ok) return Status::InvalidArgument;
-    writeTimestamp(b, cmd, pass.timestampBefore);
-    updateConstants(b, cmd, pass);
-    const VkBufferMemoryBarrier2 constants = constantsReadable(b);
-    pipelineBarrier(b.vk, cmd, &constants, 1, nullptr, 0);
-    recordTemporalFilter(b, cmd, pass);
-    writeTimestamp(b, cmd, pass.timestampAfter);
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    recordTemporalFilter(v, cmd, pass);
+    writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
 
 } // namespace
 
-void pushDescriptors(const Backend& b, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
+void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles, bool lightFactor) {
     Descriptors d;
-    if (pass.view) d.view(b);
-    if (pass.light) d.light(b);
-    if (pass.composite) d.composite(b);
+    if (pass.view) d.view(v);
+    if (pass.light) d.light(v);
+    if (pass.composite) d.composite(v);
     if (sceneDepth) d.image(kBindingSceneDepth, sceneDepth->view, sceneDepth->layout);
     if (shadowMap) d.image(kBindingShadowMap, shadowMap->view, shadowMap->layout);
-    if (accumulation) d.shaderRead(kBindingAccumulation, b.accumulationView);
-    if (lightFactor) d.shaderRead(kBindingLightFactor, b.lightFactor.view);
+    if (accumulation) d.shaderRead(kBindingAccumulation, v.accumulationView);
+    if (lightFactor) d.shaderRead(kBindingLightFactor, v.lightFactor.view);
     if (volumeTiles)
-        d.buffer(b.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
+        d.buffer(v.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
                  VK_WHOLE_SIZE);
-    d.push(b, cmd, bindPoint);
+    d.push(v, cmd, bindPoint);
 }
 
-Status recordPass(void* userData, CommandList cmdList, const PassDesc& pass) {
-    Backend& b = *static_cast<Backend*>(userData);
+Status recordPass(void*, void* resources, CommandList cmdList, const PassDesc& pass) {
+    if (!resources) return Status::InvalidArgument;
+    View& v = *static_cast<View*>(resources);
     auto cmd = static_cast<VkCommandBuffer>(cmdList);
-    Checker c{b, pass};
-    c.require(b.resourcesCreated, "recordPass before createResources");
+    Checker c{v, pass};
     c.require(cmd != VK_NULL_HANDLE, "the command list must not be null");
     c.require(pass.timestampBefore == kNoTimestamp || pass.timestampBefore < kTimestampSlots,
               "timestampBefore must be < kTimestampSlots or kNoTimestamp");
     c.require(pass.timestampAfter == kNoTimestamp || pass.timestampAfter < kTimestampSlots,
               "timestampAfter must be < kTimestampSlots or kNoTimestamp");
-    if (!c.ok) return b.resourcesCreated ? Status::InvalidArgument : Status::InvalidState;
+    if (!c.ok) return Status::InvalidArgument;
     switch (pass.kind) {
     case PassKind::BeginAccumulation:
-        return beginAccumulation(b, cmd, pass);
+        return beginAccumulation(v, cmd, pass);
     case PassKind::ScatteringToSceneDepth:
     case PassKind::ShadowVolumeMesh:
-        return accumulate(b, cmd, pass);
+        return accumulate(v, cmd, pass);
     case PassKind::EndAccumulation:
-        return endAccumulation(b, cmd, pass);
+        return endAccumulation(v, cmd, pass);
     case PassKind::Composite:
-        return composite(b, cmd, pass);
+        return composite(v, cmd, pass);
     case PassKind::TemporalFilter:
-        return temporalFilter(b, cmd, pass);
+        return temporalFilter(v, cmd, pass);
     }
-    b.report(Severity::Error,
+    v.report(Severity::Error,
              "vulkan backend: unknown PassKind " + std::to_string(uint32_t(pass.kind)));
     return Status::InvalidArgument;
+}
+
+void abandonFrame(void*, void* resources) {
+    if (!resources) return;
+    View& v = *static_cast<View*>(resources);
+    // What was recorded stays consistent (every pass records whole barrier-and-draw sequences);
+    // the next BeginAccumulation starts from UNDEFINED contents anyway. Until then nothing of the
+    // abandoned frame may be recorded onto.
+    v.accumulationState = AccumulationState::Undefined;
+    v.low.filtered = false;
 }
 
 } // namespace tyndall::vk::detail

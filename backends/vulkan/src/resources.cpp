@@ -1,50 +1,40 @@
-// createResources / destroyResources: the accumulation target, the constant buffer, the sampler,
-// the push-descriptor layout, the pipelines and the timestamp pool of one context.
+// Creation and destruction of the backend's objects, in its two rooms (backend_state.h): the
+// device-level objects every context shares (sampler, layouts, shader modules, pipelines) and one
+// context's resources (targets, constant ring, tile buffer, timestamp pool).
+#include <new>
 #include <string>
 
 #include "backend_state.h"
 #include "lights/directional.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
+#include "directional_factor_frag.h"
+#include "distance_downsample_frag.h"
 #include "fullscreen_vert.h"
+#include "light_volume_classify_comp.h"
 #include "scattering_to_scene_depth_frag.h"
+#include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
 #include "shadow_volume_mesh_vert.h"
+#include "temporal_filter_frag.h"
 
 namespace tyndall::vk::detail {
 
-Status createDeviceBuffer(Backend& b, VkDeviceSize size, VkBufferUsageFlags usage, const char* what,
-                          VkBuffer* buffer, VkDeviceMemory* memory) {
-    const Functions& vk = b.vk;
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = size;
-    info.usage = usage;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VkResult r = vk.vkCreateBuffer(b.info.device, &info, b.info.allocator, buffer);
-    if (r != VK_SUCCESS) return b.fail((std::string("vkCreateBuffer (") + what + ")").c_str(), r);
-    VkMemoryRequirements req;
-    vk.vkGetBufferMemoryRequirements(b.info.device, *buffer, &req);
-    if (Status s = allocateDeviceMemory(b, req, memory); s != Status::Ok) return s;
-    r = vk.vkBindBufferMemory(b.info.device, *buffer, *memory, 0);
-    return r == VK_SUCCESS ? Status::Ok
-                           : b.fail((std::string("vkBindBufferMemory (") + what + ")").c_str(), r);
-}
-
-Status createShaderModule(Backend& b, const uint32_t* code, size_t bytes, VkShaderModule* out) {
-    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = bytes;
-    info.pCode = code;
-    const VkResult r = b.vk.vkCreateShaderModule(b.info.device, &info, b.info.allocator, out);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateShaderModule", r);
+Status Common::fail(const char* what, VkResult result) const {
+    report(Severity::Error, std::string("vulkan backend: ") + what + " failed (VkResult " +
+                                std::to_string(int(result)) + ")");
+    return result == VK_ERROR_OUT_OF_HOST_MEMORY || result == VK_ERROR_OUT_OF_DEVICE_MEMORY
+               ? Status::OutOfMemory
+               : Status::BackendError;
 }
 
 namespace {
 
-bool findMemoryType(const Backend& b, uint32_t typeBits, VkMemoryPropertyFlags flags,
+bool findMemoryType(const Common& c, uint32_t typeBits, VkMemoryPropertyFlags flags,
                     uint32_t* out) {
-    for (uint32_t i = 0; i < b.memoryProperties.memoryTypeCount; ++i)
+    for (uint32_t i = 0; i < c.memoryProperties.memoryTypeCount; ++i)
         if ((typeBits & (1u << i)) &&
-            (b.memoryProperties.memoryTypes[i].propertyFlags & flags) == flags) {
+            (c.memoryProperties.memoryTypes[i].propertyFlags & flags) == flags) {
             *out = i;
             return true;
         }
@@ -53,105 +43,57 @@ bool findMemoryType(const Backend& b, uint32_t typeBits, VkMemoryPropertyFlags f
 
 } // namespace
 
-Status allocateDeviceMemory(Backend& b, const VkMemoryRequirements& req, VkDeviceMemory* out) {
+Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
+                      VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred,
+                      VkDeviceMemory* out) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = req.size;
-    if (!findMemoryType(b, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
-                        &info.memoryTypeIndex) &&
-        !findMemoryType(b, req.memoryTypeBits, 0, &info.memoryTypeIndex)) {
-        b.report(Severity::Error, "vulkan backend: no memory type fits a device-local resource");
+    if (!findMemoryType(c, req.memoryTypeBits, required | preferred, &info.memoryTypeIndex) &&
+        !findMemoryType(c, req.memoryTypeBits, required, &info.memoryTypeIndex)) {
+        c.report(Severity::Error, "vulkan backend: no memory type fits a resource");
         return Status::Unsupported;
     }
-    const VkResult r = b.vk.vkAllocateMemory(b.info.device, &info, b.info.allocator, out);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkAllocateMemory", r);
-}
-
-namespace {
-
-Status createAccumulation(Backend& b, uint32_t width, uint32_t height) {
-    // Handles of a partial creation are kept too: destroyResources releases them.
-    Target t;
-    const Status s = createTarget(b, width, height, kAccumulationFormat, VK_SAMPLE_COUNT_1_BIT,
-                                  "accumulation", &t);
-    b.accumulation = t.image;
-    b.accumulationMemory = t.memory;
-    b.accumulationView = t.view;
-    return s;
-}
-
-Status createConstantBuffer(Backend& b) {
-    return createDeviceBuffer(b, kConstantBufferSize,
-                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                              "constants", &b.constants, &b.constantsMemory);
-}
-
-Status createLayouts(Backend& b) {
-    const Functions& vk = b.vk;
-    // texelFetch ignores filtering; one point sampler serves every texture binding.
-    VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    sampler.magFilter = VK_FILTER_NEAREST;
-    sampler.minFilter = VK_FILTER_NEAREST;
-    sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    sampler.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler.maxLod = VK_LOD_CLAMP_NONE;
-    VkResult r = vk.vkCreateSampler(b.info.device, &sampler, b.info.allocator, &b.pointSampler);
-    if (r != VK_SUCCESS) return b.fail("vkCreateSampler", r);
-
-    // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
-    // tiles, 9 the directional light factor.
-    VkDescriptorSetLayoutBinding bindings[10];
-    for (uint32_t i = 0; i < 10; ++i) {
-        bindings[i] = {};
-        bindings[i].binding = i;
-        bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                     : i == 8 ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
-                                              : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        bindings[i].descriptorCount = 1;
-        bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
-                                 VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i >= 3 && i != 8 ? &b.pointSampler : nullptr;
+    // Larger than the heap can ever hold: refused here rather than by the driver.
+    const uint32_t heap = c.memoryProperties.memoryTypes[info.memoryTypeIndex].heapIndex;
+    if (req.size > c.memoryProperties.memoryHeaps[heap].size) {
+        c.report(Severity::Error, "vulkan backend: a resource needs " + std::to_string(req.size) +
+                                      " bytes, more than its memory heap's " +
+                                      std::to_string(c.memoryProperties.memoryHeaps[heap].size));
+        return Status::OutOfMemory;
     }
-    VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 10;
-    set.pBindings = bindings;
-    r = vk.vkCreateDescriptorSetLayout(b.info.device, &set, b.info.allocator, &b.setLayout);
-    if (r != VK_SUCCESS) return b.fail("vkCreateDescriptorSetLayout", r);
-
-    // The light-volume mesh's vertex stage: eyeFacingIsFront, the draw and the level
-    // (volume/light_volume.cpp, shadow_volume_mesh.vert), pushed before every draw of the mesh.
-    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 3 * sizeof(uint32_t)};
-    VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout.setLayoutCount = 1;
-    layout.pSetLayouts = &b.setLayout;
-    layout.pushConstantRangeCount = 1;
-    layout.pPushConstantRanges = &push;
-    r = vk.vkCreatePipelineLayout(b.info.device, &layout, b.info.allocator, &b.pipelineLayout);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreatePipelineLayout", r);
+    const VkResult r = c.vk.vkAllocateMemory(c.info.device, &info, c.info.allocator, out);
+    return r == VK_SUCCESS ? Status::Ok : c.fail("vkAllocateMemory", r);
 }
 
-Status createModules(Backend& b) {
-    const struct {
-        const uint32_t* code;
-        size_t bytes;
-        VkShaderModule* module;
-    } modules[] = {
-        {fullscreen_vert, sizeof fullscreen_vert, &b.fullscreenVert},
-        {scattering_to_scene_depth_frag, sizeof scattering_to_scene_depth_frag, &b.scatteringFrag},
-        {shadow_volume_mesh_vert, sizeof shadow_volume_mesh_vert, &b.volumeVert},
-        {shadow_volume_mesh_frag, sizeof shadow_volume_mesh_frag, &b.volumeFrag},
-        {composite_frag, sizeof composite_frag, &b.compositeFrag},
-    };
-    for (const auto& m : modules)
-        if (Status s = createShaderModule(b, m.code, m.bytes, m.module); s != Status::Ok) return s;
-    return Status::Ok;
+Status createDeviceBuffer(const Common& c, VkDeviceSize size, VkBufferUsageFlags usage,
+                          const char* what, VkBuffer* buffer, VkDeviceMemory* memory) {
+    const Functions& vk = c.vk;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkResult r = vk.vkCreateBuffer(c.info.device, &info, c.info.allocator, buffer);
+    if (r != VK_SUCCESS) return c.fail((std::string("vkCreateBuffer (") + what + ")").c_str(), r);
+    VkMemoryRequirements req;
+    vk.vkGetBufferMemoryRequirements(c.info.device, *buffer, &req);
+    if (Status s = allocateMemory(c, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, memory);
+        s != Status::Ok)
+        return s;
+    r = vk.vkBindBufferMemory(c.info.device, *buffer, *memory, 0);
+    return r == VK_SUCCESS ? Status::Ok
+                           : c.fail((std::string("vkBindBufferMemory (") + what + ")").c_str(), r);
 }
 
-} // namespace
+Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes,
+                          VkShaderModule* out) {
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = bytes;
+    info.pCode = code;
+    const VkResult r = c.vk.vkCreateShaderModule(c.info.device, &info, c.info.allocator, out);
+    return r == VK_SUCCESS ? Status::Ok : c.fail("vkCreateShaderModule", r);
+}
 
-Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
+Status createPipeline(const Device& device, const PipelineDesc& d, VkPipeline* out) {
     VkPipelineShaderStageCreateInfo stages[2] = {
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -230,31 +172,220 @@ Status createPipeline(Backend& b, const PipelineDesc& d, VkPipeline* out) {
     info.pMultisampleState = &multisample;
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
-    info.layout = b.pipelineLayout;
-    const VkResult r = b.vk.vkCreateGraphicsPipelines(b.info.device, VK_NULL_HANDLE, 1, &info,
-                                                      b.info.allocator, out);
-    return r == VK_SUCCESS ? Status::Ok : b.fail("vkCreateGraphicsPipelines", r);
+    info.layout = device.pipelineLayout;
+    const VkResult r = device.vk.vkCreateGraphicsPipelines(device.info.device, VK_NULL_HANDLE, 1,
+                                                           &info, device.info.allocator, out);
+    return r == VK_SUCCESS ? Status::Ok : device.fail("vkCreateGraphicsPipelines", r);
 }
+
+// ---- Device-level objects -----------------------------------------------------------------------
+
+namespace {
+
+Status createLayouts(Device& d) {
+    const Functions& vk = d.vk;
+    // texelFetch ignores filtering; one point sampler serves every texture binding.
+    VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sampler.magFilter = VK_FILTER_NEAREST;
+    sampler.minFilter = VK_FILTER_NEAREST;
+    sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    sampler.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sampler.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sampler.maxLod = VK_LOD_CLAMP_NONE;
+    VkResult r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.pointSampler);
+    if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
+
+    // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
+    // tiles, 9 the directional light factor.
+    VkDescriptorSetLayoutBinding bindings[10];
+    for (uint32_t i = 0; i < 10; ++i) {
+        bindings[i] = {};
+        bindings[i].binding = i;
+        bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                     : i == 8 ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                              : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        bindings[i].descriptorCount = 1;
+        bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
+                                 VK_SHADER_STAGE_COMPUTE_BIT;
+        bindings[i].pImmutableSamplers = i >= 3 && i != 8 ? &d.pointSampler : nullptr;
+    }
+    VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    set.bindingCount = 10;
+    set.pBindings = bindings;
+    r = vk.vkCreateDescriptorSetLayout(d.info.device, &set, d.info.allocator, &d.setLayout);
+    if (r != VK_SUCCESS) return d.fail("vkCreateDescriptorSetLayout", r);
+
+    // The light-volume mesh's vertex stage: eyeFacingIsFront, the draw and the level
+    // (volume/light_volume.cpp, shadow_volume_mesh.vert), pushed before every draw of the mesh.
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 3 * sizeof(uint32_t)};
+    VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layout.setLayoutCount = 1;
+    layout.pSetLayouts = &d.setLayout;
+    layout.pushConstantRangeCount = 1;
+    layout.pPushConstantRanges = &push;
+    r = vk.vkCreatePipelineLayout(d.info.device, &layout, d.info.allocator, &d.pipelineLayout);
+    return r == VK_SUCCESS ? Status::Ok : d.fail("vkCreatePipelineLayout", r);
+}
+
+Status createModules(Device& d) {
+    const struct {
+        const uint32_t* code;
+        size_t bytes;
+        VkShaderModule* module;
+    } modules[] = {
+        {fullscreen_vert, sizeof fullscreen_vert, &d.fullscreenVert},
+        {scattering_to_scene_depth_frag, sizeof scattering_to_scene_depth_frag, &d.scatteringFrag},
+        {shadow_volume_mesh_vert, sizeof shadow_volume_mesh_vert, &d.volumeVert},
+        {shadow_volume_mesh_frag, sizeof shadow_volume_mesh_frag, &d.volumeFrag},
+        {composite_frag, sizeof composite_frag, &d.compositeFrag},
+        {light_volume_classify_comp, sizeof light_volume_classify_comp, &d.classifyComp},
+        {directional_factor_frag, sizeof directional_factor_frag, &d.lightFactorFrag},
+        {scene_distance_copy_frag, sizeof scene_distance_copy_frag, &d.depthCopyFrag},
+        {distance_downsample_frag, sizeof distance_downsample_frag, &d.distanceDownsampleFrag},
+        {temporal_filter_frag, sizeof temporal_filter_frag, &d.temporalFrag},
+    };
+    for (const auto& m : modules)
+        if (Status s = createShaderModule(d, m.code, m.bytes, m.module); s != Status::Ok) return s;
+    return Status::Ok;
+}
+
+constexpr VkPrimitiveTopology kList = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+uint32_t sampleSlot(VkSampleCountFlagBits samples) {
+    uint32_t slot = 0;
+    while ((1u << slot) < uint32_t(samples)) ++slot;
+    return slot;
+}
+
+uint32_t factorSlot(uint32_t factor) { return factor == 1 ? 0 : factor == 2 ? 1 : 2; }
+
+// The pipelines a context of this sample count and factor records with, created once per device.
+Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor) {
+    AccumulationPipelines& a = d.accumulation[sampleSlot(samples)];
+    if (!a.scattering)
+        if (Status s = createPipeline(d, {d.fullscreenVert, d.scatteringFrag, kAccumulationFormat,
+                                          Blend::Additive, false, kList, samples},
+                                      &a.scattering);
+            s != Status::Ok)
+            return s;
+    if (!a.volume)
+        if (Status s = createPipeline(d,
+                                      {d.volumeVert, d.volumeFrag, kAccumulationFormat,
+                                       Blend::Additive, true,
+                                       VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // per instance
+                                       samples},
+                                      &a.volume);
+            s != Status::Ok)
+            return s;
+    if (!a.volumeFan)
+        if (Status s = createPipeline(d, {d.volumeVert, d.volumeFrag, kAccumulationFormat,
+                                          Blend::Additive, true, kList, samples},
+                                      &a.volumeFan);
+            s != Status::Ok)
+            return s;
+    // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
+    const bool blocks = factor > 1;
+    if (!d.depthCopyPipelines[blocks])
+        if (Status s = createPipeline(d,
+                                      {d.fullscreenVert,
+                                       blocks ? d.distanceDownsampleFrag : d.depthCopyFrag,
+                                       kDistanceFormat, Blend::None, false, kList},
+                                      &d.depthCopyPipelines[blocks]);
+            s != Status::Ok)
+            return s;
+    // composite.frag: constant_id 0 = the accumulation factor, 1 = the upsampling quality, so a
+    // CPU rasterizer that shades every branch under a mask runs only the chosen upsampling.
+    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f) {
+        CompositePipelines& c = d.composite[f][factorSlot(factor)];
+        for (uint32_t q = 0; q < kUpsampleQualities; ++q) {
+            if (c.byQuality[q]) continue;
+            const int32_t constants[2] = {int32_t(factor), int32_t(q)};
+            const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)},
+                                                         {1, sizeof(int32_t), sizeof(int32_t)}};
+            const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
+            if (Status s = createPipeline(d,
+                                          {d.fullscreenVert, d.compositeFrag,
+                                           d.sceneTargetFormats[f], Blend::Composite, false, kList,
+                                           VK_SAMPLE_COUNT_1_BIT, &specialization},
+                                          &c.byQuality[q]);
+                s != Status::Ok)
+                return s;
+        }
+    }
+    return Status::Ok;
+}
+
+} // namespace
+
+Status createDeviceObjects(Device& d) {
+    if (Status s = createLayouts(d); s != Status::Ok) return s;
+    if (Status s = createModules(d); s != Status::Ok) return s;
+    VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    classify.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    classify.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    classify.stage.module = d.classifyComp;
+    classify.stage.pName = "main";
+    classify.layout = d.pipelineLayout;
+    const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1, &classify,
+                                                     d.info.allocator, &d.classifyPipeline);
+    if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines (tile classification)", r);
+    // The light factor is single-sampled whatever the accumulation's samples (a per-pixel value).
+    if (Status s = createPipeline(d, {d.fullscreenVert, d.lightFactorFrag, kAccumulationFormat,
+                                      Blend::None, false, kList},
+                                  &d.lightFactorPipeline);
+        s != Status::Ok)
+        return s;
+    return createPipeline(d, {d.fullscreenVert, d.temporalFrag, kAccumulationFormat, Blend::None,
+                              false, kList},
+                          &d.temporalPipeline);
+}
+
+void destroyDeviceObjects(Device& d) {
+    const Functions& vk = d.vk;
+    const VkDevice device = d.info.device;
+    const VkAllocationCallbacks* a = d.info.allocator;
+    // Vulkan's destroy calls ignore null handles.
+    for (auto& byFactor : d.composite)
+        for (CompositePipelines& c : byFactor)
+            for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
+    for (const AccumulationPipelines& p : d.accumulation)
+        for (VkPipeline pipeline : {p.scattering, p.volume, p.volumeFan})
+            vk.vkDestroyPipeline(device, pipeline, a);
+    for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
+                         d.lightFactorPipeline, d.temporalPipeline})
+        vk.vkDestroyPipeline(device, p, a);
+    for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
+                             d.compositeFrag, d.classifyComp, d.lightFactorFrag, d.depthCopyFrag,
+                             d.distanceDownsampleFrag, d.temporalFrag})
+        vk.vkDestroyShaderModule(device, m, a);
+    vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
+    vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
+    vk.vkDestroySampler(device, d.pointSampler, a);
+}
+
+// ---- One context's resources --------------------------------------------------------------------
 
 namespace {
 
 // Queries must be reset once before any vkGetQueryPoolResults; doing it here with a one-time
 // submission keeps readTimings free of special cases (and needs no hostQueryReset feature).
-Status createQueryPool(Backend& b, uint32_t framesInFlight) {
-    const Functions& vk = b.vk;
-    const VkDevice device = b.info.device;
+Status createQueryPool(View& v, uint32_t framesInFlight) {
+    const Functions& vk = v.vk;
+    const VkDevice device = v.info.device;
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
     info.queryCount = kTimestampSlots * framesInFlight;
-    VkResult r = vk.vkCreateQueryPool(device, &info, b.info.allocator, &b.queryPool);
-    if (r != VK_SUCCESS) return b.fail("vkCreateQueryPool", r);
+    VkResult r = vk.vkCreateQueryPool(device, &info, v.info.allocator, &v.queryPool);
+    if (r != VK_SUCCESS) return v.fail("vkCreateQueryPool", r);
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-    poolInfo.queueFamilyIndex = b.info.queueFamily;
+    poolInfo.queueFamilyIndex = v.info.queueFamily;
     VkCommandPool pool = VK_NULL_HANDLE;
-    r = vk.vkCreateCommandPool(device, &poolInfo, b.info.allocator, &pool);
-    if (r != VK_SUCCESS) return b.fail("vkCreateCommandPool", r);
+    r = vk.vkCreateCommandPool(device, &poolInfo, v.info.allocator, &pool);
+    if (r != VK_SUCCESS) return v.fail("vkCreateCommandPool", r);
     VkFence fence = VK_NULL_HANDLE;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -270,179 +401,164 @@ Status createQueryPool(Backend& b, uint32_t framesInFlight) {
         r = vk.vkBeginCommandBuffer(cmd, &begin);
     }
     if (r == VK_SUCCESS) {
-        vk.vkCmdResetQueryPool(cmd, b.queryPool, 0, info.queryCount);
+        vk.vkCmdResetQueryPool(cmd, v.queryPool, 0, info.queryCount);
         step = "vkEndCommandBuffer";
         r = vk.vkEndCommandBuffer(cmd);
     }
     if (r == VK_SUCCESS) {
         VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
         step = "vkCreateFence";
-        r = vk.vkCreateFence(device, &fenceInfo, b.info.allocator, &fence);
+        r = vk.vkCreateFence(device, &fenceInfo, v.info.allocator, &fence);
     }
     if (r == VK_SUCCESS) {
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
         submit.commandBufferCount = 1;
         submit.pCommandBuffers = &cmd;
         step = "vkQueueSubmit (query pool reset)";
-        r = vk.vkQueueSubmit(b.info.queue, 1, &submit, fence);
+        r = vk.vkQueueSubmit(v.info.queue, 1, &submit, fence);
     }
     if (r == VK_SUCCESS) {
         step = "vkWaitForFences (query pool reset)";
         r = vk.vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
     }
-    if (fence) vk.vkDestroyFence(device, fence, b.info.allocator);
-    vk.vkDestroyCommandPool(device, pool, b.info.allocator); // frees cmd
-    return r == VK_SUCCESS ? Status::Ok : b.fail(step, r);
+    if (fence) vk.vkDestroyFence(device, fence, v.info.allocator);
+    vk.vkDestroyCommandPool(device, pool, v.info.allocator); // frees cmd
+    return r == VK_SUCCESS ? Status::Ok : v.fail(step, r);
 }
 
-Status create(Backend& b, const BackendResourceDesc& desc) {
+// framesInFlight slots of (view, composite, maxLights lights) blocks, mapped for the context's
+// life.
+Status createConstantRing(View& v, uint32_t maxLights) {
+    ConstantRing& ring = v.constants;
+    ring.maxLights = maxLights;
+    ring.frameBytes = kViewBlockBytes + kCompositeBlockBytes + VkDeviceSize(maxLights) * kLightBlockBytes;
+    const VkDeviceSize size = ring.frameBytes * v.info.framesInFlight;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkResult r = v.vk.vkCreateBuffer(v.info.device, &info, v.info.allocator, &ring.buffer);
+    if (r != VK_SUCCESS) return v.fail("vkCreateBuffer (constant ring)", r);
+    VkMemoryRequirements req;
+    v.vk.vkGetBufferMemoryRequirements(v.info.device, ring.buffer, &req);
+    // Coherent: host writes need no flush and are visible to the GPU at submission.
+    if (Status s = allocateMemory(
+            v, req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &ring.memory);
+        s != Status::Ok)
+        return s;
+    r = v.vk.vkBindBufferMemory(v.info.device, ring.buffer, ring.memory, 0);
+    if (r != VK_SUCCESS) return v.fail("vkBindBufferMemory (constant ring)", r);
+    void* mapped = nullptr;
+    r = v.vk.vkMapMemory(v.info.device, ring.memory, 0, VK_WHOLE_SIZE, 0, &mapped);
+    if (r != VK_SUCCESS) return v.fail("vkMapMemory (constant ring)", r);
+    ring.mapped = static_cast<unsigned char*>(mapped);
+    return Status::Ok;
+}
+
+Status checkSize(View& v, const BackendResourceDesc& desc) {
     if (desc.framebufferWidth == 0 || desc.framebufferHeight == 0) {
-        b.report(Severity::Error, "vulkan backend: framebuffer size must be > 0");
+        v.report(Severity::Error, "vulkan backend: framebuffer size must be > 0");
         return Status::InvalidArgument;
     }
-    if (Status s = checkLowResolution(b, desc); s != Status::Ok) return s;
-    b.framebufferWidth = desc.framebufferWidth;
-    b.framebufferHeight = desc.framebufferHeight;
-
-    if (Status s = createAccumulation(b, desc.accumulationWidth, desc.accumulationHeight);
-        s != Status::Ok)
-        return s;
-    if (Status s = createConstantBuffer(b); s != Status::Ok) return s;
-    if (Status s = createLayouts(b); s != Status::Ok) return s;
-    if (Status s = createModules(b); s != Status::Ok) return s;
-    if (Status s = createPipeline(b,
-                                  {b.fullscreenVert, b.scatteringFrag, kAccumulationFormat,
-                                   Blend::Additive, false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
-                                   b.low.samples},
-                                  &b.scatteringPipeline);
-        s != Status::Ok)
-        return s;
-    if (Status s = createPipeline(
-            b,
-            {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive, true,
-             VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // a strip per instance, no restart
-             b.low.samples},
-            &b.volumePipeline);
-        s != Status::Ok)
-        return s;
-    if (Status s = createPipeline(b,
-                                  {b.volumeVert, b.volumeFrag, kAccumulationFormat, Blend::Additive,
-                                   true, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST, b.low.samples},
-                                  &b.volumeFanPipeline);
-        s != Status::Ok)
-        return s;
-    if (Status s = createLightVolume(b); s != Status::Ok) return s;
-    if (Status s = createDirectionalSolver(b); s != Status::Ok) return s;
-    if (Status s = createLowResolution(b); s != Status::Ok) return s;
-    if (b.timestampsSupported)
-        if (Status s = createQueryPool(b, b.info.framesInFlight); s != Status::Ok) return s;
+    const uint32_t limit = v.device->maxImageDimension2D;
+    if (desc.framebufferWidth > limit || desc.framebufferHeight > limit) {
+        v.report(Severity::Error,
+                 "vulkan backend: ContextDesc.framebufferWidth x framebufferHeight = " +
+                     std::to_string(desc.framebufferWidth) + " x " +
+                     std::to_string(desc.framebufferHeight) +
+                     " exceeds the device's maxImageDimension2D = " + std::to_string(limit));
+        return Status::Unsupported;
+    }
+    if (desc.maxLightsPerFrame == 0) {
+        v.report(Severity::Error, "vulkan backend: maxLightsPerFrame must be > 0");
+        return Status::InvalidArgument;
+    }
     return Status::Ok;
+}
+
+Status create(View& v, const BackendResourceDesc& desc) {
+    if (Status s = checkSize(v, desc); s != Status::Ok) return s;
+    if (Status s = checkLowResolution(v, desc); s != Status::Ok) return s;
+    v.framebufferWidth = desc.framebufferWidth;
+    v.framebufferHeight = desc.framebufferHeight;
+
+    Device& d = *v.device;
+    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor); s != Status::Ok) return s;
+    ViewPipelines& p = v.pipelines;
+    p.layout = d.pipelineLayout;
+    p.accumulation = d.accumulation[sampleSlot(v.low.samples)];
+    p.classify = d.classifyPipeline;
+    p.lightFactor = d.lightFactorPipeline;
+    p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
+    p.temporal = d.temporalPipeline;
+    p.composite = &d.composite[0][factorSlot(v.low.factor)];
+    v.compositeFormatCount = d.sceneTargetFormatCount;
+
+    if (Status s = createTarget(v, v.low.width, v.low.height, kAccumulationFormat,
+                                VK_SAMPLE_COUNT_1_BIT, "accumulation", &v.accumulationTarget);
+        s != Status::Ok)
+        return s;
+    v.accumulation = v.accumulationTarget.image;
+    v.accumulationView = v.accumulationTarget.view;
+    if (Status s = createConstantRing(v, desc.maxLightsPerFrame); s != Status::Ok) return s;
+    if (Status s = createLightVolume(v); s != Status::Ok) return s;
+    if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
+    if (Status s = createLowResolution(v); s != Status::Ok) return s;
+    if (d.timestampsSupported)
+        if (Status s = createQueryPool(v, v.info.framesInFlight); s != Status::Ok) return s;
+    return Status::Ok;
+}
+
+void destroy(View& v) {
+    const Functions& vk = v.vk;
+    const VkDevice device = v.info.device;
+    const VkAllocationCallbacks* a = v.info.allocator;
+    // Vulkan's destroy calls ignore null handles.
+    destroyLowResolution(v);
+    destroyLightVolume(v);
+    destroyDirectionalSolver(v);
+    vk.vkDestroyQueryPool(device, v.queryPool, a);
+    vk.vkDestroyBuffer(device, v.constants.buffer, a);
+    vk.vkFreeMemory(device, v.constants.memory, a); // unmaps
+    destroyTarget(v, v.accumulationTarget);
 }
 
 } // namespace
 
-Status compositePipeline(Backend& b, VkFormat format, UpsampleQuality quality, VkPipeline* out) {
-    uint32_t formats = 0;
-    for (uint32_t i = 0; i < b.compositePipelineCount; ++i) {
-        const CompositePipeline& p = b.compositePipelines[i];
-        if (p.format == format && p.quality == quality) {
-            *out = p.pipeline;
-            return Status::Ok;
-        }
-        bool seen = false;
-        for (uint32_t k = 0; k < i; ++k) seen = seen || b.compositePipelines[k].format == p.format;
-        formats += seen ? 0 : 1;
+Status createResources(void* userData, const BackendResourceDesc& desc, void** outResources) {
+    Device& d = *static_cast<Device*>(userData);
+    if (!outResources) return Status::InvalidArgument;
+    *outResources = nullptr;
+    View* v = new (std::nothrow) View;
+    if (!v) {
+        if (desc.messageCallback)
+            desc.messageCallback(Severity::Error, "vulkan backend: host allocation failed",
+                                 desc.messageUserData);
+        return Status::OutOfMemory;
     }
-    bool knownFormat = false;
-    for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
-        knownFormat = knownFormat || b.compositePipelines[i].format == format;
-    if (!knownFormat && formats == kMaxCompositeFormats) {
-        b.report(Severity::Error, "vulkan backend: more than " +
-                                      std::to_string(kMaxCompositeFormats) +
-                                      " scene-target formats used with one context");
-        return Status::Unsupported;
+    static_cast<Common&>(*v) = static_cast<const Common&>(d);
+    v->messageCallback = desc.messageCallback;
+    v->messageUserData = desc.messageUserData;
+    v->device = &d;
+    const Status status = create(*v, desc);
+    if (status != Status::Ok) {
+        destroy(*v); // releases a partial creation
+        delete v;
+        return status;
     }
-    VkFormatProperties properties;
-    b.vk.vkGetPhysicalDeviceFormatProperties(b.info.physicalDevice, format, &properties);
-    if (!(properties.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT)) {
-        b.report(Severity::Error, "vulkan backend: the scene target's format (VkFormat " +
-                                      std::to_string(int(format)) +
-                                      ") does not support blended colour attachments");
-        return Status::Unsupported;
-    }
-    // composite.frag: constant_id 0 = the accumulation factor, 1 = the upsampling quality.
-    const int32_t constants[2] = {int32_t(b.low.factor), int32_t(quality)};
-    const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)},
-                                                 {1, sizeof(int32_t), sizeof(int32_t)}};
-    const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    if (Status s = createPipeline(b,
-                                  {b.fullscreenVert, b.compositeFrag, format, Blend::Composite,
-                                   false, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
-                                   VK_SAMPLE_COUNT_1_BIT, &specialization},
-                                  &pipeline);
-        s != Status::Ok)
-        return s;
-    b.compositePipelines[b.compositePipelineCount++] = {format, quality, pipeline};
-    *out = pipeline;
+    ++d.viewCount;
+    *outResources = v;
     return Status::Ok;
 }
 
-Status createResources(void* userData, const BackendResourceDesc& desc) {
-    Backend& b = *static_cast<Backend*>(userData);
-    if (b.resourcesCreated) {
-        if (desc.messageCallback)
-            desc.messageCallback(Severity::Error,
-                                 "vulkan backend: one backend serves one context at a time; "
-                                 "create another backend for another context",
-                                 desc.messageUserData);
-        return Status::InvalidState;
-    }
-    b.messageCallback = desc.messageCallback;
-    b.messageUserData = desc.messageUserData;
-    b.resourcesCreated = true; // so that destroyResources releases a partial creation
-    const Status status = create(b, desc);
-    if (status != Status::Ok) destroyResources(&b);
-    return status;
-}
-
-void destroyResources(void* userData) {
-    Backend& b = *static_cast<Backend*>(userData);
-    if (!b.resourcesCreated) return;
-    const Functions& vk = b.vk;
-    const VkDevice device = b.info.device;
-    const VkAllocationCallbacks* a = b.info.allocator;
-    // Vulkan's destroy calls ignore null handles.
-    destroyLowResolution(b);
-    for (uint32_t i = 0; i < b.compositePipelineCount; ++i)
-        vk.vkDestroyPipeline(device, b.compositePipelines[i].pipeline, a);
-    destroyLightVolume(b);
-    destroyDirectionalSolver(b);
-    vk.vkDestroyPipeline(device, b.volumeFanPipeline, a);
-    vk.vkDestroyPipeline(device, b.volumePipeline, a);
-    vk.vkDestroyPipeline(device, b.scatteringPipeline, a);
-    for (VkShaderModule m :
-         {b.fullscreenVert, b.scatteringFrag, b.volumeVert, b.volumeFrag, b.compositeFrag})
-        vk.vkDestroyShaderModule(device, m, a);
-    vk.vkDestroyPipelineLayout(device, b.pipelineLayout, a);
-    vk.vkDestroyDescriptorSetLayout(device, b.setLayout, a);
-    vk.vkDestroySampler(device, b.pointSampler, a);
-    vk.vkDestroyQueryPool(device, b.queryPool, a);
-    vk.vkDestroyBuffer(device, b.constants, a);
-    vk.vkFreeMemory(device, b.constantsMemory, a);
-    vk.vkDestroyImageView(device, b.accumulationView, a);
-    vk.vkDestroyImage(device, b.accumulation, a);
-    vk.vkFreeMemory(device, b.accumulationMemory, a);
-
-    // Back to the state createBackend left: device facts stay, context objects go.
-    Backend fresh;
-    fresh.info = b.info;
-    fresh.vk = b.vk;
-    fresh.memoryProperties = b.memoryProperties;
-    fresh.timestampsSupported = b.timestampsSupported;
-    fresh.timestampMask = b.timestampMask;
-    fresh.timestampPeriodNs = b.timestampPeriodNs;
-    b = fresh;
+void destroyResources(void* userData, void* resources) {
+    Device& d = *static_cast<Device*>(userData);
+    if (!resources) return;
+    View* v = static_cast<View*>(resources);
+    destroy(*v);
+    delete v;
+    --d.viewCount;
 }
 
 } // namespace tyndall::vk::detail

@@ -27,7 +27,10 @@ using TextureHandle = const void*;
 // distance targets, EndAccumulation resolves MSAA, TemporalFilter, Composite upsamples; the
 // accumulation* / engineJitter view fields and the upsample / reprojection composite fields) and
 // the tiled, GPU-classified light volume (VolumeMesh::TiledHeightfield, meshLod).
-constexpr uint32_t kBackendInterfaceVersion = 3;
+// 4: one backend serves several contexts (createResources returns the context's resources, every
+// other entry takes them), PassDesc::lightIndex and BackendResourceDesc::maxLightsPerFrame (each
+// constant block is uploaded once per frame), abandonFrame.
+constexpr uint32_t kBackendInterfaceVersion = 4;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
@@ -218,6 +221,12 @@ struct PassDesc {
     ShadowMapLayout shadowLayout = ShadowMapLayout::Single;
     uint32_t shadowArrayLayer = 0;
     TextureHandle sceneTarget = nullptr; // Composite
+    // ScatteringToSceneDepth, ShadowVolumeMesh: the light's index in this frame, counting from 0
+    // in renderVolume order, < BackendResourceDesc::maxLightsPerFrame. Every pass of one light
+    // carries the same index and the same light constants; every pass of a frame the same view
+    // constants, and TemporalFilter and Composite the same composite constants, so a backend may
+    // upload each block once per frame (the Vulkan backend does).
+    uint32_t lightIndex = 0;
 };
 
 // What the backend must allocate for a context: the accumulation target (accumulationWidth ×
@@ -229,6 +238,8 @@ struct BackendResourceDesc {
     uint32_t accumulationWidth = 0, accumulationHeight = 0;
     uint32_t msaaSamples = 1;
     bool temporalHistory = false;
+    // The most lights (renderVolume calls that record passes) one frame of this context has.
+    uint32_t maxLightsPerFrame = 1;
     // Where the backend reports details of a failure (the context's callback).
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;
@@ -238,18 +249,29 @@ struct FrameTimings; // context.h
 
 // A function table, filled by the backend's factory (e.g. tyndall::vk::createBackend). Context
 // creation rejects a table with another version or a missing required entry.
+//
+// One backend (userData: its device-level state, e.g. pipelines) serves any number of contexts
+// (views: split screen, stereo, a reflection capture), each with its own resources (targets,
+// constants, timestamps), created by createResources and passed back to every other entry.
 struct BackendInterface {
     uint32_t version = 0; // kBackendInterfaceVersion
     const char* name = nullptr;
     void* userData = nullptr;
-    // Required. Called once by createContext.
-    Status (*createResources)(void* userData, const BackendResourceDesc& desc) = nullptr;
+    // Required. Called once by createContext; on success *outResources is the context's
+    // resources (non-null), on failure the backend has released whatever it created.
+    Status (*createResources)(void* userData, const BackendResourceDesc& desc,
+                              void** outResources) = nullptr;
     // Required. Called once by destroyContext.
-    void (*destroyResources)(void* userData) = nullptr;
+    void (*destroyResources)(void* userData, void* resources) = nullptr;
     // Required. Records one pass into cmd.
-    Status (*recordPass)(void* userData, CommandList cmd, const PassDesc& pass) = nullptr;
+    Status (*recordPass)(void* userData, void* resources, CommandList cmd,
+                         const PassDesc& pass) = nullptr;
     // Optional: the GPU times of the newest completed frame (from the timestamp slots).
-    Status (*readTimings)(void* userData, FrameTimings* outTimings) = nullptr;
+    Status (*readTimings)(void* userData, void* resources, FrameTimings* outTimings) = nullptr;
+    // Optional: a call of the frame failed after some of its passes were recorded; the frame is
+    // abandoned (its output undefined) and the next pass is a BeginAccumulation. A backend that
+    // tracks per-frame state resets it here.
+    void (*abandonFrame)(void* userData, void* resources) = nullptr;
 };
 
 } // namespace tyndall

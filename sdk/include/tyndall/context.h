@@ -6,7 +6,18 @@
 //     applyLighting(ctx, cmd, sceneTarget, sceneDepth, postprocess)
 //
 // Threading: a context is used by one thread at a time. Calls only record work into the engine's
-// command list; nothing runs on the GPU until the engine submits it.
+// command list; nothing runs on the GPU until the engine submits it. Several contexts (views:
+// split screen, stereo, a reflection capture) may share one backend, each used by one thread at
+// a time, and their frames may be recorded into one command list.
+//
+// Failure: a call that fails returns its status (and says why through the message callback) and
+// abandons the frame: whatever it had recorded is incomplete (the frame's output is undefined if
+// the command list is submitted), every later call of that frame answers InvalidState, and the
+// next beginAccumulation starts a clean frame. No call leaves the context unusable.
+//
+// Render size: the context is created for a maximum size (ContextDesc::framebufferWidth/Height);
+// each frame renders the rectangle ViewerDesc::viewport of it, so dynamic resolution changes the
+// viewport from frame to frame with nothing recreated and no GPU wait.
 #pragma once
 
 #include <cstddef>
@@ -35,8 +46,11 @@ enum class DownsampleMode : uint32_t { Full, Half, Quarter };
 
 struct ContextDesc {
     uint32_t headerVersion = TYNDALL_VERSION; // leave as is: checked against the library
-    uint32_t framebufferWidth = 0;            // pixels of the scene target, [1, 16384]
-    uint32_t framebufferHeight = 0;           // pixels of the scene target, [1, 16384]
+    // The largest scene target the context renders to, pixels, [1, 16384] each (the backend may
+    // allow less: the Vulkan backend the device's maxImageDimension2D). Each frame renders the
+    // rectangle ViewerDesc::viewport of it; the targets are allocated for this size.
+    uint32_t framebufferWidth = 0;
+    uint32_t framebufferHeight = 0;
     // Accumulation resolution: Full, Half (ceil(width / 2) x ceil(height / 2)) or Quarter.
     DownsampleMode downsample = DownsampleMode::Full;
     // Accumulation samples: 1, 2, 4 or 8, of which the backend accepts those its device supports
@@ -45,6 +59,10 @@ struct ContextDesc {
     // The temporal filter of the accumulation (its own jitter, reprojection and history; see
     // ViewerDesc's temporal fields and PostprocessDesc::temporalFactor).
     bool temporalFilter = false;
+    // The most lights one frame renders (renderVolume calls that reach the GPU: a light that
+    // scatters nothing is skipped and not counted), [1, 1024]. Each light's constants keep their
+    // own slot for the frame; a further renderVolume answers InvalidState.
+    uint32_t maxLightsPerFrame = 64;
     // The backend that executes the plans (e.g. from tyndall::vk::createBackend). Copied; the
     // backend's userData must outlive the context.
     BackendInterface backend;

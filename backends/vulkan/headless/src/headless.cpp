@@ -342,6 +342,10 @@ InitInfo Device::initInfo() const {
     info.queueFamily = queueFamily;
     info.getInstanceProcAddr = vkGetInstanceProcAddr;
     info.enabledFeatures = &enabled_;
+    // The scene targets createColorTarget makes.
+    static constexpr VkFormat kSceneTargetFormats[] = {VK_FORMAT_R32G32B32A32_SFLOAT};
+    info.sceneTargetFormats = kSceneTargetFormats;
+    info.sceneTargetFormatCount = 1;
     return info;
 }
 

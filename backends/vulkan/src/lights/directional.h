@@ -10,12 +10,13 @@
 
 namespace tyndall::vk::detail {
 
-Status createDirectionalSolver(Backend& b);
-void destroyDirectionalSolver(Backend& b);
+// The light-factor target of one context (its pipeline is the Device's, resources.cpp).
+Status createDirectionalSolver(View& v);
+void destroyDirectionalSolver(View& v);
 
 // Outside rendering, with the pass's constants uploaded and readable: K of every accumulation
 // pixel the view covers, left readable by the fragment stage (binding TYNDALL_BINDING_LIGHT_FACTOR).
 // `viewportRect`: the view's rectangle of the framebuffer.
-void recordDirectionalFactor(Backend& b, VkCommandBuffer cmd, const VkRect2D& viewportRect);
+void recordDirectionalFactor(View& v, VkCommandBuffer cmd, const VkRect2D& viewportRect);
 
 } // namespace tyndall::vk::detail

@@ -5,18 +5,18 @@
 
 namespace tyndall::vk::detail {
 
-void recordComposite(Backend& b, VkCommandBuffer cmd, const PassDesc&, VkPipeline pipeline,
+void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc&, VkPipeline pipeline,
                      const Texture& target, const Texture& sceneDepth,
                      const VkRect2D& viewportRect) {
-    LowResolution& low = b.low;
+    LowResolution& low = v.low;
     Descriptors d;
-    d.view(b);
-    d.composite(b);
+    d.view(v);
+    d.composite(v);
     d.image(kBindingSceneDepth, sceneDepth.view, sceneDepth.layout);
     d.shaderRead(kBindingAccumulation,
-                 low.filtered ? low.history[low.current].view : b.accumulationView);
+                 low.filtered ? low.history[low.current].view : v.accumulationView);
     d.shaderRead(kBindingAccumulationDistance, low.accumulationDistanceTexture.view);
-    drawFullscreen(b, cmd, target.view, target.layout, viewportRect, pipeline, d);
+    drawFullscreen(v, cmd, target.view, target.layout, viewportRect, pipeline, d);
     low.filtered = false;
 }
 

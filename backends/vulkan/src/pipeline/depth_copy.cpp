@@ -6,18 +6,18 @@
 
 namespace tyndall::vk::detail {
 
-void recordDepthCopy(Backend& b, VkCommandBuffer cmd, const PassDesc&, const Texture& depth,
+void recordDepthCopy(View& v, VkCommandBuffer cmd, const PassDesc&, const Texture& depth,
                      const VkRect2D& viewportRect) {
-    LowResolution& low = b.low;
+    LowResolution& low = v.low;
     const VkImageMemoryBarrier2 discard = discardToAttachment(low.accumulationDistance.image);
-    pipelineBarrier(b.vk, cmd, nullptr, 0, &discard, 1);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &discard, 1);
     Descriptors copy;
-    copy.view(b);
+    copy.view(v);
     copy.image(kBindingSceneDepth, depth.view, depth.layout);
-    drawFullscreen(b, cmd, low.accumulationDistance.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   accumulationBlocks(b, viewportRect), low.depthCopyPipeline, copy);
+    drawFullscreen(v, cmd, low.accumulationDistance.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   accumulationBlocks(v, viewportRect), v.pipelines.depthCopy, copy);
     const VkImageMemoryBarrier2 readable = attachmentToShaderRead(low.accumulationDistance.image);
-    pipelineBarrier(b.vk, cmd, nullptr, 0, &readable, 1);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &readable, 1);
 }
 
 } // namespace tyndall::vk::detail

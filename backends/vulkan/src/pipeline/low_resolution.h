@@ -1,6 +1,6 @@
 // The Vulkan backend's low-resolution pipeline (ARCHITECTURE.md §3, `pipeline/`): the scene
 // distance targets written by the depth copy, the MSAA accumulation and its resolve, the temporal
-// filter's history, and the upsampling composite. Resources live in Backend::low
+// filter's history, and the upsampling composite. Resources live in View::low
 // (createResources → destroyResources); the recorders are called by passes.cpp.
 #pragma once
 
@@ -11,7 +11,8 @@
 
 namespace tyndall::vk::detail {
 
-struct Backend;
+struct Common;
+struct View;
 
 constexpr VkFormat kDistanceFormat = VK_FORMAT_R32_SFLOAT; // metres from the eye
 
@@ -24,9 +25,9 @@ struct Target {
 };
 
 // A colour target of Tyndall's own (sampled when single-sampled); `name` in failure messages.
-Status createTarget(Backend& b, uint32_t width, uint32_t height, VkFormat format,
+Status createTarget(const Common& c, uint32_t width, uint32_t height, VkFormat format,
                     VkSampleCountFlagBits samples, const char* name, Target* out);
-void destroyTarget(Backend& b, Target& t);
+void destroyTarget(const Common& c, Target& t);
 
 struct LowResolution {
     uint32_t factor = 1; // framebuffer pixels per accumulation pixel along each axis
@@ -41,47 +42,44 @@ struct LowResolution {
     // BeginAccumulation on); a Texture so the mesh pass's descriptor code takes it as it took the
     // engine's depth.
     Texture accumulationDistanceTexture;
-    // MSAA accumulation (samples > 1), resolved into Backend::accumulation at EndAccumulation.
+    // MSAA accumulation (samples > 1), resolved into View::accumulation at EndAccumulation.
     Target multisampled;
     // Temporal filter: history[current] is this frame's output, the other the previous frame's.
     Target history[2];
     VkImageLayout historyLayout[2] = {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_UNDEFINED};
     uint32_t current = 0;
     bool filtered = false; // this frame's TemporalFilter ran: Composite reads history[current]
-
-    VkShaderModule depthCopyFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
-    VkPipeline depthCopyPipeline = VK_NULL_HANDLE, temporalPipeline = VK_NULL_HANDLE;
 };
 
 // createResources: checks the requested resolution and sample count against the device, then
-// creates the targets and the pipeline's own pipelines (after the shared layout exists).
-Status checkLowResolution(Backend& b, const BackendResourceDesc& desc);
-Status createLowResolution(Backend& b);
-void destroyLowResolution(Backend& b);
+// creates the targets (the pipelines are the Device's).
+Status checkLowResolution(View& v, const BackendResourceDesc& desc);
+Status createLowResolution(View& v);
+void destroyLowResolution(View& v);
 
 // The image the accumulation passes render into (multisampled or not).
-VkImage accumulationRenderImage(const Backend& b);
-VkImageView accumulationRenderView(const Backend& b);
+VkImage accumulationRenderImage(const View& v);
+VkImageView accumulationRenderView(const View& v);
 // The accumulation passes' viewport and scissor: the view's viewport divided by the factor and
 // shifted by minus this frame's jitter (so the pixel centre (i + 0.5, j + 0.5) rasterizes the
 // view at the jittered sample position scene_distance.glsl un-projects), the scissor the
 // accumulation pixels whose blocks meet the viewport.
-void accumulationViewport(const Backend& b, const GpuViewConstants& view, VkViewport* viewport,
+void accumulationViewport(const View& v, const GpuViewConstants& view, VkViewport* viewport,
                           VkRect2D* scissor);
 
 // BeginAccumulation's depth copy: sceneDepth → accumulationDistance (the block minimum when
 // downsampled) in one pass at accumulation resolution, left in SHADER_READ_ONLY_OPTIMAL for the
 // frame.
-void recordDepthCopy(Backend& b, VkCommandBuffer cmd, const PassDesc& pass, const Texture& depth,
+void recordDepthCopy(View& v, VkCommandBuffer cmd, const PassDesc& pass, const Texture& depth,
                      const VkRect2D& viewportRect);
 // EndAccumulation: MSAA resolve (when samples > 1) and the accumulation made readable.
-void recordResolve(Backend& b, VkCommandBuffer cmd);
+void recordResolve(View& v, VkCommandBuffer cmd);
 // TemporalFilter (constants already uploaded): accumulation + history[previous] →
 // history[current], which the frame's Composite then reads.
-void recordTemporalFilter(Backend& b, VkCommandBuffer cmd, const PassDesc& pass);
+void recordTemporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass);
 // Composite: the one full-screen pass (upsampling, transmittance, fog, dual-source blend) onto
 // the engine's target, with `pipeline` the target format's.
-void recordComposite(Backend& b, VkCommandBuffer cmd, const PassDesc& pass, VkPipeline pipeline,
+void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc& pass, VkPipeline pipeline,
                      const Texture& target, const Texture& sceneDepth,
                      const VkRect2D& viewportRect);
 

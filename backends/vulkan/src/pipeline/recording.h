@@ -1,4 +1,5 @@
-// Small recording helpers of the low-resolution pipeline's passes (pipeline/*.cpp).
+// Small recording helpers shared by every pass of the backend (passes.cpp, pipeline/, lights/,
+// volume/).
 #pragma once
 
 #include "../backend_state.h"
@@ -24,13 +25,19 @@ struct Descriptors {
         w.pBufferInfo = &buffers[bufferCount++];
         writes[count++] = w;
     }
-    void buffer(const Backend& b, uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
-        buffer(b.constants, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, offset, size);
+    // The constant blocks of this frame's ring slot (the light's: the current pass's light).
+    void constants(const View& v, uint32_t binding, VkDeviceSize offset, VkDeviceSize size) {
+        buffer(v.constants.buffer, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, offset, size);
     }
-    void view(const Backend& b) { buffer(b, 0, kViewOffset, sizeof(GpuViewConstants)); }
-    void light(const Backend& b) { buffer(b, 1, kLightOffset, sizeof(GpuLightConstants)); }
-    void composite(const Backend& b) {
-        buffer(b, 2, kCompositeOffset, sizeof(GpuCompositeConstants));
+    void view(const View& v) {
+        constants(v, 0, v.constants.viewOffset(), sizeof(GpuViewConstants));
+    }
+    void light(const View& v) {
+        constants(v, 1, v.constants.lightOffset(v.constants.currentLight),
+                  sizeof(GpuLightConstants));
+    }
+    void composite(const View& v) {
+        constants(v, 2, v.constants.compositeOffset(), sizeof(GpuCompositeConstants));
     }
     void image(uint32_t binding, VkImageView view, VkImageLayout layout) {
         images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
@@ -44,9 +51,9 @@ struct Descriptors {
     void shaderRead(uint32_t binding, VkImageView view) {
         image(binding, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
-    void push(const Backend& b, VkCommandBuffer cmd,
+    void push(const View& v, VkCommandBuffer cmd,
               VkPipelineBindPoint bindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS) const {
-        b.vk.vkCmdPushDescriptorSetKHR(cmd, bindPoint, b.pipelineLayout, 0, count, writes);
+        v.vk.vkCmdPushDescriptorSetKHR(cmd, bindPoint, v.pipelines.layout, 0, count, writes);
     }
 };
 
@@ -81,7 +88,7 @@ inline VkImageMemoryBarrier2 attachmentToShaderRead(VkImage image) {
 }
 
 // One full-screen triangle (fullscreen.vert) into `view` over `area`, with `pipeline`.
-inline void drawFullscreen(const Backend& b, VkCommandBuffer cmd, VkImageView view,
+inline void drawFullscreen(const View& v, VkCommandBuffer cmd, VkImageView view,
                            VkImageLayout layout, const VkRect2D& area, VkPipeline pipeline,
                            const Descriptors& descriptors) {
     if (area.extent.width == 0 || area.extent.height == 0) return; // a view outside the target
@@ -97,26 +104,39 @@ inline void drawFullscreen(const Backend& b, VkCommandBuffer cmd, VkImageView vi
     info.layerCount = 1;
     info.colorAttachmentCount = 1;
     info.pColorAttachments = &attachment;
-    b.vk.vkCmdBeginRendering(cmd, &info);
-    b.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    descriptors.push(b, cmd);
+    v.vk.vkCmdBeginRendering(cmd, &info);
+    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    descriptors.push(v, cmd);
     const VkViewport viewport{float(area.offset.x),      float(area.offset.y),
                               float(area.extent.width), float(area.extent.height),
                               0.0f,                     1.0f};
-    b.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
-    b.vk.vkCmdSetScissor(cmd, 0, 1, &area);
-    b.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
-    b.vk.vkCmdEndRendering(cmd);
+    v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
+    v.vk.vkCmdSetScissor(cmd, 0, 1, &area);
+    v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    v.vk.vkCmdEndRendering(cmd);
+}
+
+// The viewer's viewport, clamped to the context's maximum size (the accumulation has its size).
+inline VkRect2D viewportRect(const View& v, const GpuViewConstants& view) {
+    const auto clampTo = [](float x, uint32_t hi) {
+        return x <= 0.0f ? 0u : x >= float(hi) ? hi : uint32_t(x);
+    };
+    VkRect2D r;
+    r.offset.x = int32_t(clampTo(view.viewport[0], v.framebufferWidth));
+    r.offset.y = int32_t(clampTo(view.viewport[1], v.framebufferHeight));
+    r.extent.width = clampTo(view.viewport[2], v.framebufferWidth - uint32_t(r.offset.x));
+    r.extent.height = clampTo(view.viewport[3], v.framebufferHeight - uint32_t(r.offset.y));
+    return r;
 }
 
 // The accumulation pixels whose f x f blocks meet the framebuffer rectangle `rect`.
-inline VkRect2D accumulationBlocks(const Backend& b, const VkRect2D& rect) {
-    const uint32_t f = b.low.factor;
+inline VkRect2D accumulationBlocks(const View& v, const VkRect2D& rect) {
+    const uint32_t f = v.low.factor;
     const uint32_t x0 = uint32_t(rect.offset.x) / f, y0 = uint32_t(rect.offset.y) / f;
     uint32_t x1 = (uint32_t(rect.offset.x) + rect.extent.width + f - 1) / f;
     uint32_t y1 = (uint32_t(rect.offset.y) + rect.extent.height + f - 1) / f;
-    x1 = x1 < b.low.width ? x1 : b.low.width;
-    y1 = y1 < b.low.height ? y1 : b.low.height;
+    x1 = x1 < v.low.width ? x1 : v.low.width;
+    y1 = y1 < v.low.height ? y1 : v.low.height;
     VkRect2D r;
     r.offset = {int32_t(x0), int32_t(y0)};
     r.extent = {x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0};

@@ -18,17 +18,17 @@ constexpr VkDeviceSize kVolumeTilesBytes =
     sizeof(uint32_t) * VkDeviceSize(kMaxVolumeTilesPerSide) * kMaxVolumeTilesPerSide *
         (1 + kVolumeTileLevels + 1);
 
-// The tile buffer and the classification pipeline (after the shared layouts exist).
-Status createLightVolume(Backend& b);
-void destroyLightVolume(Backend& b);
+// The tile buffer of one context (the classification pipeline is the Device's, resources.cpp).
+Status createLightVolume(View& v);
+void destroyLightVolume(View& v);
 
 // Outside rendering: resets the draws, classifies every tile of pass.mesh, and makes the result
 // visible to the indirect draws and the vertex stage. The shadow map and the constants must be
 // readable by the compute stage (the caller's barriers).
-void classifyLightVolume(Backend& b, VkCommandBuffer cmd, const PassDesc& pass,
+void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                          const Texture& shadowMap);
 // Inside rendering, with the accumulation attached and the pass's descriptors pushed for
 // graphics: the tiles of every level, the walls, the far quads and the border fans.
-void drawLightVolume(Backend& b, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront);
+void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront);
 
 } // namespace tyndall::vk::detail

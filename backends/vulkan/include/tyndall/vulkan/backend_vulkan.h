@@ -20,45 +20,58 @@
 // Timestamps are used when the queue family has timestampValidBits > 0; otherwise readTimings
 // reports Unsupported.
 //
-// Inputs and the layouts they must be in when the recorded commands execute (the backend reads
-// Texture::layout and leaves every engine image in that layout):
+// Inputs: the layouts they must be in when the recorded commands execute (the backend reads
+// Texture::layout and leaves every engine image in that layout, never transitioning one), and the
+// stages that read them. At each call's boundary the engine has made its writes to these images
+// available and visible to those stages (as it would before a pass of its own reading them), and it
+// synchronizes its later use of them against the same stages:
 // - scene depth: a depth format, `view` covering the depth aspect only, usage SAMPLED;
 //   layout DEPTH_STENCIL_READ_ONLY_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL, SHADER_READ_ONLY_OPTIMAL,
-//   READ_ONLY_OPTIMAL or GENERAL. Framebuffer-sized (its pixel (x, y) is the scene target's pixel
-//   (x, y)).
+//   READ_ONLY_OPTIMAL or GENERAL; at least the context's maximum size (its pixel (x, y) is the
+//   scene target's pixel (x, y)). Read by FRAGMENT_SHADER (beginAccumulation, applyLighting).
 // - shadow map (ShadowMapLayout::Single or CascadedAtlas): a 2D depth texture, view of the depth
-//   aspect, usage SAMPLED, same layouts as the scene depth.
-// - scene target: a colour format with blending support, usage COLOR_ATTACHMENT; layout
-//   COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or GENERAL. The first Composite onto a format
-//   creates that format's pipeline (up to 8 formats per context).
+//   aspect, usage SAMPLED, same layouts as the scene depth. Read by COMPUTE_SHADER and
+//   VERTEX_SHADER (renderVolume).
+// - scene target: a colour format listed in InitInfo::sceneTargetFormats, usage
+//   COLOR_ATTACHMENT; layout COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or GENERAL. Read and
+//   written (blended) by COLOR_ATTACHMENT_OUTPUT (applyLighting).
 //
 // Implemented so far: directional lights, Single and CascadedAtlas shadow maps (an atlas element
 // is read through GpuLightConstants::shadowRect; the core plans cascades in a later version and
 // today sends Single only), accumulation at Full, Half and Quarter resolution with the sample
 // counts the device renders R32G32B32A32_SFLOAT with (others are reported as Unsupported), the
-// temporal filter. One backend serves one context at a time.
+// temporal filter.
 //
-// Device memory per context, beyond the accumulation, distance, light-factor and history targets
-// (accumulation-sized): the light volume's tile buffer, sized once for the largest grid the core
-// plans (kMaxVolumeMeshCells² cells in kVolumeTileCells² tiles: 7.3 MB, 7.0 MiB), reused by every
-// light of a frame. Each light records one compute dispatch (the tile classification, reading
-// the shadow map) before its light-volume draws; the vertex stage reads that buffer as a storage
-// buffer and the draws take their counts from it (vkCmdDrawIndirect).
+// Views. One backend serves any number of contexts (split screen, stereo, reflection captures).
+// The shader modules, layouts and the pipelines that depend on no context's configuration are
+// created by createBackend; those a context's sample count, accumulation factor and scene-target
+// formats select by the first context that needs them, and shared by every later one. Nothing is
+// created while recording. Several contexts' frames may be recorded into one command buffer.
 //
-// Synchronization. Before each pass the backend inserts, on every engine image the pass uses, an
-// image barrier with oldLayout == newLayout == Texture::layout whose first scope is
-// ALL_COMMANDS / MEMORY_WRITE: whatever wrote the image earlier in submission order on this queue
-// is visible, with no layout change. After applyLighting the engine synchronizes its own later
-// use of the scene target against COLOR_ATTACHMENT_OUTPUT writes (and of the depth textures
-// against FRAGMENT_SHADER / VERTEX_SHADER reads), as after any of its own passes.
-// All work of one context is recorded for one queue (InitInfo::queue's family); command buffers
-// may be in flight concurrently on that queue. The context's constant buffer is updated with
-// vkCmdUpdateBuffer before each pass, so recording needs no host-visible memory or fences.
+// Device memory per context: the accumulation, distance and light-factor targets (and the MSAA
+// and history targets when used), accumulation-sized, allocated for the context's maximum size;
+// the light volume's tile buffer, sized for the largest grid the core plans
+// (kMaxVolumeMeshCells² cells in kVolumeTileCells² tiles: 7.3 MB, 7.0 MiB), reused by every
+// light of a frame; the constant ring (host-visible and coherent, preferably device-local too):
+// framesInFlight × (768 + 256 × maxLightsPerFrame) bytes. Each light records one compute dispatch
+// (the tile classification, reading the shadow map) before its light-volume draws; the vertex
+// stage reads the tile buffer as a storage buffer and the draws take their counts from it
+// (vkCmdDrawIndirect).
 //
-// Threading: createBackend/destroyBackend and the recorded passes follow the context's rule (one
-// thread at a time). createResources (called by createContext) submits one small command buffer
-// to InitInfo::queue and waits for it (query-pool initialization), so the queue must not be used
-// by another thread during createContext.
+// Synchronization. The backend's barriers cover only its own targets and buffers, with the
+// stages and accesses that use them (no ALL_COMMANDS, no full memory barrier). Each constant block
+// is written once per frame by the host, into the frame's slot of the context's constant ring, so
+// the GPU never waits on a constant upload: a context must not have more than
+// InitInfo::framesInFlight frames in flight (the engine waits for frame N's command buffer before
+// recording frame N + framesInFlight of the same context, as it does for its own per-frame
+// buffers). All work of one context is recorded for one queue (InitInfo::queue's family).
+//
+// Threading: createBackend/destroyBackend follow the context's rule (one thread at a time);
+// different contexts of one backend may record on different threads, but their creation and
+// destruction (which touch the backend's shared pipelines) must not overlap with any other call of
+// the backend. createResources (called by createContext) submits one small command buffer to
+// InitInfo::queue and waits for it (query-pool initialization) when the device has timestamps, so
+// the queue must not be used by another thread during createContext.
 #pragma once
 
 #include <cstdint>
@@ -70,6 +83,9 @@
 
 namespace tyndall::vk {
 
+// The most scene-target formats a backend composites onto (InitInfo::sceneTargetFormats).
+constexpr uint32_t kMaxSceneTargetFormats = 8;
+
 struct InitInfo {
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
@@ -80,8 +96,9 @@ struct InitInfo {
     // function the backend calls is loaded through it (then vkGetDeviceProcAddr), never through
     // the loader's global symbols.
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
-    // Frames the engine keeps in flight, [1, 16]: the depth of the timestamp ring. With more
-    // frames in flight than this, some frames' timings are skipped, never wrong.
+    // Frames of one context the engine keeps in flight, [1, 16]: the depth of each context's
+    // constant ring and timestamp ring. The engine must not record a context's frame N +
+    // framesInFlight before its frame N has completed on the GPU.
     uint32_t framesInFlight = 3;
     // Optional: the VkPhysicalDeviceFeatures2 chain the engine passed to vkCreateDevice (with
     // VkPhysicalDeviceVulkan13Features in it). When set, the features are checked against what the
@@ -90,6 +107,12 @@ struct InitInfo {
     const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
     // Optional: Vulkan allocation callbacks for every object the backend creates.
     const VkAllocationCallbacks* allocator = nullptr;
+    // The formats of the scene targets applyLighting composites onto, [1, kMaxSceneTargetFormats]
+    // of them, each with blended colour-attachment support. Their composite pipelines are created
+    // with the contexts; a scene target of another format is refused. Read during createBackend
+    // only.
+    const VkFormat* sceneTargetFormats = nullptr;
+    uint32_t sceneTargetFormatCount = 0;
     // Optional: where createBackend says what is missing or wrong (createResources and recordPass
     // report through the context's callback instead).
     MessageCallback messageCallback = nullptr;
