@@ -4,6 +4,7 @@ project(Tyndall VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
@@ -39,3 +40,7 @@ if(NOT TYNDALL_CORE_ONLY)
   add_subdirectory(backends)
   add_subdirectory(tools)
 endif()
+
+# `cmake --install` installs the libraries, their headers and the CMake package
+# (find_package(Tyndall)); see cmake/TyndallPackage.cmake.
+include(cmake/TyndallPackage.cmake)

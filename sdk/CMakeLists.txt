@@ -12,10 +12,23 @@ add_library(tyndall_core STATIC
   src/volume/light_volume_plan.cpp
   src/pipeline/low_resolution.cpp
 )
+# tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.
 add_library(tyndall::core ALIAS tyndall_core)
-target_include_directories(tyndall_core PUBLIC include PRIVATE src)
-target_link_libraries(tyndall_core PRIVATE glm::glm)
+add_library(Tyndall::core ALIAS tyndall_core)
+set_target_properties(tyndall_core PROPERTIES EXPORT_NAME core)
+target_include_directories(tyndall_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src)
+# GLM is header-only and used by the sources alone. BUILD_INTERFACE keeps it out of the installed
+# link interface, which a static library would otherwise carry as $<LINK_ONLY:glm::glm>.
+target_link_libraries(tyndall_core PRIVATE $<BUILD_INTERFACE:glm::glm>)
 tyndall_warnings(tyndall_core)
+
+install(TARGETS tyndall_core EXPORT TyndallCoreTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tyndall DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
 
 if(TYNDALL_BUILD_TESTS)
   add_subdirectory(tests)

@@ -2,7 +2,8 @@
 # One entry point for a fresh Debian 12 machine: installs what is missing, configures, builds and
 # runs. Usage:
 #   tools/tyndall.sh render [args for tyndall-render]   the main job (headless, writes images)
-#   tools/tyndall.sh test                               builds and runs every test
+#   tools/tyndall.sh test                               builds and runs every test, and an engine's
+#                                                       build against the installed package
 #   tools/tyndall.sh build                              set-up and build only
 set -euo pipefail
 
@@ -32,6 +33,25 @@ build() {
     cmake --build --preset release -j"$(nproc)"
 }
 
+# Installs one build into a fresh prefix under build/package/ and builds and runs
+# tools/package_consumer against it: an engine's build that sees only find_package(Tyndall).
+# $1: the configure preset (its build directory is build/$1); $2: ON when the installation has the
+# Vulkan backend. GLM is hidden from the consumer (the core's use of it must not leak), and Vulkan
+# too for a core-only installation.
+check_installed_package() {
+    local preset=$1 vulkan=$2
+    local prefix="build/package/$preset/install" consumer="build/package/$preset/consumer"
+    rm -rf "build/package/$preset"
+    cmake --install "build/$preset" --prefix "$prefix" >/dev/null
+    local hidden=(-DCMAKE_DISABLE_FIND_PACKAGE_glm=ON)
+    [ "$vulkan" = ON ] || hidden+=(-DCMAKE_DISABLE_FIND_PACKAGE_Vulkan=ON)
+    cmake -S tools/package_consumer -B "$consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+          -DCMAKE_PREFIX_PATH="$root/$prefix" -DTYNDALL_CONSUMER_VULKAN="$vulkan" \
+          --no-warn-unused-cli "${hidden[@]}" >/dev/null
+    cmake --build "$consumer"
+    "$consumer/tyndall_package_consumer"
+}
+
 case "${1:-}" in
 render)
     shift
@@ -41,11 +61,13 @@ render)
     ;;
 test)
     build
+    check_installed_package release ON
     # The core must build and pass its tests with no graphics API in sight: a separate
     # configuration that does not look for Vulkan at all.
     cmake --preset core-only >/dev/null
     cmake --build --preset core-only -j"$(nproc)"
     ctest --preset core-only
+    check_installed_package core-only OFF
     ctest --preset release
     ;;
 build)

@@ -53,8 +53,14 @@ add_library(tyndall_vulkan STATIC
   src/pipeline/composite.cpp
   ${shader_headers}
 )
+# tyndall::vulkan in this tree; Tyndall::vulkan, the installed package's name, works here too.
 add_library(tyndall::vulkan ALIAS tyndall_vulkan)
-target_include_directories(tyndall_vulkan PUBLIC include PRIVATE src ${shader_gen})
+add_library(Tyndall::vulkan ALIAS tyndall_vulkan)
+set_target_properties(tyndall_vulkan PROPERTIES EXPORT_NAME vulkan)
+target_include_directories(tyndall_vulkan
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src ${shader_gen})
 target_link_libraries(tyndall_vulkan PUBLIC Vulkan::Vulkan tyndall_core)
 tyndall_warnings(tyndall_vulkan)
 # Vulkan structs are written `VkFoo foo{VK_STRUCTURE_TYPE_FOO}` (the rest zero-initialized), the
@@ -64,6 +70,13 @@ function(tyndall_vulkan_idioms target)
 endfunction()
 tyndall_vulkan_idioms(tyndall_vulkan)
 
+# The SPIR-V is embedded in the library: nothing but it and the public header is installed.
+install(TARGETS tyndall_vulkan EXPORT TyndallVulkanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tyndall/vulkan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tyndall
+        FILES_MATCHING PATTERN "*.h")
+
+# Not installed: a test and tool helper, not part of the package.
 add_library(tyndall_vulkan_headless STATIC headless/src/headless.cpp headless/src/frame_renderer.cpp)
 add_library(tyndall::vulkan_headless ALIAS tyndall_vulkan_headless)
 target_include_directories(tyndall_vulkan_headless PUBLIC headless/include)
