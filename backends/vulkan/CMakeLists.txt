@@ -10,9 +10,12 @@ endif()
 
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+# constants.glsl includes the core's tyndall/gpu_constants.h, the constant blocks' one definition.
+set(shader_include_dir ${PROJECT_SOURCE_DIR}/sdk/include)
 set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
                     ${shader_dir}/scene_distance.glsl ${shader_dir}/low_resolution.glsl
-                    ${shader_dir}/light_volume_tiles.glsl)
+                    ${shader_dir}/light_volume_tiles.glsl
+                    ${shader_include_dir}/tyndall/gpu_constants.h)
 set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
                    shadow_volume_mesh.frag composite.frag
                    # the light volume's tile classification (src/volume/)
@@ -30,8 +33,8 @@ foreach(source ${shader_sources})
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name} -o ${header}
-            ${shader_dir}/${source}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
+            -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
     DEPENDS ${shader_dir}/${source} ${shader_includes}
     COMMENT "Compiling shader ${source}"
     VERBATIM)

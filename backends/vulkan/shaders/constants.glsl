@@ -1,42 +1,11 @@
-// Mirrors the GPU constant blocks of sdk/include/tyndall/backend.h member for member (std140:
-// vec4 and mat4 only, so the C++ structs are uploaded verbatim; backend_state.h static_asserts
-// their sizes: 368, 240 and 144 bytes) and the descriptor bindings every pipeline shares (one push
-// descriptor set, bindings fixed here and in resources.cpp).
-
-struct ViewConstants {
-    mat4 viewProjection;        // world -> clip
-    mat4 inverseViewProjection; // clip -> world
-    vec4 eyePosition;           // xyz metres
-    vec4 viewport;              // x, y, width, height in pixels of the scene target
-    vec4 depthParams;           // zNear, zFar, reversedZ (0 or 1)
-    vec4 extinction;            // sigma_t per channel, 1/m
-    vec4 phaseScattering[4];    // sigma_s rgb, w = PhaseFunction
-    vec4 phaseParams[4];        // x = g (Henyey-Greenstein)
-    vec4 mediumParams;          // x = phase term count
-    vec4 accumulation;          // x = downsample factor f, y = 1 / f, zw = jitter (accumulation px)
-    vec4 engineJitter;          // xy = the engine's jitter (framebuffer px), removed from the matrices
-};
-
-struct LightConstants {
-    vec4 intensity;                   // rgb, w = LightType
-    vec4 direction;                   // propagation direction, normalized
-    vec4 position;                    // local lights: xyz, w = zFar
-    mat4 shadowViewProjection;        // world -> element clip
-    mat4 shadowInverseViewProjection; // element clip -> world
-    vec4 shadowParams;                // x = depth bias, y = orientation (+-1), z = reversed depth
-    vec4 shadowRect;                  // texel offset x, y, width, height of the element
-    vec4 meshParams;                  // cells along u, v; texel stride numerator, denominator
-    vec4 meshLod;                     // x = target cell length (px, 0 = off), y = flat tolerance
-};
-
-struct CompositeConstants {
-    vec4 fogLight;     // rgb ambient radiance of the fog (0: off)
-    vec4 blend;        // x = blendFactor, y = temporalFactor, z = filterThreshold
-    vec4 accumulation; // width, height, 1/width, 1/height
-    vec4 upsample;     // x = UpsampleQuality (0 point, 1 bilinear, 2 bilateral), y = f, z = bilateral scale
-    mat4 previousViewProjection; // previous unjittered clip of this frame's camera-relative positions
-    vec4 history;      // xyz = previous eye (camera-relative), w = 1 when the history is valid
-};
+// The GPU constant blocks and the descriptor bindings every pipeline shares (one push descriptor
+// set, bindings fixed here and in resources.cpp).
+//
+// ViewConstants, LightConstants and CompositeConstants are the core's GpuViewConstants,
+// GpuLightConstants and GpuCompositeConstants: one definition, with every member's unit and
+// range, in sdk/include/tyndall/gpu_constants.h, which C++ includes too (the shaders are compiled
+// with sdk/include on the include path).
+#include "tyndall/gpu_constants.h"
 
 #define TYNDALL_BINDING_VIEW 0
 #define TYNDALL_BINDING_LIGHT 1
@@ -92,9 +61,6 @@ struct DrawIndirect {
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
 // The scene distance at accumulation resolution, for the temporal filter and the composite.
-// The directional light's per-pixel factor K (backends/vulkan/src/lights/directional.h).
-#define TYNDALL_DECLARE_LIGHT_FACTOR                                                               \
-    layout(set = 0, binding = TYNDALL_BINDING_LIGHT_FACTOR) uniform sampler2D lightFactor;
 #define TYNDALL_DECLARE_ACCUMULATION_DISTANCE                                                      \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION_DISTANCE) uniform sampler2D accumulationDistance;
 // The previous frame's temporal filter output: rgb = in-scattering, a = its scene distance.

@@ -14,16 +14,16 @@
 
 namespace tyndall::vk::detail {
 
-static_assert(sizeof(GpuViewConstants) == 368, "constants.glsl mirrors GpuViewConstants");
-static_assert(sizeof(GpuLightConstants) == 240, "constants.glsl mirrors GpuLightConstants");
-static_assert(sizeof(GpuCompositeConstants) == 144, "constants.glsl mirrors GpuCompositeConstants");
-
 // Offsets of the three blocks in the constant buffer: multiples of 256, the largest
 // minUniformBufferOffsetAlignment the specification allows.
 constexpr VkDeviceSize kViewOffset = 0;
 constexpr VkDeviceSize kLightOffset = 512;
 constexpr VkDeviceSize kCompositeOffset = 1024;
 constexpr VkDeviceSize kConstantBufferSize = 1280;
+static_assert(kViewOffset + sizeof(GpuViewConstants) <= kLightOffset &&
+                  kLightOffset + sizeof(GpuLightConstants) <= kCompositeOffset &&
+                  kCompositeOffset + sizeof(GpuCompositeConstants) <= kConstantBufferSize,
+              "each constant block fits its slot of the constant buffer");
 
 constexpr VkFormat kAccumulationFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr uint32_t kMaxFramesInFlight = 16;

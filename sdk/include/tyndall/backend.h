@@ -12,6 +12,7 @@
 
 #include <cstdint>
 
+#include "tyndall/gpu_constants.h"
 #include "tyndall/shadow_map.h"
 #include "tyndall/status.h"
 #include "tyndall/version.h"
@@ -30,75 +31,10 @@ using TextureHandle = const void*;
 constexpr uint32_t kBackendInterfaceVersion = 3;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
-// Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
-// mirror them (backends/vulkan/shaders/constants.glsl). Matrices column-major.
-//
-// Positions and matrices are in the camera-relative frame: world − eye, rebased by the core in
-// double precision. fp32 shader arithmetic then keeps millimetres 10 km from the world origin,
-// where world coordinates alone would leave it a millimetre ulp before any subtraction.
-
-// Per frame: the viewer and the medium.
-struct GpuViewConstants {
-    float viewProjection[16];        // camera-relative world → clip
-    float inverseViewProjection[16]; // clip → camera-relative world
-    float eyePosition[4];            // the eye in the camera-relative frame: always 0
-    float viewport[4];               // x, y, width, height in pixels of the scene target
-    float depthParams[4];            // zNear, zFar (metres), reversedZ (0 or 1), 0
-    float extinction[4];             // σt per channel, m⁻¹, w = 0
-    float phaseScattering[4][4];     // per phase term: σs rgb (m⁻¹), w = PhaseFunction as float
-    float phaseParams[4][4];         // per phase term: x = g (Henyey-Greenstein), yzw = 0
-    float mediumParams[4];           // x = phaseTermCount, yzw = 0
-    // The low-resolution pipeline (sdk/src/pipeline/). Accumulation pixel (i, j) covers the
-    // framebuffer pixels [f i, f i + f) x [f j, f j + f) and is shaded for the view ray through
-    // the framebuffer position f (i + 0.5 + jitterX, j + 0.5 + jitterY).
-    // x = f, the downsample factor (1, 2 or 4), y = 1 / f, zw = this frame's jitter of the
-    // accumulation samples in accumulation pixels, each in [-0.5, 0.5) (0 without the temporal
-    // filter).
-    float accumulation[4];
-    // xy = the engine's own jitter (ViewerDesc::jitterX/Y) in framebuffer pixels, already removed
-    // from viewProjection: its depth texel (x, y) is un-projected at (x + 0.5, y + 0.5) - xy.
-    // zw = 0.
-    float engineJitter[4];
-};
-
-// Per light (one renderVolume call).
-struct GpuLightConstants {
-    float intensity[4];                    // rgb (see LightDesc::intensity), w = LightType
-    float direction[4];                    // normalized propagation direction (or spot axis), w = 0
-    float position[4];                     // local lights: xyz camera-relative metres, w = zFar
-    float shadowViewProjection[16];        // camera-relative world → clip of the shadow element
-    float shadowInverseViewProjection[16]; // clip → camera-relative world of the shadow element
-    // x = depth bias, y = orientation (+1 or -1: sign that makes the generated mesh's
-    // normals point out of the shadowed region), z = reversed shadow depth (0 or 1), w = 0
-    float shadowParams[4];
-    // Texel rectangle of the element: x = offsetX, y = offsetY, z = width, w = height
-    float shadowRect[4];
-    // Grid of the volume mesh (MeshPlan): x = cells along u, y = cells along v, z / w = texels per
-    // interior cell as the fraction strideNumerator / strideDenominator
-    float meshParams[4];
-    // Tile classification (VolumeMesh::TiledHeightfield): x = target screen length of a cell,
-    // pixels of the scene target (0: no view-dependent coarsening), y = flatTolerance (shadow
-    // depth units), z = 1 when a grid stride of 2 texels or more takes tent-filtered depths
-    // (VolumeDesc::prefilterShadowMap), w = 0
-    float meshLod[4];
-};
-
-// Filter and composite.
-struct GpuCompositeConstants {
-    float fogLight[4];     // rgb ambient radiance for fog (0 when fog is off), w = 0
-    float blend[4];        // x = blendFactor, y = temporalFactor, z = filterThreshold, w = 0
-    float accumulation[4]; // accumulation size: width, height, 1/width, 1/height
-    // x = UpsampleQuality as float, y = the downsample factor f, z = the bilateral weight's
-    // relative distance scale (a low-resolution sample whose distance differs from the pixel's by
-    // z · its distance weighs e^-1 of its bilinear weight), w = 0.
-    float upsample[4];
-    // Temporal filter: the previous frame's unjittered world → clip, rebased to this frame's
-    // camera-relative frame (takes positions relative to this frame's eye).
-    float previousViewProjection[16];
-    // xyz = the previous frame's eye relative to this frame's eye, metres; w = 1 when the history
-    // holds the previous frame (0: first frame, camera cut, resetHistory).
-    float history[4];
-};
+// GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and
+// GpuCompositeConstants (filter and composite) are defined, and every field documented (units,
+// ranges, the camera-relative frame), in tyndall/gpu_constants.h: std140, vec4 and mat4 members
+// only, uploaded verbatim. Shaders include that same file, so C++ and GLSL share one definition.
 
 // ---- Passes -------------------------------------------------------------------------------------
 

@@ -4,6 +4,7 @@
 
 #include "tyndall/backend.h"
 #include "tyndall/context.h"
+#include "tyndall/gpu_constants.h"
 #include "tyndall/light.h"
 #include "tyndall/medium.h"
 #include "tyndall/medium_model.h"
