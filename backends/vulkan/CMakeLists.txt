@@ -10,9 +10,12 @@ endif()
 
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+# constants.glsl includes the core's tyndall/gpu_constants.h, the constant blocks' one definition.
+set(shader_include_dir ${PROJECT_SOURCE_DIR}/sdk/include)
 set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
                     ${shader_dir}/scene_distance.glsl ${shader_dir}/low_resolution.glsl
-                    ${shader_dir}/light_volume_tiles.glsl)
+                    ${shader_dir}/light_volume_tiles.glsl
+                    ${shader_include_dir}/tyndall/gpu_constants.h)
 set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
                    shadow_volume_mesh.frag composite.frag
                    # the light volume's tile classification (src/volume/)
@@ -30,8 +33,8 @@ foreach(source ${shader_sources})
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name} -o ${header}
-            ${shader_dir}/${source}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
+            -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
     DEPENDS ${shader_dir}/${source} ${shader_includes}
     COMMENT "Compiling shader ${source}"
     VERBATIM)
@@ -53,8 +56,14 @@ add_library(tyndall_vulkan STATIC
   src/pipeline/composite.cpp
   ${shader_headers}
 )
+# tyndall::vulkan in this tree; Tyndall::vulkan, the installed package's name, works here too.
 add_library(tyndall::vulkan ALIAS tyndall_vulkan)
-target_include_directories(tyndall_vulkan PUBLIC include PRIVATE src ${shader_gen})
+add_library(Tyndall::vulkan ALIAS tyndall_vulkan)
+set_target_properties(tyndall_vulkan PROPERTIES EXPORT_NAME vulkan)
+target_include_directories(tyndall_vulkan
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src ${shader_gen})
 target_link_libraries(tyndall_vulkan PUBLIC Vulkan::Vulkan tyndall_core)
 tyndall_warnings(tyndall_vulkan)
 # Vulkan structs are written `VkFoo foo{VK_STRUCTURE_TYPE_FOO}` (the rest zero-initialized), the
@@ -64,6 +73,13 @@ function(tyndall_vulkan_idioms target)
 endfunction()
 tyndall_vulkan_idioms(tyndall_vulkan)
 
+# The SPIR-V is embedded in the library: nothing but it and the public header is installed.
+install(TARGETS tyndall_vulkan EXPORT TyndallVulkanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tyndall/vulkan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tyndall
+        FILES_MATCHING PATTERN "*.h")
+
+# Not installed: a test and tool helper, not part of the package.
 add_library(tyndall_vulkan_headless STATIC headless/src/headless.cpp headless/src/frame_renderer.cpp)
 add_library(tyndall::vulkan_headless ALIAS tyndall_vulkan_headless)
 target_include_directories(tyndall_vulkan_headless PUBLIC headless/include)

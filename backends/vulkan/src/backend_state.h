@@ -19,14 +19,9 @@
 
 namespace tyndall::vk::detail {
 
-static_assert(sizeof(GpuViewConstants) == 368, "constants.glsl mirrors GpuViewConstants");
-static_assert(sizeof(GpuLightConstants) == 240, "constants.glsl mirrors GpuLightConstants");
-static_assert(sizeof(GpuCompositeConstants) == 144, "constants.glsl mirrors GpuCompositeConstants");
-
 // A frame's slot of the constant ring: the view block, the composite block, then one block per
 // light. Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
 // specification allows.
-constexpr VkDeviceSize kConstantAlignment = 256;
 constexpr VkDeviceSize kViewBlockBytes = 512;
 constexpr VkDeviceSize kCompositeBlockBytes = 256;
 constexpr VkDeviceSize kLightBlockBytes = 256;
