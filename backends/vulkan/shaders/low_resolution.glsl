@@ -1,15 +1,18 @@
 // Shared by the temporal filter and the composite (needs TYNDALL_DECLARE_VIEW).
 
-// The accumulation pixels whose (unjittered) sample lies strictly inside the view: a partial
+// The accumulation pixels whose (unjittered) sample lies strictly inside `viewport`: a partial
 // block at the far edge of a view whose size is not a multiple of f has its sample on or beyond
 // the edge, where the accumulation passes rasterize nothing; reads clamp to this range instead.
-void accumulationTapRange(out ivec2 lo, out ivec2 hi) {
-    vec2 first = view.viewport.xy * view.accumulation.y;
-    vec2 last = (view.viewport.xy + view.viewport.zw) * view.accumulation.y;
+void tapRange(vec4 viewport, out ivec2 lo, out ivec2 hi) {
+    vec2 first = viewport.xy * view.accumulation.y;
+    vec2 last = (viewport.xy + viewport.zw) * view.accumulation.y;
     lo = ivec2(floor(first - 0.5)) + 1;
     hi = ivec2(ceil(last - 0.5)) - 1;
     hi = max(hi, lo);
 }
+
+// This frame's range.
+void accumulationTapRange(out ivec2 lo, out ivec2 hi) { tapRange(view.viewport, lo, hi); }
 
 // The distance eye -> scene point of the engine's depth texel `pixel` (framebuffer pixels). The
 // depth was rendered with the engine's jitter, so it is un-projected at its pixel centre minus

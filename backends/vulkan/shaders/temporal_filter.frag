@@ -33,7 +33,12 @@ void main() {
         vec3 P = viewRayThrough((vec2(pixel) + 0.5) * f) * d;
         vec4 clip = composite.previousViewProjection * vec4(P, 1.0);
         if (clip.w > 0.0) {
-            vec2 position = view.viewport.xy + (clip.xy / clip.w * 0.5 + 0.5) * view.viewport.zw;
+            // The history's pixels: the previous frame's viewport (dynamic resolution may have
+            // changed it), and only its taps hold the previous frame.
+            vec4 previous = composite.previousViewport;
+            ivec2 previousLo, previousHi;
+            tapRange(previous, previousLo, previousHi);
+            vec2 position = previous.xy + (clip.xy / clip.w * 0.5 + 0.5) * previous.zw;
             vec2 u = position * view.accumulation.y - 0.5;
             ivec2 base = ivec2(floor(u));
             vec2 w = u - vec2(base);
@@ -43,7 +48,8 @@ void main() {
             for (int y = 0; y <= 1; ++y)
                 for (int x = 0; x <= 1; ++x) {
                     ivec2 tap = base + ivec2(x, y);
-                    if (any(lessThan(tap, lo)) || any(greaterThan(tap, hi))) continue;
+                    if (any(lessThan(tap, previousLo)) || any(greaterThan(tap, previousHi)))
+                        continue;
                     vec4 h = texelFetch(history, tap, 0);
                     if (abs(h.a - expected) > composite.blend.z * expected) continue;
                     float tw = (x == 1 ? w.x : 1.0 - w.x) * (y == 1 ? w.y : 1.0 - w.y);

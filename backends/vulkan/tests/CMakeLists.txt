@@ -18,7 +18,7 @@ catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
 
 # The accuracy test against the ground-truth integrator, when the conformance libraries are built.
 if(TARGET tyndall_truth AND TARGET tyndall_scene)
-  add_executable(tyndall_vulkan_accuracy_tests accuracy_tests.cpp light_volume_tests.cpp
+  add_executable(tyndall_vulkan_accuracy_tests accuracy_tests.cpp light_volume_tests.cpp view_tests.cpp
                                                test_support.cpp test_support.h)
   target_compile_definitions(tyndall_vulkan_accuracy_tests
     PRIVATE TYNDALL_SCENES_DIR="${PROJECT_SOURCE_DIR}/conformance/scenes")

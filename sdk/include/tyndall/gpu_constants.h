@@ -92,6 +92,9 @@ TYNDALL_GPU_STRUCT(GpuCompositeConstants, CompositeConstants) {
     // xyz = the previous frame's eye relative to this frame's eye, metres; w = 1 when the history
     // holds the previous frame (0: first frame, camera cut, resetHistory).
     TYNDALL_VEC4(history);
+    // The previous frame's viewport (x, y, width, height, pixels of the scene target): the
+    // history's pixels, which dynamic resolution may have laid out at another size.
+    TYNDALL_VEC4(previousViewport);
 };
 
 #ifdef __cplusplus
@@ -101,7 +104,7 @@ static_assert(sizeof(GpuViewConstants) == 368,
               "GpuViewConstants: std140 vec4 / mat4 members only");
 static_assert(sizeof(GpuLightConstants) == 240,
               "GpuLightConstants: std140 vec4 / mat4 members only");
-static_assert(sizeof(GpuCompositeConstants) == 144,
+static_assert(sizeof(GpuCompositeConstants) == 160,
               "GpuCompositeConstants: std140 vec4 / mat4 members only");
 } // namespace tyndall
 #endif

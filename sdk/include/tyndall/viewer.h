@@ -13,7 +13,9 @@ struct ViewerDesc {
     Float4x4 viewProjection;
     // The eye in world space, metres. Must agree with viewProjection (it is where view rays start).
     Float3 eyePosition;
-    // Pixels of the scene target covered by the view; width, height > 0.
+    // The pixels of the scene target this frame renders, inside the context's maximum size
+    // (ContextDesc::framebufferWidth/Height); width, height > 0. Dynamic resolution: any
+    // rectangle per frame, nothing is recreated.
     Viewport viewport;
     // Distances along the view axis to the near and far planes, metres: 0 < zNear < zFar.
     // Pixels whose scene depth is at the far plane (sky) integrate the medium up to zFar.
@@ -32,7 +34,8 @@ struct ViewerDesc {
     float jitterY = 0.0f;
     // The previous frame's world → clip (projection * view) WITHOUT jitter; must be invertible.
     // Only read with the temporal filter, and ignored on the first frame and with resetHistory.
-    // Assumed to have the same viewport as this frame.
+    // The previous frame's viewport may differ from this one's (dynamic resolution): the history
+    // is reprojected into the pixels it was rendered at.
     Float4x4 previousViewProjection;
     // A camera cut (or any discontinuity of the view or scene): the temporal filter drops its
     // history and restarts its jitter sequence, so nothing of earlier frames shows.

@@ -63,6 +63,7 @@ void beginTemporalFrame(TemporalState* s, bool temporalFilter, const ViewerDesc&
     *jitterX = *jitterY = 0.0f;
     s->eye[0] = viewer.eyePosition.x, s->eye[1] = viewer.eyePosition.y,
     s->eye[2] = viewer.eyePosition.z;
+    s->viewport = viewer.viewport;
     if (!temporalFilter) {
         s->useHistory = false;
         return;
@@ -81,6 +82,7 @@ void endTemporalFrame(TemporalState* s) {
     s->historyValid = true;
     ++s->frame;
     for (int i = 0; i < 3; ++i) s->previousEye[i] = s->eye[i];
+    s->previousViewport = s->viewport;
 }
 
 void setPipelineComposite(GpuCompositeConstants* c, const PostprocessDesc& postprocess,
@@ -92,6 +94,9 @@ void setPipelineComposite(GpuCompositeConstants* c, const PostprocessDesc& postp
     copy(c->previousViewProjection, toGlm(temporal.previousViewProjection));
     for (int i = 0; i < 3; ++i) c->history[i] = float(temporal.previousEye[i] - temporal.eye[i]);
     c->history[3] = temporal.useHistory ? 1.0f : 0.0f;
+    const Viewport& p = temporal.previousViewport;
+    c->previousViewport[0] = float(p.x), c->previousViewport[1] = float(p.y);
+    c->previousViewport[2] = float(p.width), c->previousViewport[3] = float(p.height);
 }
 
 } // namespace tyndall::detail

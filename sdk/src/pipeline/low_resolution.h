@@ -37,9 +37,11 @@ struct TemporalState {
     bool historyValid = false; // the history targets hold the previous composited frame
     uint32_t frame = 0;        // frames since the last reset: indexes the jitter sequence
     double previousEye[3] = {0, 0, 0};
+    Viewport previousViewport; // the history's layout
     // Of the frame being recorded (beginAccumulation → applyLighting).
     bool useHistory = false;
     double eye[3] = {0, 0, 0};
+    Viewport viewport;
     Float4x4 previousViewProjection; // rebased to this frame's eye (camera-relative)
 };
 
