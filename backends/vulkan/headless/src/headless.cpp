@@ -97,13 +97,40 @@ bool isDepth(VkFormat format) {
     return format == VK_FORMAT_D32_SFLOAT;
 }
 
+// The stages and accesses that use an image in `layout` here: uploads and readbacks copy, Tyndall
+// samples depth (fragment, vertex and compute shaders) and blends into colour targets.
+struct LayoutUse {
+    VkPipelineStageFlags2 stages;
+    VkAccessFlags2 reads, writes;
+};
+
+LayoutUse useOf(VkImageLayout layout) {
+    switch (layout) {
+    case VK_IMAGE_LAYOUT_UNDEFINED:
+        return {VK_PIPELINE_STAGE_2_NONE, 0, 0};
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
+        return {VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
+        return {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, 0};
+    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL:
+        return {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    default: // the read-only layouts Tyndall samples
+        return {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0};
+    }
+}
+
+// Everything the previous use of the image did, before what the next one does.
 void transition(VkCommandBuffer cmd, const DeviceImage& image, VkImageLayout from,
                 VkImageLayout to) {
+    const LayoutUse before = useOf(from), after = useOf(to);
     VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
-    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+    b.srcStageMask = before.stages;
+    b.srcAccessMask = before.writes;
+    b.dstStageMask = after.stages;
+    b.dstAccessMask = after.reads | after.writes;
     b.oldLayout = from;
     b.newLayout = to;
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
