@@ -43,6 +43,7 @@ endforeach()
 
 add_library(tyndall_vulkan STATIC
   src/backend_vulkan.cpp
+  src/debug_labels.cpp
   src/functions.cpp
   src/passes.cpp
   src/resources.cpp

@@ -50,6 +50,8 @@ struct Common {
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;
+    // Object names (debug_labels.h): 0 for the device-level objects, else the context's number.
+    uint32_t contextNumber = 0;
 
     void report(Severity severity, const std::string& text) const {
         if (messageCallback) messageCallback(severity, text.c_str(), messageUserData);
@@ -79,7 +81,8 @@ struct Device : Common {
     VkSampleCountFlags accumulationSampleCounts = 0; // what the accumulation format renders with
     VkFormat sceneTargetFormats[kMaxSceneTargetFormats] = {};
     uint32_t sceneTargetFormatCount = 0;
-    uint32_t viewCount = 0; // contexts whose resources exist
+    uint32_t viewCount = 0;    // contexts whose resources exist
+    uint32_t viewsCreated = 0; // numbers the contexts in object names
 
     VkSampler pointSampler = VK_NULL_HANDLE;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
@@ -166,10 +169,13 @@ void abandonFrame(void* userData, void* resources);
 Status createDeviceObjects(Device& d);
 void destroyDeviceObjects(Device& d);
 
-// A device-local buffer bound to its own memory; `what` names it in failure messages.
+// The creation helpers name what they create after `what` (failure messages and, with
+// InitInfo::debugUtils, the object names of debug_labels.h).
+// A device-local buffer bound to its own memory.
 Status createDeviceBuffer(const Common& c, VkDeviceSize size, VkBufferUsageFlags usage,
                           const char* what, VkBuffer* buffer, VkDeviceMemory* memory);
-Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes, VkShaderModule* out);
+Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes, const char* what,
+                          VkShaderModule* out);
 // Memory of a type with `required` (and, where one exists, `preferred` too).
 Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
                       VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred,
@@ -191,6 +197,7 @@ struct PipelineDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     const VkSpecializationInfo* fragmentSpecialization = nullptr;
 };
-Status createPipeline(const Device& d, const PipelineDesc& desc, VkPipeline* out);
+Status createPipeline(const Device& d, const PipelineDesc& desc, const char* what,
+                      VkPipeline* out);
 
 } // namespace tyndall::vk::detail

@@ -189,6 +189,13 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
     if (const char* missing = detail::loadInstanceFunctions(gipa, info.instance, &b->vk))
         status = fail(Status::Unsupported,
                       std::string("the instance command ") + missing + " could not be loaded");
+    if (status == Status::Ok && info.debugUtils)
+        if (const char* missing = detail::loadDebugUtilsFunctions(gipa, info.instance, &b->vk))
+            status = fail(Status::Unsupported,
+                          std::string("InitInfo::debugUtils is set but the instance command ") +
+                              missing +
+                              " could not be loaded: create the instance with "
+                              VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (status == Status::Ok) status = checkDevice(info, *b, fail);
     if (status == Status::Ok)
         if (const char* missing = detail::loadDeviceFunctions(info.device, &b->vk))

@@ -71,10 +71,18 @@ namespace tyndall::vk::detail {
     X(vkCmdWriteTimestamp2)                                                                        \
     X(vkCmdPushDescriptorSetKHR)
 
+// VK_EXT_debug_utils, an instance extension: loaded (through getInstanceProcAddr) only with
+// InitInfo::debugUtils, null otherwise, and then never called (debug_labels.h checks).
+#define TYNDALL_VK_DEBUG_UTILS_FUNCTIONS(X)                                                        \
+    X(vkCmdBeginDebugUtilsLabelEXT)                                                                \
+    X(vkCmdEndDebugUtilsLabelEXT)                                                                  \
+    X(vkSetDebugUtilsObjectNameEXT)
+
 struct Functions {
 #define TYNDALL_VK_DECLARE(name) PFN_##name name = nullptr;
     TYNDALL_VK_INSTANCE_FUNCTIONS(TYNDALL_VK_DECLARE)
     TYNDALL_VK_DEVICE_FUNCTIONS(TYNDALL_VK_DECLARE)
+    TYNDALL_VK_DEBUG_UTILS_FUNCTIONS(TYNDALL_VK_DECLARE)
 #undef TYNDALL_VK_DECLARE
 };
 
@@ -85,5 +93,8 @@ struct Functions {
 const char* loadInstanceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr,
                                   VkInstance instance, Functions* out);
 const char* loadDeviceFunctions(VkDevice device, Functions* out);
+// The debug-utils entries, all or none: on a missing one the others are cleared too.
+const char* loadDebugUtilsFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                                    VkInstance instance, Functions* out);
 
 } // namespace tyndall::vk::detail

@@ -1,10 +1,12 @@
 // Creation and destruction of the backend's objects, in its two rooms (backend_state.h): the
 // device-level objects every context shares (sampler, layouts, shader modules, pipelines) and one
 // context's resources (targets, constant ring, tile buffer, timestamp pool).
+#include <cstdio>
 #include <new>
 #include <string>
 
 #include "backend_state.h"
+#include "debug_labels.h"
 #include "lights/directional.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
@@ -74,26 +76,32 @@ Status createDeviceBuffer(const Common& c, VkDeviceSize size, VkBufferUsageFlags
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     VkResult r = vk.vkCreateBuffer(c.info.device, &info, c.info.allocator, buffer);
     if (r != VK_SUCCESS) return c.fail((std::string("vkCreateBuffer (") + what + ")").c_str(), r);
+    nameObject(c, VK_OBJECT_TYPE_BUFFER, handleBits(*buffer), "%s", what);
     VkMemoryRequirements req;
     vk.vkGetBufferMemoryRequirements(c.info.device, *buffer, &req);
     if (Status s = allocateMemory(c, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, memory);
         s != Status::Ok)
         return s;
+    nameObject(c, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(*memory), "%s memory", what);
     r = vk.vkBindBufferMemory(c.info.device, *buffer, *memory, 0);
     return r == VK_SUCCESS ? Status::Ok
                            : c.fail((std::string("vkBindBufferMemory (") + what + ")").c_str(), r);
 }
 
-Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes,
+Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes, const char* what,
                           VkShaderModule* out) {
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = bytes;
     info.pCode = code;
     const VkResult r = c.vk.vkCreateShaderModule(c.info.device, &info, c.info.allocator, out);
-    return r == VK_SUCCESS ? Status::Ok : c.fail("vkCreateShaderModule", r);
+    if (r != VK_SUCCESS)
+        return c.fail((std::string("vkCreateShaderModule (") + what + ")").c_str(), r);
+    nameObject(c, VK_OBJECT_TYPE_SHADER_MODULE, handleBits(*out), "%s", what);
+    return Status::Ok;
 }
 
-Status createPipeline(const Device& device, const PipelineDesc& d, VkPipeline* out) {
+Status createPipeline(const Device& device, const PipelineDesc& d, const char* what,
+                      VkPipeline* out) {
     VkPipelineShaderStageCreateInfo stages[2] = {
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -175,7 +183,10 @@ Status createPipeline(const Device& device, const PipelineDesc& d, VkPipeline* o
     info.layout = device.pipelineLayout;
     const VkResult r = device.vk.vkCreateGraphicsPipelines(device.info.device, VK_NULL_HANDLE, 1,
                                                            &info, device.info.allocator, out);
-    return r == VK_SUCCESS ? Status::Ok : device.fail("vkCreateGraphicsPipelines", r);
+    if (r != VK_SUCCESS)
+        return device.fail((std::string("vkCreateGraphicsPipelines (") + what + ")").c_str(), r);
+    nameObject(device, VK_OBJECT_TYPE_PIPELINE, handleBits(*out), "%s", what);
+    return Status::Ok;
 }
 
 // ---- Device-level objects -----------------------------------------------------------------------
@@ -195,6 +206,7 @@ Status createLayouts(Device& d) {
     sampler.maxLod = VK_LOD_CLAMP_NONE;
     VkResult r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.pointSampler);
     if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
+    nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.pointSampler), "point sampler");
 
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
     // tiles, 9 the directional light factor.
@@ -216,6 +228,8 @@ Status createLayouts(Device& d) {
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(d.info.device, &set, d.info.allocator, &d.setLayout);
     if (r != VK_SUCCESS) return d.fail("vkCreateDescriptorSetLayout", r);
+    nameObject(d, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, handleBits(d.setLayout),
+               "descriptor-set layout (push descriptors)");
 
     // The light-volume mesh's vertex stage: eyeFacingIsFront, the draw and the level
     // (volume/light_volume.cpp, shadow_volume_mesh.vert), pushed before every draw of the mesh.
@@ -226,28 +240,40 @@ Status createLayouts(Device& d) {
     layout.pushConstantRangeCount = 1;
     layout.pPushConstantRanges = &push;
     r = vk.vkCreatePipelineLayout(d.info.device, &layout, d.info.allocator, &d.pipelineLayout);
-    return r == VK_SUCCESS ? Status::Ok : d.fail("vkCreatePipelineLayout", r);
+    if (r != VK_SUCCESS) return d.fail("vkCreatePipelineLayout", r);
+    nameObject(d, VK_OBJECT_TYPE_PIPELINE_LAYOUT, handleBits(d.pipelineLayout), "pipeline layout");
+    return Status::Ok;
 }
 
 Status createModules(Device& d) {
     const struct {
         const uint32_t* code;
         size_t bytes;
+        const char* name;
         VkShaderModule* module;
     } modules[] = {
-        {fullscreen_vert, sizeof fullscreen_vert, &d.fullscreenVert},
-        {scattering_to_scene_depth_frag, sizeof scattering_to_scene_depth_frag, &d.scatteringFrag},
-        {shadow_volume_mesh_vert, sizeof shadow_volume_mesh_vert, &d.volumeVert},
-        {shadow_volume_mesh_frag, sizeof shadow_volume_mesh_frag, &d.volumeFrag},
-        {composite_frag, sizeof composite_frag, &d.compositeFrag},
-        {light_volume_classify_comp, sizeof light_volume_classify_comp, &d.classifyComp},
-        {directional_factor_frag, sizeof directional_factor_frag, &d.lightFactorFrag},
-        {scene_distance_copy_frag, sizeof scene_distance_copy_frag, &d.depthCopyFrag},
-        {distance_downsample_frag, sizeof distance_downsample_frag, &d.distanceDownsampleFrag},
-        {temporal_filter_frag, sizeof temporal_filter_frag, &d.temporalFrag},
+        {fullscreen_vert, sizeof fullscreen_vert, "fullscreen.vert", &d.fullscreenVert},
+        {scattering_to_scene_depth_frag, sizeof scattering_to_scene_depth_frag,
+         "scattering_to_scene_depth.frag", &d.scatteringFrag},
+        {shadow_volume_mesh_vert, sizeof shadow_volume_mesh_vert, "shadow_volume_mesh.vert",
+         &d.volumeVert},
+        {shadow_volume_mesh_frag, sizeof shadow_volume_mesh_frag, "shadow_volume_mesh.frag",
+         &d.volumeFrag},
+        {composite_frag, sizeof composite_frag, "composite.frag", &d.compositeFrag},
+        {light_volume_classify_comp, sizeof light_volume_classify_comp,
+         "light_volume_classify.comp", &d.classifyComp},
+        {directional_factor_frag, sizeof directional_factor_frag, "directional_factor.frag",
+         &d.lightFactorFrag},
+        {scene_distance_copy_frag, sizeof scene_distance_copy_frag, "scene_distance_copy.frag",
+         &d.depthCopyFrag},
+        {distance_downsample_frag, sizeof distance_downsample_frag, "distance_downsample.frag",
+         &d.distanceDownsampleFrag},
+        {temporal_filter_frag, sizeof temporal_filter_frag, "temporal_filter.frag",
+         &d.temporalFrag},
     };
     for (const auto& m : modules)
-        if (Status s = createShaderModule(d, m.code, m.bytes, m.module); s != Status::Ok) return s;
+        if (Status s = createShaderModule(d, m.code, m.bytes, m.name, m.module); s != Status::Ok)
+            return s;
     return Status::Ok;
 }
 
@@ -261,28 +287,55 @@ uint32_t sampleSlot(VkSampleCountFlagBits samples) {
 
 uint32_t factorSlot(uint32_t factor) { return factor == 1 ? 0 : factor == 2 ? 1 : 2; }
 
+const char* formatName(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return "R16G16B16A16_SFLOAT";
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+        return "R32G32B32A32_SFLOAT";
+    case VK_FORMAT_B10G11R11_UFLOAT_PACK32:
+        return "B10G11R11_UFLOAT_PACK32";
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+        return "A2B10G10R10_UNORM_PACK32";
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        return "R8G8B8A8_UNORM";
+    case VK_FORMAT_B8G8R8A8_UNORM:
+        return "B8G8R8A8_UNORM";
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        return "R8G8B8A8_SRGB";
+    case VK_FORMAT_B8G8R8A8_SRGB:
+        return "B8G8R8A8_SRGB";
+    default:
+        return nullptr;
+    }
+}
+
 // The pipelines a context of this sample count and factor records with, created once per device.
 Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor) {
     AccumulationPipelines& a = d.accumulation[sampleSlot(samples)];
+    char what[96];
+    std::snprintf(what, sizeof what, "scattering pipeline (%ux)", uint32_t(samples));
     if (!a.scattering)
         if (Status s = createPipeline(d, {d.fullscreenVert, d.scatteringFrag, kAccumulationFormat,
                                           Blend::Additive, false, kList, samples},
-                                      &a.scattering);
+                                      what, &a.scattering);
             s != Status::Ok)
             return s;
+    std::snprintf(what, sizeof what, "light-volume strip pipeline (%ux)", uint32_t(samples));
     if (!a.volume)
         if (Status s = createPipeline(d,
                                       {d.volumeVert, d.volumeFrag, kAccumulationFormat,
                                        Blend::Additive, true,
                                        VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // per instance
                                        samples},
-                                      &a.volume);
+                                      what, &a.volume);
             s != Status::Ok)
             return s;
+    std::snprintf(what, sizeof what, "light-volume fan pipeline (%ux)", uint32_t(samples));
     if (!a.volumeFan)
         if (Status s = createPipeline(d, {d.volumeVert, d.volumeFrag, kAccumulationFormat,
                                           Blend::Additive, true, kList, samples},
-                                      &a.volumeFan);
+                                      what, &a.volumeFan);
             s != Status::Ok)
             return s;
     // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
@@ -292,11 +345,15 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       {d.fullscreenVert,
                                        blocks ? d.distanceDownsampleFrag : d.depthCopyFrag,
                                        kDistanceFormat, Blend::None, false, kList},
+                                      blocks ? "depth copy pipeline (block minimum)"
+                                             : "depth copy pipeline",
                                       &d.depthCopyPipelines[blocks]);
             s != Status::Ok)
             return s;
     // composite.frag: constant_id 0 = the accumulation factor, 1 = the upsampling quality, so a
     // CPU rasterizer that shades every branch under a mask runs only the chosen upsampling.
+    static const char* const kQualityNames[kUpsampleQualities] = {"point", "bilinear",
+                                                                  "bilateral"};
     for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f) {
         CompositePipelines& c = d.composite[f][factorSlot(factor)];
         for (uint32_t q = 0; q < kUpsampleQualities; ++q) {
@@ -305,11 +362,18 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
             const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)},
                                                          {1, sizeof(int32_t), sizeof(int32_t)}};
             const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
+            const VkFormat format = d.sceneTargetFormats[f];
+            if (const char* name = formatName(format))
+                std::snprintf(what, sizeof what, "composite pipeline (%s, factor %u, %s)", name,
+                              factor, kQualityNames[q]);
+            else
+                std::snprintf(what, sizeof what, "composite pipeline (VkFormat %d, factor %u, %s)",
+                              int(format), factor, kQualityNames[q]);
             if (Status s = createPipeline(d,
-                                          {d.fullscreenVert, d.compositeFrag,
-                                           d.sceneTargetFormats[f], Blend::Composite, false, kList,
-                                           VK_SAMPLE_COUNT_1_BIT, &specialization},
-                                          &c.byQuality[q]);
+                                          {d.fullscreenVert, d.compositeFrag, format,
+                                           Blend::Composite, false, kList, VK_SAMPLE_COUNT_1_BIT,
+                                           &specialization},
+                                          what, &c.byQuality[q]);
                 s != Status::Ok)
                 return s;
         }
@@ -331,15 +395,17 @@ Status createDeviceObjects(Device& d) {
     const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1, &classify,
                                                      d.info.allocator, &d.classifyPipeline);
     if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines (tile classification)", r);
+    nameObject(d, VK_OBJECT_TYPE_PIPELINE, handleBits(d.classifyPipeline),
+               "tile classification pipeline");
     // The light factor is single-sampled whatever the accumulation's samples (a per-pixel value).
     if (Status s = createPipeline(d, {d.fullscreenVert, d.lightFactorFrag, kAccumulationFormat,
                                       Blend::None, false, kList},
-                                  &d.lightFactorPipeline);
+                                  "light factor pipeline", &d.lightFactorPipeline);
         s != Status::Ok)
         return s;
     return createPipeline(d, {d.fullscreenVert, d.temporalFrag, kAccumulationFormat, Blend::None,
                               false, kList},
-                          &d.temporalPipeline);
+                          "temporal filter pipeline", &d.temporalPipeline);
 }
 
 void destroyDeviceObjects(Device& d) {
@@ -379,6 +445,7 @@ Status createQueryPool(View& v, uint32_t framesInFlight) {
     info.queryCount = kTimestampSlots * framesInFlight;
     VkResult r = vk.vkCreateQueryPool(device, &info, v.info.allocator, &v.queryPool);
     if (r != VK_SUCCESS) return v.fail("vkCreateQueryPool", r);
+    nameObject(v, VK_OBJECT_TYPE_QUERY_POOL, handleBits(v.queryPool), "timestamps");
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
@@ -386,6 +453,7 @@ Status createQueryPool(View& v, uint32_t framesInFlight) {
     VkCommandPool pool = VK_NULL_HANDLE;
     r = vk.vkCreateCommandPool(device, &poolInfo, v.info.allocator, &pool);
     if (r != VK_SUCCESS) return v.fail("vkCreateCommandPool", r);
+    nameObject(v, VK_OBJECT_TYPE_COMMAND_POOL, handleBits(pool), "query pool reset");
     VkFence fence = VK_NULL_HANDLE;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -395,6 +463,7 @@ Status createQueryPool(View& v, uint32_t framesInFlight) {
     const char* step = "vkAllocateCommandBuffers";
     r = vk.vkAllocateCommandBuffers(device, &alloc, &cmd);
     if (r == VK_SUCCESS) {
+        nameObject(v, VK_OBJECT_TYPE_COMMAND_BUFFER, handleBits(cmd), "query pool reset");
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         step = "vkBeginCommandBuffer";
@@ -409,6 +478,8 @@ Status createQueryPool(View& v, uint32_t framesInFlight) {
         VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
         step = "vkCreateFence";
         r = vk.vkCreateFence(device, &fenceInfo, v.info.allocator, &fence);
+        if (r == VK_SUCCESS)
+            nameObject(v, VK_OBJECT_TYPE_FENCE, handleBits(fence), "query pool reset");
     }
     if (r == VK_SUCCESS) {
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
@@ -439,6 +510,7 @@ Status createConstantRing(View& v, uint32_t maxLights) {
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     VkResult r = v.vk.vkCreateBuffer(v.info.device, &info, v.info.allocator, &ring.buffer);
     if (r != VK_SUCCESS) return v.fail("vkCreateBuffer (constant ring)", r);
+    nameObject(v, VK_OBJECT_TYPE_BUFFER, handleBits(ring.buffer), "constant ring");
     VkMemoryRequirements req;
     v.vk.vkGetBufferMemoryRequirements(v.info.device, ring.buffer, &req);
     // Coherent: host writes need no flush and are visible to the GPU at submission.
@@ -447,6 +519,7 @@ Status createConstantRing(View& v, uint32_t maxLights) {
             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &ring.memory);
         s != Status::Ok)
         return s;
+    nameObject(v, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(ring.memory), "constant ring memory");
     r = v.vk.vkBindBufferMemory(v.info.device, ring.buffer, ring.memory, 0);
     if (r != VK_SUCCESS) return v.fail("vkBindBufferMemory (constant ring)", r);
     void* mapped = nullptr;
@@ -541,6 +614,7 @@ Status createResources(void* userData, const BackendResourceDesc& desc, void** o
     v->messageCallback = desc.messageCallback;
     v->messageUserData = desc.messageUserData;
     v->device = &d;
+    v->contextNumber = ++d.viewsCreated;
     const Status status = create(*v, desc);
     if (status != Status::Ok) {
         destroy(*v); // releases a partial creation

@@ -2,6 +2,7 @@
 // history targets of one context (their pipelines are the Device's, resources.cpp).
 #include <string>
 
+#include "debug_labels.h"
 #include "recording.h"
 
 namespace tyndall::vk::detail {
@@ -22,11 +23,13 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
     image.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkResult r = vk.vkCreateImage(v.info.device, &image, v.info.allocator, &out->image);
     if (r != VK_SUCCESS) return v.fail((std::string("vkCreateImage (") + name + ")").c_str(), r);
+    nameObject(v, VK_OBJECT_TYPE_IMAGE, handleBits(out->image), "%s", name);
     VkMemoryRequirements req;
     vk.vkGetImageMemoryRequirements(v.info.device, out->image, &req);
     if (Status s = allocateMemory(v, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &out->memory);
         s != Status::Ok)
         return s;
+    nameObject(v, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(out->memory), "%s memory", name);
     r = vk.vkBindImageMemory(v.info.device, out->image, out->memory, 0);
     if (r != VK_SUCCESS) return v.fail("vkBindImageMemory (low-resolution target)", r);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -36,6 +39,7 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
     view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     r = vk.vkCreateImageView(v.info.device, &view, v.info.allocator, &out->view);
     if (r != VK_SUCCESS) return v.fail("vkCreateImageView (low-resolution target)", r);
+    nameObject(v, VK_OBJECT_TYPE_IMAGE_VIEW, handleBits(out->view), "%s view", name);
     out->width = width, out->height = height;
     return Status::Ok;
 }
@@ -98,9 +102,10 @@ Status createLowResolution(View& v) {
             s != Status::Ok)
             return s;
     if (low.temporal)
-        for (Target& h : low.history)
+        for (uint32_t i = 0; i < 2; ++i)
             if (Status s = createTarget(v, low.width, low.height, kAccumulationFormat, one,
-                                        "temporal history", &h);
+                                        i == 0 ? "temporal history 0" : "temporal history 1",
+                                        &low.history[i]);
                 s != Status::Ok)
                 return s;
     return Status::Ok;

@@ -66,6 +66,24 @@
 // recording frame N + framesInFlight of the same context, as it does for its own per-frame
 // buffers). All work of one context is recorded for one queue (InitInfo::queue's family).
 //
+// Debugging. With InitInfo::debugUtils (the engine's instance has VK_EXT_debug_utils), captures
+// (RenderDoc, Nsight) and the validation layer's messages show Tyndall's work by name:
+// - every pass the backend records sits in one label region (vkCmdBeginDebugUtilsLabelEXT ...
+//   vkCmdEndDebugUtilsLabelEXT, balanced within the recordPass call that opened it; a pass that
+//   fails its checks records none): "Tyndall: begin accumulation", "Tyndall: light N scattering"
+//   and "Tyndall: light N volume" (N = the light's index in the frame, the order of its
+//   renderVolume call from 0), "Tyndall: end accumulation", "Tyndall: temporal filter",
+//   "Tyndall: composite"; inside them, nested regions for the internal steps ("Tyndall: depth
+//   copy", "Tyndall: light factor", "Tyndall: tile classification", "Tyndall: MSAA resolve");
+// - every Vulkan object the backend creates (sampler, layouts, shader modules, pipelines, images,
+//   image views, buffers, device memory, query pool and the one-time command pool, command buffer
+//   and fence of the query pool's reset) is named "Tyndall: <what>" with
+//   vkSetDebugUtilsObjectNameEXT, a context's objects ending in " (context N)", N = 1, 2, ... in
+//   the order the backend's contexts were created. Names are set at creation; a failure to set one
+//   is ignored.
+// Labels are formatted into fixed buffers: recording allocates nothing for them. Without
+// debugUtils none of the three commands is loaded or called.
+//
 // Threading: createBackend/destroyBackend follow the context's rule (one thread at a time);
 // different contexts of one backend may record on different threads, but their creation and
 // destruction (which touch the backend's shared pipelines) must not overlap with any other call of
@@ -113,6 +131,11 @@ struct InitInfo {
     // only.
     const VkFormat* sceneTargetFormats = nullptr;
     uint32_t sceneTargetFormatCount = 0;
+    // The instance was created with VK_EXT_debug_utils: passes get label regions, objects names
+    // (see Debugging above). createBackend then loads vkCmdBeginDebugUtilsLabelEXT,
+    // vkCmdEndDebugUtilsLabelEXT and vkSetDebugUtilsObjectNameEXT through getInstanceProcAddr and
+    // fails with Unsupported, naming the command, when one is missing. false: none is called.
+    bool debugUtils = false;
     // Optional: where createBackend says what is missing or wrong (createResources and recordPass
     // report through the context's callback instead).
     MessageCallback messageCallback = nullptr;
