@@ -1,13 +1,15 @@
 // recordPass: one PassDesc into the engine's command buffer. Every pass follows the same steps:
 // check its inputs, timestamp, write the constant blocks it reads into the frame's ring slot (the
 // first pass that carries each), make Tyndall's own targets ready (barriers; the engine's images
-// are the engine's to synchronize, backend_vulkan.h), draw, timestamp.
+// are the engine's to synchronize, backend_vulkan.h), draw, timestamp. A pass that passed its
+// checks records inside one label region (debug_labels.h), closed on every return.
 #include <algorithm>
 #include <cstring>
 #include <string>
 
 #include "backend_state.h"
 #include "barriers.h"
+#include "debug_labels.h"
 #include "pipeline/recording.h"
 #include "lights/directional.h"
 #include "volume/light_volume.h"
@@ -158,6 +160,7 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
     checkCovers(c, depth, "sceneDepth", pass.view);
     if (!c.ok) return Status::InvalidArgument;
+    const LabelRegion region(v.vk, cmd, kLabelAccumulation, "Tyndall: begin accumulation");
     // A new ring entry: this frame's slots are reset before anything writes them.
     v.frameIndex = (v.frameIndex + 1) % v.info.framesInFlight;
     v.frames[v.frameIndex] = {++v.frameSerial, 0};
@@ -166,7 +169,10 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     writeTimestamp(v, cmd, pass.timestampBefore);
     if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
     v.lightFactorUsed = v.volumeTilesUsed = false;
-    recordDepthCopy(v, cmd, pass, *depth, viewportRect(v, *pass.view));
+    {
+        const LabelRegion copy(v.vk, cmd, kLabelAccumulation, "Tyndall: depth copy");
+        recordDepthCopy(v, cmd, pass, *depth, viewportRect(v, *pass.view));
+    }
     // The previous frame's contents are discarded (UNDEFINED) once its resolve or composite read
     // them.
     const VkImageMemoryBarrier2 toAttachment =
@@ -303,12 +309,20 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
         return Status::Unsupported;
     }
 
+    const LabelRegion region(v.vk, cmd, mesh ? kLabelVolume : kLabelScattering,
+                             mesh ? "Tyndall: light %u volume" : "Tyndall: light %u scattering",
+                             pass.lightIndex);
     writeTimestamp(v, cmd, pass.timestampBefore);
     if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
     // The light's per-pixel factor, before its first accumulation pass (the core always records
     // ScatteringToSceneDepth first); the mesh pass of the same light reads it too.
-    if (!mesh) recordDirectionalFactor(v, cmd, viewportRect(v, *pass.view));
-    if (mesh) classifyLightVolume(v, cmd, pass, *shadow);
+    if (!mesh) {
+        const LabelRegion factor(v.vk, cmd, kLabelScattering, "Tyndall: light factor");
+        recordDirectionalFactor(v, cmd, viewportRect(v, *pass.view));
+    } else {
+        const LabelRegion classify(v.vk, cmd, kLabelVolume, "Tyndall: tile classification");
+        classifyLightVolume(v, cmd, pass, *shadow);
+    }
     const VkImageMemoryBarrier2 blendAfter = accumulationAttachmentBarrier(v);
     pipelineBarrier(v.vk, cmd, nullptr, 0, &blendAfter, 1);
 
@@ -336,8 +350,14 @@ Status endAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     if (!c.require(v.accumulationState == AccumulationState::Accumulating,
                    "recorded without BeginAccumulation"))
         return Status::InvalidState;
+    const LabelRegion region(v.vk, cmd, kLabelAccumulation, "Tyndall: end accumulation");
     writeTimestamp(v, cmd, pass.timestampBefore);
-    recordResolve(v, cmd);
+    if (v.low.multisampled.image) {
+        const LabelRegion resolve(v.vk, cmd, kLabelAccumulation, "Tyndall: MSAA resolve");
+        recordResolve(v, cmd);
+    } else {
+        recordResolve(v, cmd);
+    }
     v.accumulationState = AccumulationState::Readable;
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -376,6 +396,7 @@ Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     }
     if (!c.ok) return Status::InvalidArgument;
 
+    const LabelRegion region(v.vk, cmd, kLabelComposite, "Tyndall: composite");
     writeTimestamp(v, cmd, pass.timestampBefore);
     if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
     recordComposite(v, cmd, pass, pipeline, *target, *depth, viewportRect(v, *pass.view));
@@ -391,6 +412,7 @@ Status temporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     c.require(v.low.temporal, "the context's resources were created without temporalHistory");
     c.require(pass.view && pass.composite, "view and composite constants must be set");
     if (!c.ok) return Status::InvalidArgument;
+    const LabelRegion region(v.vk, cmd, kLabelTemporal, "Tyndall: temporal filter");
     writeTimestamp(v, cmd, pass.timestampBefore);
     if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
     recordTemporalFilter(v, cmd, pass);
