@@ -44,6 +44,16 @@ bool hasLayer(const char* name) {
     return false;
 }
 
+bool hasInstanceExtension(const char* name) {
+    uint32_t count = 0;
+    vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr);
+    std::vector<VkExtensionProperties> extensions(count);
+    vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data());
+    for (const VkExtensionProperties& e : extensions)
+        if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+}
+
 bool findMemoryType(VkPhysicalDevice physicalDevice, uint32_t bits, VkMemoryPropertyFlags flags,
                     uint32_t* out) {
     VkPhysicalDeviceMemoryProperties memory;
@@ -223,19 +233,25 @@ bool Device::create(const DeviceOptions& options, std::string* error) {
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
     features.enabledValidationFeatureCount = 1;
     features.pEnabledValidationFeatures = &syncValidation;
-    const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME,
-                                VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
+    // VK_EXT_debug_utils carries the validation messenger, and the backend's labels and names
+    // (InitInfo::debugUtils) whenever the loader or the layer offers it.
+    debugUtils = options.validation || hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    std::vector<const char*> extensions;
+    if (debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     VkInstanceCreateInfo instanceInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     instanceInfo.pApplicationInfo = &app;
     if (options.validation) {
         // Chained as well, so instance creation and destruction are covered.
         instanceInfo.pNext = &messengerInfo;
-        if (options.synchronizationValidation) messengerInfo.pNext = &features;
+        if (options.synchronizationValidation) {
+            messengerInfo.pNext = &features;
+            extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+        }
         instanceInfo.enabledLayerCount = 1;
         instanceInfo.ppEnabledLayerNames = &kValidationLayer;
-        instanceInfo.enabledExtensionCount = options.synchronizationValidation ? 2 : 1;
-        instanceInfo.ppEnabledExtensionNames = extensions;
     }
+    instanceInfo.enabledExtensionCount = uint32_t(extensions.size());
+    instanceInfo.ppEnabledExtensionNames = extensions.data();
     VkResult r = vkCreateInstance(&instanceInfo, nullptr, &instance);
     if (r != VK_SUCCESS) return fail(error, "vkCreateInstance", r);
     if (options.validation) {
@@ -331,6 +347,7 @@ void Device::destroy() {
     instance = VK_NULL_HANDLE;
     physicalDevice = VK_NULL_HANDLE;
     queue = VK_NULL_HANDLE;
+    debugUtils = false;
 }
 
 InitInfo Device::initInfo() const {
@@ -341,6 +358,7 @@ InitInfo Device::initInfo() const {
     info.queue = queue;
     info.queueFamily = queueFamily;
     info.getInstanceProcAddr = vkGetInstanceProcAddr;
+    info.debugUtils = debugUtils;
     info.enabledFeatures = &enabled_;
     // The scene targets createColorTarget makes.
     static constexpr VkFormat kSceneTargetFormats[] = {VK_FORMAT_R32G32B32A32_SFLOAT};

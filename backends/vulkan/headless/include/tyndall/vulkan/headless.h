@@ -1,8 +1,10 @@
 // A headless Vulkan "engine" for tests and tools: an instance (optionally with the Khronos
-// validation layer and a messenger that counts its warnings and errors), a device with what the
-// Vulkan backend requires (plus pipelineStatisticsQuery where the device has it, for tools that
-// count primitives and fragments), a command pool, and images made from tyndall::image::Image. Not part of
-// the backend: the backend adopts an engine's objects and never creates its own.
+// validation layer and a messenger that counts its warnings and errors; with VK_EXT_debug_utils
+// wherever it is offered, so the backend's labels and object names are exercised), a device
+// with what the Vulkan backend requires (plus pipelineStatisticsQuery where the device has it, for
+// tools that count primitives and fragments), a command pool, and images made from
+// tyndall::image::Image. Not part of the backend: the backend adopts an engine's objects and
+// never creates its own.
 //
 // Ownership: a Device owns everything it creates; DeviceImage objects must be destroyed (with
 // destroyImage) before the Device. Single-threaded. No call throws; failures return false and
@@ -61,6 +63,8 @@ class Device {
     uint32_t queueFamily = 0;
     VkCommandPool commandPool = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
+    // The instance has VK_EXT_debug_utils (initInfo().debugUtils).
+    bool debugUtils = false;
 
     // Validation-layer warnings and errors seen so far (tests: REQUIRE(validationMessages == 0)).
     std::atomic<uint32_t> validationMessages{0};
