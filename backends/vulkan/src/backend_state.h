@@ -48,6 +48,7 @@ struct Common {
     InitInfo info;
     Functions vk;
     VkPhysicalDeviceMemoryProperties memoryProperties{};
+    VkDeviceSize maxMemoryAllocationSize = 0; // the device's limit on one allocation
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;
     // Object names (debug_labels.h): 0 for the device-level objects, else the context's number.

@@ -126,6 +126,10 @@ Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
     b.timestampPeriodNs = double(properties.limits.timestampPeriod);
     vk.vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &b.memoryProperties);
     b.maxImageDimension2D = properties.limits.maxImageDimension2D;
+    VkPhysicalDeviceVulkan11Properties v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &v11};
+    vk.vkGetPhysicalDeviceProperties2(info.physicalDevice, &properties2);
+    b.maxMemoryAllocationSize = v11.maxMemoryAllocationSize;
 
     // The sample counts the device renders the accumulation format with.
     VkImageFormatProperties accumulation{};

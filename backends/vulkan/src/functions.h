@@ -11,6 +11,7 @@ namespace tyndall::vk::detail {
 #define TYNDALL_VK_INSTANCE_FUNCTIONS(X)                                                           \
     X(vkGetDeviceProcAddr)                                                                         \
     X(vkGetPhysicalDeviceProperties)                                                               \
+    X(vkGetPhysicalDeviceProperties2)                                                              \
     X(vkGetPhysicalDeviceFeatures2)                                                                \
     X(vkGetPhysicalDeviceMemoryProperties)                                                         \
     X(vkGetPhysicalDeviceFormatProperties)                                                         \

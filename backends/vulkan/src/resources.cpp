@@ -55,12 +55,17 @@ Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
         c.report(Severity::Error, "vulkan backend: no memory type fits a resource");
         return Status::Unsupported;
     }
-    // Larger than the heap can ever hold: refused here rather than by the driver.
+    // Larger than one allocation or the heap may ever be: refused here, before the driver sees
+    // an invalid request.
     const uint32_t heap = c.memoryProperties.memoryTypes[info.memoryTypeIndex].heapIndex;
-    if (req.size > c.memoryProperties.memoryHeaps[heap].size) {
-        c.report(Severity::Error, "vulkan backend: a resource needs " + std::to_string(req.size) +
-                                      " bytes, more than its memory heap's " +
-                                      std::to_string(c.memoryProperties.memoryHeaps[heap].size));
+    const VkDeviceSize heapSize = c.memoryProperties.memoryHeaps[heap].size;
+    if (req.size > heapSize || (c.maxMemoryAllocationSize && req.size > c.maxMemoryAllocationSize)) {
+        c.report(Severity::Error,
+                 "vulkan backend: a resource of " + std::to_string(req.size) +
+                     " bytes exceeds the device's maxMemoryAllocationSize (" +
+                     std::to_string(c.maxMemoryAllocationSize) + ") or its memory heap (" +
+                     std::to_string(heapSize) +
+                     "): make ContextDesc.framebufferWidth / framebufferHeight smaller");
         return Status::OutOfMemory;
     }
     const VkResult r = c.vk.vkAllocateMemory(c.info.device, &info, c.info.allocator, out);

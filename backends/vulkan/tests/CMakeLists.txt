@@ -4,6 +4,7 @@ find_package(glm REQUIRED)
 
 add_executable(tyndall_vulkan_tests
   backend_creation_tests.cpp
+  backend_misuse_tests.cpp
   debug_label_tests.cpp
   frame_tests.cpp
   pipeline_tests.cpp

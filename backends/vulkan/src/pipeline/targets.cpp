@@ -6,6 +6,21 @@
 #include "recording.h"
 
 namespace tyndall::vk::detail {
+namespace {
+
+uint32_t texelBytes(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R32_SFLOAT:
+        return 4;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return 8;
+    default: // VK_FORMAT_R32G32B32A32_SFLOAT
+        return 16;
+    }
+}
+
+} // namespace
+
 Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat format,
                     VkSampleCountFlagBits samples, const char* name, Target* out) {
     const Functions& vk = v.vk;
@@ -21,7 +36,26 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
     image.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
                   (samples == VK_SAMPLE_COUNT_1_BIT ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : 0u);
     image.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VkResult r = vk.vkCreateImage(v.info.device, &image, v.info.allocator, &out->image);
+    // The device's limits for such an image, checked before it is created: a request beyond them
+    // is invalid, not merely failing.
+    VkImageFormatProperties limits{};
+    VkResult r = vk.vkGetPhysicalDeviceImageFormatProperties(
+        v.info.physicalDevice, format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL, image.usage, 0,
+        &limits);
+    const VkDeviceSize bytes = VkDeviceSize(width) * height * texelBytes(format) * samples;
+    if (r != VK_SUCCESS || width > limits.maxExtent.width || height > limits.maxExtent.height ||
+        !(limits.sampleCounts & samples) || bytes > limits.maxResourceSize) {
+        v.report(Severity::Error,
+                 std::string("vulkan backend: the ") + name + " target (" + std::to_string(width) +
+                     " x " + std::to_string(height) + ", " + std::to_string(bytes) +
+                     " bytes) exceeds what the device allows for its format (maxExtent " +
+                     std::to_string(limits.maxExtent.width) + " x " +
+                     std::to_string(limits.maxExtent.height) + ", maxResourceSize " +
+                     std::to_string(limits.maxResourceSize) +
+                     "): make ContextDesc.framebufferWidth / framebufferHeight smaller");
+        return r == VK_SUCCESS ? Status::OutOfMemory : Status::Unsupported;
+    }
+    r = vk.vkCreateImage(v.info.device, &image, v.info.allocator, &out->image);
     if (r != VK_SUCCESS) return v.fail((std::string("vkCreateImage (") + name + ")").c_str(), r);
     nameObject(v, VK_OBJECT_TYPE_IMAGE, handleBits(out->image), "%s", name);
     VkMemoryRequirements req;
