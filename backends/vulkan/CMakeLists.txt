@@ -14,10 +14,12 @@ set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(shader_include_dir ${PROJECT_SOURCE_DIR}/sdk/include)
 set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
                     ${shader_dir}/scene_distance.glsl ${shader_dir}/low_resolution.glsl
-                    ${shader_dir}/light_volume_tiles.glsl
+                    ${shader_dir}/light_volume_tiles.glsl ${shader_dir}/composite.glsl
                     ${shader_include_dir}/tyndall/gpu_constants.h)
 set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
                    shadow_volume_mesh.frag composite.frag
+                   # the separate output textures (WriteOutputs, src/pipeline/composite.cpp)
+                   composite_outputs.frag
                    # the light volume's tile classification (src/volume/)
                    light_volume_classify.comp
                    # the directional light's per-pixel factor (src/lights/)

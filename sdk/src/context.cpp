@@ -27,6 +27,7 @@ struct Context {
     bool mediumScatters = false; // some phase term has a non-zero density this frame
     TextureHandle sceneDepth = nullptr;
     detail::TemporalState temporal;
+    OutputTextures outputs; // ContextDesc::separateOutputs: the backend's, for the context's life
 };
 
 namespace {
@@ -107,6 +108,12 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     if (!b.destroyResources) v.fail("ContextDesc.backend.destroyResources", "must not be null");
     if (!b.recordPass) v.fail("ContextDesc.backend.recordPass", "must not be null");
     if (!v.ok()) return Status::InvalidArgument;
+    if (desc.separateOutputs && !b.getOutputs) {
+        diagnostics.report(Severity::Error, std::string("ContextDesc.separateOutputs: backend '") +
+                                                b.name +
+                                                "' has no getOutputs entry (no output textures)");
+        return Status::Unsupported;
+    }
 
     void* memory = allocateHost(desc.allocator, sizeof(Context), alignof(Context));
     if (!memory) {
@@ -126,6 +133,7 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     resources.accumulationHeight = context->accumulationHeight;
     resources.msaaSamples = desc.msaaSamples;
     resources.temporalHistory = desc.temporalFilter;
+    resources.separateOutputs = desc.separateOutputs;
     resources.maxLightsPerFrame = desc.maxLightsPerFrame;
     resources.messageCallback = desc.messageCallback;
     resources.messageUserData = desc.messageUserData;
@@ -142,6 +150,22 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
         context->~Context();
         freeHost(desc.allocator, memory);
         return status;
+    }
+    if (desc.separateOutputs) {
+        OutputTextures& out = context->outputs;
+        status = b.getOutputs(b.userData, context->resources, &out.inScatter, &out.transmittance);
+        if (status == Status::Ok && (!out.inScatter || !out.transmittance)) {
+            diagnostics.report(Severity::Error, std::string("backend '") + b.name +
+                                                    "' returned a null output texture");
+            status = Status::BackendError;
+        }
+        if (status != Status::Ok) {
+            diagnostics.report(Severity::Error, std::string("backend '") + b.name +
+                                                    "' could not hand out its output textures: " +
+                                                    toString(status));
+            destroyContext(context);
+            return status;
+        }
     }
     *outContext = context;
     return Status::Ok;
@@ -287,8 +311,14 @@ Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarge
         return s;
     Validator v(context->diagnostics);
     detail::validate(v, postprocess);
+    const bool outputs = context->desc.separateOutputs;
+    if (!outputs && !sceneTarget) {
+        context->diagnostics.report(Severity::Error,
+                                    "applyLighting.sceneTarget: must not be null (only a context "
+                                    "with ContextDesc.separateOutputs may composite nothing)");
+        return Status::InvalidArgument;
+    }
     if (!checkHandle(context, cmd, "applyLighting.cmd") ||
-        !checkHandle(context, sceneTarget, "applyLighting.sceneTarget") ||
         !checkHandle(context, sceneDepth, "applyLighting.sceneDepth") || !v.ok())
         return Status::InvalidArgument;
 
@@ -305,16 +335,42 @@ Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarge
         if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
         pass = PassDesc{};
     }
-    pass.kind = PassKind::Composite;
-    pass.stage = TimingStage::FilterComposite;
-    pass.timestampAfter = 3;
-    pass.view = &context->view;
-    pass.composite = &constants;
-    pass.sceneDepth = sceneDepth;
-    pass.sceneTarget = sceneTarget;
-    if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    // The last pass of the frame closes the filter & composite stage (timestamp 3).
+    if (outputs) {
+        pass.kind = PassKind::WriteOutputs;
+        pass.stage = TimingStage::FilterComposite;
+        pass.timestampAfter = sceneTarget ? kNoTimestamp : 3;
+        pass.view = &context->view;
+        pass.composite = &constants;
+        pass.sceneDepth = sceneDepth;
+        if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+        pass = PassDesc{};
+    }
+    if (sceneTarget) {
+        pass.kind = PassKind::Composite;
+        pass.stage = TimingStage::FilterComposite;
+        pass.timestampAfter = 3;
+        pass.view = &context->view;
+        pass.composite = &constants;
+        pass.sceneDepth = sceneDepth;
+        pass.sceneTarget = sceneTarget;
+        if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
+    }
     if (context->desc.temporalFilter) detail::endTemporalFrame(&context->temporal);
     context->state = FrameState::Idle;
+    return Status::Ok;
+}
+
+Status getOutputTextures(Context* context, OutputTextures* out) {
+    if (!context || !out) return Status::InvalidArgument;
+    *out = OutputTextures{};
+    if (!context->desc.separateOutputs) {
+        context->diagnostics.report(Severity::Error,
+                                    "getOutputTextures: the context was created without "
+                                    "ContextDesc.separateOutputs; it has no output textures");
+        return Status::InvalidState;
+    }
+    *out = context->outputs;
     return Status::Ok;
 }
 

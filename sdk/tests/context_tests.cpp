@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <vector>
 
 #include "frame_plan.h"
 #include "volume/light_volume_plan.h"
@@ -92,6 +93,102 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
     destroyContext(ctx);
     CHECK(backend.destroyed);
     CHECK(allocator.frees == 1);
+}
+
+TEST_CASE("separate outputs record WriteOutputs after the filter and before the composite") {
+    for (bool temporal : {false, true}) {
+        INFO("temporal filter " << temporal);
+        RecordingBackend backend;
+        ContextDesc desc = presetContext(Quality::High, 64, 32);
+        desc.temporalFilter = temporal;
+        desc.separateOutputs = true;
+        desc.backend = backend.table();
+        Context* ctx = nullptr;
+        REQUIRE(createContext(desc, &ctx) == Status::Ok);
+        CHECK(backend.resources.separateOutputs);
+        OutputTextures outputs;
+        REQUIRE(getOutputTextures(ctx, &outputs) == Status::Ok);
+        CHECK(outputs.inScatter == &backend.inScatter);
+        CHECK(outputs.transmittance == &backend.transmittance);
+
+        int depth = 0, target = 0, cmdStorage = 0;
+        const auto frame = [&](TextureHandle sceneTarget) {
+            backend.passes.clear();
+            REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) ==
+                    Status::Ok);
+            REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+            REQUIRE(applyLighting(ctx, &cmdStorage, sceneTarget, &depth, PostprocessDesc{}) ==
+                    Status::Ok);
+            std::vector<PassKind> kinds;
+            for (const auto& r : backend.passes) kinds.push_back(r.pass.kind);
+            return kinds;
+        };
+        const auto tail = [&](std::vector<PassKind> rest) {
+            std::vector<PassKind> kinds = {PassKind::BeginAccumulation, PassKind::EndAccumulation};
+            if (temporal) kinds.push_back(PassKind::TemporalFilter);
+            kinds.insert(kinds.end(), rest.begin(), rest.end());
+            return kinds;
+        };
+
+        // With a scene target: the outputs, then the composite, which closes the stage.
+        CHECK(frame(&target) == tail({PassKind::WriteOutputs, PassKind::Composite}));
+        const PassDesc& write = backend.passes[backend.passes.size() - 2].pass;
+        CHECK(write.stage == TimingStage::FilterComposite);
+        CHECK(write.timestampAfter == kNoTimestamp);
+        CHECK(write.sceneDepth == &depth);
+        CHECK(write.sceneTarget == nullptr);
+        CHECK(backend.passes.back().pass.timestampAfter == 3);
+        CHECK(backend.passes.back().pass.sceneTarget == &target);
+
+        // Without one (an engine that composites itself): the outputs alone close the stage.
+        CHECK(frame(nullptr) == tail({PassKind::WriteOutputs}));
+        CHECK(backend.passes.back().pass.timestampAfter == 3);
+        destroyContext(ctx);
+    }
+}
+
+TEST_CASE("without separate outputs a frame has no WriteOutputs and needs a scene target") {
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    Context* ctx = recorded.context;
+    CHECK_FALSE(recorded.backend.resources.separateOutputs);
+    OutputTextures outputs;
+    CHECK(getOutputTextures(ctx, &outputs) == Status::InvalidState);
+    CHECK(recorded.log.mentions("ContextDesc.separateOutputs"));
+    CHECK(outputs.inScatter == nullptr);
+    CHECK(outputs.transmittance == nullptr);
+
+    int depth = 0, target = 0, cmdStorage = 0;
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
+    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+    CHECK(applyLighting(ctx, &cmdStorage, nullptr, &depth, PostprocessDesc{}) ==
+          Status::InvalidArgument);
+    CHECK(recorded.log.mentions("applyLighting.sceneTarget"));
+    // Refused before anything was recorded: the frame can still be composited.
+    REQUIRE(recorded.backend.passes.size() == 2);
+    REQUIRE(applyLighting(ctx, &cmdStorage, &target, &depth, PostprocessDesc{}) == Status::Ok);
+    REQUIRE(recorded.backend.passes.size() == 3);
+    CHECK(recorded.backend.passes[2].pass.kind == PassKind::Composite);
+}
+
+TEST_CASE("separate outputs need a backend that hands out output textures") {
+    RecordingBackend backend;
+    CountingAllocator allocator;
+    MessageLog log;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.separateOutputs = true;
+    desc.backend = backend.table();
+    desc.backend.getOutputs = nullptr;
+    desc.allocator = allocator.callbacks();
+    desc.messageCallback = &MessageLog::callback;
+    desc.messageUserData = &log;
+    Context* ctx = nullptr;
+    CHECK(createContext(desc, &ctx) == Status::Unsupported);
+    CHECK(ctx == nullptr);
+    CHECK(log.mentions("ContextDesc.separateOutputs"));
+    CHECK(log.mentions("getOutputs"));
+    CHECK_FALSE(backend.created);
+    CHECK(allocator.allocations == allocator.frees);
 }
 
 TEST_CASE("lights record nothing when there is nothing to scatter") {

@@ -26,6 +26,8 @@ struct RecordingBackend {
     // recordPass fails (BackendError) for the pass of this kind, once; then records normally.
     bool failNext = false;
     PassKind failKind = PassKind::ShadowVolumeMesh;
+    // The output textures getOutputs hands out (stand-ins: only their addresses matter).
+    int inScatter = 0, transmittance = 0;
 
     BackendInterface table() {
         BackendInterface b;
@@ -44,6 +46,13 @@ struct RecordingBackend {
         };
         b.abandonFrame = [](void* user, void*) {
             ++static_cast<RecordingBackend*>(user)->abandonedFrames;
+        };
+        b.getOutputs = [](void* user, void*, TextureHandle* outInScatter,
+                          TextureHandle* outTransmittance) {
+            auto* self = static_cast<RecordingBackend*>(user);
+            *outInScatter = &self->inScatter;
+            *outTransmittance = &self->transmittance;
+            return Status::Ok;
         };
         b.recordPass = [](void* user, void*, CommandList, const PassDesc& pass) {
             auto* self = static_cast<RecordingBackend*>(user);

@@ -31,6 +31,9 @@ static_assert(sizeof(GpuViewConstants) <= kViewBlockBytes &&
               "each block fits its slot");
 
 constexpr VkFormat kAccumulationFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+// The separate output textures (ContextDesc::separateOutputs): every Vulkan device renders to and
+// samples it (a format with mandatory support), no feature needed.
+constexpr VkFormat kOutputFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr uint32_t kMaxFramesInFlight = 16;
 constexpr uint32_t kUpsampleQualities = 3; // UpsampleQuality: Point, Bilinear, Bilateral
 constexpr uint32_t kSampleCountSlots = 4;  // 1, 2, 4, 8 samples
@@ -65,8 +68,9 @@ struct AccumulationPipelines {
     VkPipeline volumeFan = VK_NULL_HANDLE; // triangle lists: the border tiles' far fans
 };
 
-// The composite pipelines of one scene-target format (InitInfo::sceneTargetFormats) and
-// accumulation factor, one per UpsampleQuality.
+// The composite pipelines of one scene-target format (InitInfo::sceneTargetFormats), or the
+// WriteOutputs pipelines (two kOutputFormat attachments), of one accumulation factor, one per
+// UpsampleQuality.
 struct CompositePipelines {
     VkPipeline byQuality[kUpsampleQualities] = {};
 };
@@ -86,7 +90,8 @@ struct Device : Common {
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,
                    volumeVert = VK_NULL_HANDLE, volumeFrag = VK_NULL_HANDLE,
-                   compositeFrag = VK_NULL_HANDLE, classifyComp = VK_NULL_HANDLE,
+                   compositeFrag = VK_NULL_HANDLE, compositeOutputsFrag = VK_NULL_HANDLE,
+                   classifyComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
@@ -97,6 +102,7 @@ struct Device : Common {
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
     AccumulationPipelines accumulation[kSampleCountSlots];
     CompositePipelines composite[kMaxSceneTargetFormats][kFactorSlots];
+    CompositePipelines outputs[kFactorSlots]; // only for contexts with separate outputs
 };
 
 // The handles a view records with, copied from its Device at createResources.
@@ -106,6 +112,7 @@ struct ViewPipelines {
     VkPipeline classify = VK_NULL_HANDLE, lightFactor = VK_NULL_HANDLE,
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
+    const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
 };
 
 // The constant ring: framesInFlight slots of one host-visible, coherent buffer, each written by
@@ -148,6 +155,11 @@ struct View : Common {
     Target lightFactor;           // lights/directional.h
     bool lightFactorUsed = false; // a light of this frame wrote it
     LowResolution low;            // pipeline/low_resolution.h
+    // BackendResourceDesc::separateOutputs (pipeline/composite.cpp): framebuffer-sized
+    // kOutputFormat targets written by WriteOutputs, handed to the engine as these Textures (in
+    // SHADER_READ_ONLY_OPTIMAL between frames).
+    Target inScatter, transmittance;
+    Texture inScatterTexture, transmittanceTexture;
 
     VkQueryPool queryPool = VK_NULL_HANDLE;
     TimestampFrame frames[kMaxFramesInFlight];
@@ -161,6 +173,8 @@ void destroyResources(void* userData, void* resources);
 Status recordPass(void* userData, void* resources, CommandList cmd, const PassDesc& pass);
 Status readTimings(void* userData, void* resources, FrameTimings* outTimings);
 void abandonFrame(void* userData, void* resources);
+Status getOutputs(void* userData, void* resources, TextureHandle* inScatter,
+                  TextureHandle* transmittance);
 
 // Device-level objects (resources.cpp): created by createBackend, released by destroyBackend.
 Status createDeviceObjects(Device& d);
@@ -182,6 +196,7 @@ void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bin
 
 // Shared by resources.cpp and the rooms that own pipelines.
 enum class Blend { Additive, Composite, None };
+constexpr uint32_t kMaxPipelineAttachments = 2;
 struct PipelineDesc {
     VkShaderModule vertex, fragment;
     VkFormat format;
@@ -190,6 +205,8 @@ struct PipelineDesc {
     VkPrimitiveTopology topology;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     const VkSpecializationInfo* fragmentSpecialization = nullptr;
+    // Colour attachments, [1, kMaxPipelineAttachments], each of `format`, blended alike.
+    uint32_t attachmentCount = 1;
 };
 Status createPipeline(const Device& d, const PipelineDesc& desc, VkPipeline* out);
 

@@ -215,6 +215,7 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
     out->recordPass = detail::recordPass;
     out->readTimings = detail::readTimings;
     out->abandonFrame = detail::abandonFrame;
+    out->getOutputs = detail::getOutputs;
     return Status::Ok;
 }
 

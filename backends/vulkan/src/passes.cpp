@@ -33,6 +33,8 @@ const char* passName(PassKind kind) {
         return "Composite";
     case PassKind::TemporalFilter:
         return "TemporalFilter";
+    case PassKind::WriteOutputs:
+        return "WriteOutputs";
     }
     return "unknown pass";
 }
@@ -165,7 +167,7 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
         v.vk.vkCmdResetQueryPool(cmd, v.queryPool, v.frameIndex * kTimestampSlots, kTimestampSlots);
     writeTimestamp(v, cmd, pass.timestampBefore);
     if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
-    v.lightFactorUsed = v.volumeTilesUsed = false;
+    v.lightFactorUsed = v.volumeTilesUsed = v.low.filtered = false;
     recordDepthCopy(v, cmd, pass, *depth, viewportRect(v, *pass.view));
     // The previous frame's contents are discarded (UNDEFINED) once its resolve or composite read
     // them.
@@ -383,6 +385,30 @@ Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     return Status::Ok;
 }
 
+Status writeOutputs(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
+    if (!c.require(v.accumulationState == AccumulationState::Readable,
+                   "recorded before EndAccumulation"))
+        return Status::InvalidState;
+    if (!c.require(v.pipelines.outputs != nullptr,
+                   "the context's resources were created without separateOutputs"))
+        return Status::InvalidState;
+    c.require(pass.view && pass.composite, "view and composite constants must be set");
+    const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
+    checkCovers(c, depth, "sceneDepth", pass.view);
+    const uint32_t quality =
+        pass.composite ? uint32_t(pass.composite->upsample[0] + 0.5f) : kUpsampleQualities;
+    c.require(quality < kUpsampleQualities, "composite.upsample.x is not an UpsampleQuality");
+    if (!c.ok) return Status::InvalidArgument;
+
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    recordOutputs(v, cmd, v.pipelines.outputs->byQuality[quality], *depth,
+                  viewportRect(v, *pass.view));
+    writeTimestamp(v, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
+
 Status temporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     Checker c{v, pass};
     if (!c.require(v.accumulationState == AccumulationState::Readable,
@@ -440,6 +466,8 @@ Status recordPass(void*, void* resources, CommandList cmdList, const PassDesc& p
         return composite(v, cmd, pass);
     case PassKind::TemporalFilter:
         return temporalFilter(v, cmd, pass);
+    case PassKind::WriteOutputs:
+        return writeOutputs(v, cmd, pass);
     }
     v.report(Severity::Error,
              "vulkan backend: unknown PassKind " + std::to_string(uint32_t(pass.kind)));

@@ -8,6 +8,7 @@
 #include "lights/directional.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
+#include "composite_outputs_frag.h"
 #include "directional_factor_frag.h"
 #include "distance_downsample_frag.h"
 #include "fullscreen_vert.h"
@@ -148,10 +149,16 @@ Status createPipeline(const Device& device, const PipelineDesc& d, VkPipeline* o
         attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
         attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     }
+    // Several attachments (WriteOutputs) share one state and one format: no independentBlend.
+    VkPipelineColorBlendAttachmentState attachments[kMaxPipelineAttachments];
+    VkFormat formats[kMaxPipelineAttachments];
+    const uint32_t attachmentCount =
+        d.attachmentCount < kMaxPipelineAttachments ? d.attachmentCount : kMaxPipelineAttachments;
+    for (uint32_t i = 0; i < attachmentCount; ++i) attachments[i] = attachment, formats[i] = d.format;
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &attachment;
+    blend.attachmentCount = attachmentCount;
+    blend.pAttachments = attachments;
 
     const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
@@ -159,8 +166,8 @@ Status createPipeline(const Device& device, const PipelineDesc& d, VkPipeline* o
     dynamic.pDynamicStates = dynamicStates;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &d.format;
+    rendering.colorAttachmentCount = attachmentCount;
+    rendering.pColorAttachmentFormats = formats;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
     info.stageCount = 2;
@@ -240,6 +247,7 @@ Status createModules(Device& d) {
         {shadow_volume_mesh_vert, sizeof shadow_volume_mesh_vert, &d.volumeVert},
         {shadow_volume_mesh_frag, sizeof shadow_volume_mesh_frag, &d.volumeFrag},
         {composite_frag, sizeof composite_frag, &d.compositeFrag},
+        {composite_outputs_frag, sizeof composite_outputs_frag, &d.compositeOutputsFrag},
         {light_volume_classify_comp, sizeof light_volume_classify_comp, &d.classifyComp},
         {directional_factor_frag, sizeof directional_factor_frag, &d.lightFactorFrag},
         {scene_distance_copy_frag, sizeof scene_distance_copy_frag, &d.depthCopyFrag},
@@ -261,8 +269,9 @@ uint32_t sampleSlot(VkSampleCountFlagBits samples) {
 
 uint32_t factorSlot(uint32_t factor) { return factor == 1 ? 0 : factor == 2 ? 1 : 2; }
 
-// The pipelines a context of this sample count and factor records with, created once per device.
-Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor) {
+// The pipelines a context of this sample count and factor (and with separate outputs or not)
+// records with, created once per device.
+Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor, bool outputs) {
     AccumulationPipelines& a = d.accumulation[sampleSlot(samples)];
     if (!a.scattering)
         if (Status s = createPipeline(d, {d.fullscreenVert, d.scatteringFrag, kAccumulationFormat,
@@ -295,10 +304,12 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       &d.depthCopyPipelines[blocks]);
             s != Status::Ok)
             return s;
-    // composite.frag: constant_id 0 = the accumulation factor, 1 = the upsampling quality, so a
-    // CPU rasterizer that shades every branch under a mask runs only the chosen upsampling.
-    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f) {
-        CompositePipelines& c = d.composite[f][factorSlot(factor)];
+    // composite.frag and composite_outputs.frag: constant_id 0 = the accumulation factor, 1 = the
+    // upsampling quality, so a CPU rasterizer that shades every branch under a mask runs only the
+    // chosen upsampling. Dual-source blending allows one attachment only, so the outputs' two
+    // attachments are a pipeline of their own.
+    const auto byQuality = [&](CompositePipelines& c, VkShaderModule fragment, VkFormat format,
+                               Blend blend, uint32_t attachments) {
         for (uint32_t q = 0; q < kUpsampleQualities; ++q) {
             if (c.byQuality[q]) continue;
             const int32_t constants[2] = {int32_t(factor), int32_t(q)};
@@ -306,14 +317,24 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                                          {1, sizeof(int32_t), sizeof(int32_t)}};
             const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
             if (Status s = createPipeline(d,
-                                          {d.fullscreenVert, d.compositeFrag,
-                                           d.sceneTargetFormats[f], Blend::Composite, false, kList,
-                                           VK_SAMPLE_COUNT_1_BIT, &specialization},
+                                          {d.fullscreenVert, fragment, format, blend, false, kList,
+                                           VK_SAMPLE_COUNT_1_BIT, &specialization, attachments},
                                           &c.byQuality[q]);
                 s != Status::Ok)
                 return s;
         }
-    }
+        return Status::Ok;
+    };
+    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f)
+        if (Status s = byQuality(d.composite[f][factorSlot(factor)], d.compositeFrag,
+                                 d.sceneTargetFormats[f], Blend::Composite, 1);
+            s != Status::Ok)
+            return s;
+    if (outputs)
+        if (Status s = byQuality(d.outputs[factorSlot(factor)], d.compositeOutputsFrag,
+                                 kOutputFormat, Blend::None, 2);
+            s != Status::Ok)
+            return s;
     return Status::Ok;
 }
 
@@ -350,6 +371,8 @@ void destroyDeviceObjects(Device& d) {
     for (auto& byFactor : d.composite)
         for (CompositePipelines& c : byFactor)
             for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
+    for (CompositePipelines& c : d.outputs)
+        for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
     for (const AccumulationPipelines& p : d.accumulation)
         for (VkPipeline pipeline : {p.scattering, p.volume, p.volumeFan})
             vk.vkDestroyPipeline(device, pipeline, a);
@@ -357,7 +380,8 @@ void destroyDeviceObjects(Device& d) {
                          d.lightFactorPipeline, d.temporalPipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
-                             d.compositeFrag, d.classifyComp, d.lightFactorFrag, d.depthCopyFrag,
+                             d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
+                             d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
@@ -484,7 +508,9 @@ Status create(View& v, const BackendResourceDesc& desc) {
     v.framebufferHeight = desc.framebufferHeight;
 
     Device& d = *v.device;
-    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor); s != Status::Ok) return s;
+    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor, desc.separateOutputs);
+        s != Status::Ok)
+        return s;
     ViewPipelines& p = v.pipelines;
     p.layout = d.pipelineLayout;
     p.accumulation = d.accumulation[sampleSlot(v.low.samples)];
@@ -493,6 +519,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];
+    p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
 
     if (Status s = createTarget(v, v.low.width, v.low.height, kAccumulationFormat,
@@ -505,6 +532,8 @@ Status create(View& v, const BackendResourceDesc& desc) {
     if (Status s = createLightVolume(v); s != Status::Ok) return s;
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
+    if (desc.separateOutputs)
+        if (Status s = createOutputs(v); s != Status::Ok) return s;
     if (d.timestampsSupported)
         if (Status s = createQueryPool(v, v.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;
@@ -516,6 +545,7 @@ void destroy(View& v) {
     const VkAllocationCallbacks* a = v.info.allocator;
     // Vulkan's destroy calls ignore null handles.
     destroyLowResolution(v);
+    destroyOutputs(v);
     destroyLightVolume(v);
     destroyDirectionalSolver(v);
     vk.vkDestroyQueryPool(device, v.queryPool, a);
@@ -549,6 +579,19 @@ Status createResources(void* userData, const BackendResourceDesc& desc, void** o
     }
     ++d.viewCount;
     *outResources = v;
+    return Status::Ok;
+}
+
+Status getOutputs(void*, void* resources, TextureHandle* inScatter, TextureHandle* transmittance) {
+    if (!resources || !inScatter || !transmittance) return Status::InvalidArgument;
+    const View& v = *static_cast<const View*>(resources);
+    if (!v.inScatter.image) {
+        v.report(Severity::Error, "vulkan backend: getOutputs: the context's resources were "
+                                  "created without separateOutputs");
+        return Status::InvalidState;
+    }
+    *inScatter = &v.inScatterTexture;
+    *transmittance = &v.transmittanceTexture;
     return Status::Ok;
 }
 

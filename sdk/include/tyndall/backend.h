@@ -30,7 +30,8 @@ using TextureHandle = const void*;
 // the tiled, GPU-classified light volume (VolumeMesh::TiledHeightfield, meshLod).
 // 4: one backend serves several contexts (createResources returns the context's resources, every
 // other entry takes them), PassDesc::lightIndex and BackendResourceDesc::maxLightsPerFrame (each
-// constant block is uploaded once per frame), abandonFrame.
+// constant block is uploaded once per frame), abandonFrame; separate outputs
+// (BackendResourceDesc::separateOutputs, PassKind::WriteOutputs, getOutputs).
 constexpr uint32_t kBackendInterfaceVersion = 4;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
@@ -69,8 +70,9 @@ enum class PassKind : uint32_t {
     EndAccumulation,
     // Full-screen over the scene target: out = scene · T + L with dual-source blending, T =
     // e^{-σt d}, L upsampled from the accumulation (or the temporal filter's output) per
-    // GpuCompositeConstants::upsample, d the full-resolution distance target. Reads: accumulation,
-    // the distance targets. Writes: sceneTarget. (sceneDepth is passed but not read.)
+    // GpuCompositeConstants::upsample, d the pixel's own distance (its sceneDepth un-projected).
+    // Reads: sceneDepth, accumulation, the accumulation distance. Writes: sceneTarget. Uses view
+    // + composite constants. Recorded only when applyLighting is given a scene target.
     Composite,
     // Only with BackendResourceDesc::temporalHistory, between EndAccumulation and Composite:
     // blends the accumulation with the history reprojected by previousViewProjection (rejected
@@ -78,6 +80,16 @@ enum class PassKind : uint32_t {
     // neighbourhood of the accumulation), weight temporalFactor, into the next history, which
     // Composite then reads instead of the accumulation. Uses view + composite constants.
     TemporalFilter,
+    // Only with BackendResourceDesc::separateOutputs, after TemporalFilter (if any) and before
+    // Composite (if any): the composite's two factors written to the context's output textures
+    // (getOutputs) instead of being blended, over the viewport rectangle (the rest of each texture
+    // is undefined), with the composite's own formula, so that scene · transmittance + inScatter
+    // is what Composite writes:
+    //   inScatter     rgb = blend · (L + fog),        a = 0
+    //   transmittance rgb = (1 − blend) + blend · T,  a = 1
+    // Reads: sceneDepth, accumulation (or this frame's history), the accumulation distance.
+    // Writes: the two output textures. Uses view + composite constants.
+    WriteOutputs,
 };
 
 // Which column of FrameTimings a pass is counted in.
@@ -149,10 +161,11 @@ struct PassDesc {
 
     const GpuViewConstants* view = nullptr;           // all passes but BeginAccumulation
     const GpuLightConstants* light = nullptr;         // ScatteringToSceneDepth, ShadowVolumeMesh
-    const GpuCompositeConstants* composite = nullptr; // Composite
+    const GpuCompositeConstants* composite = nullptr; // TemporalFilter, Composite, WriteOutputs
     MeshPlan mesh;                                    // ShadowVolumeMesh
 
-    TextureHandle sceneDepth = nullptr;  // ScatteringToSceneDepth, ShadowVolumeMesh, Composite
+    // ScatteringToSceneDepth, ShadowVolumeMesh (passed, not read), Composite, WriteOutputs
+    TextureHandle sceneDepth = nullptr;
     TextureHandle shadowMap = nullptr;   // ShadowVolumeMesh
     ShadowMapLayout shadowLayout = ShadowMapLayout::Single;
     uint32_t shadowArrayLayer = 0;
@@ -167,13 +180,17 @@ struct PassDesc {
 
 // What the backend must allocate for a context: the accumulation target (accumulationWidth ×
 // accumulationHeight, msaaSamples samples, plus a single-sample resolve target when > 1), the
-// scene distance targets (framebuffer and accumulation size) and, with temporalHistory, two
-// history targets at accumulation size.
+// scene distance targets (framebuffer and accumulation size), with temporalHistory two history
+// targets at accumulation size, and with separateOutputs the two output textures.
 struct BackendResourceDesc {
     uint32_t framebufferWidth = 0, framebufferHeight = 0;
     uint32_t accumulationWidth = 0, accumulationHeight = 0;
     uint32_t msaaSamples = 1;
     bool temporalHistory = false;
+    // The output textures WriteOutputs writes (ContextDesc::separateOutputs): in-scattering and
+    // transmittance, framebufferWidth × framebufferHeight, RGBA, at least 16-bit float, readable
+    // by the engine's shaders; handed out by getOutputs.
+    bool separateOutputs = false;
     // The most lights (renderVolume calls that record passes) one frame of this context has.
     uint32_t maxLightsPerFrame = 1;
     // Where the backend reports details of a failure (the context's callback).
@@ -208,6 +225,11 @@ struct BackendInterface {
     // abandoned (its output undefined) and the next pass is a BeginAccumulation. A backend that
     // tracks per-frame state resets it here.
     void (*abandonFrame)(void* userData, void* resources) = nullptr;
+    // Required for a context with BackendResourceDesc::separateOutputs (createContext refuses
+    // such a context without it), called once by createContext: the two output textures, as the
+    // backend's TextureHandle, valid until destroyResources.
+    Status (*getOutputs)(void* userData, void* resources, TextureHandle* inScatter,
+                         TextureHandle* transmittance) = nullptr;
 };
 
 } // namespace tyndall

@@ -63,6 +63,12 @@ struct ContextDesc {
     // scatters nothing is skipped and not counted), [1, 1024]. Each light's constants keep their
     // own slot for the frame; a further renderVolume answers InvalidState.
     uint32_t maxLightsPerFrame = 64;
+    // Separate outputs: the context also owns two framebuffer-sized (maximum size) textures that
+    // each applyLighting writes, the in-scattering and the transmittance, for the engine to sample
+    // (translucent surfaces, its own composite); see getOutputTextures. Costs one more full-screen
+    // pass per frame and 2 × 8 bytes per pixel of the maximum size (Vulkan: R16G16B16A16_SFLOAT).
+    // Needs a backend with BackendInterface::getOutputs (Unsupported otherwise).
+    bool separateOutputs = false;
     // The backend that executes the plans (e.g. from tyndall::vk::createBackend). Copied; the
     // backend's userData must outlive the context.
     BackendInterface backend;
@@ -86,9 +92,40 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
                     const VolumeDesc& volume);
 Status endAccumulation(Context* context, CommandList cmd);
 // Composites scene · T + L into sceneTarget (dual-source blending), where sceneTarget holds the
-// lit scene in linear HDR.
+// lit scene in linear HDR. With ContextDesc::separateOutputs it first writes the output textures
+// (getOutputTextures), and sceneTarget may be null: then only the output textures are written
+// (an engine that composites itself). Without separate outputs a null sceneTarget is
+// InvalidArgument.
 Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarget,
                      TextureHandle sceneDepth, const PostprocessDesc& postprocess);
+
+// The output textures of a context created with ContextDesc::separateOutputs, as the backend's
+// TextureHandle (Vulkan: const tyndall::vk::Texture*), owned by the context and valid until
+// destroyContext. Each frame's applyLighting writes, over the frame's viewport rectangle
+// (ViewerDesc::viewport; pixels outside it are undefined), exactly the two factors its composite
+// applies, so that scene · transmittance + inScatter is what it composites into sceneTarget:
+//   inScatter     rgb = blend · (L + fog),        a = 0   (W·m⁻²·sr⁻¹, as the scene)
+//   transmittance rgb = (1 − blend) + blend · T,  a = 1   (in [0, 1])
+// with blend = PostprocessDesc::blendFactor, T = e^{-σt d}, L the in-scattering, fog that of
+// PostprocessDesc::fog. They are stored as 16-bit floats (finite up to 65504): each component
+// within one unit in the last place of the fp32 value the composite blends: a relative error
+// below 2^-10 for magnitudes from 2^-14 up (2^-11 where the device rounds to nearest; Vulkan
+// leaves the rounding direction open), an absolute one below 2^-14 under it.
+//
+// Synchronization, in command-list submission order: after the context's applyLighting the
+// textures hold its frame, ready for the engine's reads recorded after it (Vulkan: in
+// SHADER_READ_ONLY_OPTIMAL, the writes made visible to FRAGMENT_SHADER and COMPUTE_SHADER sampled
+// reads by Tyndall's own barrier). The engine must have finished reading them before the
+// context's next applyLighting: that frame's write waits only for fragment- and compute-shader
+// reads (an engine reading them otherwise synchronizes that use itself, see backend_vulkan.h).
+// A frame that fails leaves them undefined.
+//
+// Status::InvalidState (with a message) when the context has no separate outputs.
+struct OutputTextures {
+    TextureHandle inScatter = nullptr;
+    TextureHandle transmittance = nullptr;
+};
+Status getOutputTextures(Context* context, OutputTextures* out);
 
 // GPU time of the stages of the last frame whose timings the backend could read back, in
 // milliseconds (the talk's performance table). Status::Unsupported when the backend measures none;

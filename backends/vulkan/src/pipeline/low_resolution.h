@@ -24,9 +24,11 @@ struct Target {
     uint32_t width = 0, height = 0;
 };
 
-// A colour target of Tyndall's own (sampled when single-sampled); `name` in failure messages.
+// A colour target of Tyndall's own (sampled when single-sampled, and usable as `extraUsage`
+// says); `name` in failure messages.
 Status createTarget(const Common& c, uint32_t width, uint32_t height, VkFormat format,
-                    VkSampleCountFlagBits samples, const char* name, Target* out);
+                    VkSampleCountFlagBits samples, const char* name, Target* out,
+                    VkImageUsageFlags extraUsage = 0);
 void destroyTarget(const Common& c, Target& t);
 
 struct LowResolution {
@@ -82,5 +84,16 @@ void recordTemporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass);
 void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc& pass, VkPipeline pipeline,
                      const Texture& target, const Texture& sceneDepth,
                      const VkRect2D& viewportRect);
+
+// Separate outputs (BackendResourceDesc::separateOutputs): the two framebuffer-sized textures,
+// View::inScatter and View::transmittance, created with the context's resources.
+Status createOutputs(View& v);
+void destroyOutputs(View& v);
+// WriteOutputs: the composite's two factors over the viewport rectangle into the output textures
+// (the pipeline of `quality`), left in SHADER_READ_ONLY_OPTIMAL for the engine's fragment and
+// compute shaders. Reads what Composite reads, so it leaves the temporal filter's output in place
+// for the frame's Composite.
+void recordOutputs(View& v, VkCommandBuffer cmd, VkPipeline pipeline, const Texture& sceneDepth,
+                   const VkRect2D& viewportRect);
 
 } // namespace tyndall::vk::detail

@@ -87,23 +87,26 @@ inline VkImageMemoryBarrier2 attachmentToShaderRead(VkImage image) {
                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
-// One full-screen triangle (fullscreen.vert) into `view` over `area`, with `pipeline`.
-inline void drawFullscreen(const View& v, VkCommandBuffer cmd, VkImageView view,
-                           VkImageLayout layout, const VkRect2D& area, VkPipeline pipeline,
+// One full-screen triangle (fullscreen.vert) into the `count` attachments `views` (<= 2) over
+// `area`, with `pipeline`, loading them with `load`.
+inline void drawFullscreen(const View& v, VkCommandBuffer cmd, const VkImageView* views,
+                           uint32_t count, VkImageLayout layout, VkAttachmentLoadOp load,
+                           const VkRect2D& area, VkPipeline pipeline,
                            const Descriptors& descriptors) {
     if (area.extent.width == 0 || area.extent.height == 0) return; // a view outside the target
-    VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    attachment.imageView = view;
-    attachment.imageLayout = layout;
-    // Every pixel of `area` is written (no blending) or blended onto the engine's target: LOAD
-    // keeps what lies outside the area and what the blend reads.
-    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo attachments[2];
+    for (uint32_t i = 0; i < count && i < 2; ++i) {
+        attachments[i] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        attachments[i].imageView = views[i];
+        attachments[i].imageLayout = layout;
+        attachments[i].loadOp = load;
+        attachments[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    }
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     info.renderArea = area;
     info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &attachment;
+    info.colorAttachmentCount = count < 2 ? count : 2;
+    info.pColorAttachments = attachments;
     v.vk.vkCmdBeginRendering(cmd, &info);
     v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     descriptors.push(v, cmd);
@@ -114,6 +117,15 @@ inline void drawFullscreen(const View& v, VkCommandBuffer cmd, VkImageView view,
     v.vk.vkCmdSetScissor(cmd, 0, 1, &area);
     v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     v.vk.vkCmdEndRendering(cmd);
+}
+
+// The same into one attachment: every pixel of `area` is written (no blending) or blended onto
+// the engine's target, and LOAD keeps what lies outside the area and what the blend reads.
+inline void drawFullscreen(const View& v, VkCommandBuffer cmd, VkImageView view,
+                           VkImageLayout layout, const VkRect2D& area, VkPipeline pipeline,
+                           const Descriptors& descriptors) {
+    drawFullscreen(v, cmd, &view, 1, layout, VK_ATTACHMENT_LOAD_OP_LOAD, area, pipeline,
+                   descriptors);
 }
 
 // The viewer's viewport, clamped to the context's maximum size (the accumulation has its size).

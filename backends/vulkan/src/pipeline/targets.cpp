@@ -6,7 +6,8 @@
 
 namespace tyndall::vk::detail {
 Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat format,
-                    VkSampleCountFlagBits samples, const char* name, Target* out) {
+                    VkSampleCountFlagBits samples, const char* name, Target* out,
+                    VkImageUsageFlags extraUsage) {
     const Functions& vk = v.vk;
     VkImageCreateInfo image{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     image.imageType = VK_IMAGE_TYPE_2D;
@@ -18,7 +19,8 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
     image.tiling = VK_IMAGE_TILING_OPTIMAL;
     // Multisampled targets are only rendered into and resolved; the rest are also sampled.
     image.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                  (samples == VK_SAMPLE_COUNT_1_BIT ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : 0u);
+                  (samples == VK_SAMPLE_COUNT_1_BIT ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : 0u) |
+                  extraUsage;
     image.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkResult r = vk.vkCreateImage(v.info.device, &image, v.info.allocator, &out->image);
     if (r != VK_SUCCESS) return v.fail((std::string("vkCreateImage (") + name + ")").c_str(), r);

@@ -132,7 +132,7 @@ struct Texture {
     uint32_t width = 0, height = 0; // pixels (one layer)
 };
 
-// Fills *out with the backend's function table (version, name, userData and all four entries).
+// Fills *out with the backend's function table (version, name, userData and every entry).
 // Returns Unsupported (naming the feature, extension or format) for a device that lacks a
 // requirement, InvalidArgument for a bad InitInfo, OutOfMemory when the host allocation fails.
 // On failure *out is left empty (userData null). The table's userData owns the backend: release

@@ -1,0 +1,83 @@
+// The composite's two factors at one framebuffer pixel, shared by its two entry shaders:
+// composite.frag (dual-source blend onto the engine's target) and composite_outputs.frag (the
+// separate output textures, PassKind::WriteOutputs), so both write the same values:
+//   radiance      = vec4(blend (L + fog), 0)
+//   transmittance = vec4((1 - blend) + blend T, 1)
+// T = e^{-sigma_t d}, fog = fogLight sigma_s (1 - e^{-sigma_t d}) / sigma_t (isotropic ambient),
+// d the pixel's own distance (un-projected from the engine's depth at binding 3, so T and fog are
+// exact per pixel) and L upsampled from the accumulation (or the temporal filter's output).
+#include "constants.glsl"
+TYNDALL_DECLARE_VIEW
+TYNDALL_DECLARE_COMPOSITE
+layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D engineDepth;
+TYNDALL_DECLARE_ACCUMULATION
+TYNDALL_DECLARE_ACCUMULATION_DISTANCE
+#include "scattering.glsl"
+#include "low_resolution.glsl"
+
+// Specialization constants (resources.cpp, ensurePipelines), the same for both entry shaders: the
+// accumulation factor and the UpsampleQuality, so only the chosen upsampling is compiled in.
+layout(constant_id = 0) const int kFactor = 1;
+layout(constant_id = 1) const int kUpsampleQuality = 2;
+
+// L at framebuffer pixel `pixel` of distance d. Accumulation pixel i's sample sits at framebuffer
+// position f (i + 0.5), so the pixel centre lies at u = (pixel + 0.5) / f - 0.5 in accumulation
+// texel-centre units; Bilinear weighs the 2 x 2 around u. Bilateral multiplies each weight by
+// exp(-(|d_i - d| / (scale d))^2): samples on another surface (a silhouette) drop out; if all do,
+// the sample nearest in distance stands in.
+vec3 upsample(ivec2 pixel, float d) {
+    const int f = kFactor;
+    if (f == 1) return texelFetch(accumulation, pixel, 0).rgb;
+    ivec2 lo, hi;
+    accumulationTapRange(lo, hi);
+    ivec2 block = pixel / f;
+    const int quality = kUpsampleQuality;
+    if (quality == 0) return texelFetch(accumulation, clamp(block, lo, hi), 0).rgb;
+    vec2 u = (vec2(pixel) + 0.5) / float(f) - 0.5;
+    ivec2 base = ivec2(floor(u));
+    vec2 t = u - vec2(base);
+    float invScale = 1.0 / (composite.upsample.z * max(d, 1e-6));
+    vec3 sum = vec3(0.0);
+    float weights = 0.0;
+    for (int y = 0; y <= 1; ++y)
+        for (int x = 0; x <= 1; ++x) {
+            ivec2 texel = clamp(base + ivec2(x, y), lo, hi); // clamp-to-edge sampling
+            float w = (x == 1 ? t.x : 1.0 - t.x) * (y == 1 ? t.y : 1.0 - t.y);
+            if (quality == 2) {
+                float r = (texelFetch(accumulationDistance, texel, 0).r - d) * invScale;
+                w *= exp(-r * r);
+            }
+            sum += w * texelFetch(accumulation, texel, 0).rgb;
+            weights += w;
+        }
+    // Bilinear weights sum to 1; 1e-4 of that means every sample was on another surface. Then the
+    // nearest in distance among the 3 x 3 blocks around the pixel's own stands in: next to a
+    // silhouette the 2 x 2 footprint may hold only blocks whose minimum took the foreground.
+    if (quality != 2 || weights > 1e-4) return sum / weights;
+    // Written as a loop of at most one pass: a SIMD CPU rasterizer (lavapipe) runs an if-block
+    // for every lane under a mask, but leaves a loop as soon as no lane needs it, so pixels away
+    // from silhouettes do not pay for the search. GPUs treat both forms alike.
+    ivec2 nearest = clamp(block, lo, hi);
+    for (int pass = 0; pass < 1 && weights <= 1e-4; ++pass) {
+        float nearestGap = 3.4e38;
+        for (int y = -1; y <= 1; ++y)
+            for (int x = -1; x <= 1; ++x) {
+                ivec2 texel = clamp(block + ivec2(x, y), lo, hi);
+                float gap = abs(texelFetch(accumulationDistance, texel, 0).r - d);
+                if (gap < nearestGap) nearestGap = gap, nearest = texel;
+            }
+    }
+    return texelFetch(accumulation, nearest, 0).rgb;
+}
+
+// The two factors of framebuffer pixel `pixel`.
+void compositeFactors(ivec2 pixel, out vec4 radiance, out vec4 transmittance) {
+    float d = engineDepthDistance(pixel, texelFetch(engineDepth, pixel, 0).r);
+    vec3 sigmaT = view.extinction.rgb;
+    vec3 T = exp(-sigmaT * d);
+    vec3 fog = composite.fogLight.rgb * totalScattering() * transmittanceIntegral(sigmaT, d);
+    vec3 L = upsample(pixel, d);
+    float blend = composite.blend.x;
+    radiance = vec4(blend * (L + fog), 0.0);
+    transmittance = vec4(vec3(1.0 - blend) + blend * T, 1.0);
+}
