@@ -5,6 +5,7 @@ find_package(glm REQUIRED)
 add_executable(tyndall_vulkan_tests
   backend_creation_tests.cpp
   frame_tests.cpp
+  output_tests.cpp
   pipeline_tests.cpp
   scattering_math_tests.cpp
   test_support.cpp

@@ -15,6 +15,8 @@ TEST_CASE("createBackend fills a complete table for a capable device", "[creatio
     CHECK(table.destroyResources != nullptr);
     CHECK(table.recordPass != nullptr);
     CHECK(table.readTimings != nullptr);
+    CHECK(table.abandonFrame != nullptr);
+    CHECK(table.getOutputs != nullptr);
     vk::destroyBackend(&table);
     CHECK(table.userData == nullptr);
     gpu.finish();

@@ -211,4 +211,14 @@ Separated renderSeparated(Renderer& renderer, const Frame& frame) {
     return {out.inScatter, out.transmittance};
 }
 
+Outputs renderOutputs(Renderer& renderer, const Frame& frame, const image::Image* scene) {
+    Outputs out;
+    std::string error;
+    const bool ok = renderer.frames().renderOutputs(frameInputs(frame), scene, &out.composite,
+                                                    &out.inScatter, &out.transmittance, &error);
+    INFO(error);
+    REQUIRE(ok);
+    return out;
+}
+
 } // namespace tyndall::test

@@ -99,4 +99,12 @@ struct Separated {
 };
 Separated renderSeparated(Renderer& renderer, const Frame& frame);
 
+// A frame of a context with ContextDesc::separateOutputs (FrameRenderer::renderOutputs): the
+// composite onto `scene` (null: no scene target, composite left empty) and the output textures
+// read back, 4 channels each.
+struct Outputs {
+    image::Image composite, inScatter, transmittance;
+};
+Outputs renderOutputs(Renderer& renderer, const Frame& frame, const image::Image* scene);
+
 } // namespace tyndall::test

@@ -110,7 +110,8 @@ Status applyLighting(Context* context, CommandList cmd, TextureHandle sceneTarge
 // PostprocessDesc::fog. They are stored as 16-bit floats (finite up to 65504): each component
 // within one unit in the last place of the fp32 value the composite blends: a relative error
 // below 2^-10 for magnitudes from 2^-14 up (2^-11 where the device rounds to nearest; Vulkan
-// leaves the rounding direction open), an absolute one below 2^-14 under it.
+// leaves the rounding direction open, and lavapipe rounds toward zero), an absolute one below
+// 2^-14 under it.
 //
 // Synchronization, in command-list submission order: after the context's applyLighting the
 // textures hold its frame, ready for the engine's reads recorded after it (Vulkan: in

@@ -63,6 +63,26 @@ void FrameRenderer::destroy() {
 
 bool FrameRenderer::render(const FrameInputs& in, const image::Image& target,
                            image::Image* composite, std::string* error) {
+    return renderFrame(in, &target, composite, error);
+}
+
+bool FrameRenderer::renderOutputs(const FrameInputs& in, const image::Image* target,
+                                  image::Image* composite, image::Image* inScatter,
+                                  image::Image* transmittance, std::string* error) {
+    if (!renderFrame(in, target, composite, error)) return false;
+    OutputTextures outputs;
+    const Status status = getOutputTextures(context_, &outputs);
+    if (status != Status::Ok)
+        return fail(error, std::string("getOutputTextures: ") + toString(status) +
+                               (messages_.empty() ? "" : ": " + messages_.back()));
+    return readback(*device_, *static_cast<const Texture*>(outputs.inScatter), 4, inScatter,
+                    error) &&
+           readback(*device_, *static_cast<const Texture*>(outputs.transmittance), 4,
+                    transmittance, error);
+}
+
+bool FrameRenderer::renderFrame(const FrameInputs& in, const image::Image* target,
+                                image::Image* composite, std::string* error) {
     if (!context_) return fail(error, "FrameRenderer::render: not created");
     if (!in.depth || in.depth->width != width_ || in.depth->height != height_ ||
         in.depth->channels != 1)
@@ -73,7 +93,7 @@ bool FrameRenderer::render(const FrameInputs& in, const image::Image& target,
     std::vector<std::unique_ptr<ScopedImage>> shadowStorage;
     if (!createDepthImage(device, *in.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
                           &depth.image, error) ||
-        !createColorTarget(device, target, &scene.image, error))
+        (target && !createColorTarget(device, *target, &scene.image, error)))
         return false;
     for (const FrameLight& light : in.lights) {
         shadowStorage.push_back(std::make_unique<ScopedImage>(device));
@@ -102,8 +122,8 @@ bool FrameRenderer::render(const FrameInputs& in, const image::Image& target,
             }
             // A failed call leaves the frame open; closing it keeps the context usable.
             check(endAccumulation(context_, cmd), "endAccumulation");
-            check(applyLighting(context_, cmd, &scene.image.texture, &depth.image.texture,
-                                in.postprocess),
+            check(applyLighting(context_, cmd, target ? &scene.image.texture : nullptr,
+                                &depth.image.texture, in.postprocess),
                   "applyLighting");
         },
         error);
@@ -112,7 +132,7 @@ bool FrameRenderer::render(const FrameInputs& in, const image::Image& target,
         return fail(error, std::string(failedCall) + ": " + toString(status) +
                                (messages_.size() > firstMessage ? ": " + messages_[firstMessage]
                                                                 : ""));
-    return readback(device, scene.image, 3, composite, error);
+    return !target || readback(device, scene.image, 3, composite, error);
 }
 
 bool FrameRenderer::renderSeparated(const FrameInputs& in, FrameOutputs* out,

@@ -1,8 +1,10 @@
 #include "tyndall/vulkan/headless.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace tyndall::vk::headless {
@@ -97,8 +99,25 @@ bool isDepth(VkFormat format) {
     return format == VK_FORMAT_D32_SFLOAT;
 }
 
-void transition(VkCommandBuffer cmd, const DeviceImage& image, VkImageLayout from,
-                VkImageLayout to) {
+// Readback reads 32-bit floats (depth, R32G32B32A32_SFLOAT) and 16-bit ones
+// (R16G16B16A16_SFLOAT, Tyndall's output textures).
+bool isHalf(VkFormat format) {
+    return format == VK_FORMAT_R16G16B16A16_SFLOAT;
+}
+
+// An IEEE 754 binary16 value, exactly (every half is a float).
+float halfToFloat(uint16_t h) {
+    const float sign = (h & 0x8000u) ? -1.0f : 1.0f;
+    const int exponent = (h >> 10) & 0x1f;
+    const float mantissa = float(h & 0x3ffu);
+    if (exponent == 0) return sign * std::ldexp(mantissa, -24); // zero and subnormals
+    if (exponent == 31)
+        return mantissa == 0.0f ? sign * std::numeric_limits<float>::infinity()
+                                : std::numeric_limits<float>::quiet_NaN();
+    return sign * std::ldexp(1024.0f + mantissa, exponent - 25);
+}
+
+void transition(VkCommandBuffer cmd, const Texture& image, VkImageLayout from, VkImageLayout to) {
     VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
     b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
@@ -109,9 +128,8 @@ void transition(VkCommandBuffer cmd, const DeviceImage& image, VkImageLayout fro
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image.image;
-    b.subresourceRange = {VkImageAspectFlags(isDepth(image.texture.format)
-                                                 ? VK_IMAGE_ASPECT_DEPTH_BIT
-                                                 : VK_IMAGE_ASPECT_COLOR_BIT),
+    b.subresourceRange = {VkImageAspectFlags(isDepth(image.format) ? VK_IMAGE_ASPECT_DEPTH_BIT
+                                                                   : VK_IMAGE_ASPECT_COLOR_BIT),
                           0, 1, 0, 1};
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = 1;
@@ -119,18 +137,18 @@ void transition(VkCommandBuffer cmd, const DeviceImage& image, VkImageLayout fro
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-VkBufferImageCopy copyRegion(const DeviceImage& image) {
+VkBufferImageCopy copyRegion(const Texture& image) {
     VkBufferImageCopy region{};
-    region.imageSubresource = {VkImageAspectFlags(isDepth(image.texture.format)
-                                                      ? VK_IMAGE_ASPECT_DEPTH_BIT
-                                                      : VK_IMAGE_ASPECT_COLOR_BIT),
+    region.imageSubresource = {VkImageAspectFlags(isDepth(image.format) ? VK_IMAGE_ASPECT_DEPTH_BIT
+                                                                        : VK_IMAGE_ASPECT_COLOR_BIT),
                                0, 0, 1};
-    region.imageExtent = {image.texture.width, image.texture.height, 1};
+    region.imageExtent = {image.width, image.height, 1};
     return region;
 }
 
-uint32_t texelFloats(const DeviceImage& image) {
-    return isDepth(image.texture.format) ? 1 : 4;
+// Components per texel.
+uint32_t texelFloats(const Texture& image) {
+    return isDepth(image.format) ? 1 : 4;
 }
 
 bool createImage(Device& device, VkFormat format, uint32_t width, uint32_t height,
@@ -176,7 +194,7 @@ bool createImage(Device& device, VkFormat format, uint32_t width, uint32_t heigh
 bool uploadFrom(Device& device, const DeviceImage& target, const image::Image& pixels,
                 VkImageLayout from, std::string* error) {
     const Texture& t = target.texture;
-    const uint32_t floats = texelFloats(target);
+    const uint32_t floats = texelFloats(t);
     if (pixels.width != t.width || pixels.height != t.height)
         return fail(error, "upload: image size differs from the target's");
     if (floats == 1 ? pixels.channels != 1 : pixels.channels != 3 && pixels.channels != 4)
@@ -190,11 +208,11 @@ bool uploadFrom(Device& device, const DeviceImage& target, const image::Image& p
             dst[i * floats + c] = c < pixels.channels ? pixels.data[i * pixels.channels + c] : 1.0f;
     return device.submitAndWait(
         [&](VkCommandBuffer cmd) {
-            transition(cmd, target, from, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-            const VkBufferImageCopy region = copyRegion(target);
+            transition(cmd, t, from, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+            const VkBufferImageCopy region = copyRegion(t);
             vkCmdCopyBufferToImage(cmd, staging.buffer, target.image,
                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-            transition(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, t.layout);
+            transition(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, t.layout);
         },
         error);
 }
@@ -424,18 +442,26 @@ bool upload(Device& device, const DeviceImage& target, const image::Image& pixel
 
 bool readback(Device& device, const DeviceImage& source, uint32_t channels, image::Image* out,
               std::string* error) {
-    const Texture& t = source.texture;
-    const uint32_t floats = texelFloats(source);
+    return readback(device, source.texture, channels, out, error);
+}
+
+bool readback(Device& device, const Texture& t, uint32_t channels, image::Image* out,
+              std::string* error) {
+    const uint32_t floats = texelFloats(t);
     if (floats == 4 && channels != 3 && channels != 4)
         return fail(error, "readback: colour images read back as 3 or 4 channels");
+    if (!isDepth(t.format) && !isHalf(t.format) && t.format != VK_FORMAT_R32G32B32A32_SFLOAT)
+        return fail(error, "readback: VkFormat " + std::to_string(int(t.format)) +
+                               " is not D32_SFLOAT, R32G32B32A32_SFLOAT or R16G16B16A16_SFLOAT");
+    const size_t componentBytes = isHalf(t.format) ? sizeof(uint16_t) : sizeof(float);
     Staging staging(device);
     const size_t texels = size_t(t.width) * t.height;
-    if (!staging.create(texels * floats * sizeof(float), error)) return false;
+    if (!staging.create(texels * floats * componentBytes, error)) return false;
     const bool ok = device.submitAndWait(
         [&](VkCommandBuffer cmd) {
-            transition(cmd, source, t.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-            const VkBufferImageCopy region = copyRegion(source);
-            vkCmdCopyImageToBuffer(cmd, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+            transition(cmd, t, t.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+            const VkBufferImageCopy region = copyRegion(t);
+            vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                    staging.buffer, 1, &region);
             VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
             toHost.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
@@ -446,12 +472,19 @@ bool readback(Device& device, const DeviceImage& source, uint32_t channels, imag
             dep.memoryBarrierCount = 1;
             dep.pMemoryBarriers = &toHost;
             vkCmdPipelineBarrier2(cmd, &dep);
-            transition(cmd, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.layout);
+            transition(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.layout);
         },
         error);
     if (!ok) return false;
     const uint32_t outChannels = floats == 1 ? 1 : channels;
     *out = image::Image(t.width, t.height, outChannels);
+    if (isHalf(t.format)) {
+        const auto* src = static_cast<const uint16_t*>(staging.mapped);
+        for (size_t i = 0; i < texels; ++i)
+            for (uint32_t c = 0; c < outChannels; ++c)
+                out->data[i * outChannels + c] = halfToFloat(src[i * floats + c]);
+        return true;
+    }
     const auto* src = static_cast<const float*>(staging.mapped);
     for (size_t i = 0; i < texels; ++i)
         for (uint32_t c = 0; c < outChannels; ++c)

@@ -60,6 +60,13 @@ public:
                 std::string* error);
     // The composite onto inputs.colour plus L and T separately: three frames with the same inputs.
     bool renderSeparated(const FrameInputs& inputs, FrameOutputs* outputs, std::string* error);
+    // For a context created with ContextDesc::separateOutputs: one frame composited onto `target`
+    // into *composite, or with target null one that composites nothing (applyLighting without a
+    // scene target; *composite untouched), then the context's output textures
+    // (getOutputTextures) read back, 4 channels each.
+    bool renderOutputs(const FrameInputs& inputs, const image::Image* target,
+                       image::Image* composite, image::Image* inScatter,
+                       image::Image* transmittance, std::string* error);
     // The newest GPU timings the backend has read back.
     bool timings(FrameTimings* out, std::string* error);
 
@@ -68,6 +75,9 @@ public:
 
 private:
     static void onMessage(Severity severity, const char* text, void* user);
+    // render with an optional target (null: no scene target, nothing read back).
+    bool renderFrame(const FrameInputs& inputs, const image::Image* target,
+                     image::Image* composite, std::string* error);
 
     Device* device_ = nullptr;
     BackendInterface backend_{};

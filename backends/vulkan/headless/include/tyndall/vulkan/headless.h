@@ -93,6 +93,12 @@ bool upload(Device& device, const DeviceImage& target, const image::Image& pixel
 // Reads an image back: depth as 1 channel, colour as `channels` (3 or 4) channels.
 bool readback(Device& device, const DeviceImage& source, uint32_t channels, image::Image* out,
               std::string* error);
+// The same for any texture of a readable format (D32_SFLOAT, R32G32B32A32_SFLOAT, or
+// R16G16B16A16_SFLOAT, its halves converted to float exactly) with usage TRANSFER_SRC, e.g.
+// Tyndall's output textures (getOutputTextures). The image returns to t.layout; the readback waits
+// for the device.
+bool readback(Device& device, const Texture& t, uint32_t channels, image::Image* out,
+              std::string* error);
 void destroyImage(Device& device, DeviceImage* image);
 
 } // namespace tyndall::vk::headless
