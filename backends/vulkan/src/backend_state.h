@@ -2,9 +2,10 @@
 // - Device (the table's userData): what createBackend learns about the engine's device and the
 //   objects every context shares: sampler, layouts, shader modules and the pipelines, created at
 //   backend creation or, for those a context's configuration selects (sample count, accumulation
-//   factor), at the creation of the first context that needs them.
-// - View (one per context, createResources → destroyResources): its targets, its constant ring,
-//   its tile buffer and timestamps, and copies of the shared handles it records with.
+//   factor, separate outputs), at the creation of the first context that needs them.
+// - View (one per context, createResources → destroyResources): its targets (the output
+//   textures too), its constant ring, its tile buffer and timestamps, and copies of the shared
+//   handles it records with.
 #pragma once
 
 #include <string>

@@ -36,20 +36,36 @@
 //   COLOR_ATTACHMENT; layout COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or GENERAL. Read and
 //   written (blended) by COLOR_ATTACHMENT_OUTPUT (applyLighting).
 //
+// Output textures (ContextDesc::separateOutputs; tyndall::getOutputTextures hands them out as
+// `const Texture*`): two R16G16B16A16_SFLOAT images of the context's maximum size, owned by the
+// context, usage COLOR_ATTACHMENT | SAMPLED | TRANSFER_SRC (so that the engine may also copy
+// them). applyLighting's WriteOutputs pass discards them (UNDEFINED -> COLOR_ATTACHMENT_OPTIMAL,
+// after the FRAGMENT_SHADER and COMPUTE_SHADER work recorded before it), draws the viewport's
+// rectangle (the rest of each image is undefined) and leaves them in SHADER_READ_ONLY_OPTIMAL
+// (Texture::layout), its writes made visible to SHADER_SAMPLED_READ in FRAGMENT_SHADER and
+// COMPUTE_SHADER by its own barrier. So the engine samples them in any command after
+// applyLighting on the queue (later submissions too) with no barrier of its own, and records its
+// reads of a frame before the context's next applyLighting. Any other use (a copy, another
+// layout) is the engine's to synchronize: its own barriers, the last of them returning the image
+// to SHADER_READ_ONLY_OPTIMAL with FRAGMENT_SHADER in its second scope, so that Tyndall's next
+// discard is ordered after them. Before the first applyLighting they must not be read.
+//
 // Implemented so far: directional lights, Single and CascadedAtlas shadow maps (an atlas element
 // is read through GpuLightConstants::shadowRect; the core plans cascades in a later version and
 // today sends Single only), accumulation at Full, Half and Quarter resolution with the sample
 // counts the device renders R32G32B32A32_SFLOAT with (others are reported as Unsupported), the
-// temporal filter.
+// temporal filter, separate outputs.
 //
 // Views. One backend serves any number of contexts (split screen, stereo, reflection captures).
 // The shader modules, layouts and the pipelines that depend on no context's configuration are
-// created by createBackend; those a context's sample count, accumulation factor and scene-target
-// formats select by the first context that needs them, and shared by every later one. Nothing is
-// created while recording. Several contexts' frames may be recorded into one command buffer.
+// created by createBackend; those a context's sample count, accumulation factor, scene-target
+// formats and separate outputs select by the first context that needs them, and shared by every
+// later one. Nothing is created while recording. Several contexts' frames may be recorded into one
+// command buffer.
 //
 // Device memory per context: the accumulation, distance and light-factor targets (and the MSAA
 // and history targets when used), accumulation-sized, allocated for the context's maximum size;
+// with separate outputs the two output textures, 16 bytes per pixel of the maximum size;
 // the light volume's tile buffer, sized for the largest grid the core plans
 // (kMaxVolumeMeshCells² cells in kVolumeTileCells² tiles: 7.3 MB, 7.0 MiB), reused by every
 // light of a frame; the constant ring (host-visible and coherent, preferably device-local too):
