@@ -160,6 +160,56 @@ TEST_CASE("the separate outputs hold the composite's in-scattering and transmitt
     gpu.finish();
 }
 
+TEST_CASE("with the temporal filter the outputs hold the filtered frame the composite applies",
+          "[outputs][temporal]") {
+    test::Gpu gpu;
+    ContextDesc desc;
+    desc.framebufferWidth = kWidth;
+    desc.framebufferHeight = kHeight;
+    desc.downsample = DownsampleMode::Half;
+    desc.temporalFilter = true;
+    desc.separateOutputs = true;
+    test::Frame frame = shadowedWall();
+    frame.viewer.previousViewProjection = frame.viewer.viewProjection; // a static camera
+    frame.postprocess.temporalFactor = 0.9f;
+    const image::Image scene = patternedScene();
+    double worst = 0.0, filtered = 0.0;
+    {
+        test::Renderer renderer(gpu, desc);
+        // Jittered frames: each frame's filtered history differs from its own accumulation.
+        test::Outputs first, last;
+        for (int k = 0; k < 4; ++k)
+            (k == 0 ? first : last) = test::renderOutputs(renderer, frame, &scene);
+        CHECK(renderer.frames().messages().empty());
+        // The bounds above with the stored values h(x) as references: |h(x) - x| <= 2^-10 |x| +
+        // 2^-14 gives |h(x) - x| <= (2^-10 |h(x)| + 2^-14) / (1 - 2^-10); then the two passes'
+        // fp32 evaluations and the composite's two roundings.
+        const auto half = [](double stored) {
+            return (kHalfRelative * std::abs(stored) + kHalfAbsolute) / (1.0 - kHalfRelative);
+        };
+        for (uint32_t y = 0; y < kHeight; ++y)
+            for (uint32_t x = 0; x < kWidth; ++x) {
+                const test::Ray ray = test::pixelRay(frame.viewer, frame.depth, x, y);
+                const glm::dvec3 unshadowed =
+                    test::directionalF(frame.medium, frame.light, ray.direction, ray.distance);
+                for (uint32_t c = 0; c < 3; ++c) {
+                    const double s = scene.at(x, y, c), C = last.composite.at(x, y, c);
+                    const double I = last.inScatter.at(x, y, c), X = last.transmittance.at(x, y, c);
+                    const double bound = s * (half(X) + 2.0 * kTransmittanceFloat) + half(I) +
+                                         2.0 * kRadianceFloat * unshadowed[c] +
+                                         0x1p-22 * (std::abs(I) + s * X);
+                    worst = std::max(worst, std::abs(s * X + I - C) / bound);
+                    filtered = std::max(filtered, std::abs(I - double(first.inScatter.at(x, y, c))));
+                }
+            }
+    }
+    INFO("scene · transmittance + inScatter against the composite: error / bound " << worst
+         << "; largest change of inScatter from the first frame " << filtered);
+    CHECK(worst <= 1.0);
+    CHECK(filtered > 0.0); // the history is in use
+    gpu.finish();
+}
+
 TEST_CASE("without separate outputs there are no output textures and a scene target is needed",
           "[outputs]") {
     test::Gpu gpu;
