@@ -30,12 +30,16 @@ void keepMessage(tyndall::Severity, const char* text, void* userData) {
 struct StubBackend {
     int resources = 0;
 };
-tyndall::Status stubCreateResources(void* userData, const tyndall::BackendResourceDesc&) {
+tyndall::Status stubCreateResources(void* userData, const tyndall::BackendResourceDesc&,
+                                    void** outResources) {
     ++static_cast<StubBackend*>(userData)->resources;
+    *outResources = userData; // any non-null handle
     return tyndall::Status::Ok;
 }
-void stubDestroyResources(void* userData) { --static_cast<StubBackend*>(userData)->resources; }
-tyndall::Status stubRecordPass(void*, tyndall::CommandList, const tyndall::PassDesc&) {
+void stubDestroyResources(void* userData, void*) {
+    --static_cast<StubBackend*>(userData)->resources;
+}
+tyndall::Status stubRecordPass(void*, void*, tyndall::CommandList, const tyndall::PassDesc&) {
     return tyndall::Status::Ok;
 }
 
