@@ -10,6 +10,7 @@
 #include "lights/directional.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
+#include "composite_outputs_frag.h"
 #include "directional_factor_frag.h"
 #include "distance_downsample_frag.h"
 #include "fullscreen_vert.h"
@@ -161,10 +162,16 @@ Status createPipeline(const Device& device, const PipelineDesc& d, const char* w
         attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
         attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     }
+    // Several attachments (WriteOutputs) share one state and one format: no independentBlend.
+    VkPipelineColorBlendAttachmentState attachments[kMaxPipelineAttachments];
+    VkFormat formats[kMaxPipelineAttachments];
+    const uint32_t attachmentCount =
+        d.attachmentCount < kMaxPipelineAttachments ? d.attachmentCount : kMaxPipelineAttachments;
+    for (uint32_t i = 0; i < attachmentCount; ++i) attachments[i] = attachment, formats[i] = d.format;
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &attachment;
+    blend.attachmentCount = attachmentCount;
+    blend.pAttachments = attachments;
 
     const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
@@ -172,8 +179,8 @@ Status createPipeline(const Device& device, const PipelineDesc& d, const char* w
     dynamic.pDynamicStates = dynamicStates;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &d.format;
+    rendering.colorAttachmentCount = attachmentCount;
+    rendering.pColorAttachmentFormats = formats;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
     info.stageCount = 2;
@@ -265,6 +272,8 @@ Status createModules(Device& d) {
         {shadow_volume_mesh_frag, sizeof shadow_volume_mesh_frag, "shadow_volume_mesh.frag",
          &d.volumeFrag},
         {composite_frag, sizeof composite_frag, "composite.frag", &d.compositeFrag},
+        {composite_outputs_frag, sizeof composite_outputs_frag, "composite_outputs.frag",
+         &d.compositeOutputsFrag},
         {light_volume_classify_comp, sizeof light_volume_classify_comp,
          "light_volume_classify.comp", &d.classifyComp},
         {directional_factor_frag, sizeof directional_factor_frag, "directional_factor.frag",
@@ -315,8 +324,9 @@ const char* formatName(VkFormat format) {
     }
 }
 
-// The pipelines a context of this sample count and factor records with, created once per device.
-Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor) {
+// The pipelines a context of this sample count and factor (and with separate outputs or not)
+// records with, created once per device.
+Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor, bool outputs) {
     AccumulationPipelines& a = d.accumulation[sampleSlot(samples)];
     char what[96];
     std::snprintf(what, sizeof what, "scattering pipeline (%ux)", uint32_t(samples));
@@ -355,34 +365,45 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       &d.depthCopyPipelines[blocks]);
             s != Status::Ok)
             return s;
-    // composite.frag: constant_id 0 = the accumulation factor, 1 = the upsampling quality, so a
-    // CPU rasterizer that shades every branch under a mask runs only the chosen upsampling.
+    // composite.frag and composite_outputs.frag: constant_id 0 = the accumulation factor, 1 = the
+    // upsampling quality, so a CPU rasterizer that shades every branch under a mask runs only the
+    // chosen upsampling. Dual-source blending allows one attachment only, so the outputs' two
+    // attachments are a pipeline of their own.
     static const char* const kQualityNames[kUpsampleQualities] = {"point", "bilinear",
                                                                   "bilateral"};
-    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f) {
-        CompositePipelines& c = d.composite[f][factorSlot(factor)];
+    const auto byQuality = [&](CompositePipelines& c, VkShaderModule fragment, VkFormat format,
+                               Blend blend, uint32_t attachments, const char* kind) {
         for (uint32_t q = 0; q < kUpsampleQualities; ++q) {
             if (c.byQuality[q]) continue;
             const int32_t constants[2] = {int32_t(factor), int32_t(q)};
             const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)},
                                                          {1, sizeof(int32_t), sizeof(int32_t)}};
             const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
-            const VkFormat format = d.sceneTargetFormats[f];
             if (const char* name = formatName(format))
-                std::snprintf(what, sizeof what, "composite pipeline (%s, factor %u, %s)", name,
+                std::snprintf(what, sizeof what, "%s pipeline (%s, factor %u, %s)", kind, name,
                               factor, kQualityNames[q]);
             else
-                std::snprintf(what, sizeof what, "composite pipeline (VkFormat %d, factor %u, %s)",
+                std::snprintf(what, sizeof what, "%s pipeline (VkFormat %d, factor %u, %s)", kind,
                               int(format), factor, kQualityNames[q]);
             if (Status s = createPipeline(d,
-                                          {d.fullscreenVert, d.compositeFrag, format,
-                                           Blend::Composite, false, kList, VK_SAMPLE_COUNT_1_BIT,
-                                           &specialization},
+                                          {d.fullscreenVert, fragment, format, blend, false, kList,
+                                           VK_SAMPLE_COUNT_1_BIT, &specialization, attachments},
                                           what, &c.byQuality[q]);
                 s != Status::Ok)
                 return s;
         }
-    }
+        return Status::Ok;
+    };
+    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f)
+        if (Status s = byQuality(d.composite[f][factorSlot(factor)], d.compositeFrag,
+                                 d.sceneTargetFormats[f], Blend::Composite, 1, "composite");
+            s != Status::Ok)
+            return s;
+    if (outputs)
+        if (Status s = byQuality(d.outputs[factorSlot(factor)], d.compositeOutputsFrag,
+                                 kOutputFormat, Blend::None, 2, "outputs");
+            s != Status::Ok)
+            return s;
     return Status::Ok;
 }
 
@@ -421,6 +442,8 @@ void destroyDeviceObjects(Device& d) {
     for (auto& byFactor : d.composite)
         for (CompositePipelines& c : byFactor)
             for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
+    for (CompositePipelines& c : d.outputs)
+        for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
     for (const AccumulationPipelines& p : d.accumulation)
         for (VkPipeline pipeline : {p.scattering, p.volume, p.volumeFan})
             vk.vkDestroyPipeline(device, pipeline, a);
@@ -428,7 +451,8 @@ void destroyDeviceObjects(Device& d) {
                          d.lightFactorPipeline, d.temporalPipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
-                             d.compositeFrag, d.classifyComp, d.lightFactorFrag, d.depthCopyFrag,
+                             d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
+                             d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
@@ -562,7 +586,9 @@ Status create(View& v, const BackendResourceDesc& desc) {
     v.framebufferHeight = desc.framebufferHeight;
 
     Device& d = *v.device;
-    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor); s != Status::Ok) return s;
+    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor, desc.separateOutputs);
+        s != Status::Ok)
+        return s;
     ViewPipelines& p = v.pipelines;
     p.layout = d.pipelineLayout;
     p.accumulation = d.accumulation[sampleSlot(v.low.samples)];
@@ -571,6 +597,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];
+    p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
 
     if (Status s = createTarget(v, v.low.width, v.low.height, kAccumulationFormat,
@@ -583,6 +610,8 @@ Status create(View& v, const BackendResourceDesc& desc) {
     if (Status s = createLightVolume(v); s != Status::Ok) return s;
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
+    if (desc.separateOutputs)
+        if (Status s = createOutputs(v); s != Status::Ok) return s;
     if (d.timestampsSupported)
         if (Status s = createQueryPool(v, v.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;
@@ -594,6 +623,7 @@ void destroy(View& v) {
     const VkAllocationCallbacks* a = v.info.allocator;
     // Vulkan's destroy calls ignore null handles.
     destroyLowResolution(v);
+    destroyOutputs(v);
     destroyLightVolume(v);
     destroyDirectionalSolver(v);
     vk.vkDestroyQueryPool(device, v.queryPool, a);
@@ -628,6 +658,19 @@ Status createResources(void* userData, const BackendResourceDesc& desc, void** o
     }
     ++d.viewCount;
     *outResources = v;
+    return Status::Ok;
+}
+
+Status getOutputs(void*, void* resources, TextureHandle* inScatter, TextureHandle* transmittance) {
+    if (!resources || !inScatter || !transmittance) return Status::InvalidArgument;
+    const View& v = *static_cast<const View*>(resources);
+    if (!v.inScatter.image) {
+        v.report(Severity::Error, "vulkan backend: getOutputs: the context's resources were "
+                                  "created without separateOutputs");
+        return Status::InvalidState;
+    }
+    *inScatter = &v.inScatterTexture;
+    *transmittance = &v.transmittanceTexture;
     return Status::Ok;
 }
 

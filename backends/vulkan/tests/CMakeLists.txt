@@ -7,6 +7,7 @@ add_executable(tyndall_vulkan_tests
   backend_misuse_tests.cpp
   debug_label_tests.cpp
   frame_tests.cpp
+  output_tests.cpp
   pipeline_tests.cpp
   scattering_math_tests.cpp
   test_support.cpp
