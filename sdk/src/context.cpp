@@ -135,6 +135,7 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     resources.temporalHistory = desc.temporalFilter;
     resources.separateOutputs = desc.separateOutputs;
     resources.maxLightsPerFrame = desc.maxLightsPerFrame;
+    resources.allocator = desc.allocator;
     resources.messageCallback = desc.messageCallback;
     resources.messageUserData = desc.messageUserData;
     Status status = b.createResources(b.userData, resources, &context->resources);

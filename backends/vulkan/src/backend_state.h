@@ -8,17 +8,27 @@
 //   handles it records with.
 #pragma once
 
-#include <string>
+#include <cstddef>
 
 #include <vulkan/vulkan.h>
 
 #include "functions.h"
+#include "host_memory.h"
 #include "pipeline/low_resolution.h"
 #include "tyndall/backend.h"
 #include "tyndall/context.h"
 #include "tyndall/vulkan/backend_vulkan.h"
 
+#if defined(__GNUC__) || defined(__clang__)
+#define TYNDALL_PRINTF(formatIndex, firstArgument)                                                 \
+    __attribute__((format(printf, formatIndex, firstArgument)))
+#else
+#define TYNDALL_PRINTF(formatIndex, firstArgument)
+#endif
+
 namespace tyndall::vk::detail {
+
+constexpr size_t kMessageChars = 1024;
 
 // A frame's slot of the constant ring: the view block, the composite block, then one block per
 // light. Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
@@ -53,16 +63,19 @@ struct Common {
     Functions vk;
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     VkDeviceSize maxMemoryAllocationSize = 0; // the device's limit on one allocation
+    HostMemory host; // where this object and its host-side arrays come from
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;
     // Object names (debug_labels.h): 0 for the device-level objects, else the context's number.
     uint32_t contextNumber = 0;
 
-    void report(Severity severity, const std::string& text) const {
-        if (messageCallback) messageCallback(severity, text.c_str(), messageUserData);
-    }
+    // printf-style, formatted into a buffer on the stack: reporting allocates nothing (a message
+    // longer than kMessageChars - 1 characters is cut).
+    void report(Severity severity, const char* format, ...) const TYNDALL_PRINTF(3, 4);
     // Reports `what` with the VkResult and returns BackendError (OutOfMemory for memory results).
     Status fail(const char* what, VkResult result) const;
+    // The same for `call` on the object `object` ("vkCreateImage (accumulation)").
+    Status fail(const char* call, const char* object, VkResult result) const;
 };
 
 // The pipelines that draw into the accumulation, one set per sample count.

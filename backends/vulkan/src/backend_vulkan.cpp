@@ -2,10 +2,9 @@
 // in backend_vulkan.h, and hands out the function table.
 #include "tyndall/vulkan/backend_vulkan.h"
 
+#include <cstdarg>
+#include <cstdio>
 #include <cstring>
-#include <new>
-#include <string>
-#include <vector>
 
 #include "backend_state.h"
 
@@ -14,12 +13,19 @@ namespace {
 
 using detail::Device;
 
+// createBackend's failures: printf style, formatted on the stack.
 struct Reporter {
     const InitInfo& info;
-    Status operator()(Status status, const std::string& text) const {
-        if (info.messageCallback)
-            info.messageCallback(Severity::Error, ("tyndall::vk::createBackend: " + text).c_str(),
-                                 info.messageUserData);
+    Status operator()(Status status, const char* format, ...) const TYNDALL_PRINTF(3, 4) {
+        if (info.messageCallback) {
+            char text[detail::kMessageChars];
+            int length = std::snprintf(text, sizeof text, "tyndall::vk::createBackend: ");
+            va_list arguments;
+            va_start(arguments, format);
+            std::vsnprintf(text + length, sizeof text - size_t(length), format, arguments);
+            va_end(arguments);
+            info.messageCallback(Severity::Error, text, info.messageUserData);
+        }
         return status;
     }
 };
@@ -56,11 +62,9 @@ Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
     vk.vkGetPhysicalDeviceProperties(info.physicalDevice, &properties);
     if (properties.apiVersion < VK_API_VERSION_1_3)
         return fail(Status::Unsupported,
-                    std::string("the physical device '") + properties.deviceName +
-                        "' supports Vulkan " +
-                        std::to_string(VK_API_VERSION_MAJOR(properties.apiVersion)) + "." +
-                        std::to_string(VK_API_VERSION_MINOR(properties.apiVersion)) +
-                        "; Tyndall needs Vulkan 1.3");
+                    "the physical device '%s' supports Vulkan %u.%u; Tyndall needs Vulkan 1.3",
+                    properties.deviceName, VK_API_VERSION_MAJOR(properties.apiVersion),
+                    VK_API_VERSION_MINOR(properties.apiVersion));
 
     Features features;
     const char* featureSource = "enabled on the device (InitInfo::enabledFeatures)";
@@ -82,17 +86,22 @@ Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
                     {features.depthClamp, "depthClamp (light-volume faces before the near plane)"}};
     for (const auto& r : required)
         if (!r.present)
-            return fail(Status::Unsupported, std::string("the device feature ") + r.name +
-                                                 " is required but not " + featureSource);
+            return fail(Status::Unsupported, "the device feature %s is required but not %s",
+                        r.name, featureSource);
 
+    // Host arrays through the engine's callbacks, for this call only.
+    detail::HostMemory scratch = b.host;
+    scratch.scope = VK_SYSTEM_ALLOCATION_SCOPE_COMMAND;
     uint32_t count = 0;
     vk.vkEnumerateDeviceExtensionProperties(info.physicalDevice, nullptr, &count, nullptr);
-    std::vector<VkExtensionProperties> extensions(count);
-    vk.vkEnumerateDeviceExtensionProperties(info.physicalDevice, nullptr, &count,
-                                            extensions.data());
+    VkExtensionProperties* extensions = scratch.array<VkExtensionProperties>(count);
+    if (!extensions) return fail(Status::OutOfMemory, "host allocation failed");
+    vk.vkEnumerateDeviceExtensionProperties(info.physicalDevice, nullptr, &count, extensions);
     bool pushDescriptor = false;
-    for (const VkExtensionProperties& e : extensions)
-        pushDescriptor |= std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
+    for (uint32_t i = 0; i < count; ++i)
+        pushDescriptor |=
+            std::strcmp(extensions[i].extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
+    scratch.free(extensions);
     if (!pushDescriptor)
         return fail(Status::Unsupported,
                     "the device extension " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME
@@ -113,11 +122,13 @@ Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
     vk.vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &count, nullptr);
     if (info.queueFamily >= count)
         return fail(Status::InvalidArgument,
-                    "InitInfo::queueFamily = " + std::to_string(info.queueFamily) +
-                        ", the device has " + std::to_string(count) + " queue families");
-    std::vector<VkQueueFamilyProperties> families(count);
-    vk.vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &count, families.data());
-    const VkQueueFamilyProperties& family = families[info.queueFamily];
+                    "InitInfo::queueFamily = %u, the device has %u queue families",
+                    info.queueFamily, count);
+    VkQueueFamilyProperties* families = scratch.array<VkQueueFamilyProperties>(count);
+    if (!families) return fail(Status::OutOfMemory, "host allocation failed");
+    vk.vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &count, families);
+    const VkQueueFamilyProperties family = families[info.queueFamily];
+    scratch.free(families);
     if (!(family.queueFlags & VK_QUEUE_GRAPHICS_BIT))
         return fail(Status::InvalidArgument, "InitInfo::queueFamily must be a graphics family");
     const uint32_t bits = family.timestampValidBits;
@@ -145,19 +156,18 @@ Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
     if (info.sceneTargetFormatCount < 1 || info.sceneTargetFormatCount > kMaxSceneTargetFormats ||
         !info.sceneTargetFormats)
         return fail(Status::InvalidArgument,
-                    "InitInfo::sceneTargetFormats must list 1 to " +
-                        std::to_string(kMaxSceneTargetFormats) +
-                        " formats (the scene targets applyLighting composites onto); count = " +
-                        std::to_string(info.sceneTargetFormatCount));
+                    "InitInfo::sceneTargetFormats must list 1 to %u formats (the scene targets "
+                    "applyLighting composites onto); count = %u",
+                    kMaxSceneTargetFormats, info.sceneTargetFormatCount);
     for (uint32_t i = 0; i < info.sceneTargetFormatCount; ++i) {
         const VkFormat f = info.sceneTargetFormats[i];
         VkFormatProperties target;
         vk.vkGetPhysicalDeviceFormatProperties(info.physicalDevice, f, &target);
         if (!(target.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
             return fail(Status::Unsupported,
-                        "InitInfo::sceneTargetFormats[" + std::to_string(i) + "] (VkFormat " +
-                            std::to_string(int(f)) +
-                            ") does not support blended colour attachments");
+                        "InitInfo::sceneTargetFormats[%u] (VkFormat %d) does not support blended "
+                        "colour attachments",
+                        i, int(f));
         b.sceneTargetFormats[i] = f;
     }
     b.sceneTargetFormatCount = info.sceneTargetFormatCount;
@@ -176,12 +186,15 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
     if (!info.device) return fail(Status::InvalidArgument, "InitInfo::device must not be null");
     if (!info.queue) return fail(Status::InvalidArgument, "InitInfo::queue must not be null");
     if (info.framesInFlight < 1 || info.framesInFlight > detail::kMaxFramesInFlight)
-        return fail(Status::InvalidArgument,
-                    "InitInfo::framesInFlight = " + std::to_string(info.framesInFlight) +
-                        ", must lie in [1, " + std::to_string(detail::kMaxFramesInFlight) + "]");
+        return fail(Status::InvalidArgument, "InitInfo::framesInFlight = %u, must lie in [1, %u]",
+                    info.framesInFlight, detail::kMaxFramesInFlight);
 
-    Device* b = new (std::nothrow) Device;
+    // The backend's own state through the engine's Vulkan allocation callbacks.
+    detail::HostMemory host;
+    host.vulkan = info.allocator;
+    Device* b = host.create<Device>();
     if (!b) return fail(Status::OutOfMemory, "host allocation failed");
+    b->host = host;
     b->info = info;
     b->info.enabledFeatures = nullptr; // read during this call only
     b->info.sceneTargetFormats = nullptr;
@@ -191,30 +204,29 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
         info.getInstanceProcAddr ? info.getInstanceProcAddr : vkGetInstanceProcAddr;
     Status status = Status::Ok;
     if (const char* missing = detail::loadInstanceFunctions(gipa, info.instance, &b->vk))
-        status = fail(Status::Unsupported,
-                      std::string("the instance command ") + missing + " could not be loaded");
+        status = fail(Status::Unsupported, "the instance command %s could not be loaded", missing);
     if (status == Status::Ok && info.debugUtils)
         if (const char* missing = detail::loadDebugUtilsFunctions(gipa, info.instance, &b->vk))
             status = fail(Status::Unsupported,
-                          std::string("InitInfo::debugUtils is set but the instance command ") +
-                              missing +
-                              " could not be loaded: create the instance with "
-                              VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+                          "InitInfo::debugUtils is set but the instance command %s could not be "
+                          "loaded: create the instance with " VK_EXT_DEBUG_UTILS_EXTENSION_NAME,
+                          missing);
     if (status == Status::Ok) status = checkDevice(info, *b, fail);
     if (status == Status::Ok)
         if (const char* missing = detail::loadDeviceFunctions(info.device, &b->vk))
             status = fail(Status::Unsupported,
-                          std::string("the device command ") + missing +
-                              " could not be loaded: create the instance with apiVersion >= 1.3 "
-                              "and enable " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME " on the device");
+                          "the device command %s could not be loaded: create the instance with "
+                          "apiVersion >= 1.3 and enable " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME
+                          " on the device",
+                          missing);
     if (status != Status::Ok) {
-        delete b;
+        host.destroy(b);
         return status;
     }
     status = detail::createDeviceObjects(*b);
     if (status != Status::Ok) {
         detail::destroyDeviceObjects(*b); // ignores what was not created
-        delete b;
+        host.destroy(b);
         return status;
     }
 
@@ -235,12 +247,13 @@ void destroyBackend(BackendInterface* backend) {
     if (auto* b = static_cast<Device*>(backend->userData)) {
         // Contexts must be destroyed first (their resources use the shared pipelines).
         if (b->viewCount != 0)
-            b->report(Severity::Error, "tyndall::vk::destroyBackend: " +
-                                           std::to_string(b->viewCount) +
-                                           " context(s) still use this backend; destroy them "
-                                           "first (their resources are leaked)");
+            b->report(Severity::Error,
+                      "tyndall::vk::destroyBackend: %u context(s) still use this backend; "
+                      "destroy them first (their resources are leaked)",
+                      b->viewCount);
         detail::destroyDeviceObjects(*b);
-        delete b;
+        const detail::HostMemory host = b->host;
+        host.destroy(b);
     }
     *backend = BackendInterface{};
 }

@@ -4,8 +4,10 @@
 // are the engine's to synchronize, backend_vulkan.h), draw, timestamp. A pass that passed its
 // checks records inside one label region (debug_labels.h), closed on every return.
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <initializer_list>
 #include <cstring>
-#include <string>
 
 #include "backend_state.h"
 #include "barriers.h"
@@ -41,15 +43,21 @@ const char* passName(PassKind kind) {
     return "unknown pass";
 }
 
-// Collects a pass's checks so every failure names the pass and the field.
+// Collects a pass's checks so every failure names the pass and the field. The message (printf
+// style) is formatted only when the check fails: a valid pass allocates and formats nothing.
 struct Checker {
     const View& v;
     const PassDesc& pass;
     bool ok = true;
-    bool require(bool condition, const std::string& what) {
-        if (!condition && ok)
-            v.report(Severity::Error,
-                     std::string("vulkan backend, ") + passName(pass.kind) + ": " + what);
+    bool require(bool condition, const char* format, ...) TYNDALL_PRINTF(3, 4) {
+        if (!condition && ok) {
+            char what[kMessageChars];
+            va_list arguments;
+            va_start(arguments, format);
+            std::vsnprintf(what, sizeof what, format, arguments);
+            va_end(arguments);
+            v.report(Severity::Error, "vulkan backend, %s: %s", passName(pass.kind), what);
+        }
         ok = ok && condition;
         return condition;
     }
@@ -64,12 +72,12 @@ bool isReadableDepthLayout(VkImageLayout layout) {
 
 const Texture* checkDepthTexture(Checker& c, TextureHandle handle, const char* name) {
     const auto* t = static_cast<const Texture*>(handle);
-    if (!c.require(t != nullptr, std::string(name) + " must not be null")) return nullptr;
-    c.require(t->image && t->view, std::string(name) + ": image and view must be set");
+    if (!c.require(t != nullptr, "%s must not be null", name)) return nullptr;
+    c.require(t->image && t->view, "%s: image and view must be set", name);
     c.require(isReadableDepthLayout(t->layout),
-              std::string(name) + ".layout must be DEPTH_STENCIL_READ_ONLY_OPTIMAL, "
-                                  "DEPTH_READ_ONLY_OPTIMAL, SHADER_READ_ONLY_OPTIMAL, "
-                                  "READ_ONLY_OPTIMAL or GENERAL");
+              "%s.layout must be DEPTH_STENCIL_READ_ONLY_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL, "
+              "SHADER_READ_ONLY_OPTIMAL, READ_ONLY_OPTIMAL or GENERAL",
+              name);
     return t;
 }
 
@@ -79,9 +87,8 @@ void checkCovers(Checker& c, const Texture* t, const char* name, const GpuViewCo
     const double right = double(view->viewport[0]) + double(view->viewport[2]);
     const double bottom = double(view->viewport[1]) + double(view->viewport[3]);
     c.require(double(t->width) >= right && double(t->height) >= bottom,
-              std::string(name) + " (" + std::to_string(t->width) + " x " +
-                  std::to_string(t->height) + ") must cover the viewport (to " +
-                  std::to_string(uint32_t(right)) + ", " + std::to_string(uint32_t(bottom)) + ")");
+              "%s (%u x %u) must cover the viewport (to %u, %u)", name, t->width, t->height,
+              uint32_t(right), uint32_t(bottom));
 }
 
 bool isDepthFormat(VkFormat format) {
@@ -101,7 +108,7 @@ void writeTimestamp(View& v, VkCommandBuffer cmd, uint32_t slot) {
 // the host (visible to the GPU at submission; no command, no barrier). The view block is written
 // by BeginAccumulation, each light's by its first pass, the composite block by the first pass that
 // carries it (PassDesc::lightIndex says the core sends the same blocks to every pass).
-Status writeConstants(View& v, const PassDesc& pass) {
+void writeConstants(View& v, const PassDesc& pass) {
     ConstantRing& ring = v.constants;
     if (pass.kind == PassKind::BeginAccumulation) {
         ring.frameOffset = ring.frameBytes * v.frameIndex;
@@ -110,13 +117,6 @@ Status writeConstants(View& v, const PassDesc& pass) {
         std::memcpy(ring.mapped + ring.viewOffset(), pass.view, sizeof(GpuViewConstants));
     }
     if (pass.light) {
-        if (pass.lightIndex >= ring.maxLights) {
-            v.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
-                                          ": lightIndex " + std::to_string(pass.lightIndex) +
-                                          " >= maxLightsPerFrame " +
-                                          std::to_string(ring.maxLights));
-            return Status::InvalidArgument;
-        }
         if (pass.lightIndex >= ring.lightsWritten) {
             std::memcpy(ring.mapped + ring.lightOffset(pass.lightIndex), pass.light,
                         sizeof(GpuLightConstants));
@@ -129,7 +129,6 @@ Status writeConstants(View& v, const PassDesc& pass) {
                     sizeof(GpuCompositeConstants));
         ring.compositeWritten = true;
     }
-    return Status::Ok;
 }
 
 // Earlier blends into the accumulation (another rendering instance) before this pass blends.
@@ -169,7 +168,7 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     if (v.queryPool)
         v.vk.vkCmdResetQueryPool(cmd, v.queryPool, v.frameIndex * kTimestampSlots, kTimestampSlots);
     writeTimestamp(v, cmd, pass.timestampBefore);
-    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    writeConstants(v, pass);
     v.lightFactorUsed = v.volumeTilesUsed = v.low.filtered = false;
     {
         const LabelRegion copy(v.vk, cmd, kLabelAccumulation, "Tyndall: depth copy");
@@ -251,6 +250,9 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     c.require(v.accumulationState == AccumulationState::Accumulating,
               "recorded outside BeginAccumulation ... EndAccumulation");
     c.require(pass.view && pass.light, "view and light constants must be set");
+    c.require(pass.lightIndex < v.constants.maxLights,
+              "lightIndex %u must be below maxLightsPerFrame = %u", pass.lightIndex,
+              v.constants.maxLights);
     // The scene distance comes from BeginAccumulation's depth copy (pipeline/), not sceneDepth.
     const Texture* depth = &v.low.accumulationDistanceTexture;
     const bool mesh = pass.kind == PassKind::ShadowVolumeMesh;
@@ -259,8 +261,8 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
         shadow = checkDepthTexture(c, pass.shadowMap, "shadowMap");
         if (shadow)
             c.require(isDepthFormat(shadow->format),
-                      "shadowMap.format must be a depth format (VkFormat " +
-                          std::to_string(int(shadow->format)) + " is not)");
+                      "shadowMap.format must be a depth format (VkFormat %d is not)",
+                      int(shadow->format));
         c.require(pass.shadowLayout == ShadowMapLayout::Single ||
                       pass.shadowLayout == ShadowMapLayout::CascadedAtlas,
                   "only Single and CascadedAtlas shadow maps are implemented");
@@ -290,11 +292,9 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
             if (pass.shadowLayout == ShadowMapLayout::Single && shadow)
                 c.require(rect[0] == 0.0f && rect[1] == 0.0f && rect[2] == float(shadow->width) &&
                               rect[3] == float(shadow->height),
-                          "ShadowMapDesc (" + std::to_string(uint32_t(rect[2])) + " x " +
-                              std::to_string(uint32_t(rect[3])) +
-                              " texels) must describe the whole Single shadow map (" +
-                              std::to_string(shadow->width) + " x " +
-                              std::to_string(shadow->height) + ")");
+                          "ShadowMapDesc (%u x %u texels) must describe the whole Single shadow "
+                          "map (%u x %u)",
+                          uint32_t(rect[2]), uint32_t(rect[3]), shadow->width, shadow->height);
         }
     }
     VkViewport viewport{};
@@ -306,8 +306,8 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                                   "project a triangle ahead of the eye (degenerate view)");
     if (!c.ok) return Status::InvalidArgument;
     if (pass.light->intensity[3] != float(LightType::Directional)) {
-        v.report(Severity::Error, std::string("vulkan backend, ") + passName(pass.kind) +
-                                      ": only directional lights are implemented");
+        v.report(Severity::Error, "vulkan backend, %s: only directional lights are implemented",
+                 passName(pass.kind));
         return Status::Unsupported;
     }
 
@@ -315,7 +315,7 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                              mesh ? "Tyndall: light %u volume" : "Tyndall: light %u scattering",
                              pass.lightIndex);
     writeTimestamp(v, cmd, pass.timestampBefore);
-    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    writeConstants(v, pass);
     // The light's per-pixel factor, before its first accumulation pass (the core always records
     // ScatteringToSceneDepth first); the mesh pass of the same light reads it too.
     if (!mesh) {
@@ -386,13 +386,14 @@ Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
         checkCovers(c, target, "sceneTarget", pass.view);
         // The pipelines were created with the context for InitInfo::sceneTargetFormats.
         uint32_t format = 0;
-        while (format < v.compositeFormatCount && v.device->sceneTargetFormats[format] != target->format)
+        while (format < v.compositeFormatCount &&
+               v.device->sceneTargetFormats[format] != target->format)
             ++format;
         const uint32_t quality =
             pass.composite ? uint32_t(pass.composite->upsample[0] + 0.5f) : kUpsampleQualities;
         c.require(format < v.compositeFormatCount,
-                  "sceneTarget.format (VkFormat " + std::to_string(int(target->format)) +
-                      ") is not one of InitInfo::sceneTargetFormats");
+                  "sceneTarget.format (VkFormat %d) is not one of InitInfo::sceneTargetFormats",
+                  int(target->format));
         c.require(quality < kUpsampleQualities, "composite.upsample.x is not an UpsampleQuality");
         if (c.ok) pipeline = v.pipelines.composite[format].byQuality[quality];
     }
@@ -400,7 +401,7 @@ Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
 
     const LabelRegion region(v.vk, cmd, kLabelComposite, "Tyndall: composite");
     writeTimestamp(v, cmd, pass.timestampBefore);
-    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    writeConstants(v, pass);
     recordComposite(v, cmd, pass, pipeline, *target, *depth, viewportRect(v, *pass.view));
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -423,7 +424,7 @@ Status writeOutputs(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     if (!c.ok) return Status::InvalidArgument;
 
     writeTimestamp(v, cmd, pass.timestampBefore);
-    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    writeConstants(v, pass);
     recordOutputs(v, cmd, v.pipelines.outputs->byQuality[quality], *depth,
                   viewportRect(v, *pass.view));
     writeTimestamp(v, cmd, pass.timestampAfter);
@@ -440,7 +441,7 @@ Status temporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     if (!c.ok) return Status::InvalidArgument;
     const LabelRegion region(v.vk, cmd, kLabelTemporal, "Tyndall: temporal filter");
     writeTimestamp(v, cmd, pass.timestampBefore);
-    if (Status s = writeConstants(v, pass); s != Status::Ok) return s;
+    writeConstants(v, pass);
     recordTemporalFilter(v, cmd, pass);
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -491,8 +492,7 @@ Status recordPass(void*, void* resources, CommandList cmdList, const PassDesc& p
     case PassKind::WriteOutputs:
         return writeOutputs(v, cmd, pass);
     }
-    v.report(Severity::Error,
-             "vulkan backend: unknown PassKind " + std::to_string(uint32_t(pass.kind)));
+    v.report(Severity::Error, "vulkan backend: unknown PassKind %u", uint32_t(pass.kind));
     return Status::InvalidArgument;
 }
 

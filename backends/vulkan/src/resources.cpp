@@ -1,9 +1,10 @@
 // Creation and destruction of the backend's objects, in its two rooms (backend_state.h): the
 // device-level objects every context shares (sampler, layouts, shader modules, pipelines) and one
 // context's resources (targets, constant ring, tile buffer, timestamp pool).
+#include <cstdarg>
 #include <cstdio>
+#include <initializer_list>
 #include <new>
-#include <string>
 
 #include "backend_state.h"
 #include "debug_labels.h"
@@ -23,9 +24,24 @@
 
 namespace tyndall::vk::detail {
 
+void Common::report(Severity severity, const char* format, ...) const {
+    if (!messageCallback) return;
+    char text[kMessageChars];
+    va_list arguments;
+    va_start(arguments, format);
+    std::vsnprintf(text, sizeof text, format, arguments);
+    va_end(arguments);
+    messageCallback(severity, text, messageUserData);
+}
+
+Status Common::fail(const char* call, const char* object, VkResult result) const {
+    char what[kMessageChars];
+    std::snprintf(what, sizeof what, "%s (%s)", call, object);
+    return fail(what, result);
+}
+
 Status Common::fail(const char* what, VkResult result) const {
-    report(Severity::Error, std::string("vulkan backend: ") + what + " failed (VkResult " +
-                                std::to_string(int(result)) + ")");
+    report(Severity::Error, "vulkan backend: %s failed (VkResult %d)", what, int(result));
     return result == VK_ERROR_OUT_OF_HOST_MEMORY || result == VK_ERROR_OUT_OF_DEVICE_MEMORY
                ? Status::OutOfMemory
                : Status::BackendError;
@@ -62,11 +78,11 @@ Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
     const VkDeviceSize heapSize = c.memoryProperties.memoryHeaps[heap].size;
     if (req.size > heapSize || (c.maxMemoryAllocationSize && req.size > c.maxMemoryAllocationSize)) {
         c.report(Severity::Error,
-                 "vulkan backend: a resource of " + std::to_string(req.size) +
-                     " bytes exceeds the device's maxMemoryAllocationSize (" +
-                     std::to_string(c.maxMemoryAllocationSize) + ") or its memory heap (" +
-                     std::to_string(heapSize) +
-                     "): make ContextDesc.framebufferWidth / framebufferHeight smaller");
+                 "vulkan backend: a resource of %llu bytes exceeds the device's "
+                 "maxMemoryAllocationSize (%llu) or its memory heap (%llu): make "
+                 "ContextDesc.framebufferWidth / framebufferHeight smaller",
+                 (unsigned long long)req.size, (unsigned long long)c.maxMemoryAllocationSize,
+                 (unsigned long long)heapSize);
         return Status::OutOfMemory;
     }
     const VkResult r = c.vk.vkAllocateMemory(c.info.device, &info, c.info.allocator, out);
@@ -81,7 +97,7 @@ Status createDeviceBuffer(const Common& c, VkDeviceSize size, VkBufferUsageFlags
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     VkResult r = vk.vkCreateBuffer(c.info.device, &info, c.info.allocator, buffer);
-    if (r != VK_SUCCESS) return c.fail((std::string("vkCreateBuffer (") + what + ")").c_str(), r);
+    if (r != VK_SUCCESS) return c.fail("vkCreateBuffer", what, r);
     nameObject(c, VK_OBJECT_TYPE_BUFFER, handleBits(*buffer), "%s", what);
     VkMemoryRequirements req;
     vk.vkGetBufferMemoryRequirements(c.info.device, *buffer, &req);
@@ -91,7 +107,7 @@ Status createDeviceBuffer(const Common& c, VkDeviceSize size, VkBufferUsageFlags
     nameObject(c, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(*memory), "%s memory", what);
     r = vk.vkBindBufferMemory(c.info.device, *buffer, *memory, 0);
     return r == VK_SUCCESS ? Status::Ok
-                           : c.fail((std::string("vkBindBufferMemory (") + what + ")").c_str(), r);
+                           : c.fail("vkBindBufferMemory", what, r);
 }
 
 Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes, const char* what,
@@ -101,7 +117,7 @@ Status createShaderModule(const Common& c, const uint32_t* code, size_t bytes, c
     info.pCode = code;
     const VkResult r = c.vk.vkCreateShaderModule(c.info.device, &info, c.info.allocator, out);
     if (r != VK_SUCCESS)
-        return c.fail((std::string("vkCreateShaderModule (") + what + ")").c_str(), r);
+        return c.fail("vkCreateShaderModule", what, r);
     nameObject(c, VK_OBJECT_TYPE_SHADER_MODULE, handleBits(*out), "%s", what);
     return Status::Ok;
 }
@@ -195,8 +211,7 @@ Status createPipeline(const Device& device, const PipelineDesc& d, const char* w
     info.layout = device.pipelineLayout;
     const VkResult r = device.vk.vkCreateGraphicsPipelines(device.info.device, VK_NULL_HANDLE, 1,
                                                            &info, device.info.allocator, out);
-    if (r != VK_SUCCESS)
-        return device.fail((std::string("vkCreateGraphicsPipelines (") + what + ")").c_str(), r);
+    if (r != VK_SUCCESS) return device.fail("vkCreateGraphicsPipelines", what, r);
     nameObject(device, VK_OBJECT_TYPE_PIPELINE, handleBits(*out), "%s", what);
     return Status::Ok;
 }
@@ -566,10 +581,9 @@ Status checkSize(View& v, const BackendResourceDesc& desc) {
     const uint32_t limit = v.device->maxImageDimension2D;
     if (desc.framebufferWidth > limit || desc.framebufferHeight > limit) {
         v.report(Severity::Error,
-                 "vulkan backend: ContextDesc.framebufferWidth x framebufferHeight = " +
-                     std::to_string(desc.framebufferWidth) + " x " +
-                     std::to_string(desc.framebufferHeight) +
-                     " exceeds the device's maxImageDimension2D = " + std::to_string(limit));
+                 "vulkan backend: ContextDesc.framebufferWidth x framebufferHeight = %u x %u "
+                 "exceeds the device's maxImageDimension2D = %u",
+                 desc.framebufferWidth, desc.framebufferHeight, limit);
         return Status::Unsupported;
     }
     if (desc.maxLightsPerFrame == 0) {
@@ -638,7 +652,9 @@ Status createResources(void* userData, const BackendResourceDesc& desc, void** o
     Device& d = *static_cast<Device*>(userData);
     if (!outResources) return Status::InvalidArgument;
     *outResources = nullptr;
-    View* v = new (std::nothrow) View;
+    HostMemory host;
+    host.tyndall = desc.allocator;
+    View* v = host.create<View>();
     if (!v) {
         if (desc.messageCallback)
             desc.messageCallback(Severity::Error, "vulkan backend: host allocation failed",
@@ -646,6 +662,7 @@ Status createResources(void* userData, const BackendResourceDesc& desc, void** o
         return Status::OutOfMemory;
     }
     static_cast<Common&>(*v) = static_cast<const Common&>(d);
+    v->host = host;
     v->messageCallback = desc.messageCallback;
     v->messageUserData = desc.messageUserData;
     v->device = &d;
@@ -653,7 +670,7 @@ Status createResources(void* userData, const BackendResourceDesc& desc, void** o
     const Status status = create(*v, desc);
     if (status != Status::Ok) {
         destroy(*v); // releases a partial creation
-        delete v;
+        host.destroy(v);
         return status;
     }
     ++d.viewCount;
@@ -679,7 +696,8 @@ void destroyResources(void* userData, void* resources) {
     if (!resources) return;
     View* v = static_cast<View*>(resources);
     destroy(*v);
-    delete v;
+    const HostMemory host = v->host;
+    host.destroy(v);
     --d.viewCount;
 }
 

@@ -193,6 +193,9 @@ struct BackendResourceDesc {
     bool separateOutputs = false;
     // The most lights (renderVolume calls that record passes) one frame of this context has.
     uint32_t maxLightsPerFrame = 1;
+    // The context's host allocator (ContextDesc::allocator): the backend allocates the context's
+    // host-side state through it, and nothing on the host per frame.
+    AllocationCallbacks allocator;
     // Where the backend reports details of a failure (the context's callback).
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;

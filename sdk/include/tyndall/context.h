@@ -33,14 +33,6 @@
 
 namespace tyndall {
 
-// Host memory. All three null: the C runtime. Otherwise all three must be set. alignment is a
-// power of two <= alignof(std::max_align_t) * 4.
-struct AllocationCallbacks {
-    void* userData = nullptr;
-    void* (*allocate)(size_t size, size_t alignment, void* userData) = nullptr;
-    void (*free)(void* memory, void* userData) = nullptr;
-};
-
 // Resolution at which the scattering is accumulated, relative to the framebuffer.
 enum class DownsampleMode : uint32_t { Full, Half, Quarter };
 
@@ -74,6 +66,7 @@ struct ContextDesc {
     BackendInterface backend;
     MessageCallback messageCallback = nullptr;
     void* messageUserData = nullptr;
+    // Every host allocation of the context and of its backend resources (types.h).
     AllocationCallbacks allocator;
 };
 

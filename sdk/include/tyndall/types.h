@@ -6,6 +6,7 @@
 // can copy matrices verbatim.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace tyndall {
@@ -22,6 +23,15 @@ struct Float4x4 {
 struct Viewport {
     uint32_t x = 0, y = 0;
     uint32_t width = 0, height = 0; // pixels, > 0
+};
+
+// Host memory. allocate and free both null: the C runtime; otherwise both set. alignment is a
+// power of two <= alignof(std::max_align_t) * 4. Called only while a context is created or
+// destroyed, on that call's thread: no per-frame call allocates host memory.
+struct AllocationCallbacks {
+    void* userData = nullptr;
+    void* (*allocate)(size_t size, size_t alignment, void* userData) = nullptr;
+    void (*free)(void* memory, void* userData) = nullptr;
 };
 
 } // namespace tyndall

@@ -1,6 +1,7 @@
 // The low-resolution pipeline's resources: the distance target, the MSAA accumulation and the
 // history targets of one context (their pipelines are the Device's, resources.cpp).
-#include <string>
+#include <cstdio>
+#include <initializer_list>
 
 #include "debug_labels.h"
 #include "recording.h"
@@ -48,17 +49,15 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
     if (r != VK_SUCCESS || width > limits.maxExtent.width || height > limits.maxExtent.height ||
         !(limits.sampleCounts & samples) || bytes > limits.maxResourceSize) {
         v.report(Severity::Error,
-                 std::string("vulkan backend: the ") + name + " target (" + std::to_string(width) +
-                     " x " + std::to_string(height) + ", " + std::to_string(bytes) +
-                     " bytes) exceeds what the device allows for its format (maxExtent " +
-                     std::to_string(limits.maxExtent.width) + " x " +
-                     std::to_string(limits.maxExtent.height) + ", maxResourceSize " +
-                     std::to_string(limits.maxResourceSize) +
-                     "): make ContextDesc.framebufferWidth / framebufferHeight smaller");
+                 "vulkan backend: the %s target (%u x %u, %llu bytes) exceeds what the device "
+                 "allows for its format (maxExtent %u x %u, maxResourceSize %llu): make "
+                 "ContextDesc.framebufferWidth / framebufferHeight smaller",
+                 name, width, height, (unsigned long long)bytes, limits.maxExtent.width,
+                 limits.maxExtent.height, (unsigned long long)limits.maxResourceSize);
         return r == VK_SUCCESS ? Status::OutOfMemory : Status::Unsupported;
     }
     r = vk.vkCreateImage(v.info.device, &image, v.info.allocator, &out->image);
-    if (r != VK_SUCCESS) return v.fail((std::string("vkCreateImage (") + name + ")").c_str(), r);
+    if (r != VK_SUCCESS) return v.fail("vkCreateImage", name, r);
     nameObject(v, VK_OBJECT_TYPE_IMAGE, handleBits(out->image), "%s", name);
     VkMemoryRequirements req;
     vk.vkGetImageMemoryRequirements(v.info.device, out->image, &req);
@@ -67,14 +66,14 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
         return s;
     nameObject(v, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(out->memory), "%s memory", name);
     r = vk.vkBindImageMemory(v.info.device, out->image, out->memory, 0);
-    if (r != VK_SUCCESS) return v.fail("vkBindImageMemory (low-resolution target)", r);
+    if (r != VK_SUCCESS) return v.fail("vkBindImageMemory", name, r);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = out->image;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = format;
     view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     r = vk.vkCreateImageView(v.info.device, &view, v.info.allocator, &out->view);
-    if (r != VK_SUCCESS) return v.fail("vkCreateImageView (low-resolution target)", r);
+    if (r != VK_SUCCESS) return v.fail("vkCreateImageView", name, r);
     nameObject(v, VK_OBJECT_TYPE_IMAGE_VIEW, handleBits(out->view), "%s view", name);
     out->width = width, out->height = height;
     return Status::Ok;
@@ -94,21 +93,25 @@ Status checkLowResolution(View& v, const BackendResourceDesc& desc) {
             desc.accumulationHeight == (desc.framebufferHeight + f - 1) / f)
             factor = factor ? factor : f;
     if (!factor) {
-        v.report(Severity::Error, "vulkan backend: accumulation size " +
-                                      std::to_string(desc.accumulationWidth) + " x " +
-                                      std::to_string(desc.accumulationHeight) +
-                                      " is not the framebuffer's divided by 1, 2 or 4 (rounded up)");
+        v.report(Severity::Error,
+                 "vulkan backend: accumulation size %u x %u is not the framebuffer's divided by "
+                 "1, 2 or 4 (rounded up)",
+                 desc.accumulationWidth, desc.accumulationHeight);
         return Status::InvalidArgument;
     }
     const VkSampleCountFlags supported = v.device->accumulationSampleCounts;
     const uint32_t n = desc.msaaSamples;
     if (n == 0 || (n & (n - 1)) != 0 || n > 64 || !(supported & n)) {
-        std::string list;
+        char list[64] = "";
+        size_t used = 0;
         for (uint32_t s = 1; s <= 64; s <<= 1)
-            if (supported & s) list += (list.empty() ? "" : ", ") + std::to_string(s);
-        v.report(Severity::Error, "vulkan backend: msaaSamples = " + std::to_string(n) +
-                                      " is not supported by this device for the accumulation "
-                                      "format (supported: " + list + ")");
+            if (supported & s)
+                used += size_t(std::snprintf(list + used, sizeof list - used, "%s%u",
+                                             used ? ", " : "", s));
+        v.report(Severity::Error,
+                 "vulkan backend: msaaSamples = %u is not supported by this device for the "
+                 "accumulation format (supported: %s)",
+                 n, list);
         return Status::Unsupported;
     }
     v.low.factor = factor;
