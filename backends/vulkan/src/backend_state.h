@@ -155,8 +155,14 @@ struct ConstantRing {
     }
 };
 
+constexpr uint32_t kMaxViewTargets = 10; // accumulation, factor, distance, MSAA, 2 histories, 2 outputs
+
 struct View : Common {
     Device* device = nullptr;
+    // Every target of the context, in one device allocation (pipeline/targets.cpp).
+    Target* targets[kMaxViewTargets] = {};
+    uint32_t targetCount = 0;
+    VkDeviceMemory targetMemory = VK_NULL_HANDLE;
     ViewPipelines pipelines;
     uint32_t framebufferWidth = 0, framebufferHeight = 0; // the context's maximum size
     uint32_t compositeFormatCount = 0;                    // of device->sceneTargetFormats

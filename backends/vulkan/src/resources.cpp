@@ -614,18 +614,22 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
 
+    // The targets' images, then one allocation for all of them and their views.
     if (Status s = createTarget(v, v.low.width, v.low.height, kAccumulationFormat,
                                 VK_SAMPLE_COUNT_1_BIT, "accumulation", &v.accumulationTarget);
         s != Status::Ok)
         return s;
-    v.accumulation = v.accumulationTarget.image;
-    v.accumulationView = v.accumulationTarget.view;
-    if (Status s = createConstantRing(v, desc.maxLightsPerFrame); s != Status::Ok) return s;
-    if (Status s = createLightVolume(v); s != Status::Ok) return s;
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
     if (desc.separateOutputs)
         if (Status s = createOutputs(v); s != Status::Ok) return s;
+    if (Status s = bindTargets(v); s != Status::Ok) return s;
+    v.accumulation = v.accumulationTarget.image;
+    v.accumulationView = v.accumulationTarget.view;
+    finishLowResolution(v);
+    if (desc.separateOutputs) finishOutputs(v);
+    if (Status s = createConstantRing(v, desc.maxLightsPerFrame); s != Status::Ok) return s;
+    if (Status s = createLightVolume(v); s != Status::Ok) return s;
     if (d.timestampsSupported)
         if (Status s = createQueryPool(v, v.info.framesInFlight); s != Status::Ok) return s;
     return Status::Ok;
@@ -644,6 +648,7 @@ void destroy(View& v) {
     vk.vkDestroyBuffer(device, v.constants.buffer, a);
     vk.vkFreeMemory(device, v.constants.memory, a); // unmaps
     destroyTarget(v, v.accumulationTarget);
+    vk.vkFreeMemory(device, v.targetMemory, a);
 }
 
 } // namespace

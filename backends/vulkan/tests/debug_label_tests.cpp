@@ -393,7 +393,7 @@ TEST_CASE("with debugUtils every object the backend creates is named", "[debug]"
         CHECK(named(VK_OBJECT_TYPE_IMAGE, "Tyndall: accumulation (context 1)"));
         CHECK(named(VK_OBJECT_TYPE_IMAGE, "Tyndall: accumulation (context 2)"));
         CHECK(named(VK_OBJECT_TYPE_IMAGE_VIEW, "Tyndall: accumulation view (context 1)"));
-        CHECK(named(VK_OBJECT_TYPE_DEVICE_MEMORY, "Tyndall: accumulation memory (context 1)"));
+        CHECK(named(VK_OBJECT_TYPE_DEVICE_MEMORY, "Tyndall: targets memory (context 1)"));
         CHECK(named(VK_OBJECT_TYPE_IMAGE, "Tyndall: temporal history 1 (context 1)"));
         CHECK(named(VK_OBJECT_TYPE_BUFFER, "Tyndall: light-volume tiles (context 1)"));
         CHECK(named(VK_OBJECT_TYPE_BUFFER, "Tyndall: constant ring (context 2)"));

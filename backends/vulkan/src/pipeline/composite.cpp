@@ -48,6 +48,10 @@ Status createOutputs(View& v) {
                                 copyable);
         s != Status::Ok)
         return s;
+    return Status::Ok;
+}
+
+void finishOutputs(View& v) {
     // The layout they are in for the engine (from the first applyLighting on).
     const auto texture = [](const Target& t) {
         return Texture{t.image, t.view, kOutputFormat, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -55,7 +59,6 @@ Status createOutputs(View& v) {
     };
     v.inScatterTexture = texture(v.inScatter);
     v.transmittanceTexture = texture(v.transmittance);
-    return Status::Ok;
 }
 
 void destroyOutputs(View& v) {

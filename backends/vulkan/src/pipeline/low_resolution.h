@@ -19,16 +19,22 @@ constexpr VkFormat kDistanceFormat = VK_FORMAT_R32_SFLOAT; // metres from the ey
 // A Tyndall-owned image with one view.
 struct Target {
     VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
     uint32_t width = 0, height = 0;
+    VkMemoryRequirements requirements{};
+    const char* name = nullptr; // static text: in messages and object names
 };
 
-// A colour target of Tyndall's own (sampled when single-sampled, and usable as `extraUsage`
-// says); `name` in failure messages.
-Status createTarget(const Common& c, uint32_t width, uint32_t height, VkFormat format,
+// A colour target of the context's own (sampled when single-sampled, and usable as `extraUsage`
+// says). Creates the image only: bindTargets then places every target of the context in one
+// device allocation and creates the views, so `view` is null until then.
+Status createTarget(View& v, uint32_t width, uint32_t height, VkFormat format,
                     VkSampleCountFlagBits samples, const char* name, Target* out,
                     VkImageUsageFlags extraUsage = 0);
+// One allocation for all the context's targets (View::targetMemory), each bound at its aligned
+// offset, then their views.
+Status bindTargets(View& v);
 void destroyTarget(const Common& c, Target& t);
 
 struct LowResolution {
@@ -57,6 +63,8 @@ struct LowResolution {
 // creates the targets (the pipelines are the Device's).
 Status checkLowResolution(View& v, const BackendResourceDesc& desc);
 Status createLowResolution(View& v);
+// Once the targets are bound: what the passes read them through.
+void finishLowResolution(View& v);
 void destroyLowResolution(View& v);
 
 // The image the accumulation passes render into (multisampled or not).
@@ -88,6 +96,7 @@ void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc& pass, VkPipel
 // Separate outputs (BackendResourceDesc::separateOutputs): the two framebuffer-sized textures,
 // View::inScatter and View::transmittance, created with the context's resources.
 Status createOutputs(View& v);
+void finishOutputs(View& v); // once the targets are bound: the Textures getOutputs hands out
 void destroyOutputs(View& v);
 // WriteOutputs: the composite's two factors over the viewport rectangle into the output textures
 // (the pipeline of `quality`), left in SHADER_READ_ONLY_OPTIMAL for the engine's fragment and

@@ -22,9 +22,14 @@ uint32_t texelBytes(VkFormat format) {
 
 } // namespace
 
-Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat format,
+Status createTarget(View& v, uint32_t width, uint32_t height, VkFormat format,
                     VkSampleCountFlagBits samples, const char* name, Target* out,
                     VkImageUsageFlags extraUsage) {
+    if (v.targetCount == kMaxViewTargets) {
+        v.report(Severity::Error, "vulkan backend: more than %u targets in one context",
+                 kMaxViewTargets);
+        return Status::BackendError;
+    }
     const Functions& vk = v.vk;
     VkImageCreateInfo image{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     image.imageType = VK_IMAGE_TYPE_2D;
@@ -59,30 +64,56 @@ Status createTarget(const Common& v, uint32_t width, uint32_t height, VkFormat f
     r = vk.vkCreateImage(v.info.device, &image, v.info.allocator, &out->image);
     if (r != VK_SUCCESS) return v.fail("vkCreateImage", name, r);
     nameObject(v, VK_OBJECT_TYPE_IMAGE, handleBits(out->image), "%s", name);
-    VkMemoryRequirements req;
-    vk.vkGetImageMemoryRequirements(v.info.device, out->image, &req);
-    if (Status s = allocateMemory(v, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &out->memory);
-        s != Status::Ok)
-        return s;
-    nameObject(v, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(out->memory), "%s memory", name);
-    r = vk.vkBindImageMemory(v.info.device, out->image, out->memory, 0);
-    if (r != VK_SUCCESS) return v.fail("vkBindImageMemory", name, r);
-    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view.image = out->image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = format;
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    r = vk.vkCreateImageView(v.info.device, &view, v.info.allocator, &out->view);
-    if (r != VK_SUCCESS) return v.fail("vkCreateImageView", name, r);
-    nameObject(v, VK_OBJECT_TYPE_IMAGE_VIEW, handleBits(out->view), "%s view", name);
+    vk.vkGetImageMemoryRequirements(v.info.device, out->image, &out->requirements);
+    out->format = format;
     out->width = width, out->height = height;
+    out->name = name;
+    v.targets[v.targetCount++] = out;
     return Status::Ok;
 }
 
+Status bindTargets(View& v) {
+    const Functions& vk = v.vk;
+    // Placed one after another at their alignments, in one memory type they all accept.
+    VkMemoryRequirements all{0, 1, ~0u};
+    VkDeviceSize offsets[kMaxViewTargets];
+    for (uint32_t i = 0; i < v.targetCount; ++i) {
+        const VkMemoryRequirements& r = v.targets[i]->requirements;
+        const VkDeviceSize alignment = r.alignment ? r.alignment : 1;
+        offsets[i] = (all.size + alignment - 1) / alignment * alignment;
+        all.size = offsets[i] + r.size;
+        all.alignment = all.alignment > alignment ? all.alignment : alignment;
+        all.memoryTypeBits &= r.memoryTypeBits;
+    }
+    if (v.targetCount == 0) return Status::Ok;
+    if (all.memoryTypeBits == 0) {
+        v.report(Severity::Error, "vulkan backend: the context's targets share no memory type");
+        return Status::Unsupported;
+    }
+    if (Status s = allocateMemory(v, all, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &v.targetMemory);
+        s != Status::Ok)
+        return s;
+    nameObject(v, VK_OBJECT_TYPE_DEVICE_MEMORY, handleBits(v.targetMemory), "targets memory");
+    for (uint32_t i = 0; i < v.targetCount; ++i) {
+        Target& t = *v.targets[i];
+        VkResult r = vk.vkBindImageMemory(v.info.device, t.image, v.targetMemory, offsets[i]);
+        if (r != VK_SUCCESS) return v.fail("vkBindImageMemory", t.name, r);
+        VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        view.image = t.image;
+        view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        view.format = t.format;
+        view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        r = vk.vkCreateImageView(v.info.device, &view, v.info.allocator, &t.view);
+        if (r != VK_SUCCESS) return v.fail("vkCreateImageView", t.name, r);
+        nameObject(v, VK_OBJECT_TYPE_IMAGE_VIEW, handleBits(t.view), "%s view", t.name);
+    }
+    return Status::Ok;
+}
+
+// The memory is the context's (View::targetMemory), freed with it.
 void destroyTarget(const Common& v, Target& t) {
     v.vk.vkDestroyImageView(v.info.device, t.view, v.info.allocator);
     v.vk.vkDestroyImage(v.info.device, t.image, v.info.allocator);
-    v.vk.vkFreeMemory(v.info.device, t.memory, v.info.allocator);
     t = Target{};
 }
 
@@ -131,10 +162,6 @@ Status createLowResolution(View& v) {
                                 "accumulation distance", &low.accumulationDistance);
         s != Status::Ok)
         return s;
-    const Target& accumulationDistance = low.accumulationDistance;
-    low.accumulationDistanceTexture = {accumulationDistance.image, accumulationDistance.view,
-                                       kDistanceFormat, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                       low.width, low.height};
     if (low.samples != one)
         if (Status s = createTarget(v, low.width, low.height, kAccumulationFormat, low.samples,
                                     "multisampled accumulation", &low.multisampled);
@@ -148,6 +175,14 @@ Status createLowResolution(View& v) {
                 s != Status::Ok)
                 return s;
     return Status::Ok;
+}
+
+void finishLowResolution(View& v) {
+    LowResolution& low = v.low;
+    const Target& accumulationDistance = low.accumulationDistance;
+    low.accumulationDistanceTexture = {accumulationDistance.image, accumulationDistance.view,
+                                       kDistanceFormat, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                       low.width, low.height};
 }
 
 void destroyLowResolution(View& v) {
