@@ -19,6 +19,14 @@ tyndall_warnings(tyndall_vulkan_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_tests)
 catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
 
+# Host memory: its own executable, because it replaces the global operator new to count.
+add_executable(tyndall_vulkan_memory_tests host_memory_tests.cpp test_support.cpp test_support.h)
+target_link_libraries(tyndall_vulkan_memory_tests PRIVATE tyndall_vulkan_headless
+                                                          Catch2::Catch2WithMain glm::glm)
+tyndall_warnings(tyndall_vulkan_memory_tests)
+tyndall_vulkan_idioms(tyndall_vulkan_memory_tests)
+catch_discover_tests(tyndall_vulkan_memory_tests TEST_PREFIX "vulkan: ")
+
 # The accuracy test against the ground-truth integrator, when the conformance libraries are built.
 if(TARGET tyndall_truth AND TARGET tyndall_scene)
   add_executable(tyndall_vulkan_accuracy_tests accuracy_tests.cpp light_volume_tests.cpp view_tests.cpp
