@@ -150,7 +150,8 @@ void validate(Validator& v, const MediumDesc& d) {
             v.fail(term + ".function", "is not a PhaseFunction");
         v.nonNegative(term + ".density", t.density);
         if (t.function == PhaseFunction::HenyeyGreenstein)
-            v.range(term + ".eccentricity", t.eccentricity, -1.0f, 1.0f, true, true);
+            v.range(term + ".eccentricity", t.eccentricity, -kMaxEccentricity, kMaxEccentricity,
+                    false, false);
     }
 }
 

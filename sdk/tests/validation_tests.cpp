@@ -78,6 +78,8 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"MediumDesc.phaseTermCount", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTermCount = 5; }},
         {"MediumDesc.phaseTerms[1].eccentricity", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[1].eccentricity = 1.0f; }},
         {"MediumDesc.phaseTerms[1].eccentricity", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[1].eccentricity = -1.5f; }},
+        {"MediumDesc.phaseTerms[1].eccentricity", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[1].eccentricity = 0.9995f; }},
+        {"MediumDesc.phaseTerms[1].eccentricity", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[1].eccentricity = -0.9995f; }},
         {"MediumDesc.phaseTerms[0].density", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[0].density.y = -1e-6f; }},
         {"MediumDesc.phaseTerms[0].function", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[0].function = PhaseFunction(9); }},
         {"LightDesc.intensity", [](auto&, auto&, auto& l, auto&, auto&) { l.intensity.x = kInf; }},

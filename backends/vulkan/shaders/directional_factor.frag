@@ -16,6 +16,7 @@ layout(location = 0) out vec4 outFactor;
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 rayDir = viewRayThrough(accumulationSamplePosition(pixel));
-    float cosTheta = clamp(dot(light.direction.xyz, -rayDir), -1.0, 1.0);
-    outFactor = vec4(light.intensity.rgb * scatteringPhase(cosTheta), texelFetch(sceneDepth, pixel, 0).r);
+    PhaseAngle angle = phaseAngle(light.direction.xyz, -rayDir);
+    outFactor = vec4(light.intensity.rgb * scatteringPhase(angle),
+                     texelFetch(sceneDepth, pixel, 0).r);
 }

@@ -4,16 +4,47 @@
 const float kPi = 3.14159265358979;
 const float kInv4Pi = 0.0795774715459477; // 1 / (4 pi)
 
-// p(cos theta) of one phase term, 1/sr; each integrates to 1 over the sphere. `kind` is the
+// The angle theta between the light's propagation direction and the direction toward the eye,
+// in the forms the phase functions need: cos theta, and 1 - cos theta and 1 + cos theta without
+// cancellation, from the half angle: for unit a, b, |a - b|^2 / 2 = 1 - cos theta and
+// |a + b|^2 / 2 = 1 + cos theta. Vectors of length 1 + e (fp32 normalize) change these by about
+// 2e relative, where 1 - dot(a, b) would be off by e absolute: all of 1 - cos theta near
+// theta = 0.
+struct PhaseAngle {
+    float cosTheta;
+    float oneMinusCos;
+    float onePlusCos;
+};
+
+PhaseAngle phaseAngle(vec3 propagation, vec3 towardEye) {
+    vec3 difference = propagation - towardEye, sum = propagation + towardEye;
+    PhaseAngle a;
+    a.cosTheta = clamp(dot(propagation, towardEye), -1.0, 1.0);
+    a.oneMinusCos = 0.5 * dot(difference, difference);
+    a.onePlusCos = 0.5 * dot(sum, sum);
+    return a;
+}
+
+// Henyey-Greenstein, (1 - g^2) / (4 pi (1 + g^2 - 2 g cos theta)^{3/2}). The denominator is
+// written so that both of its terms are >= 0: (1 - g)^2 + 2 g (1 - cos theta) for g >= 0,
+// (1 + g)^2 - 2 g (1 + cos theta) for g < 0. As 1 + g^2 - 2 g cos theta it cancels toward
+// (1 - |g|)^2 where the lobe peaks: 2e-3 relative at |g| = 0.99, 23 % at 0.999 (measured,
+// scattering_math_tests.cpp). 1 - g and 1 + g are exact in fp32 for |g| >= 0.5 (Sterbenz), so
+// the error stays a few roundings at every |g| < 1.
+float henyeyGreenstein(PhaseAngle a, float g) {
+    float denom = g >= 0.0 ? (1.0 - g) * (1.0 - g) + 2.0 * g * a.oneMinusCos
+                           : (1.0 + g) * (1.0 + g) - 2.0 * g * a.onePlusCos;
+    return (1.0 - g) * (1.0 + g) * kInv4Pi / (denom * sqrt(denom));
+}
+
+// p(theta) of one phase term, 1/sr; each integrates to 1 over the sphere. `kind` is the
 // PhaseFunction enum stored as a float (0 isotropic, 1 Rayleigh, 2 Henyey-Greenstein,
 // 3 Mie-hazy, 4 Mie-murky).
-float phaseFunction(float kind, float cosTheta, float g) {
+float phaseFunction(float kind, PhaseAngle angle, float g) {
     int k = int(kind + 0.5);
+    float cosTheta = angle.cosTheta;
     if (k == 1) return 3.0 / (16.0 * kPi) * (1.0 + cosTheta * cosTheta);
-    if (k == 2) {
-        float denom = 1.0 + g * g - 2.0 * g * cosTheta;
-        return (1.0 - g * g) * kInv4Pi / (denom * sqrt(denom));
-    }
+    if (k == 2) return henyeyGreenstein(angle, g);
     if (k == 3 || k == 4) {
         float c = 0.5 * (1.0 + cosTheta);
         float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4;
@@ -24,13 +55,13 @@ float phaseFunction(float kind, float cosTheta, float g) {
     return kInv4Pi;
 }
 
-// sum_i sigma_s,i p_i(cos theta) per channel, 1/(m sr).
-vec3 scatteringPhase(float cosTheta) {
+// sum_i sigma_s,i p_i(theta) per channel, 1/(m sr).
+vec3 scatteringPhase(PhaseAngle angle) {
     vec3 sum = vec3(0.0);
     int count = int(view.mediumParams.x + 0.5);
     for (int i = 0; i < count && i < 4; ++i)
         sum += view.phaseScattering[i].rgb *
-               phaseFunction(view.phaseScattering[i].w, cosTheta, view.phaseParams[i].x);
+               phaseFunction(view.phaseScattering[i].w, angle, view.phaseParams[i].x);
     return sum;
 }
 

@@ -8,6 +8,15 @@ namespace tyndall {
 
 constexpr uint32_t kMaxPhaseTerms = 4;
 
+// The largest |g| of Henyey-Greenstein. Its fp32 evaluation keeps a relative error of a few
+// rounding units at any |g| < 1 (both terms of (1 ∓ g)² ± 2g (1 ∓ cos θ) are >= 0), but the
+// lobe narrows to about 1 - |g| radians, and the fp32 directions it is evaluated at (the view ray
+// un-projected, the light direction rounded: δθ ≈ 5 · 2^-24 ≈ 3e-7 rad) then move p by up to
+// 1.5 δθ / (1 - |g|) relative (the largest |d ln p / dθ| is 1.5 √|g| / (1 - |g|)): 4.5e-4 at
+// 0.999, below the half references' rounding of the conformance suite (2^-11 ≈ 4.9e-4); at
+// 0.9999 it would be ten times that.
+constexpr float kMaxEccentricity = 0.999f;
+
 // Each phase function p(cos θ) integrates to 1 over the sphere; θ is the angle between the light's
 // propagation direction and the direction toward the eye (cos θ = 1: looking into the light).
 enum class PhaseFunction : uint32_t {
@@ -22,7 +31,8 @@ struct PhaseTerm {
     PhaseFunction function = PhaseFunction::Isotropic;
     // Scattering coefficient σs of this term, m⁻¹ per channel, each >= 0 and finite.
     Float3 density;
-    // Henyey-Greenstein g, in (-1, 1); g > 0 scatters forward. Ignored by the other functions.
+    // Henyey-Greenstein g, in [-kMaxEccentricity, kMaxEccentricity]; g > 0 scatters forward.
+    // Ignored by the other functions.
     float eccentricity = 0.0f;
 };
 
