@@ -138,7 +138,7 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
     if (Status s = checkState(context, FrameState::Idle, "beginAccumulation"); s != Status::Ok)
         return s;
     Validator v(context->diagnostics);
-    detail::validate(v, viewer);
+    detail::validate(v, viewer, context->desc.framebufferWidth, context->desc.framebufferHeight);
     detail::validate(v, medium);
     if (!checkHandle(context, cmd, "beginAccumulation.cmd") ||
         !checkHandle(context, sceneDepth, "beginAccumulation.sceneDepth") || !v.ok())

@@ -2,10 +2,14 @@
 
 #include "tyndall/backend.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <glm/glm.hpp>
+
+#include "matrix_conversion.h"
+#include "view_geometry.h"
 
 namespace tyndall::detail {
 namespace {
@@ -120,12 +124,75 @@ void validate(Validator& v, const ContextDesc& d) {
     if (!none && !all) v.fail("ContextDesc.allocator", "must set both allocate and free, or neither");
 }
 
-void validate(Validator& v, const ViewerDesc& d) {
+namespace {
+
+bool usable(const Float4x4& matrix) {
+    for (float value : matrix.m)
+        if (!std::isfinite(value)) return false;
+    return determinantRatio(matrix) > kSingularRatio;
+}
+
+glm::dvec4 row(const glm::dmat4& m, int i) { return {m[0][i], m[1][i], m[2][i], m[3][i]}; }
+
+bool perspective(Validator& v, const std::string& field, const glm::dmat4& m) {
+    if (glm::dvec3(row(m, 3)) != glm::dvec3(0.0)) return true;
+    v.fail(field, "is orthographic (its clip w does not depend on the position): view rays start "
+                  "at the eye, so only perspective projections are supported");
+    return false;
+}
+
+// The eye is where clip x, y and w vanish. Each residual r_i · (eye, 1) of a float matrix built
+// for that eye is at most kMatrixRoundings · u times the magnitude of its terms (view_geometry.h);
+// zNear adds a floor for an eye at the origin (an error below 16 u · zNear moves no distance the
+// view can show by more than 16 u relative).
+bool checkEye(Validator& v, const ViewerDesc& d, const glm::dmat4& m, double zNear) {
+    const glm::dvec3 eye(d.eyePosition.x, d.eyePosition.y, d.eyePosition.z);
+    bool agrees = true;
+    double allowed = 0.0;
+    for (int i : {0, 1, 3}) {
+        const glm::dvec4 r = row(m, i);
+        const double length = glm::length(glm::dvec3(r));
+        if (!(length > 0.0)) continue;
+        const double terms = std::abs(r.x * eye.x) + std::abs(r.y * eye.y) +
+                             std::abs(r.z * eye.z) + std::abs(r.w) + length * zNear;
+        const double tolerance = kMatrixRoundings * kFloatUnit * terms / length; // metres
+        const double distance = std::abs(glm::dot(r, glm::dvec4(eye, 1.0))) / length;
+        allowed = std::max(allowed, tolerance);
+        agrees = agrees && distance <= tolerance;
+    }
+    if (agrees) return true;
+    glm::dvec3 matrixEyePoint;
+    std::string where = "is not where viewProjection's clip x, y and w vanish";
+    if (matrixEye(m, &matrixEyePoint))
+        where = "lies " + show(glm::length(matrixEyePoint - eye)) +
+                " m from the point where viewProjection's clip x, y and w vanish " +
+                show(Float3{float(matrixEyePoint.x), float(matrixEyePoint.y),
+                            float(matrixEyePoint.z)});
+    v.fail("ViewerDesc.eyePosition", "= " + show(d.eyePosition) + " " + where +
+                                         " (its eye; float precision allows " + show(allowed) +
+                                         " m): pass the eye viewProjection was built for");
+    return false;
+}
+
+} // namespace
+
+void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
+              uint32_t framebufferHeight) {
     v.invertible("ViewerDesc.projection", d.projection);
     v.invertible("ViewerDesc.viewProjection", d.viewProjection);
     v.finite("ViewerDesc.eyePosition", d.eyePosition);
     if (d.viewport.width == 0) v.fail("ViewerDesc.viewport.width", "= 0, must be > 0");
     if (d.viewport.height == 0) v.fail("ViewerDesc.viewport.height", "= 0, must be > 0");
+    const uint64_t right = uint64_t(d.viewport.x) + d.viewport.width;
+    const uint64_t bottom = uint64_t(d.viewport.y) + d.viewport.height;
+    if (right > framebufferWidth || bottom > framebufferHeight)
+        v.fail("ViewerDesc.viewport",
+               "(x " + std::to_string(d.viewport.x) + ", y " + std::to_string(d.viewport.y) +
+                   ", width " + std::to_string(d.viewport.width) + ", height " +
+                   std::to_string(d.viewport.height) + ") reaches past the context's " +
+                   std::to_string(framebufferWidth) + " x " + std::to_string(framebufferHeight) +
+                   " framebuffer (x + width = " + std::to_string(right) +
+                   ", y + height = " + std::to_string(bottom) + ")");
     v.range("ViewerDesc.jitterX", d.jitterX, -1.0f, 1.0f, false, false);
     v.range("ViewerDesc.jitterY", d.jitterY, -1.0f, 1.0f, false, false);
     v.invertible("ViewerDesc.previousViewProjection", d.previousViewProjection);
@@ -133,6 +200,12 @@ void validate(Validator& v, const ViewerDesc& d) {
     v.positive("ViewerDesc.zFar", d.zFar);
     if (std::isfinite(d.zNear) && std::isfinite(d.zFar) && d.zFar <= d.zNear)
         v.fail("ViewerDesc.zFar", "= " + show(d.zFar) + ", must be > zNear (" + show(d.zNear) + ")");
+
+    if (usable(d.projection)) perspective(v, "ViewerDesc.projection", toGlm(d.projection));
+    if (!usable(d.viewProjection) || !isFinite(d.eyePosition)) return;
+    const glm::dmat4 m = toGlm(d.viewProjection);
+    if (!perspective(v, "ViewerDesc.viewProjection", m)) return;
+    checkEye(v, d, m, std::isfinite(d.zNear) && d.zNear > 0.0f ? d.zNear : 0.0);
 }
 
 void validate(Validator& v, const MediumDesc& d) {

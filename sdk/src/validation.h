@@ -33,7 +33,9 @@ private:
 };
 
 void validate(Validator& v, const ContextDesc& desc);
-void validate(Validator& v, const ViewerDesc& desc);
+// The viewport must lie inside the context's framebuffer.
+void validate(Validator& v, const ViewerDesc& desc, uint32_t framebufferWidth,
+              uint32_t framebufferHeight);
 void validate(Validator& v, const MediumDesc& desc);
 void validate(Validator& v, const LightDesc& desc);
 void validate(Validator& v, const ShadowMapDesc& desc);

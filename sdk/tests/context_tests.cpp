@@ -5,6 +5,7 @@
 #include "frame_plan.h"
 #include "volume/light_volume_plan.h"
 #include "recording_backend.h"
+#include "test_viewer.h"
 #include "tyndall/presets.h"
 
 using namespace tyndall;
@@ -31,11 +32,7 @@ struct CountingAllocator {
     }
 };
 
-ViewerDesc viewer() {
-    ViewerDesc v;
-    v.viewport = {0, 0, 64, 32};
-    return v;
-}
+ViewerDesc viewer() { return tyndall::testing::perspectiveViewer({0, 2, 0}, 64, 32); }
 
 ShadowMapDesc shadow(uint32_t texels) {
     ShadowMapDesc s;

@@ -8,6 +8,7 @@
 
 #include "pipeline/low_resolution.h"
 #include "recording_backend.h"
+#include "test_viewer.h"
 #include "tyndall/presets.h"
 
 using namespace tyndall;
@@ -35,6 +36,7 @@ struct Recorded {
     }
 };
 
+// A camera at x, matrices a plain translation: for the planning functions, which take any matrix.
 ViewerDesc viewer(float x) {
     ViewerDesc v;
     v.viewport = {0, 0, 64, 32};
@@ -99,15 +101,19 @@ TEST_CASE("the temporal filter is planned between the accumulation and the compo
         CHECK(passes.back().pass.kind == PassKind::Composite);
         return passes.back().view.accumulation;
     };
-    r.frame(viewer(0), post);
+    // Through the API: perspective cameras (validation takes no other).
+    const auto camera = [](double x) {
+        return tyndall::testing::perspectiveViewer({x, 0, 0}, 64, 32);
+    };
+    r.frame(camera(0), post);
     const float* first = historyFlags();
     CHECK(first[0] == 4.0f);
     CHECK(first[1] == 0.25f);
     float x0 = first[2], y0 = first[3];
-    r.frame(viewer(1), post);
+    r.frame(camera(1), post);
     const float* second = historyFlags();
     CHECK((second[2] != x0 || second[3] != y0)); // the jitter moves on
-    ViewerDesc cut = viewer(2);
+    ViewerDesc cut = camera(2);
     cut.resetHistory = true;
     r.frame(cut, post);
     const float* third = historyFlags();

@@ -5,12 +5,15 @@
 #include <limits>
 
 #include "recording_backend.h"
+#include "test_viewer.h"
 #include "tyndall/presets.h"
 
 using namespace tyndall;
 using tyndall::testing::MessageLog;
 using tyndall::testing::RecordedContext;
 using tyndall::testing::RecordingBackend;
+using tyndall::testing::perspectiveViewer;
+using tyndall::testing::toFloat4x4;
 
 namespace {
 
@@ -23,10 +26,15 @@ Float4x4 scale(float s) {
     return m;
 }
 
-ViewerDesc goodViewer() {
-    ViewerDesc v;
-    v.viewport = {0, 0, 64, 32};
-    return v;
+// The recorded context's framebuffer is 64 x 32.
+const glm::dvec3 kEye(3.0, 2.0, -10.0);
+
+ViewerDesc goodViewer() { return perspectiveViewer(kEye, 64, 32); }
+
+// viewProjection with another projection than `projection` (same eye and view).
+Float4x4 viewProjectionWith(const glm::dmat4& projection) {
+    return toFloat4x4(projection *
+                      glm::lookAtRH(kEye, kEye + glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0)));
 }
 
 MediumDesc goodMedium() {
@@ -73,6 +81,17 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"ViewerDesc.previousViewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v.previousViewProjection = scale(0.0f); }},
         {"ViewerDesc.zNear", [](auto& v, auto&, auto&, auto&, auto&) { v.zNear = -1.0f; }},
         {"ViewerDesc.zFar", [](auto& v, auto&, auto&, auto&, auto&) { v.zFar = 0.05f; }},
+        // The viewport inside the context's 64 x 32 framebuffer.
+        {"ViewerDesc.viewport", [](auto& v, auto&, auto&, auto&, auto&) { v.viewport.x = 1; }},
+        {"ViewerDesc.viewport", [](auto& v, auto&, auto&, auto&, auto&) { v.viewport = {60, 0, 8, 32}; }},
+        {"ViewerDesc.viewport", [](auto& v, auto&, auto&, auto&, auto&) { v.viewport = {0, 0, 64, 33}; }},
+        {"ViewerDesc.viewport", [](auto& v, auto&, auto&, auto&, auto&) { v.viewport = {0, 4000000000u, 64, 400000000u}; }},
+        // The eye where viewProjection's clip x, y, w vanish: 1 cm off, 5e4 times the float bound.
+        {"ViewerDesc.eyePosition", [](auto& v, auto&, auto&, auto&, auto&) { v.eyePosition.x += 0.01f; }},
+        {"ViewerDesc.eyePosition", [](auto& v, auto&, auto&, auto&, auto&) { v.eyePosition = {0, 0, 0}; }},
+        // Perspective only.
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v.projection = toFloat4x4(glm::orthoRH_ZO(-2.0, 2.0, -1.0, 1.0, 0.1, 1000.0)); }},
+        {"ViewerDesc.viewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v.viewProjection = viewProjectionWith(glm::orthoRH_ZO(-2.0, 2.0, -1.0, 1.0, 0.1, 1000.0)); }},
         {"MediumDesc.absorption", [](auto&, auto& m, auto&, auto&, auto&) { m.absorption.z = -0.1f; }},
         {"MediumDesc.absorption", [](auto&, auto& m, auto&, auto&, auto&) { m.absorption.x = kNaN; }},
         {"MediumDesc.phaseTermCount", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTermCount = 5; }},
@@ -137,6 +156,32 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         const size_t passCount = backend.passes.size();
         CHECK((passCount == 0 || passCount == 2)); // begin + end when renderVolume was the bad call
     }
+}
+
+TEST_CASE("a perspective camera passes validation, also far from the origin and jittered") {
+    for (const glm::dvec3& eye : {kEye, glm::dvec3(10000.0, 1.7, 9988.0)})
+        for (float jitter : {0.0f, 0.37f}) {
+            INFO("eye x " << eye.x << ", jitter " << jitter);
+            RecordedContext recorded;
+            ViewerDesc viewer = perspectiveViewer(eye, 64, 32);
+            if (jitter != 0.0f) { // the engine's TAA jitter, in both matrices
+                glm::dmat4 shift(1.0);
+                shift[3][0] = 2.0 * jitter / 64.0, shift[3][1] = -2.0 * jitter / 32.0;
+                glm::dmat4 projection = glm::perspectiveRH_ZO(glm::radians(60.0), 2.0, 0.1, 1000.0);
+                projection[1][1] = -projection[1][1];
+                projection = shift * projection;
+                const glm::dmat4 view =
+                    glm::lookAtRH(eye, eye + glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+                viewer.projection = toFloat4x4(projection);
+                viewer.viewProjection = toFloat4x4(projection * view);
+                viewer.jitterX = jitter, viewer.jitterY = -jitter;
+            }
+            int depth = 0, cmd = 0;
+            REQUIRE(beginAccumulation(recorded.context, &cmd, &depth, viewer, goodMedium()) ==
+                    Status::Ok);
+            CHECK(recorded.log.errors.empty());
+            REQUIRE(endAccumulation(recorded.context, &cmd) == Status::Ok);
+        }
 }
 
 TEST_CASE("bad postprocess fields are rejected by name") {

@@ -6,14 +6,18 @@
 namespace tyndall {
 
 struct ViewerDesc {
-    // View → clip, Vulkan conventions (see types.h); must be invertible. View rays are rebuilt
-    // from viewProjection (the projection is validated, kept for future use).
+    // View → clip of a perspective projection, Vulkan conventions (see types.h); must be
+    // invertible. The eye is the view-space origin. View rays are rebuilt from viewProjection
+    // (the projection is validated, kept for future use).
     Float4x4 projection;
-    // World → clip (projection * view). Must be invertible; view rays are un-projected with it.
+    // World → clip (projection * view), the same perspective projection; must be invertible. View
+    // rays are un-projected with it. Orthographic views are rejected: view rays start at the eye.
     Float4x4 viewProjection;
-    // The eye in world space, metres. Must agree with viewProjection (it is where view rays start).
+    // The eye in world space, metres: the point where viewProjection's clip x, y and w vanish
+    // (validated to float precision of the matrix; it is where view rays start).
     Float3 eyePosition;
-    // Pixels of the scene target covered by the view; width, height > 0.
+    // Pixels of the scene target covered by the view; width, height > 0, inside the context's
+    // framebuffer (x + width <= ContextDesc::framebufferWidth, likewise y + height).
     Viewport viewport;
     // Distances along the view axis to the near and far planes, metres: 0 < zNear < zFar.
     // Pixels whose scene depth is at the far plane (sky) integrate the medium up to zFar.
