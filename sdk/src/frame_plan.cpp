@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "matrix_conversion.h"
+#include "view_geometry.h"
 #include "volume/light_volume_plan.h"
 
 namespace tyndall::detail {
@@ -38,7 +39,8 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
     set(c.eyePosition, 0.0f, 0.0f, 0.0f, 0.0f);
     set(c.viewport, float(viewer.viewport.x), float(viewer.viewport.y), float(viewer.viewport.width),
         float(viewer.viewport.height));
-    set(c.depthParams, viewer.zNear, viewer.zFar, viewer.reversedZ ? 1.0f : 0.0f, 0.0f);
+    set(c.depthParams, viewer.zNear, viewer.zFar, isReversed(viewer.depthConvention) ? 1.0f : 0.0f,
+        float(skyDepth(viewer)));
     Float3 sigmaT = medium.absorption;
     for (uint32_t i = 0; i < medium.phaseTermCount; ++i) {
         const PhaseTerm& t = medium.phaseTerms[i];

@@ -174,6 +174,45 @@ bool checkEye(Validator& v, const ViewerDesc& d, const glm::dmat4& m, double zNe
     return false;
 }
 
+std::string planeText(const AxisPlane& plane, double zNear) {
+    if (!plane.found) return "nowhere on the view axis";
+    if (plane.s == 0.0) return "at infinity";
+    if (plane.s < 0.0) return "behind the eye";
+    return "at " + show(zNear / plane.s) + " m";
+}
+
+// Un-projects the view axis at the convention's near and far depths and compares the view
+// depths found with zNear and zFar (or infinity), as s = zNear / D: float rounding of the matrix
+// bounds s's error absolutely (AxisPlane), and the declared zNear, zFar carry u relative each.
+void checkDepthPlanes(Validator& v, const std::string& field, const ViewerDesc& d,
+                      const glm::dmat4& clipFromEye, const double (&rowScale)[4]) {
+    const DepthConvention convention = d.depthConvention;
+    const double zNear = d.zNear, zFar = d.zFar;
+    const double slack = kMatrixRoundings * kFloatUnit;
+    const double nearDepth = nearPlaneDepth(convention), farDepth = farPlaneDepth(convention);
+    const AxisPlane nearPlane = axisPlane(clipFromEye, rowScale, zNear, nearDepth);
+    if (!nearPlane.found || !(std::abs(nearPlane.s - 1.0) <= nearPlane.tolerance + slack))
+        v.fail(field, "its near plane (depth " + show(nearDepth) + ") is " +
+                          planeText(nearPlane, zNear) + " along the view axis, but zNear = " +
+                          show(zNear) + " m and " + toString(convention) + " puts depth " +
+                          show(nearDepth) + " there");
+    const bool infinite = isInfinite(convention);
+    const double expected = infinite ? 0.0 : zNear / zFar;
+    const AxisPlane farPlane = axisPlane(clipFromEye, rowScale, zNear, farDepth);
+    if (farPlane.found &&
+        std::abs(farPlane.s - expected) <= farPlane.tolerance + slack * zNear / zFar)
+        return;
+    std::string hint;
+    if (!infinite && farPlane.found && std::abs(farPlane.s) <= farPlane.tolerance)
+        hint = "; for an infinite projection declare " +
+               std::string(toString(isReversed(convention) ? DepthConvention::ReversedInfinite
+                                                           : DepthConvention::StandardInfinite));
+    v.fail(field, "its far plane (depth " + show(farDepth) + ") is " + planeText(farPlane, zNear) +
+                      " along the view axis, but " + toString(convention) + " puts it " +
+                      (infinite ? std::string("at infinity") : "at zFar = " + show(zFar) + " m") +
+                      hint);
+}
+
 } // namespace
 
 void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
@@ -198,14 +237,55 @@ void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
     v.invertible("ViewerDesc.previousViewProjection", d.previousViewProjection);
     v.positive("ViewerDesc.zNear", d.zNear);
     v.positive("ViewerDesc.zFar", d.zFar);
-    if (std::isfinite(d.zNear) && std::isfinite(d.zFar) && d.zFar <= d.zNear)
+    // The planes are compared with the matrices only for a valid convention, zNear and zFar.
+    bool planes = std::isfinite(d.zNear) && d.zNear > 0.0f && std::isfinite(d.zFar) &&
+                  d.zFar > 0.0f;
+    if (uint32_t(d.depthConvention) > uint32_t(DepthConvention::StandardInfinite)) {
+        v.fail("ViewerDesc.depthConvention", "is not a DepthConvention");
+        planes = false;
+    } else if (planes && d.zFar <= d.zNear) {
         v.fail("ViewerDesc.zFar", "= " + show(d.zFar) + ", must be > zNear (" + show(d.zNear) + ")");
+        planes = false;
+    } else if (planes && double(d.zFar) > kMaxViewDistance) {
+        v.fail("ViewerDesc.zFar", "= " + show(d.zFar) + " m, must be <= " + show(kMaxViewDistance) +
+                                      " (with an infinite projection zFar is the sky distance, "
+                                      "where the medium ends, not infinity)");
+        planes = false;
+    } else if (planes && !isReversed(d.depthConvention) &&
+               double(d.zFar) / double(d.zNear) > kMaxStandardDepthRatio) {
+        v.fail("ViewerDesc.zFar",
+               "zFar / zNear = " + show(double(d.zFar) / double(d.zNear)) + " exceeds " +
+                   show(kMaxStandardDepthRatio) + " (2^17) for " + toString(d.depthConvention) +
+                   ": fp32 depth resolves the view depth at its far plane only to 2^-24 · zFar / "
+                   "zNear; use a reversed DepthConvention");
+        planes = false;
+    }
 
-    if (usable(d.projection)) perspective(v, "ViewerDesc.projection", toGlm(d.projection));
+    if (usable(d.projection)) {
+        const glm::dmat4 p = toGlm(d.projection);
+        if (perspective(v, "ViewerDesc.projection", p) && planes) {
+            double rowScale[4];
+            for (int i = 0; i < 4; ++i) rowScale[i] = std::abs(p[3][i]);
+            checkDepthPlanes(v, "ViewerDesc.projection", d, p, rowScale);
+        }
+    }
     if (!usable(d.viewProjection) || !isFinite(d.eyePosition)) return;
     const glm::dmat4 m = toGlm(d.viewProjection);
     if (!perspective(v, "ViewerDesc.viewProjection", m)) return;
-    checkEye(v, d, m, std::isfinite(d.zNear) && d.zNear > 0.0f ? d.zNear : 0.0);
+    const double zNearFloor = std::isfinite(d.zNear) && d.zNear > 0.0f ? d.zNear : 0.0;
+    // The rebased matrix below is meaningless with the wrong eye.
+    if (!checkEye(v, d, m, zNearFloor) || !planes) return;
+    // Rebased to the eye in double, as the frame plan does: the planes the shaders see.
+    const glm::dvec3 eye(d.eyePosition.x, d.eyePosition.y, d.eyePosition.z);
+    glm::dmat4 translate(1.0);
+    translate[3] = glm::dvec4(eye, 1.0);
+    double rowScale[4];
+    for (int i = 0; i < 4; ++i) {
+        const glm::dvec4 r = row(m, i);
+        rowScale[i] =
+            std::abs(r.x * eye.x) + std::abs(r.y * eye.y) + std::abs(r.z * eye.z) + std::abs(r.w);
+    }
+    checkDepthPlanes(v, "ViewerDesc.viewProjection", d, m * translate, rowScale);
 }
 
 void validate(Validator& v, const MediumDesc& d) {

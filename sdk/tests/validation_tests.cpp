@@ -13,6 +13,7 @@ using tyndall::testing::MessageLog;
 using tyndall::testing::RecordedContext;
 using tyndall::testing::RecordingBackend;
 using tyndall::testing::perspectiveViewer;
+using tyndall::testing::projectionOf;
 using tyndall::testing::toFloat4x4;
 
 namespace {
@@ -29,7 +30,9 @@ Float4x4 scale(float s) {
 // The recorded context's framebuffer is 64 x 32.
 const glm::dvec3 kEye(3.0, 2.0, -10.0);
 
-ViewerDesc goodViewer() { return perspectiveViewer(kEye, 64, 32); }
+ViewerDesc goodViewer(DepthConvention convention = DepthConvention::Standard) {
+    return perspectiveViewer(kEye, 64, 32, convention);
+}
 
 // viewProjection with another projection than `projection` (same eye and view).
 Float4x4 viewProjectionWith(const glm::dmat4& projection) {
@@ -92,6 +95,25 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         // Perspective only.
         {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v.projection = toFloat4x4(glm::orthoRH_ZO(-2.0, 2.0, -1.0, 1.0, 0.1, 1000.0)); }},
         {"ViewerDesc.viewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v.viewProjection = viewProjectionWith(glm::orthoRH_ZO(-2.0, 2.0, -1.0, 1.0, 0.1, 1000.0)); }},
+        // The matrices against the declared convention, zNear and zFar.
+        {"ViewerDesc.depthConvention", [](auto& v, auto&, auto&, auto&, auto&) { v.depthConvention = DepthConvention(4); }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v.depthConvention = DepthConvention::Reversed; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v.depthConvention = DepthConvention::StandardInfinite; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::Reversed); v.depthConvention = DepthConvention::ReversedInfinite; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::ReversedInfinite); v.depthConvention = DepthConvention::Reversed; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::ReversedInfinite); v.depthConvention = DepthConvention::StandardInfinite; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::StandardInfinite); v.depthConvention = DepthConvention::Standard; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v.zNear = 0.1001f; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v.zFar = 500.0f; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::Reversed); v.zFar = 999.0f; }},
+        {"ViewerDesc.projection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::ReversedInfinite); v.zNear = 0.2f; }},
+        // viewProjection made with another projection than `projection`.
+        {"ViewerDesc.viewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v.viewProjection = viewProjectionWith(projectionOf(DepthConvention::Reversed, 60.0, 2.0, 0.1, 1000.0)); }},
+        {"ViewerDesc.viewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::ReversedInfinite); v.viewProjection = viewProjectionWith(projectionOf(DepthConvention::Reversed, 60.0, 2.0, 0.1, 1000.0)); }},
+        // Distances fp32 cannot carry.
+        {"ViewerDesc.zFar", [](auto& v, auto&, auto&, auto&, auto&) { v = perspectiveViewer(kEye, 64, 32, DepthConvention::Standard, 0.001, 1000.0); }},
+        {"ViewerDesc.zFar", [](auto& v, auto&, auto&, auto&, auto&) { v = perspectiveViewer(kEye, 64, 32, DepthConvention::StandardInfinite, 0.001, 1000.0); }},
+        {"ViewerDesc.zFar", [](auto& v, auto&, auto&, auto&, auto&) { v = goodViewer(DepthConvention::ReversedInfinite); v.zFar = 3e38f; }},
         {"MediumDesc.absorption", [](auto&, auto& m, auto&, auto&, auto&) { m.absorption.z = -0.1f; }},
         {"MediumDesc.absorption", [](auto&, auto& m, auto&, auto&, auto&) { m.absorption.x = kNaN; }},
         {"MediumDesc.phaseTermCount", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTermCount = 5; }},
@@ -158,30 +180,52 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
     }
 }
 
-TEST_CASE("a perspective camera passes validation, also far from the origin and jittered") {
-    for (const glm::dvec3& eye : {kEye, glm::dvec3(10000.0, 1.7, 9988.0)})
-        for (float jitter : {0.0f, 0.37f}) {
-            INFO("eye x " << eye.x << ", jitter " << jitter);
-            RecordedContext recorded;
-            ViewerDesc viewer = perspectiveViewer(eye, 64, 32);
-            if (jitter != 0.0f) { // the engine's TAA jitter, in both matrices
-                glm::dmat4 shift(1.0);
-                shift[3][0] = 2.0 * jitter / 64.0, shift[3][1] = -2.0 * jitter / 32.0;
-                glm::dmat4 projection = glm::perspectiveRH_ZO(glm::radians(60.0), 2.0, 0.1, 1000.0);
-                projection[1][1] = -projection[1][1];
-                projection = shift * projection;
-                const glm::dmat4 view =
-                    glm::lookAtRH(eye, eye + glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
-                viewer.projection = toFloat4x4(projection);
-                viewer.viewProjection = toFloat4x4(projection * view);
-                viewer.jitterX = jitter, viewer.jitterY = -jitter;
+TEST_CASE("every depth convention is accepted, also far from the origin and jittered, and its "
+          "sky depth reaches the backend") {
+    struct Case {
+        DepthConvention convention;
+        bool reversed;
+    };
+    const double n = 0.1, f = 1000.0;
+    // The depth of view depth zFar (viewer.h), of the float zNear and zFar the descriptor holds.
+    const double ratio = double(float(n)) / double(float(f));
+    const double skyDepths[] = {1.0, 0.0, ratio, 1.0 - ratio};
+    const Case cases[] = {{DepthConvention::Standard, false},
+                          {DepthConvention::Reversed, true},
+                          {DepthConvention::ReversedInfinite, true},
+                          {DepthConvention::StandardInfinite, false}};
+    for (const Case& c : cases)
+        for (const glm::dvec3& eye : {kEye, glm::dvec3(10000.0, 1.7, 9988.0)})
+            for (float jitter : {0.0f, 0.37f}) {
+                INFO("convention " << int(c.convention) << ", eye x " << eye.x << ", jitter "
+                                   << jitter);
+                RecordedContext recorded;
+                ViewerDesc viewer = perspectiveViewer(eye, 64, 32, c.convention, n, f);
+                if (jitter != 0.0f) { // the engine's TAA jitter, in both matrices
+                    glm::dmat4 shift(1.0);
+                    shift[3][0] = 2.0 * jitter / 64.0, shift[3][1] = -2.0 * jitter / 32.0;
+                    const glm::dmat4 projection =
+                        shift * projectionOf(c.convention, 60.0, 2.0, n, f);
+                    viewer.projection = toFloat4x4(projection);
+                    const glm::dmat4 view =
+                        glm::lookAtRH(eye, eye + glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+                    viewer.viewProjection = toFloat4x4(projection * view);
+                    viewer.jitterX = jitter, viewer.jitterY = -jitter;
+                }
+                MediumDesc medium = goodMedium();
+                medium.phaseTerms[1].eccentricity =
+                    eye == kEye ? kMaxEccentricity : -kMaxEccentricity; // the largest accepted
+                int depth = 0, cmd = 0;
+                REQUIRE(beginAccumulation(recorded.context, &cmd, &depth, viewer, medium) ==
+                        Status::Ok);
+                CHECK(recorded.log.errors.empty());
+                const float* params = recorded.backend.passes.back().view.depthParams;
+                CHECK(params[0] == viewer.zNear);
+                CHECK(params[1] == viewer.zFar);
+                CHECK(params[2] == (c.reversed ? 1.0f : 0.0f));
+                CHECK(params[3] == float(skyDepths[int(c.convention)]));
+                REQUIRE(endAccumulation(recorded.context, &cmd) == Status::Ok);
             }
-            int depth = 0, cmd = 0;
-            REQUIRE(beginAccumulation(recorded.context, &cmd, &depth, viewer, goodMedium()) ==
-                    Status::Ok);
-            CHECK(recorded.log.errors.empty());
-            REQUIRE(endAccumulation(recorded.context, &cmd) == Status::Ok);
-        }
 }
 
 TEST_CASE("bad postprocess fields are rejected by name") {

@@ -8,7 +8,7 @@ struct ViewConstants {
     mat4 inverseViewProjection; // clip -> world
     vec4 eyePosition;           // xyz metres
     vec4 viewport;              // x, y, width, height in pixels of the scene target
-    vec4 depthParams;           // zNear, zFar, reversedZ (0 or 1)
+    vec4 depthParams;           // zNear, zFar, reversed (0 or 1), sky depth (the depth of zFar)
     vec4 extinction;            // sigma_t per channel, 1/m
     vec4 phaseScattering[4];    // sigma_s rgb, w = PhaseFunction
     vec4 phaseParams[4];        // x = g (Henyey-Greenstein)

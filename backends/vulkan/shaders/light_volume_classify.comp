@@ -14,20 +14,22 @@ TYNDALL_DECLARE_VOLUME_TILES
 layout(local_size_x = 64) in;
 
 // True when all 8 corners lie strictly outside one plane of the view that bounds what view rays
-// can reach: the four side planes (through the eye) and the far plane. Not the near plane: depth
-// clamping draws the volume between the eye and it. The corners' convex hull contains the box's
-// image (a projective map keeps planes), so the whole box is then invisible.
+// can reach: the four side planes (through the eye) and the sky plane (view depth zFar, where
+// every scene distance ends: the far plane of a finite projection, the sky distance of an
+// infinite one; its depth is depthParams.w). Not the near plane: depth clamping draws the volume
+// between the eye and it. The corners' convex hull contains the box's image (a projective map
+// keeps planes), so the whole box is then invisible.
 bool outsideView(vec4 clip[8]) {
     bool reversedZ = view.depthParams.z > 0.5;
-    bool infiniteFar = isinf(view.depthParams.y);
-    bool right = true, left = true, below = true, above = true, beyondFar = !infiniteFar;
+    float sky = view.depthParams.w;
+    bool right = true, left = true, below = true, above = true, beyondFar = true;
     for (int i = 0; i < 8; ++i) {
         vec4 c = clip[i];
         right = right && c.x > c.w;
         left = left && c.x < -c.w;
         below = below && c.y > c.w;
         above = above && c.y < -c.w;
-        beyondFar = beyondFar && (reversedZ ? c.z < 0.0 : c.z > c.w);
+        beyondFar = beyondFar && (reversedZ ? c.z < sky * c.w : c.z > sky * c.w);
     }
     return right || left || below || above || beyondFar;
 }

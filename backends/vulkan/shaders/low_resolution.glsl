@@ -11,12 +11,21 @@ void accumulationTapRange(out ivec2 lo, out ivec2 hi) {
     hi = max(hi, lo);
 }
 
+// The engine's depth clamped to the sky depth (GpuViewConstants::depthParams.w, the depth of view
+// depth zFar): sky pixels and anything beyond integrate the medium to that plane, and a depth at
+// an infinite far plane (w = 0) is never un-projected. A no-op for finite depth conventions,
+// whose sky depth is the far plane's own 1 (or 0 reversed).
+float skyClampedDepth(float depth) {
+    return view.depthParams.z > 0.5 ? max(depth, view.depthParams.w)
+                                    : min(depth, view.depthParams.w);
+}
+
 // The distance eye -> scene point of the engine's depth texel `pixel` (framebuffer pixels). The
 // depth was rendered with the engine's jitter, so it is un-projected at its pixel centre minus
 // that jitter with the unjittered matrices.
 float engineDepthDistance(ivec2 pixel, float depth) {
     vec2 position = vec2(pixel) + 0.5 - view.engineJitter.xy;
     vec2 ndc = (position - view.viewport.xy) / view.viewport.zw * 2.0 - 1.0;
-    vec4 p = view.inverseViewProjection * vec4(ndc, depth, 1.0);
+    vec4 p = view.inverseViewProjection * vec4(ndc, skyClampedDepth(depth), 1.0);
     return length(p.xyz / p.w - view.eyePosition.xyz);
 }

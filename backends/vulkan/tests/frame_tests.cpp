@@ -90,8 +90,12 @@ void checkFrame(test::Gpu& gpu, const test::Frame& frame, const PlaneShadow& pla
     test::Renderer renderer(gpu, kWidth, kHeight);
     const test::Separated result = test::renderSeparated(renderer, frame);
     double worst = 0.0, worstT = 0.0;
+    int nonFinite = 0;
     for (uint32_t y = 0; y < kHeight; ++y)
         for (uint32_t x = 0; x < kWidth; ++x) {
+            for (uint32_t c = 0; c < 3; ++c)
+                nonFinite += !std::isfinite(result.inScatter.at(x, y, c)) ||
+                             !std::isfinite(result.transmittance.at(x, y, c));
             const glm::dvec3 expected = expectedInScatter(frame, x, y, plane);
             const test::Ray ray = test::pixelRay(frame.viewer, frame.depth, x, y);
             // Scale: the unshadowed value, so nearly-cancelled pixels are judged fairly.
@@ -105,6 +109,7 @@ void checkFrame(test::Gpu& gpu, const test::Frame& frame, const PlaneShadow& pla
                 worstT = std::max(worstT, std::abs(t - std::exp(-sigmaT[c] * ray.distance)));
             }
         }
+    CHECK(nonFinite == 0); // NaN would slip through the maxima below
     INFO("largest error relative to the unshadowed in-scattering: " << worst);
     CHECK(worst < 2e-5);
     INFO("largest transmittance error: " << worstT);
@@ -149,6 +154,51 @@ TEST_CASE("a shadowed directional light matches the closed form of its lit inter
         f.volume.maxMeshResolution = c.maxCells;
         checkFrame(gpu, f, plane);
     }
+    gpu.finish();
+}
+
+TEST_CASE("every depth convention: sky pixels, ground and ground beyond the sky distance are "
+          "finite and match the closed form", "[frame]") {
+    // Eye 2 m above the ground plane y = 0, looking 0.04 down: rows below the centre meet the
+    // ground within 30 m, the row above it at about 250 m (beyond zFar = 50 m: clipped by the
+    // finite projections, drawn by the infinite ones and integrated to the sky plane), the rest
+    // is sky. zNear = 0.5, so zFar / zNear = 100. The closed form integrates each ray to its
+    // surface or to the plane at view depth zFar (pixelRay), the same for all four conventions.
+    // Bounds: checkFrame's. At the sky plane the un-projection is the least precise: with
+    // Standard depth its fp32 error is at most about 8 (zFar / zNear) 2^-24 = 4.8e-5 of the
+    // distance d (docs/conformance.md's model); F moves by its slope there,
+    // x e^-x / (1 - e^-x) <= 0.034 at x = sigma_t d >= 5, times that: 1.6e-6 of F, and T by
+    // T x delta = e^-5 5 4.8e-5 = 1.6e-6, both within checkFrame's 2e-5 and 1e-5. The reversed
+    // conventions un-project in one term (w = depth / zNear), far more precisely.
+    test::Gpu gpu;
+    const DepthConvention conventions[] = {DepthConvention::Standard, DepthConvention::Reversed,
+                                           DepthConvention::ReversedInfinite,
+                                           DepthConvention::StandardInfinite};
+    for (DepthConvention convention : conventions)
+        for (bool shadowed : {false, true}) {
+            INFO("convention " << int(convention) << (shadowed ? ", shadowed" : ""));
+            test::Frame f;
+            const glm::dvec3 eye(0, 2, 0);
+            f.viewer = test::makeViewer(eye, eye + glm::dvec3(0, -0.04, -1), 60.0, kWidth,
+                                        kHeight, 0.5, 50.0, convention);
+            f.depth = test::planeDepth(f.viewer, {0, 1, 0}, 0.0);
+            f.medium = test::hazyMedium();
+            f.light = test::testSun();
+            // The three kinds of pixel are all there.
+            const float farDepth = test::isReversed(convention) ? 0.0f : 1.0f;
+            int sky = 0, beyond = 0;
+            for (uint32_t y = 0; y < kHeight; ++y)
+                for (uint32_t x = 0; x < kWidth; ++x) {
+                    const test::Ray ray = test::pixelRay(f.viewer, f.depth, x, y);
+                    sky += f.depth.at(x, y) == farDepth;
+                    beyond += f.depth.at(x, y) != farDepth && ray.distance > 49.0;
+                }
+            CHECK(sky > 0);
+            CHECK(beyond == (test::isInfinite(convention) ? int(kWidth) : 0));
+            PlaneShadow plane;
+            if (shadowed) plane = shadowByPlane(f, {0, 0, -30}, false, {0.4, -0.3});
+            checkFrame(gpu, f, plane);
+        }
     gpu.finish();
 }
 

@@ -119,7 +119,9 @@ Accumulation expectedAccumulation(const test::Frame& frame, uint32_t f, const Pl
         for (uint32_t i = 0; i < a.width; ++i) {
             // The depth copy's rule (distance_downsample.frag): the distance of the block's
             // nearest texel by depth (the first of equals, in row order).
-            const bool reversed = frame.viewer.reversedZ;
+            const bool reversed =
+                frame.viewer.depthConvention == DepthConvention::Reversed ||
+                frame.viewer.depthConvention == DepthConvention::ReversedInfinite;
             uint32_t nx = i * f, ny = j * f;
             for (uint32_t y = j * f; y < std::min(kHeight, j * f + f); ++y)
                 for (uint32_t x = i * f; x < std::min(kWidth, i * f + f); ++x) {

@@ -49,9 +49,15 @@ glm::dmat4 toGlm(const Float4x4& m) {
 }
 
 ViewerDesc makeViewer(glm::dvec3 eye, glm::dvec3 target, double fovYDegrees, uint32_t width,
-                      uint32_t height, double zNear, double zFar) {
-    glm::dmat4 projection = glm::perspectiveRH_ZO(glm::radians(fovYDegrees),
-                                                  double(width) / double(height), zNear, zFar);
+                      uint32_t height, double zNear, double zFar, DepthConvention convention) {
+    const bool reversed = isReversed(convention);
+    glm::dmat4 projection =
+        glm::perspectiveRH_ZO(glm::radians(fovYDegrees), double(width) / double(height),
+                              reversed ? zFar : zNear, reversed ? zNear : zFar);
+    if (isInfinite(convention)) { // z = zNear / D, or 1 - zNear / D, at view depth D
+        projection[2][2] = reversed ? 0.0 : -1.0;
+        projection[3][2] = reversed ? zNear : -zNear;
+    }
     projection[1][1] = -projection[1][1]; // Vulkan: y down
     const glm::dmat4 view = glm::lookAtRH(eye, target, glm::dvec3(0, 1, 0));
     ViewerDesc v;
@@ -61,7 +67,16 @@ ViewerDesc makeViewer(glm::dvec3 eye, glm::dvec3 target, double fovYDegrees, uin
     v.viewport = {0, 0, width, height};
     v.zNear = float(zNear);
     v.zFar = float(zFar);
+    v.depthConvention = convention;
     return v;
+}
+
+bool isReversed(DepthConvention c) {
+    return c == DepthConvention::Reversed || c == DepthConvention::ReversedInfinite;
+}
+
+bool isInfinite(DepthConvention c) {
+    return c == DepthConvention::ReversedInfinite || c == DepthConvention::StandardInfinite;
 }
 
 image::Image planeDepth(const ViewerDesc& viewer, glm::dvec3 normal, double offset) {
@@ -69,11 +84,11 @@ image::Image planeDepth(const ViewerDesc& viewer, glm::dvec3 normal, double offs
     const glm::dmat4 vp = toGlm(viewer.viewProjection);
     const glm::dmat4 inv = glm::inverse(vp);
     const glm::dvec3 eye(viewer.eyePosition.x, viewer.eyePosition.y, viewer.eyePosition.z);
-    image::Image depth(w, h, 1, 1.0f);
+    image::Image depth(w, h, 1, isReversed(viewer.depthConvention) ? 0.0f : 1.0f);
     for (uint32_t y = 0; y < h; ++y)
         for (uint32_t x = 0; x < w; ++x) {
             const glm::dvec2 ndc((x + 0.5) / w * 2 - 1, (y + 0.5) / h * 2 - 1);
-            const glm::dvec4 far = inv * glm::dvec4(ndc, 1.0, 1.0);
+            const glm::dvec4 far = inv * glm::dvec4(ndc, 0.5, 1.0);
             const glm::dvec3 dir = glm::normalize(glm::dvec3(far) / far.w - eye);
             const double denom = glm::dot(normal, dir);
             if (std::abs(denom) < 1e-12) continue;
@@ -111,14 +126,29 @@ ShadowMapDesc orthoShadow(glm::dvec3 direction, glm::dvec3 centre, double halfEx
 }
 
 Ray pixelRay(const ViewerDesc& viewer, const image::Image& depth, uint32_t x, uint32_t y) {
-    const glm::dmat4 inv = glm::inverse(toGlm(viewer.viewProjection));
+    const glm::dmat4 vp = toGlm(viewer.viewProjection), inv = glm::inverse(vp);
     const double w = viewer.viewport.width, h = viewer.viewport.height;
-    const glm::dvec4 p =
-        inv * glm::dvec4((x + 0.5) / w * 2 - 1, (y + 0.5) / h * 2 - 1, depth.at(x, y), 1.0);
+    const glm::dvec2 ndc((x + 0.5) / w * 2 - 1, (y + 0.5) / h * 2 - 1);
     const glm::dvec3 eye(viewer.eyePosition.x, viewer.eyePosition.y, viewer.eyePosition.z);
-    const glm::dvec3 offset = glm::dvec3(p) / p.w - eye;
-    const double d = glm::length(offset);
-    return {offset / d, d};
+    const DepthConvention convention = viewer.depthConvention;
+    const double z = depth.at(x, y), farDepth = isReversed(convention) ? 0.0 : 1.0;
+    if (!isInfinite(convention) || z != farDepth) {
+        const glm::dvec4 p = inv * glm::dvec4(ndc, z, 1.0);
+        const glm::dvec3 offset = glm::dvec3(p) / p.w - eye;
+        const double d = glm::length(offset);
+        if (!isInfinite(convention)) return {offset / d, d};
+    }
+    // With an infinite far plane the medium ends at view depth zFar: the sky plane, measured
+    // along the axis where clip w grows, caps every distance.
+    const glm::dvec4 mid = inv * glm::dvec4(ndc, 0.5, 1.0);
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(mid) / mid.w - eye);
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(vp[0][3], vp[1][3], vp[2][3]));
+    double d = double(viewer.zFar) / glm::dot(dir, axis);
+    if (z != farDepth) {
+        const glm::dvec4 p = inv * glm::dvec4(ndc, z, 1.0);
+        d = std::min(d, glm::length(glm::dvec3(p) / p.w - eye));
+    }
+    return {dir, d};
 }
 
 glm::dvec3 directionalF(const MediumDesc& medium, const LightDesc& light, glm::dvec3 rayDir,

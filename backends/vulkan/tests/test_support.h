@@ -33,13 +33,18 @@ class Gpu {
 };
 
 Float4x4 toFloat4x4(const glm::dmat4& m);
+bool isReversed(DepthConvention convention); // 1 at the near plane
+bool isInfinite(DepthConvention convention); // no far plane: zFar is the sky distance
 glm::dmat4 toGlm(const Float4x4& m);
 
-// A right-handed camera at `eye` looking at `target`, Vulkan clip space (y down, z in [0, 1]).
+// A right-handed camera at `eye` looking at `target`, Vulkan clip space (y down, z in [0, 1] by
+// `convention`; with an infinite one zFar is the sky distance).
 ViewerDesc makeViewer(glm::dvec3 eye, glm::dvec3 target, double fovYDegrees, uint32_t width,
-                      uint32_t height, double zNear, double zFar);
-// Camera clip depth of a scene made of the plane dot(normal, p) = offset (far plane where the ray
-// misses it), per pixel centre.
+                      uint32_t height, double zNear, double zFar,
+                      DepthConvention convention = DepthConvention::Standard);
+// Camera clip depth of a scene made of the plane dot(normal, p) = offset (the far plane's depth
+// where the ray misses it or, with a finite convention, meets it beyond the far plane), per
+// pixel centre.
 image::Image planeDepth(const ViewerDesc& viewer, glm::dvec3 normal, double offset);
 
 // A directional light's orthographic shadow element: a box `halfExtent` across around `centre`,
@@ -47,7 +52,9 @@ image::Image planeDepth(const ViewerDesc& viewer, glm::dvec3 normal, double offs
 ShadowMapDesc orthoShadow(glm::dvec3 direction, glm::dvec3 centre, double halfExtent,
                           double depthRange, uint32_t resolution, bool reversed);
 
-// Per pixel centre: the normalized view ray (eye -> scene) and the scene distance, in double.
+// Per pixel centre: the normalized view ray (eye -> scene) and the scene distance, in double:
+// up to the surface, and at most (sky pixels, surfaces beyond) to the plane at view depth zFar
+// (docs/conventions.md).
 struct Ray {
     glm::dvec3 direction;
     double distance;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "light_irradiance.h"
@@ -42,7 +43,14 @@ glm::dvec3 sceneRadiance(const Scene& scene, const glm::dvec3& point, const RayH
 
 void bakeCameraRow(const Scene& scene, const CameraFrame& frame, uint32_t y, BakedScene* baked) {
     const Camera& camera = scene.camera;
-    const float farDepth = camera.reversedZ ? 0.0f : 1.0f;
+    const bool reversed = camera.depth == DepthConvention::Reversed ||
+                          camera.depth == DepthConvention::ReversedInfinite;
+    const float farDepth = reversed ? 0.0f : 1.0f;
+    // An infinite projection clips nothing beyond the near plane: the depth buffer holds every
+    // surface, also those beyond the sky distance zFar (whose medium ends at zFar).
+    const bool infinite = camera.depth == DepthConvention::ReversedInfinite ||
+                          camera.depth == DepthConvention::StandardInfinite;
+    const double tMax = infinite ? std::numeric_limits<double>::infinity() : double(camera.zFar);
     // The pixel centre's NDC before the jitter translation: the unjittered camera's ray there.
     const double v = (ndc(y, camera.height) - frame.jitterNdc.y) * frame.tanHalfFovY;
     for (uint32_t x = 0; x < camera.width; ++x) {
@@ -52,8 +60,7 @@ void bakeCameraRow(const Scene& scene, const CameraFrame& frame, uint32_t y, Bak
         // NDC y grows downward while the view's up is +y: hence -v.
         const glm::dvec3 dir = frame.forward + frame.right * u - frame.up * v;
         RayHit hit;
-        if (castRay(scene, frame.eye, dir, double(camera.zNear), double(camera.zFar),
-                    RayKind::Camera, &hit)) {
+        if (castRay(scene, frame.eye, dir, double(camera.zNear), tMax, RayKind::Camera, &hit)) {
             baked->depth.at(x, y) = float(clipDepth(frame, hit.t));
             const glm::dvec3 radiance = sceneRadiance(scene, frame.eye + dir * hit.t, hit);
             for (uint32_t c = 0; c < 3; ++c)

@@ -14,7 +14,7 @@ ViewerDesc viewerDesc(const Camera& camera) {
     viewer.viewport = {0, 0, camera.width, camera.height};
     viewer.zNear = camera.zNear;
     viewer.zFar = camera.zFar;
-    viewer.reversedZ = camera.reversedZ;
+    viewer.depthConvention = camera.depth;
     return viewer;
 }
 

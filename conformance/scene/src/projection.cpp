@@ -16,9 +16,25 @@ CameraFrame cameraFrame(const Camera& camera) {
     const double fovY = glm::radians(double(camera.fovYDegrees));
     frame.tanHalfFovY = std::tan(fovY / 2.0);
     const double zNear = camera.zNear, zFar = camera.zFar;
-    // Reversed Z is the same projection with the planes' roles exchanged: depth 1 at zNear.
-    frame.projection = camera.reversedZ ? glm::perspectiveRH_ZO(fovY, frame.aspect, zFar, zNear)
-                                        : glm::perspectiveRH_ZO(fovY, frame.aspect, zNear, zFar);
+    // Reversed Z is the same projection with the planes' roles exchanged: depth 1 at zNear. The
+    // infinite ones are its limits zFar -> infinity: z = zNear / D and z = 1 - zNear / D at view
+    // depth D (clip z = zNear, or D - zNear, over w = D).
+    switch (camera.depth) {
+    case DepthConvention::Standard:
+        frame.projection = glm::perspectiveRH_ZO(fovY, frame.aspect, zNear, zFar);
+        break;
+    case DepthConvention::Reversed:
+        frame.projection = glm::perspectiveRH_ZO(fovY, frame.aspect, zFar, zNear);
+        break;
+    case DepthConvention::ReversedInfinite:
+    case DepthConvention::StandardInfinite: {
+        const bool reversed = camera.depth == DepthConvention::ReversedInfinite;
+        frame.projection = glm::perspectiveRH_ZO(fovY, frame.aspect, zNear, zFar);
+        frame.projection[2][2] = reversed ? 0.0 : -1.0;
+        frame.projection[3][2] = reversed ? zNear : -zNear;
+        break;
+    }
+    }
     frame.projection[1][1] *= -1.0; // Vulkan: NDC y = -1 is the top row, world up shows on top
     // Jitter: a clip-space translation (x += offset·w), so every point's NDC moves by the offset.
     frame.jitterNdc = {2.0 * double(camera.jitterX) / double(camera.width),

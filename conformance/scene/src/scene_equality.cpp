@@ -11,7 +11,7 @@ bool same(const Float3& a, const Float3& b) {
 bool same(const Camera& a, const Camera& b) {
     return same(a.eye, b.eye) && same(a.target, b.target) && same(a.up, b.up) &&
            a.fovYDegrees == b.fovYDegrees && a.zNear == b.zNear && a.zFar == b.zFar &&
-           a.width == b.width && a.height == b.height && a.reversedZ == b.reversedZ &&
+           a.width == b.width && a.height == b.height && a.depth == b.depth &&
            a.jitterX == b.jitterX && a.jitterY == b.jitterY;
 }
 

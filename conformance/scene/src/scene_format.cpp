@@ -85,7 +85,7 @@ std::string formatScene(const Scene& scene) {
                .field("far", camera.zFar)
                .field("size", camera.width)
                .word(std::to_string(camera.height))
-               .field("depth", camera.reversedZ ? "reversed" : "standard")
+               .field("depth", nameOf(kCameraDepthNames, camera.depth))
                .str();
     out << Line("medium").field("absorption", scene.medium.absorption).str();
     for (uint32_t i = 0; i < scene.medium.phaseTermCount && i < kMaxPhaseTerms; ++i) {

@@ -8,6 +8,7 @@
 #include "tyndall/light.h"
 #include "tyndall/medium.h"
 #include "tyndall/shadow_map.h"
+#include "tyndall/viewer.h"
 
 namespace tyndall::scene {
 
@@ -33,6 +34,11 @@ inline constexpr NamedValue<SpotFalloffMode> kFalloffNames[] = {
     {"variable", SpotFalloffMode::Variable}};
 inline constexpr NamedValue<ShadowDepth> kDepthNames[] = {{"standard", ShadowDepth::Standard},
                                                           {"reversed", ShadowDepth::Reversed}};
+inline constexpr NamedValue<DepthConvention> kCameraDepthNames[] = {
+    {"standard", DepthConvention::Standard},
+    {"reversed", DepthConvention::Reversed},
+    {"reversed_infinite", DepthConvention::ReversedInfinite},
+    {"standard_infinite", DepthConvention::StandardInfinite}};
 inline constexpr NamedValue<bool> kBoolNames[] = {{"true", true}, {"false", false}};
 
 template <class Enum, size_t N> const char* nameOf(const NamedValue<Enum> (&table)[N], Enum value) {

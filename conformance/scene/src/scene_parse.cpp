@@ -134,11 +134,9 @@ bool parseCamera(SceneStatement& st, Camera* camera) {
             ok = st.integer(key, &c.width) && st.integer(key, &c.height) &&
                  inRange(st, key, c.width, 1, kMaxImageSize) &&
                  inRange(st, key, c.height, 1, kMaxImageSize);
-        else if (key == "depth") {
-            ShadowDepth depth = ShadowDepth::Standard;
-            ok = st.named(key, kDepthNames, &depth);
-            c.reversedZ = depth == ShadowDepth::Reversed;
-        } else
+        else if (key == "depth")
+            ok = st.named(key, kCameraDepthNames, &c.depth);
+        else
             return st.unknownField(key);
         if (!ok) return false;
     }

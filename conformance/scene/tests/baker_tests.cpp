@@ -28,7 +28,7 @@ glm::dmat4 toGlm(const Float4x4& m) {
 
 // A camera at height h looking horizontally along +z over the ground plane y = 0; odd width so
 // the centre column looks straight ahead.
-Scene groundScene(bool reversed) {
+Scene groundScene(DepthConvention depth) {
     Scene scene;
     scene.camera.eye = {0, 2, 0};
     scene.camera.target = {0, 2, 1};
@@ -37,7 +37,7 @@ Scene groundScene(bool reversed) {
     scene.camera.zFar = 100.0f;
     scene.camera.width = 5;
     scene.camera.height = 9;
-    scene.camera.reversedZ = reversed;
+    scene.camera.depth = depth;
     scene.planes.push_back({{0, 1, 0}, 0, {0.5f, 0.5f, 0.5f}});
     return scene;
 }
@@ -50,8 +50,14 @@ bool sameBytes(const image::Image& a, const image::Image& b) {
 } // namespace
 
 TEST_CASE("camera depth of a pixel looking at a plane is the analytic clip depth") {
-    for (bool reversed : {false, true}) {
-        const Scene scene = groundScene(reversed);
+    for (DepthConvention convention :
+         {DepthConvention::Standard, DepthConvention::Reversed, DepthConvention::ReversedInfinite,
+          DepthConvention::StandardInfinite}) {
+        const Scene scene = groundScene(convention);
+        const bool reversed = convention == DepthConvention::Reversed ||
+                              convention == DepthConvention::ReversedInfinite;
+        const bool infinite = convention == DepthConvention::ReversedInfinite ||
+                              convention == DepthConvention::StandardInfinite;
         const BakedScene baked = bake(scene, 1);
         const Camera& c = scene.camera;
         const double n = c.zNear, f = c.zFar, h = c.eye.y;
@@ -61,12 +67,15 @@ TEST_CASE("camera depth of a pixel looking at a plane is the analytic clip depth
             // so it meets y = 0 at view depth h / (ndc·tan(fov/2)).
             const double slope = ndc(y, c.height) * tanHalf;
             const double viewDepth = slope > 0.0 ? h / slope : -1.0;
-            const bool hits = viewDepth > n && viewDepth < f;
-            const double standard = f / (f - n) * (1.0 - n / viewDepth); // perspectiveRH_ZO
+            // An infinite projection clips nothing beyond the near plane (zFar: the sky distance).
+            const bool hits = viewDepth > n && (infinite || viewDepth < f);
+            const double standard = infinite ? 1.0 - n / viewDepth // DepthConvention's formulas
+                                             : f / (f - n) * (1.0 - n / viewDepth);
+            const double reversedDepth = infinite ? n / viewDepth : 1.0 - standard;
             const double expected =
-                hits ? (reversed ? 1.0 - standard : standard) : (reversed ? 0.0 : 1.0);
+                hits ? (reversed ? reversedDepth : standard) : (reversed ? 0.0 : 1.0);
             for (uint32_t x = 0; x < c.width; ++x) {
-                INFO("pixel " << x << ", " << y << (reversed ? " reversed" : ""));
+                INFO("pixel " << x << ", " << y << ", convention " << int(convention));
                 // The result is one float rounding of a value in [0, 1]: error <= 2^-25, plus
                 // double-precision arithmetic far below that.
                 CHECK(std::fabs(baked.depth.at(x, y) - expected) <= std::ldexp(1.0, -24));
@@ -76,7 +85,7 @@ TEST_CASE("camera depth of a pixel looking at a plane is the analytic clip depth
 }
 
 TEST_CASE("the viewer descriptor projects the baked hit points onto their pixels") {
-    const Scene scene = groundScene(false);
+    const Scene scene = groundScene(DepthConvention::Standard);
     const BakedScene baked = bake(scene, 1);
     const glm::dmat4 inverse = glm::inverse(toGlm(baked.viewer.viewProjection));
     const Camera& c = scene.camera;
@@ -98,7 +107,7 @@ TEST_CASE("the viewer descriptor projects the baked hit points onto their pixels
 }
 
 TEST_CASE("scene colour is albedo · (E·cos/π + ambient), sky where nothing is hit") {
-    Scene scene = groundScene(false);
+    Scene scene = groundScene(DepthConvention::Standard);
     SceneLight sun;
     sun.light.directional.direction = {0, -1, 0};
     sun.light.intensity = {3, 2, 1};
@@ -199,7 +208,7 @@ TEST_CASE("an oblique shadow map un-projects onto the occluders through its desc
 }
 
 TEST_CASE("lights without a baked shadow get no shadow element") {
-    Scene scene = groundScene(false);
+    Scene scene = groundScene(DepthConvention::Standard);
     SceneLight off;
     off.shadow.enabled = false;
     SceneLight spot;
@@ -237,7 +246,7 @@ TEST_CASE("baking is bit-identical whatever the thread count") {
 
 TEST_CASE("a shadow-only box is in the shadow map but not in the camera's view") {
     // The camera looks down +z at a box in front of it; the sun shines straight down on it.
-    Scene scene = groundScene(false);
+    Scene scene = groundScene(DepthConvention::Standard);
     Box box{{-1, 0, 4}, {1, 4, 6}, {0.5f, 0.5f, 0.5f}};
     box.shadowOnly = true;
     scene.boxes.push_back(box);
@@ -266,7 +275,7 @@ TEST_CASE("a shadow-only box is in the shadow map but not in the camera's view")
 }
 
 TEST_CASE("a jittered bake's depth agrees with the jittered viewer's projection") {
-    Scene scene = groundScene(false);
+    Scene scene = groundScene(DepthConvention::Standard);
     scene.camera.jitterX = 0.3f;
     scene.camera.jitterY = -0.4f;
     const BakedScene jittered = bake(scene, 1);

@@ -61,7 +61,7 @@ quad origin 0 0 0 edge_u 1 0 0 edge_v 0 0 2 cells 4096 coverage 1 seed 429496729
     std::string error;
     REQUIRE(parseScene(text, "all.scene", &scene, &error));
     CHECK(scene.name == "every   feature");
-    CHECK(scene.camera.reversedZ);
+    CHECK(scene.camera.depth == DepthConvention::Reversed);
     CHECK(scene.medium.phaseTermCount == 4);
     CHECK(scene.medium.phaseTerms[3].eccentricity == -0.3f);
     REQUIRE(scene.lights.size() == 3);
@@ -77,6 +77,24 @@ quad origin 0 0 0 edge_u 1 0 0 edge_v 0 0 2 cells 4096 coverage 1 seed 429496729
     Scene back;
     REQUIRE(parseScene(formatScene(scene), "formatted", &back, &error));
     CHECK(back == scene);
+}
+
+TEST_CASE("every camera depth convention round-trips") {
+    const std::pair<const char*, DepthConvention> conventions[] = {
+        {"standard", DepthConvention::Standard},
+        {"reversed", DepthConvention::Reversed},
+        {"reversed_infinite", DepthConvention::ReversedInfinite},
+        {"standard_infinite", DepthConvention::StandardInfinite}};
+    for (const auto& [word, convention] : conventions) {
+        INFO(word);
+        Scene scene, back;
+        std::string error;
+        REQUIRE(parseScene(std::string("camera near 0.1 far 300 depth ") + word, "depth.scene",
+                           &scene, &error));
+        CHECK(scene.camera.depth == convention);
+        REQUIRE(parseScene(formatScene(scene), "formatted", &back, &error));
+        CHECK(back == scene);
+    }
 }
 
 TEST_CASE("an empty file is the default scene; equality sees a changed field") {

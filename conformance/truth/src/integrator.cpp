@@ -38,15 +38,53 @@ struct Unprojector {
     glm::dmat4 inverse{1.0};
     glm::dvec3 eye{0.0};
     double width = 1.0, height = 1.0;
+    // Infinite depth conventions: the medium ends at view depth skyDistance (ViewerDesc::zFar)
+    // along `axis`, the direction in which the view-projection's w grows.
+    bool infinite = false;
+    double farDepth = 1.0, skyDistance = 0.0;
+    glm::dvec3 axis{0.0, 0.0, -1.0};
 
+    glm::dvec2 ndc(uint32_t x, uint32_t y) const {
+        return {(double(x) + 0.5) / width * 2.0 - 1.0, (double(y) + 0.5) / height * 2.0 - 1.0};
+    }
     // The world point of pixel (x, y) at clip depth `depth`; false where it is not finite.
     bool point(uint32_t x, uint32_t y, double depth, glm::dvec3* out) const {
-        const double nx = (double(x) + 0.5) / width * 2.0 - 1.0;
-        const double ny = (double(y) + 0.5) / height * 2.0 - 1.0;
-        const glm::dvec4 p = inverse * glm::dvec4(nx, ny, depth, 1.0);
+        const glm::dvec4 p = inverse * glm::dvec4(ndc(x, y), depth, 1.0);
         if (!(std::abs(p.w) > 0.0)) return false;
         *out = glm::dvec3(p) / p.w;
         return std::isfinite(out->x) && std::isfinite(out->y) && std::isfinite(out->z);
+    }
+    // Pixel (x, y)'s view ray up to its scene point, or with an infinite convention up to the
+    // plane at view depth skyDistance where that comes first (docs/conventions.md): the sky, and
+    // every surface beyond it. False where the depth does not un-project to a point ahead.
+    bool ray(uint32_t x, uint32_t y, double depth, RayD* r) const {
+        r->origin = eye;
+        glm::dvec3 p(0.0);
+        const bool surface = point(x, y, depth, &p);
+        if (!infinite) {
+            if (!surface) return false;
+            const glm::dvec3 d = p - eye;
+            r->length = std::sqrt(glm::dot(d, d));
+            r->direction = r->length > 0.0 ? d / r->length : glm::dvec3(0.0, 0.0, 1.0);
+            return true;
+        }
+        // The direction from the far plane's homogeneous point (w = 0 at infinity), whose xyz
+        // points along the ray whatever the rounding does to w.
+        const glm::dvec4 q = inverse * glm::dvec4(ndc(x, y), farDepth, 1.0);
+        const glm::dvec3 toward = glm::dvec3(q) - q.w * eye;
+        const double towardLength = std::sqrt(glm::dot(toward, toward));
+        if (!(towardLength > 0.0)) return false;
+        r->direction = toward / towardLength;
+        const double ahead = glm::dot(r->direction, axis);
+        if (!(ahead > 0.0)) return false;
+        r->length = skyDistance / ahead;
+        // A surface (ahead of the eye) nearer than the sky plane ends the ray there.
+        const glm::dvec3 d = p - eye;
+        if (surface && depth != farDepth && glm::dot(d, axis) > 0.0) {
+            const double length = std::sqrt(glm::dot(d, d));
+            if (length < r->length) r->length = length, r->direction = d / length;
+        }
+        return std::isfinite(r->length);
     }
 };
 
@@ -64,6 +102,20 @@ bool makeUnprojector(const ViewerDesc& viewer, Unprojector* u, std::string* erro
     u->eye = {e.x, e.y, e.z};
     u->width = viewer.viewport.width;
     u->height = viewer.viewport.height;
+    const DepthConvention c = viewer.depthConvention;
+    u->infinite = c == DepthConvention::ReversedInfinite || c == DepthConvention::StandardInfinite;
+    u->farDepth =
+        c == DepthConvention::Reversed || c == DepthConvention::ReversedInfinite ? 0.0 : 1.0;
+    if (u->infinite) {
+        const glm::dvec3 w(vp[0][3], vp[1][3], vp[2][3]);
+        const double length = std::sqrt(glm::dot(w, w));
+        if (!(length > 0.0))
+            return fail(error, "ViewerDesc::viewProjection: not a perspective projection");
+        u->axis = w / length;
+        u->skyDistance = viewer.zFar;
+        if (!std::isfinite(u->skyDistance) || !(u->skyDistance > 0.0))
+            return fail(error, "ViewerDesc::zFar: the sky distance must be finite and > 0");
+    }
     return true;
 }
 
@@ -117,10 +169,9 @@ double sceneDistance(const ViewerDesc& viewer, const image::Image& depth, uint32
     if (!makeUnprojector(viewer, &u, nullptr) || x >= depth.width || y >= depth.height ||
         depth.channels < 1)
         return 0.0;
-    glm::dvec3 p;
-    if (!u.point(x, y, double(depth.at(x, y, 0)), &p)) return 0.0;
-    const glm::dvec3 d = p - u.eye;
-    return std::sqrt(glm::dot(d, d));
+    RayD r;
+    if (!u.ray(x, y, double(depth.at(x, y, 0)), &r)) return 0.0;
+    return r.length;
 }
 
 bool integrate(const Inputs& inputs, const Options& options, Result* result, std::string* error) {
@@ -147,15 +198,9 @@ bool integrate(const Inputs& inputs, const Options& options, Result* result, std
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x) {
             const double z = double(depth->at(x, y, 0));
-            glm::dvec3 p;
-            if (!std::isfinite(z) || !unproject.point(x, y, z, &p))
+            if (!std::isfinite(z) || !unproject.ray(x, y, z, &rays[size_t(y) * width + x]))
                 return fail(error, "Inputs::depth: pixel (" + std::to_string(x) + ", " +
                                        std::to_string(y) + ") does not un-project to a point");
-            RayD& r = rays[size_t(y) * width + x];
-            const glm::dvec3 d = p - unproject.eye;
-            r.origin = unproject.eye;
-            r.length = std::sqrt(glm::dot(d, d));
-            r.direction = r.length > 0.0 ? d / r.length : glm::dvec3(0.0, 0.0, 1.0);
         }
 
     const internal::MediumConstants constants = internal::mediumConstants(inputs.medium, options);

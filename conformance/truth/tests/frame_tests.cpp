@@ -122,6 +122,54 @@ TEST_CASE("an unshadowed frame matches closed form 1 per pixel", "[frame]") {
     CHECK(result.seconds > 0.0);
 }
 
+TEST_CASE("every depth convention gives the same rays: the medium ends at view depth zFar",
+          "[frame]") {
+    // The ground plane reaches the horizon: the finite projections clip it at zFar = 200 m (sky
+    // there), the infinite ones draw it to the horizon and the integrator ends those rays at the
+    // plane of view depth zFar. So every convention's rays must be Reversed's, to the precision
+    // its float depth holds a distance D: Reversed and ReversedInfinite store ~zNear / D, a
+    // relative rounding of u = 2^-24 in D; Standard and StandardInfinite store 1 - ~zNear / D, an
+    // absolute u near 1, i.e. u D / zNear relative in D. Bounds: 8 times those plus 8 u for the
+    // float matrices (docs/conformance.md's slack of 8 ulps), with D <= the distance.
+    const double u = 1.0 / 16777216.0;
+    scene::Scene s = frameScene(48, 27, 64);
+    s.camera.target = {0.0f, 1.9f, 0.0f}; // the horizon in the frame
+    const DepthConvention conventions[] = {DepthConvention::Reversed, DepthConvention::Standard,
+                                           DepthConvention::ReversedInfinite,
+                                           DepthConvention::StandardInfinite};
+    std::vector<double> reference;
+    std::vector<bool> referenceSky; // Reversed's far plane: nothing nearer than zFar
+    for (DepthConvention convention : conventions) {
+        INFO("convention " << int(convention));
+        s.camera.depth = convention;
+        const scene::BakedScene baked = scene::bake(s, 2);
+        const bool standard = convention == DepthConvention::Standard ||
+                              convention == DepthConvention::StandardInfinite;
+        const float farDepth = standard ? 1.0f : 0.0f;
+        int groundBeyondSky = 0;
+        for (uint32_t y = 0; y < 27; ++y)
+            for (uint32_t x = 0; x < 48; ++x) {
+                const double d = truth::sceneDistance(baked.viewer, baked.depth, x, y);
+                REQUIRE(std::isfinite(d));
+                REQUIRE(d > 0.0);
+                if (convention == DepthConvention::Reversed) {
+                    reference.push_back(d);
+                    referenceSky.push_back(baked.depth.at(x, y) == farDepth);
+                    continue;
+                }
+                const double expected = reference[size_t(y) * 48 + x];
+                const double relative =
+                    8.0 * u * ((standard ? expected / double(s.camera.zNear) : 1.0) + 1.0);
+                CHECK(std::abs(d - expected) <= relative * expected);
+                groundBeyondSky +=
+                    baked.depth.at(x, y) != farDepth && referenceSky[size_t(y) * 48 + x];
+            }
+        const bool infinite = convention == DepthConvention::ReversedInfinite ||
+                              convention == DepthConvention::StandardInfinite;
+        if (infinite) CHECK(groundBeyondSky > 0); // the clamp to the sky plane was exercised
+    }
+}
+
 TEST_CASE("frames are bit-identical whatever the thread count", "[frame]") {
     scene::Scene s = frameScene(64, 36, 128);
     scene::SceneLight spot;

@@ -26,8 +26,10 @@ using TextureHandle = const void*;
 // 2: MeshPlan draws instanced strips. 3: the low-resolution pipeline (BeginAccumulation writes the
 // distance targets, EndAccumulation resolves MSAA, TemporalFilter, Composite upsamples; the
 // accumulation* / engineJitter view fields and the upsample / reprojection composite fields) and
-// the tiled, GPU-classified light volume (VolumeMesh::TiledHeightfield, meshLod).
-constexpr uint32_t kBackendInterfaceVersion = 3;
+// the tiled, GPU-classified light volume (VolumeMesh::TiledHeightfield, meshLod). 4: the depth
+// conventions (GpuViewConstants::depthParams carries the sky depth every scene depth is clamped
+// to).
+constexpr uint32_t kBackendInterfaceVersion = 4;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // Laid out for std140 (vec4 and mat4 members only) so a backend uploads them verbatim. Shaders
@@ -43,7 +45,11 @@ struct GpuViewConstants {
     float inverseViewProjection[16]; // clip → camera-relative world
     float eyePosition[4];            // the eye in the camera-relative frame: always 0
     float viewport[4];               // x, y, width, height in pixels of the scene target
-    float depthParams[4];            // zNear, zFar (metres), reversedZ (0 or 1), 0
+    // zNear, zFar (metres), reversed (1: depth 1 at the near plane, else 0), sky depth: the depth
+    // of view depth zFar (ViewerDesc::depthConvention). A backend clamps every scene depth to the
+    // sky depth before un-projecting it (min, or max when reversed): sky pixels and anything
+    // beyond integrate to that plane, and an infinite far plane (w = 0) is never un-projected.
+    float depthParams[4];
     float extinction[4];             // σt per channel, m⁻¹, w = 0
     float phaseScattering[4][4];     // per phase term: σs rgb (m⁻¹), w = PhaseFunction as float
     float phaseParams[4][4];         // per phase term: x = g (Henyey-Greenstein), yzw = 0

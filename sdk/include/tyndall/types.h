@@ -2,8 +2,8 @@
 //
 // Contract: matrices are column-major (element (row r, column c) at m[c * 4 + r]), they multiply
 // column vectors (clip = M * world), and clip space follows Vulkan: x, y in [-1, 1], depth z/w in
-// [0, 1] (or [1, 0] with reversed Z). This matches GLSL and GLM, so engines on those conventions
-// can copy matrices verbatim.
+// [0, 1], 0 or 1 at the near plane as ViewerDesc::depthConvention says. This matches GLSL and
+// GLM, so engines on those conventions can copy matrices verbatim.
 #pragma once
 
 #include <cstdint>

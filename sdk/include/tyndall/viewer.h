@@ -5,10 +5,34 @@
 
 namespace tyndall {
 
+// How the depth buffer maps the view depth D (metres along the view axis, from the eye) to its
+// value z/w, with n = ViewerDesc::zNear and f = ViewerDesc::zFar. `projection` and
+// `viewProjection` must implement it (validation un-projects their near and far planes along the
+// view axis, the direction in which clip w grows, and names the matrix that disagrees).
+//
+// Sky pixels. Every convention integrates the medium at most to the plane at view depth zFar:
+// a pixel whose depth lies at or beyond it (the sky, the depth buffer's clear value) integrates
+// the medium up to that plane, at distance zFar / cos(angle between its ray and the view axis).
+// For the finite conventions that plane is the far plane itself. With an infinite far plane
+// zFar is the SKY DISTANCE: not a clipping plane (geometry beyond it is drawn), but where the
+// medium ends for the scattering; a surface beyond it is treated as lying on it. Why not
+// infinity: a homogeneous medium to infinity has T = 0 in every sky pixel (the sky disappears
+// behind a uniform wall of in-scatter), which describes no engine's haze, and its distance would
+// not be finite in fp32; an engine picks its sky distance, e.g. the extent of its world or of
+// its fog. A finite projection with its far plane at zFar and an infinite one with the same zFar
+// give the same image.
+enum class DepthConvention : uint32_t {
+    Standard,         // 0 at zNear, 1 at zFar:        z = f (D - n) / (D (f - n))
+    Reversed,         // 1 at zNear, 0 at zFar:        z = n (f - D) / (D (f - n))
+    ReversedInfinite, // 1 at zNear, 0 at infinity:    z = n / D; zFar is the sky distance
+    StandardInfinite, // 0 at zNear, 1 at infinity:    z = 1 - n / D; zFar is the sky distance
+};
+
 struct ViewerDesc {
-    // View → clip of a perspective projection, Vulkan conventions (see types.h); must be
-    // invertible. The eye is the view-space origin. View rays are rebuilt from viewProjection
-    // (the projection is validated, kept for future use).
+    // View → clip of a perspective projection, Vulkan conventions (see types.h) and
+    // `depthConvention`; must be invertible. The eye is the view-space origin. Validated (its
+    // near and far planes against zNear, zFar and the convention); view rays are rebuilt from
+    // viewProjection.
     Float4x4 projection;
     // World → clip (projection * view), the same perspective projection; must be invertible. View
     // rays are un-projected with it. Orthographic views are rejected: view rays start at the eye.
@@ -19,12 +43,16 @@ struct ViewerDesc {
     // Pixels of the scene target covered by the view; width, height > 0, inside the context's
     // framebuffer (x + width <= ContextDesc::framebufferWidth, likewise y + height).
     Viewport viewport;
-    // Distances along the view axis to the near and far planes, metres: 0 < zNear < zFar.
-    // Pixels whose scene depth is at the far plane (sky) integrate the medium up to zFar.
+    // View depths (metres along the view axis) of the near plane and of the far plane, or with an
+    // infinite convention the sky distance (DepthConvention above): 0 < zNear < zFar <= 1e12.
+    // Standard and StandardInfinite also need zFar / zNear <= 2^17 (131072): their fp32 depth
+    // near 1 steps by 2^-24, which resolves the view depth at the far (sky) plane to
+    // 2^-24 · zFar / zNear relative, 1/128 at the limit; a reversed depth buffer has no such
+    // limit. The planes are checked against the matrices to their float precision (16 · 2^-24
+    // of the terms that cancel: ~32 · 2^-24 · zFar / zNear relative for a Standard far plane).
     float zNear = 0.1f;
     float zFar = 1000.0f;
-    // true when the depth buffer stores 1 at the near plane and 0 at the far plane.
-    bool reversedZ = false;
+    DepthConvention depthConvention = DepthConvention::Standard;
 
     // ---- Temporal filter of the low-resolution buffer (ContextDesc::temporalFilter) ----
     // The engine's own sub-pixel jitter (its TAA), already contained in projection and

@@ -20,9 +20,11 @@ struct Camera {
     Float3 up = {0, 1, 0};
     float fovYDegrees = 60.0f; // (0, 180)
     float zNear = 0.1f;        // metres, > 0
-    float zFar = 500.0f;       // metres, > zNear
+    float zFar = 500.0f;       // metres, > zNear: the far plane, or the sky distance when infinite
     uint32_t width = 320, height = 180;
-    bool reversedZ = false;
+    // The camera depth's convention (ViewerDesc::depthConvention): with an infinite one the baker
+    // sees geometry at any distance and the medium ends at view depth zFar.
+    DepthConvention depth = DepthConvention::Standard;
     // Sub-pixel offset of the image, pixels (e.g. a TAA jitter sequence in [-0.5, 0.5)): the
     // projection is translated by 2·jitter/size in NDC, so image content moves by +jitter pixels
     // and pixel centre (x, y) sees what the unjittered camera sees at (x + 0.5 - jitterX,
