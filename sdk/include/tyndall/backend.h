@@ -31,7 +31,9 @@ using TextureHandle = const void*;
 // 4: one backend serves several contexts (createResources returns the context's resources, every
 // other entry takes them), PassDesc::lightIndex and BackendResourceDesc::maxLightsPerFrame (each
 // constant block is uploaded once per frame), abandonFrame; separate outputs
-// (BackendResourceDesc::separateOutputs, PassKind::WriteOutputs, getOutputs).
+// (BackendResourceDesc::separateOutputs, PassKind::WriteOutputs, getOutputs); the depth
+// conventions (GpuViewConstants::depthParams carries the sky depth every scene depth is clamped
+// to).
 constexpr uint32_t kBackendInterfaceVersion = 4;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------

@@ -35,7 +35,11 @@ TYNDALL_GPU_STRUCT(GpuViewConstants, ViewConstants) {
     TYNDALL_MAT4(inverseViewProjection);    // clip → camera-relative world
     TYNDALL_VEC4(eyePosition);              // the eye in the camera-relative frame: always 0
     TYNDALL_VEC4(viewport);                 // x, y, width, height in pixels of the scene target
-    TYNDALL_VEC4(depthParams);              // zNear, zFar (metres), reversedZ (0 or 1), 0
+    // zNear, zFar (metres), reversed (1: depth 1 at the near plane, else 0), sky depth: the depth
+    // of view depth zFar (ViewerDesc::depthConvention). A backend clamps every scene depth to the
+    // sky depth before un-projecting it (min, or max when reversed): sky pixels and anything
+    // beyond integrate to that plane, and an infinite far plane (w = 0) is never un-projected.
+    TYNDALL_VEC4(depthParams);
     TYNDALL_VEC4(extinction);               // σt per channel, m⁻¹, w = 0
     TYNDALL_VEC4_ARRAY(phaseScattering, 4); // per term: σs rgb (m⁻¹), w = PhaseFunction as float
     TYNDALL_VEC4_ARRAY(phaseParams, 4);     // per phase term: x = g (Henyey-Greenstein), yzw = 0
