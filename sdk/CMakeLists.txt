@@ -4,6 +4,7 @@ find_package(glm REQUIRED)
 
 add_library(tyndall_core STATIC
   src/context.cpp
+  src/diagnostics.cpp
   src/medium_model.cpp
   src/presets.cpp
   src/status.cpp

@@ -53,9 +53,8 @@ Status checkState(const Context* context, FrameState expected, const char* call)
                                   "in an abandoned frame (a pass failed to record; "
                                   "beginAccumulation starts the next frame)"};
     context->diagnostics.report(Severity::Error,
-                                std::string(call) + ": called while the context is " +
-                                    names[int(context->state)] + ", but it needs it " +
-                                    names[int(expected)]);
+                                "%s: called while the context is %s, but it needs it %s", call,
+                                names[int(context->state)], names[int(expected)]);
     return Status::InvalidState;
 }
 
@@ -71,10 +70,10 @@ Status record(Context* context, CommandList cmd, const PassDesc& pass) {
     const BackendInterface& b = context->desc.backend;
     const Status status = b.recordPass(b.userData, context->resources, cmd, pass);
     if (status != Status::Ok) {
-        context->diagnostics.report(Severity::Error, std::string("backend '") + b.name +
-                                                         "' failed to record a pass: " +
-                                                         toString(status) +
-                                                         "; the frame is abandoned");
+        context->diagnostics.report(Severity::Error,
+                                    "backend '%s' failed to record a pass: %s; the frame is "
+                                    "abandoned",
+                                    b.name, toString(status));
         abandonFrame(context);
     }
     return status;
@@ -82,7 +81,7 @@ Status record(Context* context, CommandList cmd, const PassDesc& pass) {
 
 bool checkHandle(const Context* context, const void* handle, const char* name) {
     if (handle) return true;
-    context->diagnostics.report(Severity::Error, std::string(name) + ": must not be null");
+    context->diagnostics.report(Severity::Error, "%s: must not be null", name);
     return false;
 }
 
@@ -98,9 +97,9 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     const BackendInterface& b = desc.backend;
     if (b.version != kBackendInterfaceVersion) {
         diagnostics.report(Severity::Error,
-                           "ContextDesc.backend.version: = " + std::to_string(b.version) +
-                               ", this library needs backend interface version " +
-                               std::to_string(kBackendInterfaceVersion));
+                           "ContextDesc.backend.version: = %u, this library needs backend "
+                           "interface version %u",
+                           b.version, kBackendInterfaceVersion);
         return v.ok() ? Status::VersionMismatch : Status::InvalidArgument;
     }
     if (!b.name) v.fail("ContextDesc.backend.name", "must not be null");
@@ -109,9 +108,10 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     if (!b.recordPass) v.fail("ContextDesc.backend.recordPass", "must not be null");
     if (!v.ok()) return Status::InvalidArgument;
     if (desc.separateOutputs && !b.getOutputs) {
-        diagnostics.report(Severity::Error, std::string("ContextDesc.separateOutputs: backend '") +
-                                                b.name +
-                                                "' has no getOutputs entry (no output textures)");
+        diagnostics.report(Severity::Error,
+                           "ContextDesc.separateOutputs: backend '%s' has no getOutputs entry (no "
+                           "output textures)",
+                           b.name);
         return Status::Unsupported;
     }
 
@@ -140,14 +140,13 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     resources.messageUserData = desc.messageUserData;
     Status status = b.createResources(b.userData, resources, &context->resources);
     if (status == Status::Ok && !context->resources) {
-        diagnostics.report(Severity::Error, std::string("backend '") + b.name +
-                                                "' returned no resources from createResources");
+        diagnostics.report(Severity::Error,
+                           "backend '%s' returned no resources from createResources", b.name);
         status = Status::BackendError;
     }
     if (status != Status::Ok) {
-        diagnostics.report(Severity::Error, std::string("backend '") + b.name +
-                                                "' could not create its resources: " +
-                                                toString(status));
+        diagnostics.report(Severity::Error, "backend '%s' could not create its resources: %s",
+                           b.name, toString(status));
         context->~Context();
         freeHost(desc.allocator, memory);
         return status;
@@ -156,14 +155,14 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
         OutputTextures& out = context->outputs;
         status = b.getOutputs(b.userData, context->resources, &out.inScatter, &out.transmittance);
         if (status == Status::Ok && (!out.inScatter || !out.transmittance)) {
-            diagnostics.report(Severity::Error, std::string("backend '") + b.name +
-                                                    "' returned a null output texture");
+            diagnostics.report(Severity::Error, "backend '%s' returned a null output texture",
+                               b.name);
             status = Status::BackendError;
         }
         if (status != Status::Ok) {
-            diagnostics.report(Severity::Error, std::string("backend '") + b.name +
-                                                    "' could not hand out its output textures: " +
-                                                    toString(status));
+            diagnostics.report(Severity::Error,
+                               "backend '%s' could not hand out its output textures: %s", b.name,
+                               toString(status));
             destroyContext(context);
             return status;
         }
@@ -260,9 +259,9 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     if (context->lightCount == context->desc.maxLightsPerFrame) {
         context->diagnostics.report(Severity::Error,
                                     "renderVolume: this frame already rendered "
-                                    "ContextDesc.maxLightsPerFrame = " +
-                                        std::to_string(context->desc.maxLightsPerFrame) +
-                                        " lights; the light is skipped");
+                                    "ContextDesc.maxLightsPerFrame = %u lights; the light is "
+                                    "skipped",
+                                    context->desc.maxLightsPerFrame);
         return Status::InvalidState;
     }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 
 #include <glm/glm.hpp>
@@ -14,19 +15,9 @@
 namespace tyndall::detail {
 namespace {
 
-std::string show(double value) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.9g", value);
-    return buffer;
-}
-
-std::string show(const Float3& v) {
-    return "(" + show(v.x) + ", " + show(v.y) + ", " + show(v.z) + ")";
-}
-
-std::string indexed(const std::string& field, uint32_t index) {
-    return field + "[" + std::to_string(index) + "]";
-}
+// printf arguments of a Float3: "(%.9g, %.9g, %.9g)".
+#define TYNDALL_FLOAT3 "(%.9g, %.9g, %.9g)"
+#define TYNDALL_FLOAT3_ARGS(v) double((v).x), double((v).y), double((v).z)
 
 bool isFinite(const Float3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -34,48 +25,64 @@ bool isFinite(const Float3& v) {
 
 } // namespace
 
-void Validator::fail(const std::string& field, const std::string& problem) {
+void Field::write(char* out, size_t size) const {
+    if (index < 0)
+        std::snprintf(out, size, "%s", name);
+    else
+        std::snprintf(out, size, "%s[%lld]%s", name, (long long)index, member);
+}
+
+void Validator::fail(const Field& field, const char* format, ...) {
     ok_ = false;
-    diagnostics_.report(Severity::Error, field + ": " + problem);
+    if (!diagnostics_.callback) return;
+    char path[256], problem[kMessageChars];
+    field.write(path, sizeof path);
+    va_list arguments;
+    va_start(arguments, format);
+    std::vsnprintf(problem, sizeof problem, format, arguments);
+    va_end(arguments);
+    diagnostics_.report(Severity::Error, "%s: %s", path, problem);
 }
 
-void Validator::finite(const std::string& field, float value) {
-    if (!std::isfinite(value)) fail(field, "= " + show(value) + ", must be finite");
+void Validator::finite(const Field& field, float value) {
+    if (!std::isfinite(value)) fail(field, "= %.9g, must be finite", double(value));
 }
 
-void Validator::nonNegative(const std::string& field, float value) {
+void Validator::nonNegative(const Field& field, float value) {
     if (!std::isfinite(value) || value < 0.0f)
-        fail(field, "= " + show(value) + ", must be finite and >= 0");
+        fail(field, "= %.9g, must be finite and >= 0", double(value));
 }
 
-void Validator::positive(const std::string& field, float value) {
+void Validator::positive(const Field& field, float value) {
     if (!std::isfinite(value) || value <= 0.0f)
-        fail(field, "= " + show(value) + ", must be finite and > 0");
+        fail(field, "= %.9g, must be finite and > 0", double(value));
 }
 
-void Validator::range(const std::string& field, float value, float lo, float hi, bool loOpen,
+void Validator::range(const Field& field, float value, float lo, float hi, bool loOpen,
                       bool hiOpen) {
     const bool inside = std::isfinite(value) && (loOpen ? value > lo : value >= lo) &&
                         (hiOpen ? value < hi : value <= hi);
     if (!inside)
-        fail(field, "= " + show(value) + ", must be in " + (loOpen ? "(" : "[") + show(lo) + ", " +
-                        show(hi) + (hiOpen ? ")" : "]"));
+        fail(field, "= %.9g, must be in %s%.9g, %.9g%s", double(value), loOpen ? "(" : "[",
+             double(lo), double(hi), hiOpen ? ")" : "]");
 }
 
-void Validator::finite(const std::string& field, const Float3& value) {
-    if (!isFinite(value)) fail(field, "= " + show(value) + ", must be finite");
+void Validator::finite(const Field& field, const Float3& value) {
+    if (!isFinite(value)) fail(field, "= " TYNDALL_FLOAT3 ", must be finite", TYNDALL_FLOAT3_ARGS(value));
 }
 
-void Validator::nonNegative(const std::string& field, const Float3& value) {
+void Validator::nonNegative(const Field& field, const Float3& value) {
     if (!isFinite(value) || value.x < 0.0f || value.y < 0.0f || value.z < 0.0f)
-        fail(field, "= " + show(value) + ", each channel must be finite and >= 0");
+        fail(field, "= " TYNDALL_FLOAT3 ", each channel must be finite and >= 0",
+             TYNDALL_FLOAT3_ARGS(value));
 }
 
-void Validator::nonZeroDirection(const std::string& field, const Float3& value) {
+void Validator::nonZeroDirection(const Field& field, const Float3& value) {
     const double length2 = double(value.x) * value.x + double(value.y) * value.y +
                            double(value.z) * value.z;
     if (!isFinite(value) || !(length2 > 1e-20))
-        fail(field, "= " + show(value) + ", must be a finite non-zero direction");
+        fail(field, "= " TYNDALL_FLOAT3 ", must be a finite non-zero direction",
+             TYNDALL_FLOAT3_ARGS(value));
 }
 
 double determinantRatio(const Float4x4& matrix) {
@@ -93,10 +100,10 @@ double determinantRatio(const Float4x4& matrix) {
     return std::abs(glm::determinant(m)) / columnProduct;
 }
 
-void Validator::invertible(const std::string& field, const Float4x4& matrix) {
+void Validator::invertible(const Field& field, const Float4x4& matrix) {
     for (float value : matrix.m)
         if (!std::isfinite(value)) {
-            fail(field, "has a non-finite element (" + show(value) + ")");
+            fail(field, "has a non-finite element (%.9g)", double(value));
             return;
         }
     if (!(determinantRatio(matrix) > kSingularRatio)) fail(field, "is singular (not invertible)");
@@ -104,23 +111,20 @@ void Validator::invertible(const std::string& field, const Float4x4& matrix) {
 
 void validate(Validator& v, const ContextDesc& d) {
     if (d.headerVersion >> 22 != TYNDALL_VERSION_MAJOR)
-        v.fail("ContextDesc.headerVersion", "major version " + std::to_string(d.headerVersion >> 22) +
-                                                " does not match the library's " +
-                                                std::to_string(TYNDALL_VERSION_MAJOR));
+        v.fail("ContextDesc.headerVersion", "major version %u does not match the library's %u",
+               d.headerVersion >> 22, uint32_t(TYNDALL_VERSION_MAJOR));
     if (d.framebufferWidth < 1 || d.framebufferWidth > 16384)
-        v.fail("ContextDesc.framebufferWidth",
-               "= " + std::to_string(d.framebufferWidth) + ", must be in [1, 16384]");
+        v.fail("ContextDesc.framebufferWidth", "= %u, must be in [1, 16384]", d.framebufferWidth);
     if (d.framebufferHeight < 1 || d.framebufferHeight > 16384)
-        v.fail("ContextDesc.framebufferHeight",
-               "= " + std::to_string(d.framebufferHeight) + ", must be in [1, 16384]");
+        v.fail("ContextDesc.framebufferHeight", "= %u, must be in [1, 16384]",
+               d.framebufferHeight);
     if (uint32_t(d.downsample) > uint32_t(DownsampleMode::Quarter))
         v.fail("ContextDesc.downsample", "is not a DownsampleMode");
     if (d.msaaSamples != 1 && d.msaaSamples != 2 && d.msaaSamples != 4 && d.msaaSamples != 8)
-        v.fail("ContextDesc.msaaSamples",
-               "= " + std::to_string(d.msaaSamples) + ", must be 1, 2, 4 or 8");
+        v.fail("ContextDesc.msaaSamples", "= %u, must be 1, 2, 4 or 8", d.msaaSamples);
     if (d.maxLightsPerFrame < 1 || d.maxLightsPerFrame > 1024)
-        v.fail("ContextDesc.maxLightsPerFrame",
-               "= " + std::to_string(d.maxLightsPerFrame) + ", must be in [1, 1024]");
+        v.fail("ContextDesc.maxLightsPerFrame", "= %u, must be in [1, 1024]",
+               d.maxLightsPerFrame);
     const AllocationCallbacks& a = d.allocator;
     const bool none = !a.allocate && !a.free;
     const bool all = a.allocate && a.free;
@@ -137,7 +141,7 @@ bool usable(const Float4x4& matrix) {
 
 glm::dvec4 row(const glm::dmat4& m, int i) { return {m[0][i], m[1][i], m[2][i], m[3][i]}; }
 
-bool perspective(Validator& v, const std::string& field, const glm::dmat4& m) {
+bool perspective(Validator& v, const char* field, const glm::dmat4& m) {
     if (glm::dvec3(row(m, 3)) != glm::dvec3(0.0)) return true;
     v.fail(field, "is orthographic (its clip w does not depend on the position): view rays start "
                   "at the eye, so only perspective projections are supported");
@@ -165,55 +169,61 @@ bool checkEye(Validator& v, const ViewerDesc& d, const glm::dmat4& m, double zNe
     }
     if (agrees) return true;
     glm::dvec3 matrixEyePoint;
-    std::string where = "is not where viewProjection's clip x, y and w vanish";
+    char where[256] = "is not where viewProjection's clip x, y and w vanish";
     if (matrixEye(m, &matrixEyePoint))
-        where = "lies " + show(glm::length(matrixEyePoint - eye)) +
-                " m from the point where viewProjection's clip x, y and w vanish " +
-                show(Float3{float(matrixEyePoint.x), float(matrixEyePoint.y),
-                            float(matrixEyePoint.z)});
-    v.fail("ViewerDesc.eyePosition", "= " + show(d.eyePosition) + " " + where +
-                                         " (its eye; float precision allows " + show(allowed) +
-                                         " m): pass the eye viewProjection was built for");
+        std::snprintf(where, sizeof where,
+                      "lies %.9g m from the point where viewProjection's clip x, y and w vanish "
+                      "(%.9g, %.9g, %.9g)",
+                      glm::length(matrixEyePoint - eye), matrixEyePoint.x, matrixEyePoint.y,
+                      matrixEyePoint.z);
+    v.fail("ViewerDesc.eyePosition",
+           "= " TYNDALL_FLOAT3 " %s (its eye; float precision allows %.9g m): pass the eye "
+           "viewProjection was built for",
+           TYNDALL_FLOAT3_ARGS(d.eyePosition), where, allowed);
     return false;
 }
 
-std::string planeText(const AxisPlane& plane, double zNear) {
+// Where a plane lies on the view axis, in words, into out.
+const char* planeText(const AxisPlane& plane, double zNear, char* out, size_t size) {
     if (!plane.found) return "nowhere on the view axis";
     if (plane.s == 0.0) return "at infinity";
     if (plane.s < 0.0) return "behind the eye";
-    return "at " + show(zNear / plane.s) + " m";
+    std::snprintf(out, size, "at %.9g m", zNear / plane.s);
+    return out;
 }
 
 // Un-projects the view axis at the convention's near and far depths and compares the view
 // depths found with zNear and zFar (or infinity), as s = zNear / D: float rounding of the matrix
 // bounds s's error absolutely (AxisPlane), and the declared zNear, zFar carry u relative each.
-void checkDepthPlanes(Validator& v, const std::string& field, const ViewerDesc& d,
+void checkDepthPlanes(Validator& v, const char* field, const ViewerDesc& d,
                       const glm::dmat4& clipFromEye, const double (&rowScale)[4]) {
     const DepthConvention convention = d.depthConvention;
     const double zNear = d.zNear, zFar = d.zFar;
     const double slack = kMatrixRoundings * kFloatUnit;
     const double nearDepth = nearPlaneDepth(convention), farDepth = farPlaneDepth(convention);
     const AxisPlane nearPlane = axisPlane(clipFromEye, rowScale, zNear, nearDepth);
+    char text[64];
     if (!nearPlane.found || !(std::abs(nearPlane.s - 1.0) <= nearPlane.tolerance + slack))
-        v.fail(field, "its near plane (depth " + show(nearDepth) + ") is " +
-                          planeText(nearPlane, zNear) + " along the view axis, but zNear = " +
-                          show(zNear) + " m and " + toString(convention) + " puts depth " +
-                          show(nearDepth) + " there");
+        v.fail(field,
+               "its near plane (depth %.9g) is %s along the view axis, but zNear = %.9g m and %s "
+               "puts depth %.9g there",
+               nearDepth, planeText(nearPlane, zNear, text, sizeof text), zNear,
+               toString(convention), nearDepth);
     const bool infinite = isInfinite(convention);
     const double expected = infinite ? 0.0 : zNear / zFar;
     const AxisPlane farPlane = axisPlane(clipFromEye, rowScale, zNear, farDepth);
     if (farPlane.found &&
         std::abs(farPlane.s - expected) <= farPlane.tolerance + slack * zNear / zFar)
         return;
-    std::string hint;
-    if (!infinite && farPlane.found && std::abs(farPlane.s) <= farPlane.tolerance)
-        hint = "; for an infinite projection declare " +
-               std::string(toString(isReversed(convention) ? DepthConvention::ReversedInfinite
-                                                           : DepthConvention::StandardInfinite));
-    v.fail(field, "its far plane (depth " + show(farDepth) + ") is " + planeText(farPlane, zNear) +
-                      " along the view axis, but " + toString(convention) + " puts it " +
-                      (infinite ? std::string("at infinity") : "at zFar = " + show(zFar) + " m") +
-                      hint);
+    const bool hint = !infinite && farPlane.found && std::abs(farPlane.s) <= farPlane.tolerance;
+    char expectedText[64] = "at infinity";
+    if (!infinite) std::snprintf(expectedText, sizeof expectedText, "at zFar = %.9g m", zFar);
+    v.fail(field, "its far plane (depth %.9g) is %s along the view axis, but %s puts it %s%s%s",
+           farDepth, planeText(farPlane, zNear, text, sizeof text), toString(convention),
+           expectedText, hint ? "; for an infinite projection declare " : "",
+           hint ? toString(isReversed(convention) ? DepthConvention::ReversedInfinite
+                                                  : DepthConvention::StandardInfinite)
+                : "");
 }
 
 } // namespace
@@ -229,12 +239,10 @@ void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
     const uint64_t bottom = uint64_t(d.viewport.y) + d.viewport.height;
     if (right > framebufferWidth || bottom > framebufferHeight)
         v.fail("ViewerDesc.viewport",
-               "(x " + std::to_string(d.viewport.x) + ", y " + std::to_string(d.viewport.y) +
-                   ", width " + std::to_string(d.viewport.width) + ", height " +
-                   std::to_string(d.viewport.height) + ") reaches past the context's " +
-                   std::to_string(framebufferWidth) + " x " + std::to_string(framebufferHeight) +
-                   " framebuffer (x + width = " + std::to_string(right) +
-                   ", y + height = " + std::to_string(bottom) + ")");
+               "(x %u, y %u, width %u, height %u) reaches past the context's %u x %u framebuffer "
+               "(x + width = %llu, y + height = %llu)",
+               d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height, framebufferWidth,
+               framebufferHeight, (unsigned long long)right, (unsigned long long)bottom);
     v.range("ViewerDesc.jitterX", d.jitterX, -1.0f, 1.0f, false, false);
     v.range("ViewerDesc.jitterY", d.jitterY, -1.0f, 1.0f, false, false);
     v.invertible("ViewerDesc.previousViewProjection", d.previousViewProjection);
@@ -247,20 +255,23 @@ void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
         v.fail("ViewerDesc.depthConvention", "is not a DepthConvention");
         planes = false;
     } else if (planes && d.zFar <= d.zNear) {
-        v.fail("ViewerDesc.zFar", "= " + show(d.zFar) + ", must be > zNear (" + show(d.zNear) + ")");
+        v.fail("ViewerDesc.zFar", "= %.9g, must be > zNear (%.9g)", double(d.zFar),
+               double(d.zNear));
         planes = false;
     } else if (planes && double(d.zFar) > kMaxViewDistance) {
-        v.fail("ViewerDesc.zFar", "= " + show(d.zFar) + " m, must be <= " + show(kMaxViewDistance) +
-                                      " (with an infinite projection zFar is the sky distance, "
-                                      "where the medium ends, not infinity)");
+        v.fail("ViewerDesc.zFar",
+               "= %.9g m, must be <= %.9g (with an infinite projection zFar is the sky distance, "
+               "where the medium ends, not infinity)",
+               double(d.zFar), kMaxViewDistance);
         planes = false;
     } else if (planes && !isReversed(d.depthConvention) &&
                double(d.zFar) / double(d.zNear) > kMaxStandardDepthRatio) {
         v.fail("ViewerDesc.zFar",
-               "zFar / zNear = " + show(double(d.zFar) / double(d.zNear)) + " exceeds " +
-                   show(kMaxStandardDepthRatio) + " (2^17) for " + toString(d.depthConvention) +
-                   ": fp32 depth resolves the view depth at its far plane only to 2^-24 · zFar / "
-                   "zNear; use a reversed DepthConvention");
+               "zFar / zNear = %.9g exceeds %.9g (2^17) for %s: fp32 depth resolves the view "
+               "depth at its far plane only to 2^-24 · zFar / zNear; use a reversed "
+               "DepthConvention",
+               double(d.zFar) / double(d.zNear), kMaxStandardDepthRatio,
+               toString(d.depthConvention));
         planes = false;
     }
 
@@ -294,20 +305,19 @@ void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
 void validate(Validator& v, const MediumDesc& d) {
     v.nonNegative("MediumDesc.absorption", d.absorption);
     if (d.phaseTermCount > kMaxPhaseTerms) {
-        v.fail("MediumDesc.phaseTermCount", "= " + std::to_string(d.phaseTermCount) +
-                                                ", must be in [0, " +
-                                                std::to_string(kMaxPhaseTerms) + "]");
+        v.fail("MediumDesc.phaseTermCount", "= %u, must be in [0, %u]", d.phaseTermCount,
+               kMaxPhaseTerms);
         return;
     }
     for (uint32_t i = 0; i < d.phaseTermCount; ++i) {
-        const std::string term = indexed("MediumDesc.phaseTerms", i);
+        const char* terms = "MediumDesc.phaseTerms";
         const PhaseTerm& t = d.phaseTerms[i];
         if (uint32_t(t.function) > uint32_t(PhaseFunction::MieMurky))
-            v.fail(term + ".function", "is not a PhaseFunction");
-        v.nonNegative(term + ".density", t.density);
+            v.fail({terms, i, ".function"}, "is not a PhaseFunction");
+        v.nonNegative({terms, i, ".density"}, t.density);
         if (t.function == PhaseFunction::HenyeyGreenstein)
-            v.range(term + ".eccentricity", t.eccentricity, -kMaxEccentricity, kMaxEccentricity,
-                    false, false);
+            v.range({terms, i, ".eccentricity"}, t.eccentricity, -kMaxEccentricity,
+                    kMaxEccentricity, false, false);
     }
 }
 
@@ -326,11 +336,12 @@ void validate(Validator& v, const LightDesc& d) {
     v.positive("LightDesc.local.zNear", l.zNear);
     v.positive("LightDesc.local.zFar", l.zFar);
     if (std::isfinite(l.zNear) && std::isfinite(l.zFar) && l.zFar <= l.zNear)
-        v.fail("LightDesc.local.zFar", "= " + show(l.zFar) + ", must be > zNear (" + show(l.zNear) + ")");
+        v.fail("LightDesc.local.zFar", "= %.9g, must be > zNear (%.9g)", double(l.zFar),
+               double(l.zNear));
     if (uint32_t(l.attenuation) > uint32_t(AttenuationMode::Polynomial))
         v.fail("LightDesc.local.attenuation", "is not an AttenuationMode");
     for (uint32_t i = 0; i < 3; ++i)
-        v.finite(indexed("LightDesc.local.attenuationFactors", i), l.attenuationFactors[i]);
+        v.finite({"LightDesc.local.attenuationFactors", i}, l.attenuationFactors[i]);
     if (d.type == LightType::Spot) {
         v.nonZeroDirection("LightDesc.spot.direction", d.spot.direction);
         v.range("LightDesc.spot.cosOuter", d.spot.cosOuter, 0.0f, 1.0f, true, true);
@@ -360,37 +371,37 @@ void validate(Validator& v, const ShadowMapDesc& d) {
     case ShadowMapLayout::Cube: lo = hi = 6; break;
     }
     if (d.elementCount < lo || d.elementCount > hi) {
-        v.fail("ShadowMapDesc.elementCount",
-               "= " + std::to_string(d.elementCount) + ", this layout takes " +
-                   (lo == hi ? std::to_string(lo)
-                             : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]"));
+        if (lo == hi)
+            v.fail("ShadowMapDesc.elementCount", "= %u, this layout takes %u", d.elementCount, lo);
+        else
+            v.fail("ShadowMapDesc.elementCount", "= %u, this layout takes [%u, %u]",
+                   d.elementCount, lo, hi);
         return;
     }
     const bool layered = d.layout == ShadowMapLayout::CascadedArray || d.layout == ShadowMapLayout::Cube;
     for (uint32_t i = 0; i < d.elementCount; ++i) {
-        const std::string element = indexed("ShadowMapDesc.elements", i);
+        const char* elements = "ShadowMapDesc.elements";
         const ShadowMapElement& e = d.elements[i];
-        v.invertible(element + ".viewProjection", e.viewProjection);
-        if (e.width == 0) v.fail(element + ".width", "= 0, must be > 0");
-        if (e.height == 0) v.fail(element + ".height", "= 0, must be > 0");
+        v.invertible({elements, i, ".viewProjection"}, e.viewProjection);
+        if (e.width == 0) v.fail({elements, i, ".width"}, "= 0, must be > 0");
+        if (e.height == 0) v.fail({elements, i, ".height"}, "= 0, must be > 0");
         if (uint64_t(e.offsetX) + e.width > d.width)
-            v.fail(element + ".offsetX", "offsetX + width = " + std::to_string(uint64_t(e.offsetX) + e.width) +
-                                             " exceeds ShadowMapDesc.width " + std::to_string(d.width));
+            v.fail({elements, i, ".offsetX"}, "offsetX + width = %llu exceeds ShadowMapDesc.width %u",
+                   (unsigned long long)(uint64_t(e.offsetX) + e.width), d.width);
         if (uint64_t(e.offsetY) + e.height > d.height)
-            v.fail(element + ".offsetY", "offsetY + height = " + std::to_string(uint64_t(e.offsetY) + e.height) +
-                                             " exceeds ShadowMapDesc.height " + std::to_string(d.height));
+            v.fail({elements, i, ".offsetY"},
+                   "offsetY + height = %llu exceeds ShadowMapDesc.height %u",
+                   (unsigned long long)(uint64_t(e.offsetY) + e.height), d.height);
         if (!layered && e.arrayLayer != 0)
-            v.fail(element + ".arrayLayer", "= " + std::to_string(e.arrayLayer) +
-                                                ", must be 0 for this layout");
+            v.fail({elements, i, ".arrayLayer"}, "= %u, must be 0 for this layout", e.arrayLayer);
     }
 }
 
 void validate(Validator& v, const VolumeDesc& d) {
     v.range("VolumeDesc.targetRayResolution", d.targetRayResolution, 0.0f, 64.0f, false, false);
     if (d.maxMeshResolution < 1 || d.maxMeshResolution > kMaxVolumeMeshCells)
-        v.fail("VolumeDesc.maxMeshResolution", "= " + std::to_string(d.maxMeshResolution) +
-                                                   ", must be in [1, " +
-                                                   std::to_string(kMaxVolumeMeshCells) + "]");
+        v.fail("VolumeDesc.maxMeshResolution", "= %u, must be in [1, %u]", d.maxMeshResolution,
+               kMaxVolumeMeshCells);
     v.range("VolumeDesc.depthBias", d.depthBias, 0.0f, 1.0f, false, true);
     v.range("VolumeDesc.flatTolerance", d.flatTolerance, 0.0f, 0.01f, false, false);
     if (uint32_t(d.tessellationQuality) > uint32_t(TessellationQuality::High))

@@ -4,28 +4,44 @@
 // recorded.
 #pragma once
 
-#include <string>
+#include <cstddef>
+#include <cstdint>
 
 #include "diagnostics.h"
 #include "tyndall/context.h"
 
 namespace tyndall::detail {
 
+// A field's path, written out only when a check fails (so validating allocates and formats
+// nothing): a name ("ViewerDesc.zNear"), or an indexed name with a member
+// ("MediumDesc.phaseTerms", 1, ".density" → "MediumDesc.phaseTerms[1].density").
+struct Field {
+    const char* name;
+    int64_t index = -1;
+    const char* member = "";
+    Field(const char* fieldName) : name(fieldName) {} // NOLINT: implicit from a literal
+    Field(const char* arrayName, uint32_t element, const char* memberName = "")
+        : name(arrayName), index(element), member(memberName) {}
+    // The path into out (size > 0).
+    void write(char* out, size_t size) const;
+};
+
 class Validator {
 public:
     explicit Validator(const Diagnostics& diagnostics) : diagnostics_(diagnostics) {}
 
     bool ok() const { return ok_; }
-    void fail(const std::string& field, const std::string& problem);
+    // "<field>: <problem>", the problem printf-style.
+    void fail(const Field& field, const char* format, ...) TYNDALL_CORE_PRINTF(3, 4);
 
-    void finite(const std::string& field, float value);
-    void nonNegative(const std::string& field, float value);         // finite and >= 0
-    void positive(const std::string& field, float value);            // finite and > 0
-    void range(const std::string& field, float value, float lo, float hi, bool loOpen, bool hiOpen);
-    void finite(const std::string& field, const Float3& value);
-    void nonNegative(const std::string& field, const Float3& value);
-    void nonZeroDirection(const std::string& field, const Float3& value);
-    void invertible(const std::string& field, const Float4x4& matrix);
+    void finite(const Field& field, float value);
+    void nonNegative(const Field& field, float value);         // finite and >= 0
+    void positive(const Field& field, float value);            // finite and > 0
+    void range(const Field& field, float value, float lo, float hi, bool loOpen, bool hiOpen);
+    void finite(const Field& field, const Float3& value);
+    void nonNegative(const Field& field, const Float3& value);
+    void nonZeroDirection(const Field& field, const Float3& value);
+    void invertible(const Field& field, const Float4x4& matrix);
 
 private:
     const Diagnostics& diagnostics_;
