@@ -38,6 +38,8 @@ catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
 add_executable(tyndall_vulkan_memory_tests host_memory_tests.cpp test_support.cpp test_support.h)
 target_link_libraries(tyndall_vulkan_memory_tests PRIVATE tyndall_vulkan_headless
                                                           Catch2::Catch2WithMain glm::glm)
+# It wraps the commands the backend calls: the backend's own list of them (src/functions.h).
+target_include_directories(tyndall_vulkan_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/vulkan/src)
 tyndall_warnings(tyndall_vulkan_memory_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_memory_tests)
 catch_discover_tests(tyndall_vulkan_memory_tests TEST_PREFIX "vulkan: ")

@@ -3,10 +3,10 @@
 //
 // This executable replaces the global operator new and delete to count every C++ heap allocation
 // made while a Tyndall call runs (a thread-local window around each call), and passes counting
-// AllocationCallbacks (the context's) and VkAllocationCallbacks (the backend's). It runs the
-// device without the validation layer: the layer is C++ and allocates inside every Vulkan call,
-// which would be counted as Tyndall's. The same frames run validated in the other test
-// executables. The Vulkan driver here (Mesa) allocates with malloc, which is not counted.
+// AllocationCallbacks (the context's) and VkAllocationCallbacks (the backend's). The Vulkan
+// commands the backend calls are handed to it through InitInfo::getInstanceProcAddr wrapped, so
+// that what the validation layer (C++) and the driver allocate inside a Vulkan call is not counted
+// as Tyndall's: the window closes while a Vulkan command runs.
 #include <atomic>
 #include <cstdint>
 #include <cstdlib>
@@ -17,18 +17,78 @@
 
 #include <catch2/catch.hpp>
 
+#include "functions.h" // the backend's list of the Vulkan commands it calls
 #include "test_support.h"
 #include "tyndall/presets.h"
 
 namespace {
 
 thread_local bool counting = false;
+thread_local int insideVulkan = 0; // > 0 while a Vulkan command runs
 std::atomic<uint64_t> heapAllocations{0};
 
+void count() {
+    if (counting && insideVulkan == 0) ++heapAllocations;
+}
+
 void* countedAllocate(std::size_t size) {
-    if (counting) ++heapAllocations;
+    count();
     if (void* p = std::malloc(size ? size : 1)) return p;
     throw std::bad_alloc();
+}
+
+// ---- The backend's Vulkan commands, each wrapped to mark the time spent inside Vulkan ----------
+
+struct InVulkan {
+    InVulkan() { ++insideVulkan; }
+    ~InVulkan() { --insideVulkan; }
+};
+
+#define TYNDALL_TEST_REAL(name) PFN_##name real_##name = nullptr;
+TYNDALL_VK_INSTANCE_FUNCTIONS(TYNDALL_TEST_REAL)
+TYNDALL_VK_DEVICE_FUNCTIONS(TYNDALL_TEST_REAL)
+TYNDALL_VK_DEBUG_UTILS_FUNCTIONS(TYNDALL_TEST_REAL)
+#undef TYNDALL_TEST_REAL
+
+template <typename Fn, Fn* Real> struct Wrapper;
+template <typename R, typename... A, R(VKAPI_PTR** Real)(A...)>
+struct Wrapper<R(VKAPI_PTR*)(A...), Real> {
+    static R VKAPI_PTR call(A... arguments) {
+        const InVulkan inside;
+        return (*Real)(arguments...);
+    }
+};
+
+PFN_vkVoidFunction VKAPI_PTR wrappedDeviceProcAddr(VkDevice device, const char* name) {
+#define TYNDALL_TEST_WRAP(fn)                                                                      \
+    if (std::strcmp(name, #fn) == 0) {                                                             \
+        real_##fn = reinterpret_cast<PFN_##fn>(real_vkGetDeviceProcAddr(device, name));            \
+        return real_##fn ? reinterpret_cast<PFN_vkVoidFunction>(                                    \
+                               &Wrapper<PFN_##fn, &real_##fn>::call)                                \
+                         : nullptr;                                                                 \
+    }
+    TYNDALL_VK_DEVICE_FUNCTIONS(TYNDALL_TEST_WRAP)
+#undef TYNDALL_TEST_WRAP
+    return real_vkGetDeviceProcAddr(device, name);
+}
+
+PFN_vkVoidFunction VKAPI_PTR wrappedInstanceProcAddr(VkInstance instance, const char* name) {
+    if (std::strcmp(name, "vkGetDeviceProcAddr") == 0) {
+        real_vkGetDeviceProcAddr =
+            reinterpret_cast<PFN_vkGetDeviceProcAddr>(vkGetInstanceProcAddr(instance, name));
+        return reinterpret_cast<PFN_vkVoidFunction>(&wrappedDeviceProcAddr);
+    }
+#define TYNDALL_TEST_WRAP(fn)                                                                      \
+    if (std::strcmp(name, #fn) == 0) {                                                             \
+        real_##fn = reinterpret_cast<PFN_##fn>(vkGetInstanceProcAddr(instance, name));              \
+        return real_##fn ? reinterpret_cast<PFN_vkVoidFunction>(                                    \
+                               &Wrapper<PFN_##fn, &real_##fn>::call)                                \
+                         : nullptr;                                                                 \
+    }
+    TYNDALL_VK_INSTANCE_FUNCTIONS(TYNDALL_TEST_WRAP)
+    TYNDALL_VK_DEBUG_UTILS_FUNCTIONS(TYNDALL_TEST_WRAP)
+#undef TYNDALL_TEST_WRAP
+    return vkGetInstanceProcAddr(instance, name);
 }
 
 } // namespace
@@ -36,11 +96,11 @@ void* countedAllocate(std::size_t size) {
 void* operator new(std::size_t size) { return countedAllocate(size); }
 void* operator new[](std::size_t size) { return countedAllocate(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-    if (counting) ++heapAllocations;
+    count();
     return std::malloc(size ? size : 1);
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-    if (counting) ++heapAllocations;
+    count();
     return std::malloc(size ? size : 1);
 }
 void operator delete(void* p) noexcept { std::free(p); }
@@ -139,9 +199,8 @@ template <typename F> Status counted(F&& call) {
 } // namespace
 
 TEST_CASE("a frame allocates no host memory, creation goes through the callbacks", "[memory]") {
-    vk::headless::DeviceOptions options;
-    options.validation = false; // see the file comment
-    test::Gpu gpu(options);
+    test::Gpu gpu; // with the validation layer, as every Vulkan test
+
     CountingCallbacks contextMemory;
     CountingVulkanCallbacks backendMemory;
     {
@@ -177,6 +236,7 @@ TEST_CASE("a frame allocates no host memory, creation goes through the callbacks
 
         vk::InitInfo info = gpu.initInfo();
         info.allocator = &backendMemory.callbacks;
+        info.getInstanceProcAddr = &wrappedInstanceProcAddr; // marks the time inside Vulkan
         BackendInterface backend;
         // Creation is not counted on the C++ heap: the driver compiles pipelines there (Mesa's
         // LLVM is C++). Tyndall's own objects go through the callbacks, counted below.
