@@ -37,6 +37,15 @@ struct ShadowMapElement {
     uint32_t offsetX = 0, offsetY = 0;
     uint32_t width = 0, height = 0;
     uint32_t arrayLayer = 0; // CascadedArray and Cube: the layer; otherwise 0
+    // Cascades (CascadedAtlas, CascadedArray): the camera's view-depth range this element shadows,
+    // [splitNear, splitFar) in metres along the view axis (ViewerDesc: the direction clip w grows
+    // in, from the eye). Consecutive cascades meet (elements[i].splitFar ==
+    // elements[i + 1].splitNear), the first starts at 0 and the last may end at infinity. Each
+    // point of a view ray is shadowed by exactly the one cascade whose range holds its view
+    // depth (so no interval is counted twice or lost where the cascades' volumes overlap); beyond
+    // the last range a directional light lights the medium. Ignored by the other layouts.
+    float splitNear = 0.0f;
+    float splitFar = 3.0e38f;
 };
 
 struct ShadowMapDesc {
