@@ -41,10 +41,10 @@ struct ShadowMapElement {
     // [splitNear, splitFar) in metres along the view axis (ViewerDesc: the direction clip w grows
     // in, from the eye). Consecutive cascades meet (elements[i].splitFar ==
     // elements[i + 1].splitNear), the first starts at 0 and the last may stay unbounded (3e38,
-    // the default). Each
-    // point of a view ray is shadowed by exactly the one cascade whose range holds its view
-    // depth (so no interval is counted twice or lost where the cascades' volumes overlap); beyond
-    // the last range a directional light lights the medium. Ignored by the other layouts.
+    // the default). Each point of a view ray is shadowed by exactly the one cascade whose range
+    // holds its view depth (so no interval is counted twice or lost where the cascades' volumes
+    // overlap); beyond the last range a directional light lights the medium. Ignored by the other
+    // layouts.
     float splitNear = 0.0f;
     float splitFar = 3.0e38f;
 };
