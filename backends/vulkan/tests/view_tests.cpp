@@ -122,6 +122,22 @@ Status recordFrame(Context* context, VkCommandBuffer cmd, const test::Frame& fra
     return s;
 }
 
+// One frame of `context` at a preset, in its own submission; the composite read back.
+image::Image submitFrame(test::Gpu& gpu, Context* context, const test::Frame& frame,
+                         ViewImages& images, Quality quality) {
+    Status status = Status::Ok;
+    std::string error;
+    INFO(error);
+    REQUIRE(gpu.device.submitAndWait(
+        [&](VkCommandBuffer cmd) {
+            status = recordFrame(context, cmd, frame, images, presetVolume(quality),
+                                 presetPostprocess(quality));
+        },
+        &error));
+    REQUIRE(status == Status::Ok);
+    return images.read();
+}
+
 // A backend and contexts on it, messages collected.
 struct Views {
     test::MessageLog log;
@@ -155,17 +171,7 @@ image::Image plainFrame(test::Gpu& gpu, Quality quality, const test::Frame& fram
     Context* context =
         views.add(presetContext(quality, frame.viewer.viewport.width, frame.viewer.viewport.height));
     ViewImages images(gpu.device, frame, frame.viewer.viewport.width, frame.viewer.viewport.height);
-    Status status = Status::Ok;
-    std::string error;
-    INFO(error);
-    REQUIRE(gpu.device.submitAndWait(
-        [&](VkCommandBuffer cmd) {
-            status = recordFrame(context, cmd, frame, images, presetVolume(quality),
-                                 presetPostprocess(quality));
-        },
-        &error));
-    REQUIRE(status == Status::Ok);
-    return images.read();
+    return submitFrame(gpu, context, frame, images, quality);
 }
 
 } // namespace
@@ -223,17 +229,7 @@ TEST_CASE("the render size changes every frame inside the context's maximum size
             const test::Frame frame = townFrame(size.width, size.height);
             REQUIRE(frame.viewer.viewport.width == size.width);
             ViewImages images(gpu.device, frame, kMaxWidth, kMaxHeight);
-            Status status = Status::Ok;
-            std::string error;
-            INFO(error);
-            REQUIRE(gpu.device.submitAndWait(
-                [&](VkCommandBuffer cmd) {
-                    status = recordFrame(context, cmd, frame, images, presetVolume(quality),
-                                         presetPostprocess(quality));
-                },
-                &error));
-            REQUIRE(status == Status::Ok);
-            const image::Image result = images.read();
+            const image::Image result = submitFrame(gpu, context, frame, images, quality);
             CHECK(largestDifference(crop(result, size.width, size.height),
                                     plainFrame(gpu, quality, frame), frame) <= kReorderBound);
             // Nothing outside the render area is touched.
@@ -326,15 +322,8 @@ TEST_CASE("a pass failing in the middle of a light leaves the context usable", "
         // The next frame is clean: the plain frame.
         REQUIRE(headless::upload(gpu.device, images.target, image::Image(96, 54, 3, 0.0f),
                                  &error));
-        Status status = Status::Ok;
-        REQUIRE(gpu.device.submitAndWait(
-            [&](VkCommandBuffer cmd) {
-                status = recordFrame(context, cmd, frame, images, presetVolume(Quality::High),
-                                     presetPostprocess(Quality::High));
-            },
-            &error));
-        REQUIRE(status == Status::Ok);
-        CHECK(largestDifference(images.read(), plain, frame) <= kReorderBound);
+        CHECK(largestDifference(submitFrame(gpu, context, frame, images, Quality::High), plain,
+                                frame) <= kReorderBound);
         destroyContext(context);
         vk::destroyBackend(&vulkan);
     }
