@@ -74,27 +74,50 @@ void bakeCameraRow(const Scene& scene, const CameraFrame& frame, uint32_t y, Bak
     }
 }
 
-void bakeDirectionalShadowRow(const Scene& scene, const DirectionalShadowFrame& frame, uint32_t j,
-                              image::Image* map) {
-    const float nothing = frame.reversed ? 0.0f : 1.0f;
-    const glm::dmat4 viewProjection = frame.projection * frame.view;
-    const double v = ndc(j, map->height) * frame.halfExtent;
-    for (uint32_t i = 0; i < map->width; ++i) {
-        const double u = ndc(i, map->width) * frame.halfExtent;
-        const glm::dvec3 origin = frame.eye + frame.right * u + frame.up * v;
-        RayHit hit;
-        if (castRay(scene, origin, frame.direction, 0.0, frame.depthRange, RayKind::Light, &hit)) {
-            const glm::dvec4 clip =
-                viewProjection * glm::dvec4(origin + frame.direction * hit.t, 1.0);
-            map->at(i, j) = float(std::clamp(clip.z / clip.w, 0.0, 1.0));
-        } else {
-            map->at(i, j) = nothing;
+// Row j of one element: each texel's ray, its nearest hit, the hit's depth in the element.
+void bakeShadowRow(const Scene& scene, const ShadowElementFrame& e, uint32_t j, image::Image* map) {
+    const float nothing = e.reversed ? 0.0f : 1.0f;
+    const double y = ndc(j, e.size);
+    for (uint32_t i = 0; i < e.size; ++i) {
+        const double x = ndc(i, e.size);
+        glm::dvec3 origin = e.eye, dir;
+        switch (e.kind) {
+        case ElementKind::Orthographic:
+            origin = e.eye + e.right * (x * e.halfExtent) + e.up * (y * e.halfExtent);
+            dir = e.forward;
+            break;
+        case ElementKind::Perspective:
+            dir = e.forward + (e.right * x + e.up * y) * e.tanHalf;
+            break;
+        case ElementKind::Paraboloid: {
+            // The paraboloid's (x, y) = (dx, dy) / (1 + dz) inverted: unit, every (x, y) a
+            // direction (beyond the unit disc, the other hemisphere's).
+            const double q = x * x + y * y;
+            dir = (e.right * (2.0 * x) + e.up * (2.0 * y) + e.forward * (1.0 - q)) / (1.0 + q);
+            break;
         }
+        }
+        RayHit hit;
+        float& texel = map->at(e.imageX + i, e.imageY + j);
+        if (!castRay(scene, origin, dir, e.tMin, e.tMax, RayKind::Light, &hit)) {
+            texel = nothing;
+            continue;
+        }
+        const glm::dvec3 point = origin + dir * hit.t;
+        double depth;
+        if (e.kind == ElementKind::Paraboloid) {
+            depth = (glm::length(point - e.eye) - e.zNear) / (e.zFar - e.zNear);
+            if (e.reversed) depth = 1.0 - depth;
+        } else {
+            const glm::dvec4 clip = e.viewProjection * glm::dvec4(point, 1.0);
+            depth = clip.z / clip.w;
+        }
+        texel = float(std::clamp(depth, 0.0, 1.0));
     }
 }
 
 struct ShadowJob {
-    DirectionalShadowFrame frame;
+    ShadowElementFrame frame;
     image::Image* map = nullptr;
 };
 
@@ -113,20 +136,19 @@ BakedScene bake(const Scene& scene, unsigned threads) {
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const SceneLight& light = scene.lights[l];
         BakedLight& out = baked.lights[l];
-        // Spot and omni shadow maps are not baked yet (shadowMapDesc gives them no element).
-        out.shadowDesc = shadowMapDesc(light);
-        if (out.shadowDesc.elementCount == 0) continue;
-        out.shadowMap = image::Image(out.shadowDesc.width, out.shadowDesc.height, 1);
-        shadowJobs.push_back(
-            {directionalShadowFrame(light.light.directional.direction, light.shadow),
-             &out.shadowMap});
+        const ShadowLayoutFrames frames = shadowLayoutFrames(light, camera);
+        out.shadowDesc = shadowMapDesc(light, camera);
+        if (frames.elements.empty()) continue;
+        out.shadowMap = image::Image(frames.imageWidth, frames.imageHeight, 1);
+        for (const ShadowElementFrame& frame : frames.elements)
+            shadowJobs.push_back({frame, &out.shadowMap});
     }
 
     // Work items are rows: the camera's, then each shadow map's. Every output value depends only
     // on its own row's inputs, so any assignment of rows to threads gives the same bytes.
     size_t rowCount = camera.height;
     for (const ShadowJob& job : shadowJobs)
-        rowCount += job.map->height;
+        rowCount += job.frame.size;
     std::atomic<size_t> nextRow{0};
     auto work = [&]() {
         for (size_t row; (row = nextRow.fetch_add(1)) < rowCount;) {
@@ -136,11 +158,11 @@ BakedScene bake(const Scene& scene, unsigned threads) {
             }
             row -= camera.height;
             for (const ShadowJob& job : shadowJobs) {
-                if (row < job.map->height) {
-                    bakeDirectionalShadowRow(scene, job.frame, uint32_t(row), job.map);
+                if (row < job.frame.size) {
+                    bakeShadowRow(scene, job.frame, uint32_t(row), job.map);
                     break;
                 }
-                row -= job.map->height;
+                row -= job.frame.size;
             }
         }
     };

@@ -18,23 +18,26 @@ ViewerDesc viewerDesc(const Camera& camera) {
     return viewer;
 }
 
-ShadowMapDesc shadowMapDesc(const SceneLight& light) {
+ShadowMapDesc shadowMapDesc(const SceneLight& light, const Camera& camera) {
     ShadowMapDesc desc;
     desc.depth = light.shadow.depth;
-    if (!light.shadow.enabled || light.light.type != LightType::Directional) {
-        // Spot and omni layouts (perspective, cube, dual paraboloid) are a later addition; until
-        // then those lights have no shadow map.
-        desc.elementCount = 0;
-        return desc;
+    const ShadowLayoutFrames frames = shadowLayoutFrames(light, camera);
+    desc.elementCount = uint32_t(frames.elements.size());
+    if (desc.elementCount == 0) return desc;
+    desc.layout = frames.layout;
+    desc.width = frames.width;
+    desc.height = frames.height;
+    for (uint32_t k = 0; k < desc.elementCount; ++k) {
+        const ShadowElementFrame& frame = frames.elements[k];
+        ShadowMapElement& element = desc.elements[k];
+        element.viewProjection = toFloat(frame.viewProjection);
+        element.offsetX = desc.layout == ShadowMapLayout::CascadedAtlas ? frame.imageX : 0;
+        element.offsetY = 0;
+        element.width = element.height = frame.size;
+        element.arrayLayer = frame.arrayLayer;
+        element.splitNear = frame.splitNear;
+        element.splitFar = frame.splitFar;
     }
-    const DirectionalShadowFrame frame =
-        directionalShadowFrame(light.light.directional.direction, light.shadow);
-    desc.layout = ShadowMapLayout::Single;
-    desc.width = desc.height = light.shadow.resolution;
-    desc.elementCount = 1;
-    ShadowMapElement& element = desc.elements[0];
-    element.viewProjection = toFloat(frame.projection * frame.view);
-    element.width = element.height = light.shadow.resolution;
     return desc;
 }
 

@@ -40,8 +40,12 @@ bool same(const SpotLight& a, const SpotLight& b) {
 }
 
 bool same(const ShadowSetup& a, const ShadowSetup& b) {
-    return a.resolution == b.resolution && a.depth == b.depth && same(a.centre, b.centre) &&
-           a.halfExtent == b.halfExtent && a.depthRange == b.depthRange && a.enabled == b.enabled;
+    const bool cascaded = a.layout == ShadowMapLayout::CascadedAtlas ||
+                          a.layout == ShadowMapLayout::CascadedArray;
+    if (cascaded && (a.cascades != b.cascades || a.splitLambda != b.splitLambda)) return false;
+    return a.layout == b.layout && a.resolution == b.resolution && a.depth == b.depth &&
+           same(a.centre, b.centre) && a.halfExtent == b.halfExtent &&
+           a.depthRange == b.depthRange && a.enabled == b.enabled;
 }
 
 bool same(const SceneLight& a, const SceneLight& b) {

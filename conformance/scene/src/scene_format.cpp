@@ -60,13 +60,17 @@ void formatLight(const SceneLight& sceneLight, std::ostringstream& out) {
     }
     out << line.str();
     const ShadowSetup& shadow = sceneLight.shadow;
-    out << Line("shadow")
-               .field("resolution", shadow.resolution)
-               .field("depth", nameOf(kDepthNames, shadow.depth))
-               .field("centre", shadow.centre)
-               .field("half_extent", shadow.halfExtent)
-               .field("depth_range", shadow.depthRange)
-               .field("enabled", nameOf(kBoolNames, shadow.enabled))
+    Line shadowLine("shadow");
+    shadowLine.field("layout", nameOf(kLayoutNames, shadow.layout))
+        .field("resolution", shadow.resolution)
+        .field("depth", nameOf(kDepthNames, shadow.depth))
+        .field("centre", shadow.centre)
+        .field("half_extent", shadow.halfExtent)
+        .field("depth_range", shadow.depthRange);
+    if (shadow.layout == ShadowMapLayout::CascadedAtlas ||
+        shadow.layout == ShadowMapLayout::CascadedArray)
+        shadowLine.field("cascades", shadow.cascades).field("split_lambda", shadow.splitLambda);
+    out << shadowLine.field("enabled", nameOf(kBoolNames, shadow.enabled))
                .str();
 }
 

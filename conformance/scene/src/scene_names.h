@@ -34,6 +34,12 @@ inline constexpr NamedValue<SpotFalloffMode> kFalloffNames[] = {
     {"variable", SpotFalloffMode::Variable}};
 inline constexpr NamedValue<ShadowDepth> kDepthNames[] = {{"standard", ShadowDepth::Standard},
                                                           {"reversed", ShadowDepth::Reversed}};
+inline constexpr NamedValue<ShadowMapLayout> kLayoutNames[] = {
+    {"single", ShadowMapLayout::Single},
+    {"atlas", ShadowMapLayout::CascadedAtlas},
+    {"array", ShadowMapLayout::CascadedArray},
+    {"paraboloid", ShadowMapLayout::DualParaboloid},
+    {"cube", ShadowMapLayout::Cube}};
 inline constexpr NamedValue<DepthConvention> kCameraDepthNames[] = {
     {"standard", DepthConvention::Standard},
     {"reversed", DepthConvention::Reversed},

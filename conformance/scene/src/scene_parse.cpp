@@ -251,16 +251,24 @@ bool parseLight(SceneStatement& st, SceneLight* sceneLight) {
             return st.fieldFail("factors", "must be >= 0 and not all 0 for inv_polynomial");
     }
     sceneLight->light = light;
+    // An omni light is shadowed by a cube or a paraboloid map: the cube unless its shadow says.
+    if (light.type == LightType::Omni) sceneLight->shadow.layout = ShadowMapLayout::Cube;
     return true;
 }
 
-bool parseShadow(SceneStatement& st, ShadowSetup* shadow) {
+bool cascadedLayout(ShadowMapLayout layout) {
+    return layout == ShadowMapLayout::CascadedAtlas || layout == ShadowMapLayout::CascadedArray;
+}
+
+bool parseShadow(SceneStatement& st, LightType type, ShadowSetup* shadow) {
     ShadowSetup s = *shadow;
     std::string key;
     while (!st.atEnd()) {
         if (!st.nextKey(&key)) return false;
         bool ok;
-        if (key == "resolution")
+        if (key == "layout")
+            ok = st.named(key, kLayoutNames, &s.layout);
+        else if (key == "resolution")
             ok = st.integer(key, &s.resolution) && inRange(st, key, s.resolution, 2, 8192);
         else if (key == "depth")
             ok = st.named(key, kDepthNames, &s.depth);
@@ -270,12 +278,34 @@ bool parseShadow(SceneStatement& st, ShadowSetup* shadow) {
             ok = st.number(key, &s.halfExtent) && positive(st, key, s.halfExtent);
         else if (key == "depth_range")
             ok = st.number(key, &s.depthRange) && positive(st, key, s.depthRange);
-        else if (key == "enabled")
+        else if (key == "cascades")
+            ok = st.integer(key, &s.cascades) && inRange(st, key, s.cascades, 1, kMaxShadowCascades);
+        else if (key == "split_lambda") {
+            ok = st.number(key, &s.splitLambda);
+            if (ok && !(s.splitLambda >= 0.0f && s.splitLambda <= 1.0f))
+                return st.fieldFail(key, "must lie in [0, 1], got " + formatFloat(s.splitLambda));
+        } else if (key == "enabled")
             ok = st.named(key, kBoolNames, &s.enabled);
         else
             return st.unknownField(key);
         if (!ok) return false;
     }
+    const char* allowed = type == LightType::Directional ? "single, atlas or array"
+                          : type == LightType::Spot      ? "single"
+                                                         : "cube or paraboloid";
+    const bool fits =
+        type == LightType::Directional
+            ? s.layout == ShadowMapLayout::Single || cascadedLayout(s.layout)
+        : type == LightType::Spot
+            ? s.layout == ShadowMapLayout::Single
+            : s.layout == ShadowMapLayout::Cube || s.layout == ShadowMapLayout::DualParaboloid;
+    if (!fits)
+        return st.fieldFail("layout", quoted(nameOf(kLayoutNames, s.layout)) + " is not a " +
+                                          nameOf(kLightTypeNames, type) +
+                                          " light's layout (" + allowed + ")");
+    for (const char* cascadeKey : {"cascades", "split_lambda"})
+        if (st.has(cascadeKey) && !cascadedLayout(s.layout))
+            return st.fieldFail(cascadeKey, "applies to the atlas and array layouts only");
     *shadow = s;
     return true;
 }
@@ -414,7 +444,8 @@ bool parseText(const std::string& text, const std::string& sourceName, Scene* sc
                         "no light before it (a shadow statement sets up the light above it)");
                 if (!lightsWithShadow.insert(result.lights.size() - 1).second)
                     return st.fail("given twice for the same light");
-                return parseShadow(st, &result.lights.back().shadow);
+                SceneLight& light = result.lights.back();
+                return parseShadow(st, light.light.type, &light.shadow);
             }
             if (keyword == "ambient") return parseColour(st, &result.ambient);
             if (keyword == "sky") return parseColour(st, &result.sky);

@@ -3,6 +3,7 @@ add_executable(tyndall_scene_tests
   scene_errors_tests.cpp
   intersection_tests.cpp
   baker_tests.cpp
+  shadow_layout_tests.cpp
 )
 target_link_libraries(tyndall_scene_tests PRIVATE tyndall_scene glm::glm Catch2::Catch2WithMain)
 # The default scene is data the tests read; its location is fixed at build time.

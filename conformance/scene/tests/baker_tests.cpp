@@ -207,7 +207,7 @@ TEST_CASE("an oblique shadow map un-projects onto the occluders through its desc
     CHECK(onBox > 0);
 }
 
-TEST_CASE("lights without a baked shadow get no shadow element") {
+TEST_CASE("lights without a shadow get no shadow element; a spot light gets one") {
     Scene scene = groundScene(DepthConvention::Standard);
     SceneLight off;
     off.shadow.enabled = false;
@@ -218,7 +218,8 @@ TEST_CASE("lights without a baked shadow get no shadow element") {
     const BakedScene baked = bake(scene, 1);
     REQUIRE(baked.lights.size() == 2);
     CHECK(baked.lights[0].shadowDesc.elementCount == 0);
-    CHECK(baked.lights[1].shadowDesc.elementCount == 0);
+    CHECK(baked.lights[1].shadowDesc.elementCount == 1);
+    CHECK(baked.lights[1].shadowDesc.layout == ShadowMapLayout::Single);
     CHECK(baked.lights[0].shadowMap.data.empty());
 }
 

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <utility>
 
 #include "tyndall/scene/scene.h"
 
@@ -65,6 +66,15 @@ const BadLine kBadLines[] = {
     {"shadow depth_range 0", "'depth_range'"},
     {"shadow depth sideways", "'depth'"},
     {"shadow enabled maybe", "'enabled'"},
+    {"shadow layout hexagon", "'layout'"},
+    {"shadow layout cube", "'layout'"},
+    {"shadow layout paraboloid", "'layout'"},
+    {"shadow cascades 2", "'cascades'"},
+    {"shadow split_lambda 0.5 layout single", "'split_lambda'"},
+    {"shadow layout atlas cascades 0", "'cascades'"},
+    {"shadow layout array cascades 5", "'cascades'"},
+    {"shadow layout array split_lambda 1.5", "'split_lambda'"},
+    {"shadow layout atlas split_lambda -0.1", "'split_lambda'"},
     {"ambient 1 1", "'ambient'"},
     {"ambient 1 1 1 1", "ambient"},
     {"sky -1 0 0", "'sky'"},
@@ -103,6 +113,21 @@ TEST_CASE("bad lines are rejected with the file, line number and field") {
         INFO("line: " << bad.line << "\nerror: " << error);
         CHECK(error.rfind("bad.scene:3: ", 0) == 0);
         CHECK(error.find(bad.mustName) != std::string::npos);
+    }
+}
+
+TEST_CASE("a shadow layout the light's type cannot have is refused, naming the line and field") {
+    const std::pair<const char*, const char*> cases[] = {
+        {"light spot position 0 5 0 direction 0 -1 0\nshadow layout cube\n", "'cube'"},
+        {"light spot position 0 5 0 direction 0 -1 0\nshadow layout atlas\n", "'atlas'"},
+        {"light omni position 0 5 0\nshadow layout single\n", "'single'"},
+        {"light omni position 0 5 0\nshadow layout array cascades 2\n", "'array'"},
+    };
+    for (const auto& [text, layout] : cases) {
+        const std::string error = parseError(text);
+        INFO(error);
+        CHECK(error.rfind("bad.scene:2: shadow: field 'layout' ", 0) == 0);
+        CHECK(error.find(layout) != std::string::npos);
     }
 }
 

@@ -79,6 +79,56 @@ quad origin 0 0 0 edge_u 1 0 0 edge_v 0 0 2 cells 4096 coverage 1 seed 429496729
     CHECK(back == scene);
 }
 
+TEST_CASE("every shadow layout round-trips; an omni light defaults to a cube") {
+    const char* text = R"(
+light directional direction 0.1 -1 0.3
+shadow layout atlas cascades 3 split_lambda 0.75 resolution 128 depth reversed depth_range 80
+light directional direction 0.1 -1 0.3
+shadow layout array cascades 1 split_lambda 0 resolution 64
+light directional direction 0 -1 0
+shadow layout single resolution 32
+light spot position 0 5 0 direction 0 -1 0
+shadow layout single resolution 256
+light omni position 0 2 0
+light omni position 0 2 0
+shadow layout paraboloid resolution 200 depth reversed
+light omni position 0 2 0
+shadow layout cube resolution 16
+)";
+    Scene scene, back;
+    std::string error;
+    REQUIRE(parseScene(text, "layouts.scene", &scene, &error));
+    REQUIRE(scene.lights.size() == 7);
+    const ShadowMapLayout expected[] = {
+        ShadowMapLayout::CascadedAtlas, ShadowMapLayout::CascadedArray, ShadowMapLayout::Single,
+        ShadowMapLayout::Single,        ShadowMapLayout::Cube,          ShadowMapLayout::DualParaboloid,
+        ShadowMapLayout::Cube};
+    for (size_t i = 0; i < 7; ++i)
+        CHECK(scene.lights[i].shadow.layout == expected[i]);
+    CHECK(scene.lights[0].shadow.cascades == 3);
+    CHECK(scene.lights[0].shadow.splitLambda == 0.75f);
+    CHECK(scene.lights[1].shadow.cascades == 1);
+    CHECK(scene.lights[1].shadow.splitLambda == 0.0f);
+    CHECK(scene.lights[5].shadow.resolution == 200);
+    const std::string formatted = formatScene(scene);
+    REQUIRE(parseScene(formatted, "formatted", &back, &error));
+    CHECK(back == scene);
+    CHECK(formatScene(back) == formatted);
+
+    // Equality sees the layout, and the cascade fields only where they apply.
+    Scene changed = scene;
+    changed.lights[0].shadow.cascades = 2;
+    CHECK(changed != scene);
+    changed = scene;
+    changed.lights[1].shadow.splitLambda = 0.5f;
+    CHECK(changed != scene);
+    changed = scene;
+    changed.lights[2].shadow.cascades = 2; // a single map has no cascades
+    CHECK(changed == scene);
+    changed.lights[4].shadow.layout = ShadowMapLayout::DualParaboloid;
+    CHECK(changed != scene);
+}
+
 TEST_CASE("every camera depth convention round-trips") {
     const std::pair<const char*, DepthConvention> conventions[] = {
         {"standard", DepthConvention::Standard},

@@ -105,10 +105,15 @@ bool loadCase(const std::string& casesDir, const std::string& name, CaseData* da
         return false;
     c.shadowMaps.resize(c.scene.lights.size());
     for (size_t i = 0; i < c.scene.lights.size(); ++i) {
-        c.shadowDescs.push_back(scene::shadowMapDesc(c.scene.lights[i]));
+        c.shadowDescs.push_back(scene::shadowMapDesc(c.scene.lights[i], c.scene.camera));
         const ShadowMapDesc& desc = c.shadowDescs.back();
         if (desc.elementCount == 0) continue;
-        if (!readImage((inputs / shadowFileName(i)).string(), desc.width, desc.height, 1,
+        // Layered maps (array, cube, paraboloid) are stored with their layers top to bottom.
+        uint32_t layers = 1;
+        if (desc.layout != ShadowMapLayout::Single && desc.layout != ShadowMapLayout::CascadedAtlas)
+            for (uint32_t e = 0; e < desc.elementCount; ++e)
+                layers = std::max(layers, desc.elements[e].arrayLayer + 1);
+        if (!readImage((inputs / shadowFileName(i)).string(), desc.width, desc.height * layers, 1,
                        &c.shadowMaps[i], error))
             return false;
     }

@@ -69,14 +69,23 @@ struct AlphaQuad {
 
 // How the baker renders one light's shadow map.
 struct ShadowSetup {
-    uint32_t resolution = 512; // texels per side, [2, 8192]
+    // Layout of the map: Single (directional and spot lights), CascadedAtlas or CascadedArray
+    // (directional), Cube or DualParaboloid (omni; any other value gives an omni light a Cube).
+    // A `light omni` line sets Cube; the parser refuses a layout the light's type cannot have.
+    ShadowMapLayout layout = ShadowMapLayout::Single;
+    uint32_t resolution = 512; // texels per side of each element, [2, 8192]
     ShadowDepth depth = ShadowDepth::Standard;
-    // Directional: an orthographic box around `centre`, `halfExtent` metres across in the light's
-    // u and v, depth from centre - depthRange/2 to centre + depthRange/2 along the light.
+    // Directional Single: an orthographic box around `centre`, `halfExtent` metres across in the
+    // light's u and v, depth from centre - depthRange/2 to centre + depthRange/2 along the light.
     Float3 centre;
     float halfExtent = 50.0f;  // metres, > 0
-    float depthRange = 200.0f; // metres, > 0
-    bool enabled = true;       // false: the light casts no shadow (no shadow map)
+    float depthRange = 200.0f; // metres, > 0; cascades: the least depth of each box
+    // Cascades: `cascades` elements over the camera's view depths [zNear, zFar], split by the
+    // practical scheme mixing the logarithmic and uniform splits with weight `splitLambda` (1: all
+    // logarithmic). Compared and written only for the cascaded layouts.
+    uint32_t cascades = 4;    // [1, kMaxShadowCascades]
+    float splitLambda = 0.5f; // [0, 1]
+    bool enabled = true;      // false: the light casts no shadow (no shadow map)
 };
 
 struct SceneLight {
@@ -116,12 +125,29 @@ bool operator!=(const Scene& a, const Scene& b);
 // The SDK descriptors a scene implies. Camera: right-handed view, Vulkan clip (y down, z in
 // [0, 1], or reversed), the full image as viewport.
 ViewerDesc viewerDesc(const Camera& camera);
-// Directional lights: an orthographic element over ShadowSetup's box (Single layout): the view
-// looks along the light from centre - direction·depthRange/2, its up vector is world +y (world +z
-// when the light is within about 8° of vertical), and its depth runs over [0, depthRange].
-// Lights without a shadow (shadow.enabled false) get elementCount 0. Spot and omni lights also get
-// elementCount 0 for now: their perspective, cube and paraboloid layouts are not derived yet.
-ShadowMapDesc shadowMapDesc(const SceneLight& light);
+// The shadow map the baker renders for `light`, seen by `camera` (cascades are fitted to its
+// frustum). Lights without a shadow (shadow.enabled false) get elementCount 0. Every element is
+// `resolution`² texels. docs/conventions.md gives each layout's frames:
+// - Directional Single: an orthographic element over ShadowSetup's box: the view looks along the
+//   light from centre - direction·depthRange/2, its up vector is world +y (world +z when the light
+//   is within about 8° of vertical), and its depth runs over [0, depthRange].
+// - Directional CascadedAtlas / CascadedArray: `cascades` orthographic elements, element k
+//   shadowing view depths [split_k, split_k+1) with split_k = λ·n·(f/n)^(k/N) + (1 − λ)·(n + (f −
+//   n)·k/N) (n, f: the camera's zNear, zFar; splitNear of the first is 0, splitFar of the last
+//   unbounded). Each box is square across the light, fitted to the corners of its frustum slice,
+//   and reaches along the light at least depthRange/2 either side of the slice's centre. Atlas:
+//   the elements side by side (texture N·resolution × resolution); array: layer k = element k.
+// - Spot Single: a perspective element at the light's position looking along the spot axis (up
+//   as for directional lights), square, half-angle atan(tan(acos(cosOuter))·(1 + 4/resolution))
+//   (the cone plus two texels), planes LocalLight::zNear, zFar.
+// - Omni Cube: 6 square 90° perspective faces +x, −x, +y, −y, +z, −z (layers 0..5), oriented as
+//   Vulkan's cube maps sample them; planes zNear, zFar.
+// - Omni DualParaboloid: 2 elements, world → the hemisphere's view space (the light at its
+//   origin): element 0 the world axes (hemisphere world +z), element 1 rotated by π about world
+//   +y (hemisphere world −z); element k in layer k of a 2-layer texture (shadow_map.h names a
+//   layer only for CascadedArray and Cube: the paraboloid's two whole-texture elements need two).
+//   Layered maps are baked as one image, the layers stacked top to bottom.
+ShadowMapDesc shadowMapDesc(const SceneLight& light, const Camera& camera);
 
 // Nearest intersection of the ray origin + t·dir, t in (tMin, tMax), with any primitive. `dir`
 // need not be unit length: t is in units of |dir|. Computed in double precision.
