@@ -120,12 +120,12 @@ bool makeUnprojector(const ViewerDesc& viewer, Unprojector* u, std::string* erro
 }
 
 bool prepareLights(const LightInput* lights, uint32_t count, std::vector<PreparedLight>* out,
-                   std::string* error) {
+                   std::string* error, const ViewerDesc* viewer = nullptr) {
     if (count > 0 && !lights) return fail(error, "lights: null with a non-zero count");
     out->resize(count);
     for (uint32_t i = 0; i < count; ++i) {
         std::string why;
-        if (!internal::prepareLight(lights[i], &(*out)[i], &why))
+        if (!internal::prepareLight(lights[i], &(*out)[i], &why, viewer))
             return fail(error, "lights[" + std::to_string(i) + "]: " + why);
     }
     return true;
@@ -191,7 +191,8 @@ bool integrate(const Inputs& inputs, const Options& options, Result* result, std
                                std::to_string(width) + "x" + std::to_string(height));
     if (!validateMedium(inputs.medium, error)) return false;
     std::vector<PreparedLight> lights;
-    if (!prepareLights(inputs.lights, inputs.lightCount, &lights, error)) return false;
+    if (!prepareLights(inputs.lights, inputs.lightCount, &lights, error, &inputs.viewer))
+        return false;
 
     // Every view ray first, so that a bad depth value is reported before any output is written.
     std::vector<RayD> rays(size_t(width) * height);

@@ -53,27 +53,62 @@ double smallestFeature(const scene::Scene& s) {
     return feature;
 }
 
-bool prepareShadowMap(const LightInput& input, PreparedLight* light, std::string* error) {
+bool prepareShadowMap(const LightInput& input, const ViewerDesc* viewer, PreparedLight* light,
+                      std::string* error) {
     const ShadowMapDesc& desc = input.shadowDesc;
     const image::Image* map = input.shadowMap;
     if (!map) return fail(error, "LightInput::shadowMap: null in ShadowMap visibility mode");
     if (map->channels < 1 || map->width == 0 || map->height == 0 ||
         map->data.size() < size_t(map->width) * map->height * map->channels)
         return fail(error, "LightInput::shadowMap: empty or inconsistent image");
-    if (desc.layout == ShadowMapLayout::DualParaboloid || desc.layout == ShadowMapLayout::Cube)
-        return fail(error, "ShadowMapDesc::layout: DualParaboloid and Cube are not yet supported "
-                           "by the ground-truth integrator");
-    const uint32_t maxElements = desc.layout == ShadowMapLayout::Single ? 1 : kMaxShadowCascades;
-    if (desc.elementCount < 1 || desc.elementCount > maxElements)
+    uint32_t minElements = 1, maxElements = 1;
+    switch (desc.layout) {
+    case ShadowMapLayout::Single:
+        break;
+    case ShadowMapLayout::CascadedAtlas:
+    case ShadowMapLayout::CascadedArray:
+        maxElements = kMaxShadowCascades;
+        if (light->isLocal())
+            return fail(error, "ShadowMapDesc::layout: cascades shadow directional lights only");
+        if (!viewer)
+            return fail(error, "LightInput::viewer: cascaded layouts need the viewer whose view "
+                               "depth picks the cascade");
+        break;
+    case ShadowMapLayout::DualParaboloid:
+        minElements = maxElements = 2;
+        if (!light->isLocal())
+            return fail(error, "ShadowMapDesc::layout: DualParaboloid shadows local lights only");
+        if (!(light->zNear > 0.0 && light->zNear < light->zFar))
+            return fail(error, "LightDesc::local.zNear: the paraboloid's depth needs 0 < zNear < "
+                               "zFar");
+        break;
+    case ShadowMapLayout::Cube:
+        minElements = maxElements = 6;
+        if (!light->isLocal())
+            return fail(error, "ShadowMapDesc::layout: Cube shadows local lights only");
+        break;
+    default:
+        return fail(error, "ShadowMapDesc::layout: unknown value");
+    }
+    if (desc.elementCount < minElements || desc.elementCount > maxElements)
         return fail(error, "ShadowMapDesc::elementCount: " + std::to_string(desc.elementCount) +
-                               " is outside [1, " + std::to_string(maxElements) +
-                               "] for this layout");
+                               " is outside [" + std::to_string(minElements) + ", " +
+                               std::to_string(maxElements) + "] for this layout");
+    light->layout = desc.layout;
+    if (viewer) {
+        const glm::dmat4 vp = toDmat4(viewer->viewProjection);
+        light->viewDepthRow = {vp[0][3], vp[1][3], vp[2][3], vp[3][3]};
+    }
     if (desc.width != map->width)
         return fail(error, "ShadowMapDesc::width: " + std::to_string(desc.width) +
                                " differs from the shadow map image's " +
                                std::to_string(map->width));
+    // Layered layouts: the image stacks the layers top to bottom.
+    const bool layered = desc.layout == ShadowMapLayout::CascadedArray ||
+                         desc.layout == ShadowMapLayout::Cube ||
+                         desc.layout == ShadowMapLayout::DualParaboloid;
     uint32_t layers = 1;
-    if (desc.layout == ShadowMapLayout::CascadedArray)
+    if (layered)
         for (uint32_t e = 0; e < desc.elementCount; ++e)
             layers = std::max(layers, desc.elements[e].arrayLayer + 1);
     if (desc.height == 0 || uint64_t(desc.height) * layers != map->height)
@@ -98,8 +133,16 @@ bool prepareShadowMap(const LightInput& input, PreparedLight* light, std::string
             return fail(error, name + ".viewProjection: not invertible");
         out.width = el.width;
         out.height = el.height;
-        const uint32_t layerRow =
-            desc.layout == ShadowMapLayout::CascadedArray ? el.arrayLayer * desc.height : 0;
+        if (light->cascaded()) {
+            if (!(el.splitNear < el.splitFar) || !std::isfinite(el.splitNear) ||
+                (e == 0 && el.splitNear != 0.0f) ||
+                (e > 0 && el.splitNear != desc.elements[e - 1].splitFar))
+                return fail(error, name + ".splitNear, splitFar: the ranges must start at 0, "
+                                          "meet and be non-empty");
+            out.splitNear = el.splitNear;
+            out.splitFar = el.splitFar;
+        }
+        const uint32_t layerRow = layered ? el.arrayLayer * desc.height : 0;
         out.texelStride = map->channels;
         out.rowStride = size_t(map->width) * map->channels;
         out.texels = map->data.data() +
@@ -111,7 +154,8 @@ bool prepareShadowMap(const LightInput& input, PreparedLight* light, std::string
 
 } // namespace
 
-bool prepareLight(const LightInput& input, PreparedLight* light, std::string* error) {
+bool prepareLight(const LightInput& input, PreparedLight* light, std::string* error,
+                  const ViewerDesc* viewer) {
     *light = PreparedLight{};
     const LightDesc& desc = input.light;
     light->type = desc.type;
@@ -144,6 +188,7 @@ bool prepareLight(const LightInput& input, PreparedLight* light, std::string* er
             light->attenuationFactors[k] = local.attenuationFactors[k];
         }
         light->position = toDvec3(local.position);
+        light->zNear = local.zNear;
         light->zFar = local.zFar;
         light->attenuation = local.attenuation;
         if (desc.type == LightType::Spot) {
@@ -171,7 +216,7 @@ bool prepareLight(const LightInput& input, PreparedLight* light, std::string* er
     case Visibility::None:
         return true;
     case Visibility::ShadowMap:
-        return prepareShadowMap(input, light, error);
+        return prepareShadowMap(input, input.viewer ? input.viewer : viewer, light, error);
     case Visibility::Analytic:
         if (!input.scene || !input.sceneLight)
             return fail(error,

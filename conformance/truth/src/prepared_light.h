@@ -20,6 +20,9 @@ struct ShadowElement {
     size_t rowStride = 0;           // floats from one texel row to the next
     size_t texelStride = 0;         // floats from one texel to the next in a row
 
+    // Cascades: the view depths [splitNear, splitFar) this element shadows.
+    double splitNear = 0.0, splitFar = 3.0e38;
+
     double texel(uint32_t i, uint32_t j) const {
         return double(texels[j * rowStride + i * texelStride]);
     }
@@ -31,7 +34,7 @@ struct PreparedLight {
     glm::dvec3 direction{0.0, -1.0, 0.0}; // directional: propagation, unit
     // Local lights.
     glm::dvec3 position{0.0};
-    double zFar = 0.0;
+    double zNear = 0.0, zFar = 0.0;
     AttenuationMode attenuation = AttenuationMode::None;
     double attenuationFactors[3] = {1.0, 0.0, 0.0};
     // Spots.
@@ -42,7 +45,10 @@ struct PreparedLight {
 
     Visibility visibility = Visibility::None;
     // ShadowMap mode.
+    ShadowMapLayout layout = ShadowMapLayout::Single;
     std::vector<ShadowElement> elements;
+    // Cascades: the viewer's view depth of a world point p is dot(viewDepthRow, (p, 1)) (clip w).
+    glm::dvec4 viewDepthRow{0.0};
     bool reversedDepth = false;
     double depthBias = 0.0;
     // Analytic mode.
@@ -51,10 +57,15 @@ struct PreparedLight {
     double analyticFeature = 0.0; // smallest primitive feature, metres; 0: none
 
     bool isLocal() const { return type != LightType::Directional; }
+    bool cascaded() const {
+        return layout == ShadowMapLayout::CascadedAtlas || layout == ShadowMapLayout::CascadedArray;
+    }
 };
 
 // Checks `input` (the same rules integrate() applies) and fills *light. Returns false and sets
 // *error naming the field otherwise.
-bool prepareLight(const LightInput& input, PreparedLight* light, std::string* error);
+// `viewer` stands in for LightInput::viewer where that is null (integrate(): Inputs::viewer).
+bool prepareLight(const LightInput& input, PreparedLight* light, std::string* error,
+                  const ViewerDesc* viewer = nullptr);
 
 } // namespace tyndall::truth::internal

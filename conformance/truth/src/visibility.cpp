@@ -232,24 +232,171 @@ void walkElement(const PreparedLight& light, const ShadowElement& e, const Eleme
     }
 }
 
+// Bilinear depth at texel coordinates (s, t) (texel centres at integers), edge-clamped.
+double bilinearDepth(const ShadowElement& e, double s, double t) {
+    const AxisCell as = axisCell(s, e.width), at = axisCell(t, e.height);
+    const double fs = as.varying ? s - as.i : as.constantFraction;
+    const double ft = at.varying ? t - at.i : at.constantFraction;
+    return (1 - fs) * (1 - ft) * fetch(e, as.i, at.i) + fs * (1 - ft) * fetch(e, as.i + 1, at.i) +
+           (1 - fs) * ft * fetch(e, as.i, at.i + 1) + fs * ft * fetch(e, as.i + 1, at.i + 1);
+}
+
+bool depthTest(const PreparedLight& light, double depth, double surface) {
+    return light.reversedDepth ? depth >= surface - light.depthBias
+                               : depth <= surface + light.depthBias;
+}
+
+bool projectiveLit(const PreparedLight& light, const ShadowElement& e, const glm::dvec4& clip) {
+    const double s = (clip.x / clip.w + 1.0) * 0.5 * e.width - 0.5;
+    const double t = (clip.y / clip.w + 1.0) * 0.5 * e.height - 0.5;
+    return depthTest(light, clip.z / clip.w, bilinearDepth(e, s, t));
+}
+
+// A paraboloid hemisphere, `v` the point in its view space (z >= 0 in its hemisphere):
+// (x, y) = (v.x, v.y) / (|v| + v.z), depth (|v| − zNear) / (zFar − zNear).
+bool paraboloidLit(const PreparedLight& light, const ShadowElement& e, const glm::dvec3& v) {
+    const double r = std::sqrt(glm::dot(v, v));
+    const double denominator = r + std::max(v.z, 0.0);
+    if (!(denominator > 0.0)) return true; // the light's own position
+    const double x = v.x / denominator, y = v.y / denominator;
+    const double s = (x + 1.0) * 0.5 * e.width - 0.5;
+    const double t = (y + 1.0) * 0.5 * e.height - 0.5;
+    double depth = (r - light.zNear) / (light.zFar - light.zNear);
+    if (light.reversedDepth) depth = 1.0 - depth;
+    return depthTest(light, depth, bilinearDepth(e, s, t));
+}
+
+glm::dvec3 viewPoint(const ShadowElement& e, const glm::dvec3& p) {
+    return glm::dvec3(e.viewProjection * glm::dvec4(p, 1.0));
+}
+
+// The paraboloid hemisphere of a point: element 0 where its view-space z >= 0, else element 1.
+size_t paraboloidElement(const PreparedLight& light, const glm::dvec3& p) {
+    return viewPoint(light.elements[0], p).z >= 0.0 ? 0 : 1;
+}
+
+// The cascade whose view-depth range holds view depth w, or elements.size() where none does.
+size_t cascadeOf(const PreparedLight& light, double w) {
+    for (size_t k = 0; k < light.elements.size(); ++k)
+        if (light.elements[k].splitNear <= w && w < light.elements[k].splitFar) return k;
+    return light.elements.size();
+}
+
+double viewDepth(const PreparedLight& light, const glm::dvec3& p) {
+    return glm::dot(light.viewDepthRow, glm::dvec4(p, 1.0));
+}
+
+// Paraboloid: the mapping is not projective, so the walk samples. The step at distance r from
+// the light is max(r, zNear) / (5·W): the direction then turns by at most 1/(4W) radians per
+// step, and the paraboloid's (x, y) move at most as far as the direction turns (|∂(x, y)/∂θ| <=
+// 1), so each step moves under 1/8 of a texel (2/W). Each change of the lit state between two
+// samples is bisected to rounding. A lit or dark piece lying between two samples (narrower
+// than an eighth of a texel) can be missed.
+void paraboloidLitIntervals(const PreparedLight& light, const RayD& ray, double begin, double end,
+                            std::vector<Interval>* lit) {
+    // Split at the hemispheres' boundary, z = 0 in element 0's view space (affine in t).
+    const glm::dvec3 z0 = viewPoint(light.elements[0], ray.origin);
+    const glm::dvec3 z1 = viewPoint(light.elements[0], ray.origin + ray.direction);
+    const double dz = z1.z - z0.z;
+    double cuts[3] = {begin, end, end};
+    size_t cutCount = 2;
+    if (dz != 0.0) {
+        const double root = -z0.z / dz;
+        if (root > begin && root < end) cuts[cutCount++] = root;
+    }
+    sortSmall(cuts, cutCount);
+    for (size_t k = 0; k + 1 < cutCount; ++k) {
+        const double a = cuts[k], b = cuts[k + 1];
+        if (!(b > a)) continue;
+        const ShadowElement& e = light.elements[paraboloidElement(light, ray.at(0.5 * (a + b)))];
+        const double size = double(std::max(e.width, e.height));
+        auto litAt = [&](double t) { return paraboloidLit(light, e, viewPoint(e, ray.at(t))); };
+        auto step = [&](double t) {
+            const glm::dvec3 d = ray.at(t) - light.position;
+            return std::max(std::sqrt(glm::dot(d, d)), light.zNear) / (5.0 * size);
+        };
+        double pieceBegin = a, previous = a;
+        bool state = litAt(a);
+        while (previous < b) {
+            const double t = std::min(b, previous + step(previous));
+            const bool now = litAt(t);
+            if (now != state) {
+                double lo = previous, hi = t; // state at lo, the other at hi
+                for (int i = 0; i < 80; ++i) {
+                    const double m = 0.5 * (lo + hi);
+                    if (m <= lo || m >= hi) break;
+                    (litAt(m) == state ? lo : hi) = m;
+                }
+                const double change = 0.5 * (lo + hi);
+                if (state) appendInterval(lit, pieceBegin, change);
+                pieceBegin = change;
+                state = now;
+            }
+            previous = t;
+        }
+        if (state) appendInterval(lit, pieceBegin, b);
+    }
+}
+
+// Cascades: the pieces of the ray between the split planes (view depth is affine along it), each
+// shadowed by its cascade's element where inside its volume and lit elsewhere.
+void cascadeLitIntervals(const PreparedLight& light, const RayD& ray, double begin, double end,
+                         Scratch* scratch, std::vector<Interval>* lit) {
+    const double w0 = viewDepth(light, ray.origin);
+    const double dw = viewDepth(light, ray.origin + ray.direction) - w0;
+    double cuts[2 * kMaxShadowCascades + 2];
+    size_t cutCount = 0;
+    cuts[cutCount++] = begin;
+    cuts[cutCount++] = end;
+    const size_t count = std::min<size_t>(light.elements.size(), kMaxShadowCascades);
+    if (dw != 0.0)
+        for (size_t k = 0; k < count; ++k)
+            for (const double split : {light.elements[k].splitNear, light.elements[k].splitFar}) {
+                const double t = (split - w0) / dw;
+                if (t > begin && t < end) cuts[cutCount++] = t;
+            }
+    sortSmall(cuts, cutCount);
+    for (size_t k = 0; k + 1 < cutCount; ++k) {
+        const double a = cuts[k], b = cuts[k + 1];
+        if (!(b > a)) continue;
+        const size_t owner = cascadeOf(light, w0 + dw * (0.5 * (a + b)));
+        if (owner == light.elements.size()) {
+            appendInterval(lit, a, b); // beyond the last split: lit
+            continue;
+        }
+        const ShadowElement& e = light.elements[owner];
+        const ElementRay r = elementRay(e, ray);
+        double lo = a, hi = b;
+        elementRange(r, true, &lo, &hi);
+        if (!(hi > lo)) {
+            appendInterval(lit, a, b);
+            continue;
+        }
+        appendInterval(lit, a, lo);
+        walkElement(light, e, r, lo, hi, scratch, lit);
+        appendInterval(lit, hi, b);
+    }
+}
+
 } // namespace
 
 bool shadowMapLit(const PreparedLight& light, const glm::dvec3& point) {
+    if (light.layout == ShadowMapLayout::DualParaboloid) {
+        const ShadowElement& e = light.elements[paraboloidElement(light, point)];
+        return paraboloidLit(light, e, viewPoint(e, point));
+    }
+    if (light.cascaded()) {
+        const size_t k = cascadeOf(light, viewDepth(light, point));
+        if (k == light.elements.size()) return true;
+        const ShadowElement& e = light.elements[k];
+        const glm::dvec4 clip = e.viewProjection * glm::dvec4(point, 1.0);
+        return !insideElement(clip, true) || projectiveLit(light, e, clip);
+    }
     const bool boundDepth = !light.isLocal();
     for (const ShadowElement& e : light.elements) {
         const glm::dvec4 clip = e.viewProjection * glm::dvec4(point, 1.0);
         if (!insideElement(clip, boundDepth)) continue;
-        const double s = (clip.x / clip.w + 1.0) * 0.5 * e.width - 0.5;
-        const double t = (clip.y / clip.w + 1.0) * 0.5 * e.height - 0.5;
-        const AxisCell as = axisCell(s, e.width), at = axisCell(t, e.height);
-        const double fs = as.varying ? s - as.i : as.constantFraction;
-        const double ft = at.varying ? t - at.i : at.constantFraction;
-        const double surface =
-            (1 - fs) * (1 - ft) * fetch(e, as.i, at.i) + fs * (1 - ft) * fetch(e, as.i + 1, at.i) +
-            (1 - fs) * ft * fetch(e, as.i, at.i + 1) + fs * ft * fetch(e, as.i + 1, at.i + 1);
-        const double depth = clip.z / clip.w;
-        return light.reversedDepth ? depth >= surface - light.depthBias
-                                   : depth <= surface + light.depthBias;
+        return projectiveLit(light, e, clip);
     }
     return !light.isLocal();
 }
@@ -257,16 +404,25 @@ bool shadowMapLit(const PreparedLight& light, const glm::dvec3& point) {
 void shadowMapLitIntervals(const PreparedLight& light, const RayD& ray, double begin, double end,
                            Scratch* scratch, std::vector<Interval>* lit) {
     if (!(end > begin)) return;
+    if (light.layout == ShadowMapLayout::DualParaboloid) {
+        paraboloidLitIntervals(light, ray, begin, end, lit);
+        return;
+    }
+    if (light.cascaded()) {
+        cascadeLitIntervals(light, ray, begin, end, scratch, lit);
+        return;
+    }
     const bool boundDepth = !light.isLocal();
     const bool outsideLit = !light.isLocal();
-    // Each element's part of the segment; a point belongs to the first element containing it.
-    ElementRay rays[kMaxShadowCascades];
-    double lo[kMaxShadowCascades], hi[kMaxShadowCascades];
-    double cuts[2 * kMaxShadowCascades + 2];
+    // Single and Cube: each element's part of the segment; a point belongs to the first element
+    // containing it (for a cube's 90° faces, the face of the major axis of p − light).
+    ElementRay rays[kMaxShadowElements];
+    double lo[kMaxShadowElements], hi[kMaxShadowElements];
+    double cuts[2 * kMaxShadowElements + 2];
     size_t cutCount = 0;
     cuts[cutCount++] = begin;
     cuts[cutCount++] = end;
-    const size_t count = std::min<size_t>(light.elements.size(), kMaxShadowCascades);
+    const size_t count = std::min<size_t>(light.elements.size(), kMaxShadowElements);
     for (size_t e = 0; e < count; ++e) {
         rays[e] = elementRay(light.elements[e], ray);
         lo[e] = begin;

@@ -5,6 +5,7 @@ add_executable(tyndall_truth_tests
   box_shadow_tests.cpp
   visibility_agreement_tests.cpp
   frame_tests.cpp
+  layout_tests.cpp
   test_support.h
 )
 target_link_libraries(tyndall_truth_tests PRIVATE tyndall_truth Catch2::Catch2WithMain glm::glm)

@@ -1,7 +1,9 @@
 // The exact shadow-map walk against canonical visibility evaluated point by point: along random
 // rays through synthetic shadow maps (orthographic and perspective elements, standard and reversed
-// depth, a depth bias, a two-cascade atlas), every sample must be lit iff it lies in one of the
-// walk's lit intervals, except within a rounding margin of an interval end.
+// depth, a depth bias, a two-cascade atlas split at a view depth the rays cross, a cube, dual
+// paraboloids), every sample must be lit iff it lies in one of the walk's lit intervals, except
+// within a rounding margin of an interval end. The paraboloid's walk samples at most an eighth of
+// a texel apart (integrator.h): on these maps it misses no piece the test's samples see.
 #include <algorithm>
 #include <random>
 #include <string>
@@ -48,6 +50,7 @@ struct WalkCase {
     image::Image map;
     glm::dvec3 centre{0.0}; // rays are aimed through here
     double size = 10.0;     // metres
+    ViewerDesc viewer;      // cascades: whose view depth picks the cascade
 };
 
 WalkCase orthographicCase(bool reversed, float bias, bool atlas, std::mt19937* rng) {
@@ -88,6 +91,14 @@ WalkCase orthographicCase(bool reversed, float bias, bool atlas, std::mt19937* r
         desc.elements[1].viewProjection = toFloat(ortho(8.0, 40.0) * view);
         desc.elements[1].width = 64;
         desc.elements[1].height = 48;
+        // The viewer 15 m from the centre: the split at view depth 14 crosses the rays.
+        const glm::dvec3 eye = c.centre + glm::dvec3(4.0, 3.0, -14.0);
+        glm::dmat4 proj = glm::perspectiveRH_ZO(1.0, 1.5, 0.1, 200.0);
+        proj[1][1] *= -1.0;
+        c.viewer.viewProjection =
+            toFloat(proj * glm::lookAtRH(eye, c.centre, glm::dvec3(0, 1, 0)));
+        desc.elements[0].splitFar = 14.0f;
+        desc.elements[1].splitNear = 14.0f;
         c.map = image::Image(96, 48, 1, 0.5f);
         fillDepths(&c.map, 0, 0, 64, 48, 0.0, 1.0, rng);
         fillDepths(&c.map, 64, 0, 32, 24, 0.0, 1.0, rng);
@@ -123,6 +134,81 @@ WalkCase perspectiveCase(std::mt19937* rng) {
     return c;
 }
 
+truth::LightInput omniLight(const glm::dvec3& position, double zNear, double zFar) {
+    truth::LightInput light;
+    light.light.type = LightType::Omni;
+    light.light.local.position = {float(position.x), float(position.y), float(position.z)};
+    light.light.local.zNear = float(zNear);
+    light.light.local.zFar = float(zFar);
+    light.visibility = truth::Visibility::ShadowMap;
+    return light;
+}
+
+// Six 90° faces in Vulkan's cube-map orientation (docs/conventions.md), standard depth.
+WalkCase cubeCase(std::mt19937* rng) {
+    WalkCase c;
+    c.name = "omni cube";
+    const glm::dvec3 position(0.5, 3.0, -0.5);
+    c.light = omniLight(position, 0.5, 30.0);
+    ShadowMapDesc& desc = c.light.shadowDesc;
+    desc.layout = ShadowMapLayout::Cube;
+    desc.elementCount = 6;
+    desc.width = desc.height = 24;
+    const glm::dvec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
+    const glm::dvec3 faces[6][3] = {{X, -Z, -Y}, {-X, Z, -Y}, {Y, X, Z},
+                                    {-Y, X, -Z}, {Z, X, -Y}, {-Z, -X, -Y}}; // major, sc, tc
+    const glm::dmat4 proj = glm::perspectiveRH_ZO(std::acos(0.0), 1.0, 0.5, 30.0);
+    c.map = image::Image(24, 6 * 24, 1);
+    for (uint32_t k = 0; k < 6; ++k) {
+        glm::dmat4 view(1.0);
+        for (int i = 0; i < 3; ++i) {
+            view[i][0] = faces[k][1][i];
+            view[i][1] = faces[k][2][i];
+            view[i][2] = -faces[k][0][i];
+        }
+        view[3][0] = -glm::dot(faces[k][1], position);
+        view[3][1] = -glm::dot(faces[k][2], position);
+        view[3][2] = glm::dot(faces[k][0], position);
+        desc.elements[k].viewProjection = toFloat(proj * view);
+        desc.elements[k].width = desc.elements[k].height = 24;
+        desc.elements[k].arrayLayer = k;
+        fillDepths(&c.map, 0, 24 * k, 24, 24, 0.85, 1.0, rng);
+    }
+    c.centre = {0.5, 1.5, -0.5};
+    return c;
+}
+
+// Two hemispheres: element 0 the world axes (+z), element 1 rotated by π about +y (−z).
+WalkCase paraboloidCase(bool reversed, std::mt19937* rng) {
+    WalkCase c;
+    c.name = std::string("omni paraboloid") + (reversed ? " reversed" : "");
+    const glm::dvec3 position(-0.5, 2.5, 0.5);
+    c.light = omniLight(position, 0.5, 30.0);
+    ShadowMapDesc& desc = c.light.shadowDesc;
+    desc.layout = ShadowMapLayout::DualParaboloid;
+    desc.depth = reversed ? ShadowDepth::Reversed : ShadowDepth::Standard;
+    desc.elementCount = 2;
+    desc.width = desc.height = 32;
+    c.map = image::Image(32, 64, 1);
+    for (uint32_t k = 0; k < 2; ++k) {
+        const double flip = k == 0 ? 1.0 : -1.0;
+        glm::dmat4 view(1.0);
+        view[0][0] = flip;
+        view[2][2] = flip;
+        view[3] = glm::dvec4(-flip * position.x, -position.y, -flip * position.z, 1.0);
+        desc.elements[k].viewProjection = toFloat(view);
+        desc.elements[k].width = desc.elements[k].height = 32;
+        desc.elements[k].arrayLayer = k;
+        // Distances 2 m .. 15 m: depth (d − 0.5) / 29.5.
+        fillDepths(&c.map, 0, 32 * k, 32, 32, 0.05, 0.5, rng);
+    }
+    if (reversed)
+        for (float& v : c.map.data)
+            v = 1.0f - v;
+    c.centre = {0.0, 1.5, 0.0};
+    return c;
+}
+
 bool inCone(const truth::LightInput& light, const glm::dvec3& p) {
     if (light.light.type != LightType::Spot) return true;
     const Float3& L = light.light.local.position;
@@ -143,10 +229,14 @@ TEST_CASE("the shadow-map walk finds exactly where canonical visibility changes"
     cases.push_back(orthographicCase(true, 0.01f, true, &rng));
     cases.push_back(orthographicCase(false, 0.0f, true, &rng));
     cases.push_back(perspectiveCase(&rng));
+    cases.push_back(cubeCase(&rng));
+    cases.push_back(paraboloidCase(false, &rng));
+    cases.push_back(paraboloidCase(true, &rng));
     const truth::Options options = tightOptions();
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     for (WalkCase& c : cases) {
         c.light.shadowMap = &c.map;
+        c.light.viewer = &c.viewer;
         size_t changes = 0, samples = 0;
         for (int r = 0; r < 60; ++r) {
             // From a random point around the scene through a random point near its centre, on to
@@ -209,7 +299,22 @@ TEST_CASE("shadow-map visibility rejects unsupported or inconsistent inputs", "[
     cube.shadowDesc.layout = ShadowMapLayout::Cube;
     cube.shadowDesc.elementCount = 6;
     CHECK_FALSE(truth::detail::litIntervals(cube, truth::Options{}, ray, &lit, &error));
-    CHECK(error.find("not yet supported") != std::string::npos);
+    CHECK(error.find("local lights only") != std::string::npos);
+
+    truth::LightInput cascades = light;
+    cascades.shadowDesc.layout = ShadowMapLayout::CascadedAtlas;
+    CHECK_FALSE(truth::detail::litIntervals(cascades, truth::Options{}, ray, &lit, &error));
+    CHECK(error.find("LightInput::viewer") != std::string::npos);
+    ViewerDesc viewer;
+    cascades.viewer = &viewer;
+    cascades.shadowDesc.elementCount = 2;
+    cascades.shadowDesc.elements[1] = cascades.shadowDesc.elements[0];
+    cascades.shadowDesc.elements[0].splitFar = 5.0f;
+    cascades.shadowDesc.elements[1].splitNear = 6.0f; // a gap
+    CHECK_FALSE(truth::detail::litIntervals(cascades, truth::Options{}, ray, &lit, &error));
+    CHECK(error.find("split") != std::string::npos);
+    cascades.shadowDesc.elements[1].splitNear = 5.0f;
+    CHECK(truth::detail::litIntervals(cascades, truth::Options{}, ray, &lit, &error));
 
     truth::LightInput wrongSize = light;
     wrongSize.shadowDesc.width = 32;

@@ -19,17 +19,33 @@
 // cos θ = dot(direction of propagation at the sample, −view direction).
 //
 // Visibility V per light (Visibility):
-// - ShadowMap: canonical visibility, exact: each ray is walked through the shadow map's cells
-//   (boundaries at the texel-centre lines, plus the edge-clamped border bands); in a cell,
-//   (bilinear depth − ray depth)·w² is a quadratic in t, solved in closed form, so lit intervals
-//   start and end where canonical visibility changes, to rounding. Layouts: Single,
-//   CascadedAtlas, CascadedArray (a point belongs to the first element whose volume contains it;
-//   for CascadedArray the image stacks the layers top to bottom, layer k in rows
-//   [k·ShadowMapDesc::height, (k+1)·ShadowMapDesc::height)). DualParaboloid and Cube are not yet
-//   supported (integrate returns false). Outside every element's volume (u, v ∉ [0, 1], depth ∉
-//   [0, 1]) a directional light lights the medium; a spot lights nothing outside its element's
-//   u, v ∈ [0, 1], w > 0 (the cone must lie inside the shadow frustum), and before the near plane
-//   the depth comparison itself decides (it passes).
+// - ShadowMap: canonical visibility. The point's element:
+//   Single: the one element. Cube: the first face whose frustum (x, y in [-w, w], w > 0) holds
+//     the point — for 6 faces of 90° about the light, the face of the major axis of
+//     (p − light) in the faces' frame. DualParaboloid: element 0 where the point's z in element
+//     0's view space is >= 0, else element 1. CascadedAtlas, CascadedArray (directional only):
+//     the cascade whose [splitNear, splitFar) holds the point's view depth (clip w of
+//     the viewer's viewProjection, LightInput::viewer or Inputs::viewer), so each point of a
+//     view ray has exactly one cascade however their volumes overlap; beyond the last split the
+//     medium is lit.
+//   Layered layouts (CascadedArray, Cube, DualParaboloid) stack the layers top to bottom in the
+//   image, layer k in rows [k·ShadowMapDesc::height, (k+1)·ShadowMapDesc::height).
+//   Projective elements (all but the paraboloid) are found exactly: each ray is walked through
+//   the element's cells (boundaries at the texel-centre lines, plus the edge-clamped border
+//   bands); in a cell, (bilinear depth − ray depth)·w² is a quadratic in t, solved in closed
+//   form, so lit intervals start and end where canonical visibility changes, to rounding.
+//   Paraboloid elements map a view-space point v to (x, y) = (v.x, v.y) / (|v| + v.z), texel
+//   (s, t) = ((x, y) + 1)/2·size − 1/2, depth (|v| − zNear)/(zFar − zNear) (1 − that when
+//   reversed): not projective, so the walk samples instead. The ray is split at the hemispheres'
+//   boundary; samples are at most max(r, zNear)/(5·size) metres apart (r: distance to the
+//   light), which moves (x, y) by at most an eighth of a texel, and each change of state between
+//   two samples is bisected to rounding. A lit or dark piece narrower than one step (under an
+//   eighth of a texel, in the map's parametrisation) can be missed; errorBound does not include
+//   such misses.
+//   Outside every element's volume (u, v ∉ [0, 1], depth ∉ [0, 1]) a directional light lights
+//   the medium; a spot lights nothing outside its element's u, v ∈ [0, 1], w > 0 (the cone must
+//   lie inside the shadow frustum), and before the near plane the depth comparison itself
+//   decides (it passes).
 // - Analytic: scene::analyticallyLit sampled densely along the ray (Options::analyticSamples,
 //   and a step of at most a quarter of the scene's smallest primitive feature), each change
 //   refined by bisection to ~1e-9·d. A shadow or gap narrower than the sampling step can be
@@ -78,6 +94,10 @@ struct LightInput {
     const image::Image* shadowMap = nullptr;
     ShadowMapDesc shadowDesc;
     float depthBias = 0.0f; // VolumeDesc::depthBias
+    // Cascaded layouts: the viewer whose view depth (clip w of its viewProjection) picks the
+    // cascade. integrate() uses Inputs::viewer where this is null; the single-point and
+    // single-ray entry points refuse a cascaded map without it.
+    const ViewerDesc* viewer = nullptr;
     // Analytic mode: the scene and the light in it.
     const scene::Scene* scene = nullptr;
     const scene::SceneLight* sceneLight = nullptr;
