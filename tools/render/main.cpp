@@ -39,6 +39,11 @@ const char* kUsage = R"(usage: tyndall-render [options]
   --validation        enable the Vulkan validation layer and fail on any message
 Writes composite.exr/.png (scene · T + L), inscatter.exr/.png, transmittance.exr, scene.png (unlit),
 and with the ground truth truth_composite.exr/.png, truth_inscatter.exr, truth_error.exr.
+The ground truth always holds every light. A light the GPU path refuses (a light type or shadow
+layout it does not support yet) is reported and left out of the GPU frame, which is then compared
+with the truth of the lights it rendered.
+Exit status: 0 every light rendered; 1 an error; 2 a usage error; 3 the GPU path refused some
+lights (everything else written).
 )";
 
 struct Options {
@@ -158,6 +163,35 @@ int fail(const std::string& text) {
     return 1;
 }
 
+const char* lightName(const scene::SceneLight& light) {
+    switch (light.light.type) {
+    case LightType::Directional:
+        return "directional";
+    case LightType::Spot:
+        return "spot";
+    case LightType::Omni:
+        return "omni";
+    }
+    return "?";
+}
+
+const char* layoutName(const ShadowMapDesc& desc) {
+    if (desc.elementCount == 0) return "no shadow map";
+    switch (desc.layout) {
+    case ShadowMapLayout::Single:
+        return "single shadow map";
+    case ShadowMapLayout::CascadedAtlas:
+        return "cascaded atlas";
+    case ShadowMapLayout::CascadedArray:
+        return "cascaded array";
+    case ShadowMapLayout::DualParaboloid:
+        return "dual paraboloid";
+    case ShadowMapLayout::Cube:
+        return "cube map";
+    }
+    return "?";
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[v.size() / 2];
@@ -252,6 +286,7 @@ int main(int argc, char** argv) {
     in.medium = scene.medium;
     in.depth = &baked.depth;
     in.colour = &baked.colour;
+    std::vector<vk::headless::FrameLight> allLights;
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         vk::headless::FrameLight light;
         light.light = scene.lights[i].light;
@@ -259,14 +294,48 @@ int main(int argc, char** argv) {
             light.shadowMap = &baked.lights[i].shadowMap;
             light.shadowDesc = baked.lights[i].shadowDesc;
         }
-        in.lights.push_back(light);
+        allLights.push_back(light);
     }
+    in.lights = allLights;
 
     // Every quality is rendered in this one run, on the same device, so their times compare as
     // ratios (absolute times of a CPU rasterizer are noisy).
     std::vector<Measured> runs(o.qualities.size());
+    // Lights the GPU path renders (indices into scene.lights). When the frame with every light
+    // fails, each light is tried alone: those refused are reported and left out.
+    std::vector<size_t> rendered(scene.lights.size());
+    for (size_t i = 0; i < rendered.size(); ++i)
+        rendered[i] = i;
+    if (!renderQuality(device, in, o.qualities[0], w, h, o, &runs[0], &error)) {
+        const std::string frameError = error;
+        Options once = o;
+        once.repeat = 1;
+        rendered.clear();
+        for (size_t i = 0; i < allLights.size(); ++i) {
+            vk::headless::FrameInputs alone = in;
+            alone.lights = {allLights[i]};
+            Measured probe;
+            std::string why;
+            if (renderQuality(device, alone, o.qualities[0], w, h, once, &probe, &why)) {
+                rendered.push_back(i);
+                continue;
+            }
+            std::printf("light %zu (%s, %s): the GPU path refused it: %s; it is in the ground "
+                        "truth only\n",
+                        i, lightName(scene.lights[i]), layoutName(baked.lights[i].shadowDesc),
+                        why.c_str());
+        }
+        if (rendered.size() == allLights.size())
+            return fail(frameError); // no light is to blame: the frame itself failed
+        in.lights.clear();
+        for (size_t i : rendered)
+            in.lights.push_back(allLights[i]);
+        if (!renderQuality(device, in, o.qualities[0], w, h, o, &runs[0], &error))
+            return fail(error);
+    }
+    const size_t refused = scene.lights.size() - rendered.size();
     for (size_t i = 0; i < runs.size(); ++i) {
-        if (!renderQuality(device, in, o.qualities[i], w, h, o, &runs[i], &error))
+        if (i > 0 && !renderQuality(device, in, o.qualities[i], w, h, o, &runs[i], &error))
             return fail(error);
         const Measured& m = runs[i];
         if (m.median.valid)
@@ -276,12 +345,30 @@ int main(int argc, char** argv) {
                         m.median.renderVolumeMs, m.median.filterCompositeMs, m.median.totalMs,
                         m.cpuMs);
     }
+    if (refused > 0)
+        std::printf("the GPU frame holds %zu of %zu light(s)\n", rendered.size(),
+                    scene.lights.size());
+    const int status = refused > 0 ? 3 : 0;
     if (o.validation && device.validationMessages > 0)
         return fail("the validation layer reported " + std::to_string(device.validationMessages) +
                     " message(s)");
 
-    const float exposure =
-        o.exposure > 0.0f ? o.exposure : image::autoExposure(runs.front().frame.composite);
+    // The ground truth first, so that the previews share an exposure that shows every light.
+    std::vector<image::Image> shadowMaps;
+    std::vector<ShadowMapDesc> shadowDescs;
+    for (const scene::BakedLight& light : baked.lights) {
+        shadowMaps.push_back(light.shadowMap);
+        shadowDescs.push_back(light.shadowDesc);
+    }
+    truth::Result truth;
+    if (o.truth && !suite::integrateTruth(scene, baked.viewer, baked.depth, shadowMaps,
+                                          shadowDescs, truth::Options{}, &truth, &error))
+        return fail(error);
+    image::Image truthComposite;
+    if (o.truth) truthComposite = suite::composite(baked.colour, truth.transmittance, truth.inScatter);
+    const float exposure = o.exposure > 0.0f ? o.exposure
+                           : refused > 0 && o.truth ? image::autoExposure(truthComposite)
+                                                    : image::autoExposure(runs.front().frame.composite);
     auto folder = [&](const Measured& m) {
         return runs.size() == 1 ? o.out + "/" : o.out + "/" + lowercase(toString(m.quality)) + "/";
     };
@@ -293,39 +380,46 @@ int main(int argc, char** argv) {
                     folder(m).c_str(), double(exposure));
     }
 
-    if (!o.truth) return 0;
-    std::vector<image::Image> shadowMaps;
-    std::vector<ShadowMapDesc> shadowDescs;
-    for (const scene::BakedLight& light : baked.lights) {
-        shadowMaps.push_back(light.shadowMap);
-        shadowDescs.push_back(light.shadowDesc);
-    }
-    truth::Result truth;
-    if (!suite::integrateTruth(scene, baked.viewer, baked.depth, shadowMaps, shadowDescs,
-                               truth::Options{}, &truth, &error))
-        return fail(error);
+    if (!o.truth) return status;
     std::printf("ground truth: %.2f s, max relative error bound %.2g\n", truth.seconds,
                 truth.maxRelativeErrorBound);
-    const image::Image truthComposite =
-        suite::composite(baked.colour, truth.transmittance, truth.inScatter);
     const std::string dir = o.out + "/";
     if (!makeFolder(dir, &error) ||
         !image::writeExr(dir + "truth_composite.exr", truthComposite, image::ExrPixel::Half, &error) ||
         !image::writePngPreview(dir + "truth_composite.png", truthComposite, exposure, &error) ||
         !image::writeExr(dir + "truth_inscatter.exr", truth.inScatter, image::ExrPixel::Float, &error))
         return fail(error);
+    // The GPU frame is compared with the truth of the lights it rendered.
+    truth::Result renderedTruth;
+    const truth::Result* compared = &truth;
+    if (refused > 0) {
+        scene::Scene subset = scene;
+        subset.lights.clear();
+        std::vector<image::Image> subsetMaps;
+        std::vector<ShadowMapDesc> subsetDescs;
+        for (size_t i : rendered) {
+            subset.lights.push_back(scene.lights[i]);
+            subsetMaps.push_back(shadowMaps[i]);
+            subsetDescs.push_back(shadowDescs[i]);
+        }
+        if (!suite::integrateTruth(subset, baked.viewer, baked.depth, subsetMaps, subsetDescs,
+                                   truth::Options{}, &renderedTruth, &error))
+            return fail(error);
+        compared = &renderedTruth;
+    }
     for (Measured& m : runs) {
-        if (!image::computeMetrics(m.frame.inScatter, truth.inScatter, 1e-4, &m.error, &error))
+        if (!image::computeMetrics(m.frame.inScatter, compared->inScatter, 1e-4, &m.error, &error))
             return fail(error);
         image::Image relError(w, h, 3);
         for (size_t i = 0; i < relError.data.size(); ++i)
-            relError.data[i] = std::abs(m.frame.inScatter.data[i] - truth.inScatter.data[i]) /
-                               (std::abs(truth.inScatter.data[i]) + 1e-4f);
+            relError.data[i] = std::abs(m.frame.inScatter.data[i] - compared->inScatter.data[i]) /
+                               (std::abs(compared->inScatter.data[i]) + 1e-4f);
         if (!image::writeExr(folder(m) + "truth_error.exr", relError, image::ExrPixel::Half, &error))
             return fail(error);
-        std::printf("%s: in-scatter vs ground truth: SMAPE %.4f %%, p99 relative error %.3f %%, "
+        std::printf("%s: in-scatter vs ground truth%s: SMAPE %.4f %%, p99 relative error %.3f %%, "
                     "relMSE %.3g, max error %.4g, NaN/Inf %llu\n",
-                    toString(m.quality), 100.0 * m.error.smape, 100.0 * m.error.relErrorP99,
+                    toString(m.quality), refused > 0 ? " (of the rendered lights)" : "",
+                    100.0 * m.error.smape, 100.0 * m.error.relErrorP99,
                     m.error.relMse, m.error.maxAbsError,
                     static_cast<unsigned long long>(m.error.nonFiniteCount));
     }
@@ -343,5 +437,9 @@ int main(int argc, char** argv) {
                         100.0 * m.error.smape, 100.0 * m.error.relErrorP99,
                         static_cast<unsigned long long>(m.error.nonFiniteCount));
     }
-    return 0;
+    if (refused > 0)
+        std::printf("exit status 3: the GPU path refused %zu light(s); the ground truth holds "
+                    "them all\n",
+                    refused);
+    return status;
 }

@@ -129,6 +129,22 @@ shadow layout cube resolution 16
     CHECK(changed != scene);
 }
 
+TEST_CASE("the lamp-and-fence scene loads with its cube and spot maps and round-trips") {
+    Scene scene, back;
+    std::string error;
+    REQUIRE(loadScene(std::string(TYNDALL_SCENES_DIR) + "/lamp_fence.scene", &scene, &error));
+    REQUIRE(scene.lights.size() == 2);
+    CHECK(scene.lights[0].light.type == LightType::Omni);
+    CHECK(scene.lights[0].shadow.layout == ShadowMapLayout::Cube);
+    CHECK(scene.lights[1].light.type == LightType::Spot);
+    CHECK(scene.lights[1].shadow.layout == ShadowMapLayout::Single);
+    const ShadowMapDesc lamp = shadowMapDesc(scene.lights[0], scene.camera);
+    CHECK(lamp.elementCount == 6);
+    CHECK(lamp.width <= 512); // baked data stays small
+    REQUIRE(parseScene(formatScene(scene), "formatted", &back, &error));
+    CHECK(back == scene);
+}
+
 TEST_CASE("every camera depth convention round-trips") {
     const std::pair<const char*, DepthConvention> conventions[] = {
         {"standard", DepthConvention::Standard},
