@@ -31,7 +31,7 @@ ShadowMapDesc shadowMapDesc(const SceneLight& light, const Camera& camera) {
         const ShadowElementFrame& frame = frames.elements[k];
         ShadowMapElement& element = desc.elements[k];
         element.viewProjection = toFloat(frame.viewProjection);
-        element.offsetX = desc.layout == ShadowMapLayout::CascadedAtlas ? frame.imageX : 0;
+        element.offsetX = frame.imageX; // atlas and paraboloid: side by side; otherwise 0
         element.offsetY = 0;
         element.width = element.height = frame.size;
         element.arrayLayer = frame.arrayLayer;

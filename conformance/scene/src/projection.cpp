@@ -239,8 +239,7 @@ ShadowLayoutFrames shadowLayoutFrames(const SceneLight& light, const Camera& cam
             e.zFar = zFar;
             e.reversed = reversed;
             e.size = size;
-            e.arrayLayer = k;
-            e.imageY = k * size;
+            e.imageX = k * size; // side by side in one texture
             out.elements.push_back(e);
         }
     } else {
@@ -270,13 +269,13 @@ ShadowLayoutFrames shadowLayoutFrames(const SceneLight& light, const Camera& cam
             out.elements.push_back(e);
         }
     }
-    out.imageWidth = out.layout == ShadowMapLayout::CascadedAtlas
-                         ? size * uint32_t(out.elements.size())
-                         : size;
+    const bool sideBySide = out.layout == ShadowMapLayout::CascadedAtlas ||
+                            out.layout == ShadowMapLayout::DualParaboloid;
+    out.imageWidth = sideBySide ? size * uint32_t(out.elements.size()) : size;
     out.imageHeight = 0;
     for (const ShadowElementFrame& e : out.elements)
         out.imageHeight = std::max(out.imageHeight, e.imageY + size);
-    if (out.layout == ShadowMapLayout::CascadedAtlas) out.width = out.imageWidth;
+    if (sideBySide) out.width = out.imageWidth;
     return out;
 }
 

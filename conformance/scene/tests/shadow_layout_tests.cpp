@@ -129,11 +129,16 @@ TEST_CASE("paraboloid hemispheres +z then −z hold (distance − near)/(far −
         const ShadowMapDesc& desc = light.shadowDesc;
         REQUIRE(desc.layout == ShadowMapLayout::DualParaboloid);
         REQUIRE(desc.elementCount == 2);
-        REQUIRE(light.shadowMap.height == 2 * n);
+        CHECK(desc.width == 2 * n); // side by side in one texture
+        CHECK(desc.height == n);
+        REQUIRE(light.shadowMap.width == 2 * n);
+        REQUIRE(light.shadowMap.height == n);
         const double zn = 0.5, zf = 20.0;
         for (uint32_t k = 0; k < 2; ++k) {
             const ShadowMapElement& e = desc.elements[k];
-            CHECK(e.arrayLayer == k);
+            CHECK(e.arrayLayer == 0);
+            CHECK(e.offsetX == k * n);
+            CHECK(e.width == n);
             const glm::dmat4 view = toGlm(e.viewProjection);
             const double flip = k == 0 ? 1.0 : -1.0; // element 1: rotated by π about +y
             for (uint32_t j = 0; j < n; ++j)
@@ -145,7 +150,7 @@ TEST_CASE("paraboloid hemispheres +z then −z hold (distance − near)/(far −
                     double expected = std::clamp((distance - zn) / (zf - zn), 0.0, 1.0);
                     if (depth == ShadowDepth::Reversed) expected = 1.0 - expected;
                     INFO("hemisphere " << k << " texel " << i << ", " << j);
-                    CHECK(std::fabs(light.shadowMap.at(i, k * n + j) - expected) <=
+                    CHECK(std::fabs(light.shadowMap.at(k * n + i, j) - expected) <=
                           kDepthTolerance + 1e-7);
                     // The descriptor's view space: the point at (x, y) of the paraboloid, z >= 0
                     // inside the unit disc.

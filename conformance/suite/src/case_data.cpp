@@ -108,7 +108,7 @@ bool loadCase(const std::string& casesDir, const std::string& name, CaseData* da
         c.shadowDescs.push_back(scene::shadowMapDesc(c.scene.lights[i], c.scene.camera));
         const ShadowMapDesc& desc = c.shadowDescs.back();
         if (desc.elementCount == 0) continue;
-        // Layered maps (array, cube, paraboloid) are stored with their layers top to bottom.
+        // Layered maps (array, cube) are stored with their layers top to bottom.
         uint32_t layers = 1;
         if (desc.layout != ShadowMapLayout::Single && desc.layout != ShadowMapLayout::CascadedAtlas)
             for (uint32_t e = 0; e < desc.elementCount; ++e)

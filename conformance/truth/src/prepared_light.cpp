@@ -104,9 +104,8 @@ bool prepareShadowMap(const LightInput& input, const ViewerDesc* viewer, Prepare
                                " differs from the shadow map image's " +
                                std::to_string(map->width));
     // Layered layouts: the image stacks the layers top to bottom.
-    const bool layered = desc.layout == ShadowMapLayout::CascadedArray ||
-                         desc.layout == ShadowMapLayout::Cube ||
-                         desc.layout == ShadowMapLayout::DualParaboloid;
+    const bool layered =
+        desc.layout == ShadowMapLayout::CascadedArray || desc.layout == ShadowMapLayout::Cube;
     uint32_t layers = 1;
     if (layered)
         for (uint32_t e = 0; e < desc.elementCount; ++e)

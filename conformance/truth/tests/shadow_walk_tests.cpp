@@ -188,8 +188,9 @@ WalkCase paraboloidCase(bool reversed, std::mt19937* rng) {
     desc.layout = ShadowMapLayout::DualParaboloid;
     desc.depth = reversed ? ShadowDepth::Reversed : ShadowDepth::Standard;
     desc.elementCount = 2;
-    desc.width = desc.height = 32;
-    c.map = image::Image(32, 64, 1);
+    desc.width = 64; // side by side in one texture
+    desc.height = 32;
+    c.map = image::Image(64, 32, 1);
     for (uint32_t k = 0; k < 2; ++k) {
         const double flip = k == 0 ? 1.0 : -1.0;
         glm::dmat4 view(1.0);
@@ -198,9 +199,9 @@ WalkCase paraboloidCase(bool reversed, std::mt19937* rng) {
         view[3] = glm::dvec4(-flip * position.x, -position.y, -flip * position.z, 1.0);
         desc.elements[k].viewProjection = toFloat(view);
         desc.elements[k].width = desc.elements[k].height = 32;
-        desc.elements[k].arrayLayer = k;
+        desc.elements[k].offsetX = 32 * k;
         // Distances 2 m .. 15 m: depth (d − 0.5) / 29.5.
-        fillDepths(&c.map, 0, 32 * k, 32, 32, 0.05, 0.5, rng);
+        fillDepths(&c.map, 32 * k, 0, 32, 32, 0.05, 0.5, rng);
     }
     if (reversed)
         for (float& v : c.map.data)

@@ -144,9 +144,9 @@ ViewerDesc viewerDesc(const Camera& camera);
 //   Vulkan's cube maps sample them; planes zNear, zFar.
 // - Omni DualParaboloid: 2 elements, world → the hemisphere's view space (the light at its
 //   origin): element 0 the world axes (hemisphere world +z), element 1 rotated by π about world
-//   +y (hemisphere world −z); element k in layer k of a 2-layer texture (shadow_map.h names a
-//   layer only for CascadedArray and Cube: the paraboloid's two whole-texture elements need two).
-//   Layered maps are baked as one image, the layers stacked top to bottom.
+//   +y (hemisphere world −z); side by side in one texture, element 0 on the left (2·resolution ×
+//   resolution). Layered maps (array, cube) are baked as one image, the layers stacked top to
+//   bottom.
 ShadowMapDesc shadowMapDesc(const SceneLight& light, const Camera& camera);
 
 // Nearest intersection of the ray origin + t·dir, t in (tMin, tMax), with any primitive. `dir`

@@ -28,8 +28,9 @@
 //     the viewer's viewProjection, LightInput::viewer or Inputs::viewer), so each point of a
 //     view ray has exactly one cascade however their volumes overlap; beyond the last split the
 //     medium is lit.
-//   Layered layouts (CascadedArray, Cube, DualParaboloid) stack the layers top to bottom in the
-//   image, layer k in rows [k·ShadowMapDesc::height, (k+1)·ShadowMapDesc::height).
+//   Layered layouts (CascadedArray, Cube) stack the layers top to bottom in the image, layer k in
+//   rows [k·ShadowMapDesc::height, (k+1)·ShadowMapDesc::height); the others (Single,
+//   CascadedAtlas, DualParaboloid) place each element at its offsetX, offsetY in one texture.
 //   Projective elements (all but the paraboloid) are found exactly: each ray is walked through
 //   the element's cells (boundaries at the texel-centre lines, plus the edge-clamped border
 //   bands); in a cell, (bilinear depth − ray depth)·w² is a quadratic in t, solved in closed
