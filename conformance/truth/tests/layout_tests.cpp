@@ -1,5 +1,6 @@
 // Every shadow layout under canonical visibility: an omni light's baked cube and paraboloid maps
-// against analytic visibility away from texel-scale edges; cascades against a single map holding
+// and a spot light's perspective map against analytic visibility away from texel-scale edges;
+// cascades against a single map holding
 // the same exact content (a plane across the light, which bilinear filtering reproduces at any
 // resolution) and against the closed form; and heavily overlapping cascades holding one map's
 // texels, which must give that map's result (no interval counted twice or lost at a split).
@@ -115,6 +116,67 @@ TEST_CASE("an omni light's cube and paraboloid maps agree with analytic visibili
             CHECK(dark > 2000);
             CHECK(skipped < 6000);
         }
+}
+
+TEST_CASE("a spot light's perspective map agrees with analytic visibility inside its cone",
+          "[layouts]") {
+    for (const ShadowDepth depthMode : {ShadowDepth::Standard, ShadowDepth::Reversed}) {
+        scene::Scene s = omniScene(ShadowMapLayout::Single, depthMode);
+        scene::SceneLight& spot = s.lights[0];
+        spot.light.type = LightType::Spot;
+        spot.light.spot.direction = {0.1f, -1.0f, 0.05f};
+        spot.light.spot.cosOuter = 0.6f;
+        const scene::BakedScene baked = scene::bake(s, 2);
+        const scene::BakedLight& bl = baked.lights[0];
+        REQUIRE(bl.shadowDesc.layout == ShadowMapLayout::Single);
+        truth::LightInput light;
+        light.light = spot.light;
+        light.visibility = truth::Visibility::ShadowMap;
+        light.shadowMap = &bl.shadowMap;
+        light.shadowDesc = bl.shadowDesc;
+        light.depthBias = 1e-4f;
+        const glm::dvec3 position(0.3, 4.5, 0.2);
+        const glm::dvec3 axis = glm::normalize(glm::dvec3(0.1, -1.0, 0.05));
+        // The frustum's half-angle is atan(4/3·(1 + 4/256)) ≈ 53.5°: a texel spans at most
+        // 2·tan(53.5°)/256 ≈ 0.0106 radians (at the centre, where dθ = d(tan θ)).
+        const double texelAngle = 2.0 * (4.0 / 3.0) * (1.0 + 4.0 / 256.0) / 256.0;
+        auto analytic = [&](const glm::dvec3& p) {
+            return scene::analyticallyLit(s, spot, {float(p.x), float(p.y), float(p.z)});
+        };
+        std::mt19937 rng(13);
+        std::uniform_real_distribution<double> x(-6.0, 6.0), y(0.0, 8.0);
+        int lit = 0, dark = 0, skipped = 0;
+        for (int k = 0; k < 40000; ++k) {
+            const glm::dvec3 p(x(rng), y(rng), x(rng));
+            const glm::dvec3 d = p - position;
+            const double r = glm::length(d);
+            // Inside the cone (cos > 0.62, clear of its rim by more than two texels) only.
+            if (r < 1.0 || glm::dot(d, axis) < 0.62 * r) continue;
+            const glm::dvec3 radial = d / r;
+            const glm::dvec3 u = glm::normalize(glm::cross(radial, glm::dvec3(1, 0, 0)));
+            const glm::dvec3 v = glm::cross(radial, u);
+            const double step = 2.0 * texelAngle * r;
+            const glm::dvec3 offsets[] = {u * step,  -u * step, v * step,
+                                          -v * step, radial * step, -radial * step};
+            const bool expected = analytic(p);
+            bool nearChange = false;
+            for (const glm::dvec3& o : offsets)
+                if (analytic(p + o) != expected) nearChange = true;
+            if (nearChange) {
+                ++skipped;
+                continue;
+            }
+            (expected ? lit : dark)++;
+            const bool got = truth::detail::canonicallyLit(light, {p.x, p.y, p.z});
+            if (got != expected) {
+                INFO("point " << p.x << " " << p.y << " " << p.z << " analytic " << expected);
+                CHECK(got == expected);
+            }
+        }
+        INFO("lit " << lit << " dark " << dark << " skipped " << skipped);
+        CHECK(lit > 1000);
+        CHECK(dark > 1000);
+    }
 }
 
 namespace {
