@@ -1,9 +1,9 @@
 // Every shadow layout under canonical visibility: an omni light's baked cube and paraboloid maps
 // and a spot light's perspective map against analytic visibility away from texel-scale edges;
-// cascades against a single map holding
-// the same exact content (a plane across the light, which bilinear filtering reproduces at any
-// resolution) and against the closed form; and heavily overlapping cascades holding one map's
-// texels, which must give that map's result (no interval counted twice or lost at a split).
+// cascades against a single map holding the same exact content (a plane across the light, which
+// bilinear filtering reproduces at any resolution) and against the closed form; and heavily
+// overlapping cascades holding one map's texels, which must give that map's result (no interval
+// counted twice or lost at a split).
 #include <algorithm>
 #include <random>
 #include <vector>
