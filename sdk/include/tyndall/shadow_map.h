@@ -18,7 +18,8 @@ enum class ShadowMapLayout : uint32_t {
     Single,         // one element covering the whole texture
     CascadedAtlas,  // 1..kMaxShadowCascades elements, each a rectangle of one 2D texture
     CascadedArray,  // 1..kMaxShadowCascades elements, each a layer of a 2D array texture
-    DualParaboloid, // 2 elements: hemisphere +z then -z of the light's view space
+    DualParaboloid, // 2 elements: hemisphere +z then -z of the light's view space, two
+                    // rectangles of one 2D texture (side by side: the baker puts +z left)
     Cube,           // 6 elements: the faces +x, -x, +y, -y, +z, -z of a cube texture
 };
 
@@ -32,8 +33,8 @@ struct ShadowMapElement {
     // hemisphere's view space (looking down +z), the stored depth being
     // (distance − zNear) / (zFar − zNear). Must be invertible.
     Float4x4 viewProjection;
-    // Texel rectangle of this element inside the texture. Atlas: anywhere inside it; otherwise
-    // the whole layer. width, height > 0.
+    // Texel rectangle of this element inside the texture. CascadedAtlas and DualParaboloid:
+    // anywhere inside it; otherwise the whole layer. width, height > 0.
     uint32_t offsetX = 0, offsetY = 0;
     uint32_t width = 0, height = 0;
     uint32_t arrayLayer = 0; // CascadedArray and Cube: the layer; otherwise 0
