@@ -12,6 +12,7 @@ add_library(tyndall_core STATIC
   src/view_geometry.cpp
   src/frame_plan.cpp
   src/volume/light_volume_plan.cpp
+  src/shadows/shadow_elements.cpp
   src/pipeline/low_resolution.cpp
 )
 # tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.

@@ -6,6 +6,7 @@
 
 #include "frame_plan.h"
 #include "pipeline/low_resolution.h"
+#include "shadows/shadow_elements.h"
 #include "validation.h"
 #include "volume/light_volume_plan.h"
 
@@ -24,6 +25,7 @@ struct Context {
     FrameState state = FrameState::Idle;
     GpuViewConstants view{};
     Float3 eye; // the viewer's, for rebasing each light into the camera-relative frame
+    Float3 viewAxis; // the viewer's forward axis: cascades' view depths run along it
     bool mediumScatters = false; // some phase term has a non-zero density this frame
     TextureHandle sceneDepth = nullptr;
     detail::TemporalState temporal;
@@ -207,6 +209,7 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
                                &jitterY);
     detail::setAccumulationView(&context->view, context->desc.downsample, jitterX, jitterY, viewer);
     context->eye = viewer.eyePosition;
+    context->viewAxis = detail::viewForwardAxis(unjittered.viewProjection);
     context->mediumScatters = false;
     for (uint32_t i = 0; i < medium.phaseTermCount; ++i) {
         const Float3& d = medium.phaseTerms[i].density;
@@ -244,10 +247,11 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
                                     "(directional only)");
         return Status::Unsupported;
     }
-    if (shadowMap && shadowMapDesc.layout != ShadowMapLayout::Single) {
+    if (shadowMap && shadowMapDesc.layout != ShadowMapLayout::Single &&
+        !detail::isCascaded(shadowMapDesc.layout)) {
         context->diagnostics.report(Severity::Error,
-                                    "ShadowMapDesc.layout: only Single shadow maps are implemented "
-                                    "for directional lights so far");
+                                    "ShadowMapDesc.layout: only Single and cascaded shadow maps "
+                                    "are implemented for directional lights so far");
         return Status::Unsupported;
     }
 
@@ -265,7 +269,9 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         return Status::InvalidState;
     }
 
-    const GpuLightConstants constants =
+    detail::ShadowElement elements[kMaxShadowElements];
+    const uint32_t elementCount = shadowMap ? detail::shadowElements(shadowMapDesc, elements) : 0;
+    GpuLightConstants constants =
         detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume,
                                    context->eye);
     PassDesc pass;
@@ -275,16 +281,23 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     pass.sceneDepth = context->sceneDepth;
     pass.lightIndex = context->lightCount++;
 
-    // The scattering up to the scene depth counts every ray as lit; the shadow volume's faces then
-    // subtract what its shadowed intervals would have added.
+    // The scattering up to the scene depth counts every ray as lit, once per light; each element's
+    // light volume then subtracts what its shadowed intervals inside its split range would have
+    // added (the ranges partition the ray, so no interval counts twice or is lost).
     pass.kind = PassKind::ScatteringToSceneDepth;
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
-    if (shadowMap) {
+    for (uint32_t i = 0; i < elementCount; ++i) {
+        const detail::ShadowElement& e = elements[i];
+        if (i > 0)
+            constants = detail::makeLightConstants(light, &shadowMapDesc, e.index, volume,
+                                                   context->eye);
+        detail::setShadowSplit(&constants, e, context->viewAxis);
         pass.kind = PassKind::ShadowVolumeMesh;
-        pass.mesh = detail::planLightVolume(shadowMapDesc.elements[0], volume);
+        pass.mesh = detail::planLightVolume(*e.desc, volume);
         pass.shadowMap = shadowMap;
         pass.shadowLayout = shadowMapDesc.layout;
-        pass.shadowArrayLayer = shadowMapDesc.elements[0].arrayLayer;
+        pass.shadowArrayLayer = e.arrayLayer;
+        pass.shadowElement = e.index;
         if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     }
     return Status::Ok;

@@ -94,7 +94,19 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         set(c.meshLod, volume.targetRayResolution, volume.flatTolerance,
             volume.prefilterShadowMap ? 1.0f : 0.0f, 0.0f);
     }
+    set(c.shadowSplit, 0.0f, ShadowElement::kUnboundedSplit, 0.0f, 0.0f);
     return c;
+}
+
+Float3 viewForwardAxis(const Float4x4& viewProjection) {
+    const glm::dmat4 m = toGlm(viewProjection);
+    const glm::dvec3 w = glm::normalize(glm::dvec3(m[0][3], m[1][3], m[2][3]));
+    return {float(w.x), float(w.y), float(w.z)};
+}
+
+void setShadowSplit(GpuLightConstants* c, const ShadowElement& element, const Float3& viewAxis) {
+    set(c->shadowSplit, element.splitNear, element.splitFar, 0.0f, 0.0f);
+    set(c->viewAxis, viewAxis.x, viewAxis.y, viewAxis.z, 0.0f);
 }
 
 GpuCompositeConstants makeCompositeConstants(const PostprocessDesc& postprocess,

@@ -10,6 +10,8 @@
 #include "tyndall/viewer.h"
 #include "tyndall/volume.h"
 
+#include "shadows/shadow_elements.h"
+
 namespace tyndall::detail {
 
 GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& medium);
@@ -18,6 +20,15 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
 // viewer's eye: positions and matrices come out in the camera-relative frame (backend.h).
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
                                      uint32_t element, const VolumeDesc& volume, const Float3& eye);
+
+// The viewer's forward axis (the direction clip w grows in; unit), the same in world and in the
+// camera-relative frame.
+Float3 viewForwardAxis(const Float4x4& viewProjection);
+
+// The split range of the element a ShadowVolumeMesh pass renders (GpuLightConstants::shadowSplit,
+// viewAxis).
+void setShadowSplit(GpuLightConstants* constants, const ShadowElement& element,
+                    const Float3& viewAxis);
 
 // +1 or -1: the sign that turns the generated mesh's element-space winding into outward world
 // normals (the sign of the Jacobian determinant of the element's clip → world map).

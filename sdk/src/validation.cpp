@@ -1,5 +1,7 @@
 #include "validation.h"
 
+#include "shadows/shadow_elements.h"
+
 #include "tyndall/backend.h"
 
 #include <algorithm>
@@ -395,6 +397,7 @@ void validate(Validator& v, const ShadowMapDesc& d) {
         if (!layered && e.arrayLayer != 0)
             v.fail({elements, i, ".arrayLayer"}, "= %u, must be 0 for this layout", e.arrayLayer);
     }
+    validateLayout(v, d);
 }
 
 void validate(Validator& v, const VolumeDesc& d) {

@@ -371,11 +371,92 @@ TEST_CASE("light types and layouts not implemented yet say so") {
     omni.type = LightType::Omni;
     CHECK(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), omni, VolumeDesc{}) == Status::Unsupported);
     CHECK(log.mentions("LightDesc.type"));
-    ShadowMapDesc atlas = shadow(8);
-    atlas.layout = ShadowMapLayout::CascadedAtlas;
-    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, atlas, LightDesc{}, VolumeDesc{}) ==
+    ShadowMapDesc paraboloid = shadow(8);
+    paraboloid.layout = ShadowMapLayout::DualParaboloid;
+    paraboloid.elementCount = 2;
+    paraboloid.elements[1] = paraboloid.elements[0];
+    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, paraboloid, LightDesc{}, VolumeDesc{}) ==
           Status::Unsupported);
     CHECK(log.mentions("ShadowMapDesc.layout"));
+}
+
+TEST_CASE("a cascaded light records one scattering pass and one volume pass per cascade, each "
+          "with its element and split range") {
+    for (ShadowMapLayout layout : {ShadowMapLayout::CascadedAtlas, ShadowMapLayout::CascadedArray}) {
+        INFO("layout " << int(layout));
+        RecordedContext recorded;
+        REQUIRE(recorded.status == Status::Ok);
+        Context* ctx = recorded.context;
+        RecordingBackend& backend = recorded.backend;
+        const bool array = layout == ShadowMapLayout::CascadedArray;
+        ShadowMapDesc s;
+        s.layout = layout;
+        s.width = s.height = 64;
+        s.elementCount = 3;
+        const float splits[] = {0.0f, 4.0f, 20.0f, 3.0e38f};
+        for (uint32_t i = 0; i < 3; ++i) {
+            ShadowMapElement& e = s.elements[i];
+            e.viewProjection = Float4x4{};
+            for (int k = 0; k < 4; ++k) e.viewProjection.m[k * 5] = 1.0f / float(i + 1);
+            e.viewProjection.m[15] = 1.0f;
+            e.offsetX = array ? 0 : 32 * (i % 2);
+            e.offsetY = array ? 0 : 32 * (i / 2);
+            e.width = e.height = array ? 64 : 32 - 8 * i;
+            e.arrayLayer = array ? 2 - i : 0;
+            e.splitNear = splits[i];
+            e.splitFar = splits[i + 1];
+        }
+        int depth = 0, shadowTexture = 0, cmdStorage = 0;
+        MediumDesc medium;
+        medium.phaseTermCount = 1;
+        medium.phaseTerms[0].density = {0.01f, 0.01f, 0.01f};
+        const VolumeDesc volume = presetVolume(Quality::High);
+        const ViewerDesc view = viewer(); // looks down -z
+        REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, view, medium) == Status::Ok);
+        REQUIRE(renderVolume(ctx, &cmdStorage, &shadowTexture, s, LightDesc{}, volume) == Status::Ok);
+        REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+        const auto& passes = backend.passes;
+        REQUIRE(passes.size() == 6); // begin, scattering, 3 volumes, end
+        CHECK(passes[1].pass.kind == PassKind::ScatteringToSceneDepth);
+        CHECK(passes[1].pass.shadowElement == 0);
+        for (uint32_t i = 0; i < 3; ++i) {
+            INFO("cascade " << i);
+            const tyndall::testing::RecordedPass& r = passes[2 + i];
+            const ShadowMapElement& e = s.elements[i];
+            CHECK(r.pass.kind == PassKind::ShadowVolumeMesh);
+            CHECK(r.pass.lightIndex == 0);
+            CHECK(r.pass.shadowElement == i);
+            CHECK(r.pass.shadowLayout == layout);
+            CHECK(r.pass.shadowArrayLayer == e.arrayLayer);
+            CHECK(r.pass.shadowMap == &shadowTexture);
+            const MeshPlan plan = tyndall::detail::planLightVolume(e, volume);
+            CHECK(r.pass.mesh.cellsU == plan.cellsU);
+            CHECK(r.light.meshParams[0] == float(plan.cellsU));
+            CHECK(r.light.shadowRect[0] == float(e.offsetX));
+            CHECK(r.light.shadowRect[1] == float(e.offsetY));
+            CHECK(r.light.shadowRect[2] == float(e.width));
+            // Its own matrices: the element's scale 1 / (i + 1) on x.
+            CHECK(r.light.shadowViewProjection[0] == Approx(1.0 / (i + 1)));
+            CHECK(r.light.shadowSplit[0] == splits[i]);
+            CHECK(r.light.shadowSplit[1] == splits[i + 1]);
+            // The view axis of a camera looking down -z.
+            CHECK(r.light.viewAxis[0] == Approx(0.0).margin(1e-7));
+            CHECK(r.light.viewAxis[1] == Approx(0.0).margin(1e-7));
+            CHECK(r.light.viewAxis[2] == Approx(-1.0).epsilon(1e-7));
+        }
+        // A Single map's element shadows the whole ray, whatever its split fields hold.
+        ShadowMapDesc single = shadow(16);
+        single.elements[0].splitNear = 5.0f;
+        single.elements[0].splitFar = 6.0f;
+        REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, view, medium) == Status::Ok);
+        REQUIRE(renderVolume(ctx, &cmdStorage, &shadowTexture, single, LightDesc{}, volume) ==
+                Status::Ok);
+        REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
+        REQUIRE(passes.size() == 6 + 4);
+        CHECK(passes[8].pass.kind == PassKind::ShadowVolumeMesh);
+        CHECK(passes[8].light.shadowSplit[0] == 0.0f);
+        CHECK(passes[8].light.shadowSplit[1] == 3.0e38f);
+    }
 }
 
 TEST_CASE("presets trade mesh density and view-dependent coarsening monotonically") {

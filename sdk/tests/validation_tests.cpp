@@ -49,6 +49,25 @@ MediumDesc goodMedium() {
     return m;
 }
 
+// Three contiguous cascades of a 64 x 64 texture (atlas: three 32 x 32 quarters; array: three
+// layers), splits 0, 10, 20, unbounded.
+void cascades(ShadowMapDesc& s, ShadowMapLayout layout) {
+    s.layout = layout;
+    s.elementCount = 3;
+    const float splits[] = {0.0f, 10.0f, 20.0f, 3.0e38f};
+    for (uint32_t i = 0; i < 3; ++i) {
+        ShadowMapElement& e = s.elements[i];
+        e = s.elements[0];
+        const bool atlas = layout == ShadowMapLayout::CascadedAtlas;
+        e.offsetX = atlas ? 32 * (i % 2) : 0;
+        e.offsetY = atlas ? 32 * (i / 2) : 0;
+        e.width = e.height = atlas ? 32 : 64;
+        e.arrayLayer = atlas ? 0 : i;
+        e.splitNear = splits[i];
+        e.splitFar = splits[i + 1];
+    }
+}
+
 ShadowMapDesc goodShadow() {
     ShadowMapDesc s;
     s.width = s.height = 64;
@@ -142,6 +161,14 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"ShadowMapDesc.elements[0].offsetX", [](auto&, auto&, auto&, auto& s, auto&) { s.elements[0].offsetX = 1; }},
         {"ShadowMapDesc.elements[0].arrayLayer", [](auto&, auto&, auto&, auto& s, auto&) { s.elements[0].arrayLayer = 2; }},
         {"ShadowMapDesc.layout", [](auto&, auto&, auto&, auto& s, auto&) { s.layout = ShadowMapLayout(11); }},
+        {"ShadowMapDesc.elements[0].splitNear", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elements[0].splitNear = 1.0f; }},
+        {"ShadowMapDesc.elements[2].splitNear", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elements[2].splitNear = 25.0f; }},
+        {"ShadowMapDesc.elements[1].splitFar", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elements[1].splitFar = 5.0f; s.elements[2].splitNear = 5.0f; }},
+        {"ShadowMapDesc.elements[2].splitFar", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedArray); s.elements[2].splitFar = std::numeric_limits<float>::infinity(); }},
+        {"ShadowMapDesc.elements[1].offsetY", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elements[1].offsetY = 40; }},
+        {"ShadowMapDesc.elements[1].width", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedArray); s.elements[1].width = 32; }},
+        {"ShadowMapDesc.elements[1].arrayLayer", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elements[1].arrayLayer = 1; }},
+        {"ShadowMapDesc.elementCount", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elementCount = 0; }},
         {"VolumeDesc.targetRayResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.targetRayResolution = 65.0f; }},
         {"VolumeDesc.flatTolerance", [](auto&, auto&, auto&, auto&, auto& vol) { vol.flatTolerance = -1e-6f; }},
         {"VolumeDesc.maxMeshResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.maxMeshResolution = 0; }},

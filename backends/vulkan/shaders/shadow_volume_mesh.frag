@@ -9,6 +9,14 @@
 // plane), d is the scene distance of the pixel; F = K (1 - e^{-σt t}) / σt with the light's
 // per-pixel factor K (directional_factor.frag: the pixel's ray, the same as in
 // ScatteringToSceneDepth), so terms beyond the scene cancel exactly.
+//
+// Cascades: each element's volume counts only the ray's part inside its slab, the view depths
+// [splitNear, splitFar) (light.shadowSplit), i.e. t in [a, b], a = splitNear / c, b = splitFar / c,
+// c = dot(ray direction, view axis). A face adds ±(F(min(t, d, b)) - F(min(t, d, a))): summed over
+// a closed surface, F(min(t, x)) gives the shadowed part of [0, x] (a ray starting inside the
+// volume has its missing entry at t = 0, F(0) = 0, whatever x), so the difference is the shadowed
+// part of [a, b] ∩ [0, d]. The slabs partition the ray, so every interval counts in exactly one
+// cascade. Single maps have a = 0, b = 3e38: F(min(t, d)) as before.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
@@ -24,7 +32,19 @@ void main() {
     // ScatteringToSceneDepth's, so a face beyond the scene (tau = d) cancels its term exactly.
     vec4 factor = texelFetch(lightFactor, ivec2(gl_FragCoord.xy), 0);
     vec3 toFace = inWorld - view.eyePosition.xyz;
-    float tau = min(length(toFace), factor.w);
+    float t = length(toFace);
+    float d = factor.w;
     float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
-    outScattering = vec4(sign * factor.rgb * transmittanceIntegral(view.extinction.rgb, tau), 0.0);
+    vec3 sigmaT = view.extinction.rgb;
+    vec3 integral;
+    if (light.shadowSplit.x == 0.0 && light.shadowSplit.y >= 3.0e38) {
+        integral = transmittanceIntegral(sigmaT, min(t, d));
+    } else {
+        // c from the face's own direction: the ray through this fragment (t > 0 for any face the
+        // rasterizer keeps ahead of the eye).
+        float c = dot(toFace, light.viewAxis.xyz) / t;
+        float a = min(light.shadowSplit.x / c, d), b = min(light.shadowSplit.y / c, d);
+        integral = transmittanceIntegral(sigmaT, clamp(t, a, b)) - transmittanceIntegral(sigmaT, a);
+    }
+    outScattering = vec4(sign * factor.rgb * integral, 0.0);
 }

@@ -31,11 +31,11 @@ namespace tyndall::vk::detail {
 constexpr size_t kMessageChars = 1024;
 
 // A frame's slot of the constant ring: the view block, the composite block, then one block per
-// light. Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
+// (light, shadow element) (PassDesc::shadowElement: a cascaded light's passes differ in them). Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
 // specification allows.
 constexpr VkDeviceSize kViewBlockBytes = 512;
 constexpr VkDeviceSize kCompositeBlockBytes = 256;
-constexpr VkDeviceSize kLightBlockBytes = 256;
+constexpr VkDeviceSize kLightBlockBytes = 512;
 static_assert(sizeof(GpuViewConstants) <= kViewBlockBytes &&
                   sizeof(GpuCompositeConstants) <= kCompositeBlockBytes &&
                   sizeof(GpuLightConstants) <= kLightBlockBytes,
@@ -145,13 +145,18 @@ struct ConstantRing {
     // This frame's slot and what of it is written.
     VkDeviceSize frameOffset = 0;
     bool compositeWritten = false;
-    uint32_t lightsWritten = 0; // lights [0, lightsWritten) have their block
-    uint32_t currentLight = 0;  // the light whose block the current pass binds
+    // Light blocks [0, lightsWritten) are written; block lightIndex * kMaxShadowElements +
+    // shadowElement holds that pass's constants (the passes come in increasing block order).
+    uint32_t lightsWritten = 0;
+    uint32_t currentLight = 0; // the block the current pass binds
 
     VkDeviceSize viewOffset() const { return frameOffset; }
     VkDeviceSize compositeOffset() const { return frameOffset + kViewBlockBytes; }
-    VkDeviceSize lightOffset(uint32_t light) const {
-        return frameOffset + kViewBlockBytes + kCompositeBlockBytes + light * kLightBlockBytes;
+    static uint32_t lightBlock(uint32_t light, uint32_t element) {
+        return light * kMaxShadowElements + element;
+    }
+    VkDeviceSize lightOffset(uint32_t block) const {
+        return frameOffset + kViewBlockBytes + kCompositeBlockBytes + block * kLightBlockBytes;
     }
 };
 

@@ -117,12 +117,13 @@ void writeConstants(View& v, const PassDesc& pass) {
         std::memcpy(ring.mapped + ring.viewOffset(), pass.view, sizeof(GpuViewConstants));
     }
     if (pass.light) {
-        if (pass.lightIndex >= ring.lightsWritten) {
-            std::memcpy(ring.mapped + ring.lightOffset(pass.lightIndex), pass.light,
+        const uint32_t block = ConstantRing::lightBlock(pass.lightIndex, pass.shadowElement);
+        if (block >= ring.lightsWritten) {
+            std::memcpy(ring.mapped + ring.lightOffset(block), pass.light,
                         sizeof(GpuLightConstants));
-            ring.lightsWritten = pass.lightIndex + 1;
+            ring.lightsWritten = block + 1;
         }
-        ring.currentLight = pass.lightIndex;
+        ring.currentLight = block;
     }
     if (pass.composite && !ring.compositeWritten) {
         std::memcpy(ring.mapped + ring.compositeOffset(), pass.composite,
@@ -250,6 +251,11 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     c.require(v.accumulationState == AccumulationState::Accumulating,
               "recorded outside BeginAccumulation ... EndAccumulation");
     c.require(pass.view && pass.light, "view and light constants must be set");
+    c.require(pass.shadowElement < kMaxShadowElements &&
+                  (pass.kind == PassKind::ShadowVolumeMesh || pass.shadowElement == 0),
+              "shadowElement %u must be below kMaxShadowElements (and 0 for "
+              "ScatteringToSceneDepth)",
+              pass.shadowElement);
     c.require(pass.lightIndex < v.constants.maxLights,
               "lightIndex %u must be below maxLightsPerFrame = %u", pass.lightIndex,
               v.constants.maxLights);

@@ -541,12 +541,13 @@ Status createQueryPool(View& v, uint32_t framesInFlight) {
     return r == VK_SUCCESS ? Status::Ok : v.fail(step, r);
 }
 
-// framesInFlight slots of (view, composite, maxLights lights) blocks, mapped for the context's
-// life.
+// framesInFlight slots of (view, composite, maxLights × kMaxShadowElements light) blocks, mapped
+// for the context's life.
 Status createConstantRing(View& v, uint32_t maxLights) {
     ConstantRing& ring = v.constants;
     ring.maxLights = maxLights;
-    ring.frameBytes = kViewBlockBytes + kCompositeBlockBytes + VkDeviceSize(maxLights) * kLightBlockBytes;
+    ring.frameBytes = kViewBlockBytes + kCompositeBlockBytes +
+                     VkDeviceSize(maxLights) * kMaxShadowElements * kLightBlockBytes;
     const VkDeviceSize size = ring.frameBytes * v.info.framesInFlight;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;

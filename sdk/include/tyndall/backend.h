@@ -174,10 +174,17 @@ struct PassDesc {
     TextureHandle sceneTarget = nullptr; // Composite
     // ScatteringToSceneDepth, ShadowVolumeMesh: the light's index in this frame, counting from 0
     // in renderVolume order, < BackendResourceDesc::maxLightsPerFrame. Every pass of one light
-    // carries the same index and the same light constants; every pass of a frame the same view
-    // constants, and TemporalFilter and Composite the same composite constants, so a backend may
-    // upload each block once per frame (the Vulkan backend does).
+    // carries the same index, and every pass of one (lightIndex, shadowElement) the same light
+    // constants; every pass of a frame the same view constants, and TemporalFilter and Composite
+    // the same composite constants, so a backend may upload each block once per frame (the Vulkan
+    // backend does).
     uint32_t lightIndex = 0;
+    // ShadowVolumeMesh: the element of the light's shadow map this pass renders, an index into
+    // ShadowMapDesc::elements (< kMaxShadowElements); ScatteringToSceneDepth: 0. A light records
+    // one ScatteringToSceneDepth pass, then one ShadowVolumeMesh pass per element in increasing
+    // order (cascades: each with its own light constants, which differ in the shadow matrices,
+    // rectangle, mesh parameters and split range).
+    uint32_t shadowElement = 0;
 };
 
 // What the backend must allocate for a context: the accumulation target (accumulationWidth ×

@@ -78,6 +78,15 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // depth units), z = 1 when a grid stride of 2 texels or more takes tent-filtered depths
     // (VolumeDesc::prefilterShadowMap), w = 0
     TYNDALL_VEC4(meshLod);
+    // The view-depth range this pass's element shadows (ShadowMapElement::splitNear/splitFar;
+    // cascades): x = splitNear, y = splitFar, metres along viewAxis (3e38: unbounded); the other
+    // layouts [0, 3e38). A mesh face at ray distance t adds ±(F(min(t, d, b)) − F(min(t, d, a)))
+    // with a = x / c, b = y / c, c = dot(ray direction, viewAxis): only the ray's part inside the
+    // slab. z, w = 0.
+    TYNDALL_VEC4(shadowSplit);
+    // xyz = the viewer's forward axis in the camera-relative frame (unit; the direction clip w
+    // grows in), w = 0. A point p's view depth is dot(p, viewAxis.xyz).
+    TYNDALL_VEC4(viewAxis);
 };
 
 // Filter and composite. GLSL: CompositeConstants composite.
@@ -106,7 +115,7 @@ TYNDALL_GPU_STRUCT(GpuCompositeConstants, CompositeConstants) {
 // the macros above, or a macro that expands wrongly, changes one of them.
 static_assert(sizeof(GpuViewConstants) == 368,
               "GpuViewConstants: std140 vec4 / mat4 members only");
-static_assert(sizeof(GpuLightConstants) == 240,
+static_assert(sizeof(GpuLightConstants) == 272,
               "GpuLightConstants: std140 vec4 / mat4 members only");
 static_assert(sizeof(GpuCompositeConstants) == 160,
               "GpuCompositeConstants: std140 vec4 / mat4 members only");
