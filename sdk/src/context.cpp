@@ -271,9 +271,11 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
 
     detail::ShadowElement elements[kMaxShadowElements];
     const uint32_t elementCount = shadowMap ? detail::shadowElements(shadowMapDesc, elements) : 0;
+    // ScatteringToSceneDepth shares the first element's constants (PassDesc::shadowElement 0).
     GpuLightConstants constants =
         detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume,
                                    context->eye);
+    if (elementCount > 0) detail::setShadowSplit(&constants, elements[0], context->viewAxis);
     PassDesc pass;
     pass.stage = TimingStage::RenderVolume;
     pass.view = &context->view;
@@ -288,10 +290,11 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     for (uint32_t i = 0; i < elementCount; ++i) {
         const detail::ShadowElement& e = elements[i];
-        if (i > 0)
+        if (i > 0) {
             constants = detail::makeLightConstants(light, &shadowMapDesc, e.index, volume,
                                                    context->eye);
-        detail::setShadowSplit(&constants, e, context->viewAxis);
+            detail::setShadowSplit(&constants, e, context->viewAxis);
+        }
         pass.kind = PassKind::ShadowVolumeMesh;
         pass.mesh = detail::planLightVolume(*e.desc, volume);
         pass.shadowMap = shadowMap;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "frame_plan.h"
@@ -419,6 +420,8 @@ TEST_CASE("a cascaded light records one scattering pass and one volume pass per 
         REQUIRE(passes.size() == 6); // begin, scattering, 3 volumes, end
         CHECK(passes[1].pass.kind == PassKind::ScatteringToSceneDepth);
         CHECK(passes[1].pass.shadowElement == 0);
+        // One (lightIndex, shadowElement), one constant block (PassDesc::lightIndex).
+        CHECK(std::memcmp(&passes[1].light, &passes[2].light, sizeof(GpuLightConstants)) == 0);
         for (uint32_t i = 0; i < 3; ++i) {
             INFO("cascade " << i);
             const tyndall::testing::RecordedPass& r = passes[2 + i];

@@ -18,6 +18,7 @@ add_custom_command(
 add_executable(tyndall_vulkan_tests
   backend_creation_tests.cpp
   backend_misuse_tests.cpp
+  cascade_tests.cpp
   debug_label_tests.cpp
   frame_tests.cpp
   output_tests.cpp
