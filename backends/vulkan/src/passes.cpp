@@ -269,9 +269,14 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
             c.require(isDepthFormat(shadow->format),
                       "shadowMap.format must be a depth format (VkFormat %d is not)",
                       int(shadow->format));
-        c.require(pass.shadowLayout == ShadowMapLayout::Single ||
-                      pass.shadowLayout == ShadowMapLayout::CascadedAtlas,
-                  "only Single and CascadedAtlas shadow maps are implemented");
+        if (pass.shadowLayout != ShadowMapLayout::Single &&
+            pass.shadowLayout != ShadowMapLayout::CascadedAtlas) {
+            v.report(Severity::Error,
+                     "vulkan backend, ShadowVolumeMesh: shadowLayout %u is not implemented (Single "
+                     "and CascadedAtlas are)",
+                     uint32_t(pass.shadowLayout));
+            return Status::Unsupported;
+        }
         const MeshPlan& m = pass.mesh;
         c.require(m.mesh == VolumeMesh::TiledHeightfield, "mesh.mesh must be TiledHeightfield");
         c.require(m.cellsU >= 2 && m.cellsV >= 2 && m.cellsU <= kMaxVolumeMeshCells &&

@@ -50,9 +50,14 @@
 // to SHADER_READ_ONLY_OPTIMAL with FRAGMENT_SHADER in its second scope, so that Tyndall's next
 // discard is ordered after them. Before the first applyLighting they must not be read.
 //
-// Implemented so far: directional lights, Single and CascadedAtlas shadow maps (an atlas element
-// is read through GpuLightConstants::shadowRect; the core plans cascades in a later version and
-// today sends Single only), accumulation at Full, Half and Quarter resolution with the sample
+// Implemented so far: directional lights, Single and CascadedAtlas shadow maps (cascades: one 2D
+// depth texture holding every cascade's element as a rectangle, ShadowMapElement::offsetX/Y,
+// width/height, read through GpuLightConstants::shadowRect; each cascade is one ShadowVolumeMesh
+// pass clamped to its split range, docs/backend-contract.md). CascadedArray is answered with
+// Unsupported for now; it will take the engine's 2D-array view of the cascades (Texture::view of
+// type VK_IMAGE_VIEW_TYPE_2D_ARRAY, depth aspect, every layer) and read
+// ShadowMapElement::arrayLayer, so an engine with its cascades in an array texture passes the
+// view it already has. Accumulation at Full, Half and Quarter resolution with the sample
 // counts the device renders R32G32B32A32_SFLOAT with (others are reported as Unsupported), the
 // temporal filter, separate outputs.
 //
