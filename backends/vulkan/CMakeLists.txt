@@ -42,6 +42,20 @@ foreach(source ${shader_sources})
     VERBATIM)
   list(APPEND shader_headers ${header})
 endforeach()
+# The CascadedArray variants of the light volume's shaders: the shadow map is a 2D-array view.
+foreach(source shadow_volume_mesh.vert light_volume_classify.comp)
+  string(REPLACE "." "_array_" name ${source}) # shadow_volume_mesh.vert -> shadow_volume_mesh_array_vert
+  set(header ${shader_gen}/${name}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
+            -DTYNDALL_SHADOW_ARRAY=1 -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
+    DEPENDS ${shader_dir}/${source} ${shader_includes}
+    COMMENT "Compiling shader ${source} (shadow-map array)"
+    VERBATIM)
+  list(APPEND shader_headers ${header})
+endforeach()
 
 add_library(tyndall_vulkan STATIC
   src/backend_vulkan.cpp

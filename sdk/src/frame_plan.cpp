@@ -105,7 +105,7 @@ Float3 viewForwardAxis(const Float4x4& viewProjection) {
 }
 
 void setShadowSplit(GpuLightConstants* c, const ShadowElement& element, const Float3& viewAxis) {
-    set(c->shadowSplit, element.splitNear, element.splitFar, 0.0f, 0.0f);
+    set(c->shadowSplit, element.splitNear, element.splitFar, float(element.arrayLayer), 0.0f);
     set(c->viewAxis, viewAxis.x, viewAxis.y, viewAxis.z, 0.0f);
 }
 

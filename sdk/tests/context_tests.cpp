@@ -442,6 +442,7 @@ TEST_CASE("a cascaded light records one scattering pass and one volume pass per 
             CHECK(r.light.shadowViewProjection[0] == Approx(1.0 / (i + 1)));
             CHECK(r.light.shadowSplit[0] == splits[i]);
             CHECK(r.light.shadowSplit[1] == splits[i + 1]);
+            CHECK(r.light.shadowSplit[2] == float(e.arrayLayer));
             // The view axis of a camera looking down -z.
             CHECK(r.light.viewAxis[0] == Approx(0.0).margin(1e-7));
             CHECK(r.light.viewAxis[1] == Approx(0.0).margin(1e-7));

@@ -43,8 +43,15 @@ struct DrawIndirect {
 // distance downsample).
 #define TYNDALL_DECLARE_SCENE_DEPTH                                                                \
     layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D sceneDepth;
+// TYNDALL_SHADOW_ARRAY (the CascadedArray variants of the light-volume shaders): the engine's
+// 2D-array view, the element's layer in light.shadowSplit.z.
+#ifdef TYNDALL_SHADOW_ARRAY
+#define TYNDALL_DECLARE_SHADOW_MAP                                                                 \
+    layout(set = 0, binding = TYNDALL_BINDING_SHADOW_MAP) uniform sampler2DArray shadowMap;
+#else
 #define TYNDALL_DECLARE_SHADOW_MAP                                                                 \
     layout(set = 0, binding = TYNDALL_BINDING_SHADOW_MAP) uniform sampler2D shadowMap;
+#endif
 #define TYNDALL_DECLARE_VOLUME_TILES                                                               \
     layout(std430, set = 0, binding = TYNDALL_BINDING_VOLUME_TILES) buffer VolumeTiles {          \
         DrawIndirect draws[8];                                                                     \

@@ -37,7 +37,12 @@ void gridLine(int j, int cells, int texels, out float clip, out int i0, out floa
 // The texel's stored depth plus the bias, clamped to the element's depth range: what the mesh's
 // vertices interpolate.
 float biasedTexel(ivec2 texel) {
+#ifdef TYNDALL_SHADOW_ARRAY
+    float stored = texelFetch(shadowMap, ivec3(ivec2(light.shadowRect.xy + 0.5) + texel,
+                                               int(light.shadowSplit.z + 0.5)), 0).r;
+#else
     float stored = texelFetch(shadowMap, ivec2(light.shadowRect.xy + 0.5) + texel, 0).r;
+#endif
     float bias = light.shadowParams.x;
     return reversedShadowDepth() ? max(stored - bias, 0.0) : min(stored + bias, 1.0);
 }

@@ -83,6 +83,8 @@ struct AccumulationPipelines {
     VkPipeline scattering = VK_NULL_HANDLE;
     VkPipeline volume = VK_NULL_HANDLE;    // strips: tile rows, walls, far quads
     VkPipeline volumeFan = VK_NULL_HANDLE; // triangle lists: the border tiles' far fans
+    // The same for a CascadedArray shadow map (a 2D-array view).
+    VkPipeline volumeArray = VK_NULL_HANDLE, volumeFanArray = VK_NULL_HANDLE;
 };
 
 // The composite pipelines of one scene-target format (InitInfo::sceneTargetFormats), or the
@@ -109,11 +111,13 @@ struct Device : Common {
     VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,
                    volumeVert = VK_NULL_HANDLE, volumeFrag = VK_NULL_HANDLE,
                    compositeFrag = VK_NULL_HANDLE, compositeOutputsFrag = VK_NULL_HANDLE,
-                   classifyComp = VK_NULL_HANDLE,
+                   classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
+                   classifyArrayComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
     VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
+    VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
     // Created by the first context that needs them, kept until destroyBackend.
@@ -127,7 +131,8 @@ struct Device : Common {
 struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
-    VkPipeline classify = VK_NULL_HANDLE, lightFactor = VK_NULL_HANDLE,
+    VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
+               lightFactor = VK_NULL_HANDLE,
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs

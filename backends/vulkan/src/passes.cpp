@@ -270,13 +270,22 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                       "shadowMap.format must be a depth format (VkFormat %d is not)",
                       int(shadow->format));
         if (pass.shadowLayout != ShadowMapLayout::Single &&
-            pass.shadowLayout != ShadowMapLayout::CascadedAtlas) {
+            pass.shadowLayout != ShadowMapLayout::CascadedAtlas &&
+            pass.shadowLayout != ShadowMapLayout::CascadedArray) {
             v.report(Severity::Error,
-                     "vulkan backend, ShadowVolumeMesh: shadowLayout %u is not implemented (Single "
-                     "and CascadedAtlas are)",
+                     "vulkan backend, ShadowVolumeMesh: shadowLayout %u is not implemented "
+                     "(Single, CascadedAtlas and CascadedArray are)",
                      uint32_t(pass.shadowLayout));
             return Status::Unsupported;
         }
+        c.require(pass.light == nullptr ||
+                      pass.light->shadowSplit[2] == float(pass.shadowArrayLayer),
+                  "light.shadowSplit.z must be shadowArrayLayer %u", pass.shadowArrayLayer);
+        if (shadow && pass.shadowLayout == ShadowMapLayout::CascadedArray)
+            c.require(pass.shadowArrayLayer < shadow->layers,
+                      "shadowArrayLayer %u must be below shadowMap.layers = %u (the 2D-array "
+                      "view's layer count)",
+                      pass.shadowArrayLayer, shadow->layers);
         const MeshPlan& m = pass.mesh;
         c.require(m.mesh == VolumeMesh::TiledHeightfield, "mesh.mesh must be TiledHeightfield");
         c.require(m.cellsU >= 2 && m.cellsV >= 2 && m.cellsU <= kMaxVolumeMeshCells &&
@@ -342,14 +351,16 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     const VkRect2D all{{0, 0}, {v.low.width, v.low.height}};
     beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
+    const bool layered = mesh && pass.shadowLayout == ShadowMapLayout::CascadedArray;
     v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                           mesh ? v.pipelines.accumulation.volume
-                                : v.pipelines.accumulation.scattering);
+                           layered ? v.pipelines.accumulation.volumeArray
+                           : mesh  ? v.pipelines.accumulation.volume
+                                   : v.pipelines.accumulation.scattering);
     pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true);
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
-        drawLightVolume(v, cmd, pass.mesh, facing);
+        drawLightVolume(v, cmd, pass.mesh, facing, layered);
     } else {
         v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }

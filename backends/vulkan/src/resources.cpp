@@ -15,10 +15,12 @@
 #include "directional_factor_frag.h"
 #include "distance_downsample_frag.h"
 #include "fullscreen_vert.h"
+#include "light_volume_classify_array_comp.h"
 #include "light_volume_classify_comp.h"
 #include "scattering_to_scene_depth_frag.h"
 #include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
+#include "shadow_volume_mesh_array_vert.h"
 #include "shadow_volume_mesh_vert.h"
 #include "temporal_filter_frag.h"
 
@@ -291,6 +293,10 @@ Status createModules(Device& d) {
          &d.compositeOutputsFrag},
         {light_volume_classify_comp, sizeof light_volume_classify_comp,
          "light_volume_classify.comp", &d.classifyComp},
+        {shadow_volume_mesh_array_vert, sizeof shadow_volume_mesh_array_vert,
+         "shadow_volume_mesh.vert (shadow-map array)", &d.volumeArrayVert},
+        {light_volume_classify_array_comp, sizeof light_volume_classify_array_comp,
+         "light_volume_classify.comp (shadow-map array)", &d.classifyArrayComp},
         {directional_factor_frag, sizeof directional_factor_frag, "directional_factor.frag",
          &d.lightFactorFrag},
         {scene_distance_copy_frag, sizeof scene_distance_copy_frag, "scene_distance_copy.frag",
@@ -368,6 +374,24 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       what, &a.volumeFan);
             s != Status::Ok)
             return s;
+    std::snprintf(what, sizeof what, "light-volume strip pipeline, shadow-map array (%ux)",
+                  uint32_t(samples));
+    if (!a.volumeArray)
+        if (Status s = createPipeline(d,
+                                      {d.volumeArrayVert, d.volumeFrag, kAccumulationFormat,
+                                       Blend::Additive, true,
+                                       VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, samples},
+                                      what, &a.volumeArray);
+            s != Status::Ok)
+            return s;
+    std::snprintf(what, sizeof what, "light-volume fan pipeline, shadow-map array (%ux)",
+                  uint32_t(samples));
+    if (!a.volumeFanArray)
+        if (Status s = createPipeline(d, {d.volumeArrayVert, d.volumeFrag, kAccumulationFormat,
+                                          Blend::Additive, true, kList, samples},
+                                      what, &a.volumeFanArray);
+            s != Status::Ok)
+            return s;
     // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
     const bool blocks = factor > 1;
     if (!d.depthCopyPipelines[blocks])
@@ -427,17 +451,27 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
 Status createDeviceObjects(Device& d) {
     if (Status s = createLayouts(d); s != Status::Ok) return s;
     if (Status s = createModules(d); s != Status::Ok) return s;
-    VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    classify.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    classify.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    classify.stage.module = d.classifyComp;
-    classify.stage.pName = "main";
-    classify.layout = d.pipelineLayout;
-    const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1, &classify,
-                                                     d.info.allocator, &d.classifyPipeline);
-    if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines (tile classification)", r);
-    nameObject(d, VK_OBJECT_TYPE_PIPELINE, handleBits(d.classifyPipeline),
-               "tile classification pipeline");
+    const struct {
+        VkShaderModule module;
+        VkPipeline* pipeline;
+        const char* name;
+    } classifiers[] = {
+        {d.classifyComp, &d.classifyPipeline, "tile classification pipeline"},
+        {d.classifyArrayComp, &d.classifyArrayPipeline,
+         "tile classification pipeline, shadow-map array"},
+    };
+    for (const auto& c : classifiers) {
+        VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        classify.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        classify.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+        classify.stage.module = c.module;
+        classify.stage.pName = "main";
+        classify.layout = d.pipelineLayout;
+        const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1,
+                                                         &classify, d.info.allocator, c.pipeline);
+        if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines (tile classification)", r);
+        nameObject(d, VK_OBJECT_TYPE_PIPELINE, handleBits(*c.pipeline), c.name);
+    }
     // The light factor is single-sampled whatever the accumulation's samples (a per-pixel value).
     if (Status s = createPipeline(d, {d.fullscreenVert, d.lightFactorFrag, kAccumulationFormat,
                                       Blend::None, false, kList},
@@ -460,13 +494,16 @@ void destroyDeviceObjects(Device& d) {
     for (CompositePipelines& c : d.outputs)
         for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
     for (const AccumulationPipelines& p : d.accumulation)
-        for (VkPipeline pipeline : {p.scattering, p.volume, p.volumeFan})
+        for (VkPipeline pipeline :
+             {p.scattering, p.volume, p.volumeFan, p.volumeArray, p.volumeFanArray})
             vk.vkDestroyPipeline(device, pipeline, a);
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
+                         d.classifyArrayPipeline,
                          d.lightFactorPipeline, d.temporalPipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
+                             d.volumeArrayVert, d.classifyArrayComp,
                              d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag})
         vk.vkDestroyShaderModule(device, m, a);
@@ -608,6 +645,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.layout = d.pipelineLayout;
     p.accumulation = d.accumulation[sampleSlot(v.low.samples)];
     p.classify = d.classifyPipeline;
+    p.classifyArray = d.classifyArrayPipeline;
     p.lightFactor = d.lightFactorPipeline;
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;

@@ -1,4 +1,4 @@
-// Cascaded shadow maps (ShadowMapLayout::CascadedAtlas) through the public API, against closed
+// Cascaded shadow maps (ShadowMapLayout::CascadedAtlas and CascadedArray) through the public API, against closed
 // forms. Every cascade's element holds a plane-shaped shadow: a world plane, stored in each
 // element as the depth where the light ray through each texel centre meets it. The stored depth
 // is then linear in the texel indices, which bilinear interpolation and every mesh resolution
@@ -44,20 +44,28 @@ struct Cascade {
     double depthRange = 100.0;
 };
 
-// The frame's atlas: the cascades' elements side by side in one row, each `texels` square, with
-// the stored depths of their planes.
-void shadowByCascades(test::Frame& f, const std::vector<Cascade>& cascades, bool reversed) {
+// The frame's shadow map with the stored depths of the cascades' planes. CascadedAtlas: the
+// elements side by side in one row, each `texels` square. CascadedArray: one layer per element
+// (all of one size), element i in layer count - 1 - i, the layers stacked top to bottom in the
+// image (test::Frame's convention for an array).
+void shadowByCascades(test::Frame& f, const std::vector<Cascade>& cascades, bool reversed,
+                      ShadowMapLayout layout = ShadowMapLayout::CascadedAtlas) {
     const auto& d = f.light.directional.direction;
+    const bool array = layout == ShadowMapLayout::CascadedArray;
+    const uint32_t count = uint32_t(cascades.size());
     uint32_t width = 0, height = 0;
-    for (const Cascade& c : cascades) width += c.texels, height = std::max(height, c.texels);
+    for (const Cascade& c : cascades) {
+        if (array) REQUIRE(c.texels == cascades[0].texels);
+        width = array ? c.texels : width + c.texels, height = std::max(height, c.texels);
+    }
     f.shadowed = true;
     f.shadowDesc = ShadowMapDesc{};
-    f.shadowDesc.layout = ShadowMapLayout::CascadedAtlas;
+    f.shadowDesc.layout = layout;
     f.shadowDesc.width = width;
     f.shadowDesc.height = height;
     f.shadowDesc.depth = reversed ? ShadowDepth::Reversed : ShadowDepth::Standard;
-    f.shadowDesc.elementCount = uint32_t(cascades.size());
-    f.shadowMap = image::Image(width, height, 1, 0.5f);
+    f.shadowDesc.elementCount = count;
+    f.shadowMap = image::Image(width, array ? height * count : height, 1, 0.5f);
     uint32_t offsetX = 0;
     float splitNear = 0.0f;
     for (size_t i = 0; i < cascades.size(); ++i) {
@@ -69,6 +77,7 @@ void shadowByCascades(test::Frame& f, const std::vector<Cascade>& cascades, bool
         e = one.elements[0];
         e.offsetX = offsetX;
         e.offsetY = 0;
+        e.arrayLayer = array ? count - 1 - uint32_t(i) : 0;
         e.splitNear = splitNear;
         e.splitFar = c.splitFar;
         const glm::dmat4 inv = glm::inverse(test::toGlm(e.viewProjection));
@@ -84,9 +93,9 @@ void shadowByCascades(test::Frame& f, const std::vector<Cascade>& cascades, bool
                                  glm::dot(c.plane.normal, p1 - p0);
                 REQUIRE(z > 0.0);
                 REQUIRE(z < 1.0);
-                f.shadowMap.at(offsetX + s, t) = float(z);
+                f.shadowMap.at(offsetX + s, e.arrayLayer * height + t) = float(z);
             }
-        offsetX += c.texels;
+        if (!array) offsetX += c.texels;
         splitNear = c.splitFar;
     }
 }
@@ -214,6 +223,21 @@ TEST_CASE("overlapping cascades of one plane-shaped shadow match the single map'
                 shadowByCascades(f, cascades, reversed);
                 checkFrame(gpu, f, cascades);
             }
+    gpu.finish();
+}
+
+TEST_CASE("a CascadedArray (the engine's 2D-array view) matches the same closed form",
+          "[frame][cascades]") {
+    test::Gpu gpu;
+    for (uint32_t count : {1u, 3u, 4u})
+        for (bool reversed : {false, true}) {
+            INFO(count << " layers, reversed " << reversed);
+            test::Frame f = wallFrame({0, 0, 0});
+            std::vector<Cascade> cascades = overlappingCascades(tiltedPlane(f), count);
+            for (Cascade& c : cascades) c.texels = 12;
+            shadowByCascades(f, cascades, reversed, ShadowMapLayout::CascadedArray);
+            checkFrame(gpu, f, cascades);
+        }
     gpu.finish();
 }
 

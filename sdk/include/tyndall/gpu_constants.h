@@ -82,7 +82,7 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // cascades): x = splitNear, y = splitFar, metres along viewAxis (3e38: unbounded); the other
     // layouts [0, 3e38). A mesh face at ray distance t adds ±(F(min(t, d, b)) − F(min(t, d, a)))
     // with a = x / c, b = y / c, c = dot(ray direction, viewAxis): only the ray's part inside the
-    // slab. z, w = 0.
+    // slab. z = the element's array layer (CascadedArray; else 0), w = 0.
     TYNDALL_VEC4(shadowSplit);
     // xyz = the viewer's forward axis in the camera-relative frame (unit; the direction clip w
     // grows in), w = 0. A point p's view depth is dot(p, viewAxis.xyz).

@@ -97,9 +97,14 @@ bool FrameRenderer::renderFrame(const FrameInputs& in, const image::Image* targe
         return false;
     for (const FrameLight& light : in.lights) {
         shadowStorage.push_back(std::make_unique<ScopedImage>(device));
+        // CascadedArray: the layers stacked top to bottom in the image, one layer per element.
+        const uint32_t layers = light.shadowMap &&
+                                        light.shadowDesc.layout == ShadowMapLayout::CascadedArray
+                                    ? light.shadowMap->height / light.shadowDesc.height
+                                    : 0;
         if (light.shadowMap &&
             !createDepthImage(device, *light.shadowMap, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                              &shadowStorage.back()->image, error))
+                              &shadowStorage.back()->image, error, layers))
             return false;
     }
 

@@ -1,5 +1,6 @@
 #include "tyndall/vulkan/headless.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -167,7 +168,7 @@ void transition(VkCommandBuffer cmd, const Texture& image, VkImageLayout from, V
     b.image = image.image;
     b.subresourceRange = {VkImageAspectFlags(isDepth(image.format) ? VK_IMAGE_ASPECT_DEPTH_BIT
                                                                    : VK_IMAGE_ASPECT_COLOR_BIT),
-                          0, 1, 0, 1};
+                          0, 1, 0, image.layers};
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = 1;
     dep.pImageMemoryBarriers = &b;
@@ -178,7 +179,7 @@ VkBufferImageCopy copyRegion(const Texture& image) {
     VkBufferImageCopy region{};
     region.imageSubresource = {VkImageAspectFlags(isDepth(image.format) ? VK_IMAGE_ASPECT_DEPTH_BIT
                                                                         : VK_IMAGE_ASPECT_COLOR_BIT),
-                               0, 0, 1};
+                               0, 0, image.layers};
     region.imageExtent = {image.width, image.height, 1};
     return region;
 }
@@ -188,16 +189,17 @@ uint32_t texelFloats(const Texture& image) {
     return isDepth(image.format) ? 1 : 4;
 }
 
+// layers > 0: a 2D-array image of that many layers with a 2D_ARRAY view; 0: a 2D image.
 bool createImage(Device& device, VkFormat format, uint32_t width, uint32_t height,
                  VkImageUsageFlags usage, VkImageLayout layout, DeviceImage* out,
-                 std::string* error) {
+                 std::string* error, uint32_t layers = 0) {
     *out = DeviceImage{};
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {width, height, 1};
     info.mipLevels = 1;
-    info.arrayLayers = 1;
+    info.arrayLayers = std::max(layers, 1u);
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
@@ -217,14 +219,14 @@ bool createImage(Device& device, VkFormat format, uint32_t width, uint32_t heigh
     if (r != VK_SUCCESS) return fail(error, "vkBindImageMemory", r);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = out->image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.viewType = layers > 0 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     view.format = format;
     view.subresourceRange = {
         VkImageAspectFlags(isDepth(format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT),
-        0, 1, 0, 1};
+        0, 1, 0, std::max(layers, 1u)};
     r = vkCreateImageView(device.device, &view, nullptr, &out->view);
     if (r != VK_SUCCESS) return fail(error, "vkCreateImageView", r);
-    out->texture = {out->image, out->view, format, layout, width, height};
+    out->texture = {out->image, out->view, format, layout, width, height, std::max(layers, 1u)};
     return true;
 }
 
@@ -232,12 +234,13 @@ bool uploadFrom(Device& device, const DeviceImage& target, const image::Image& p
                 VkImageLayout from, std::string* error) {
     const Texture& t = target.texture;
     const uint32_t floats = texelFloats(t);
-    if (pixels.width != t.width || pixels.height != t.height)
+    // Layers stacked top to bottom: the rows of layer 0, then layer 1's, as the copy reads them.
+    if (pixels.width != t.width || pixels.height != t.height * t.layers)
         return fail(error, "upload: image size differs from the target's");
     if (floats == 1 ? pixels.channels != 1 : pixels.channels != 3 && pixels.channels != 4)
         return fail(error, "upload: depth takes 1 channel, colour 3 or 4");
     Staging staging(device);
-    const size_t texels = size_t(t.width) * t.height;
+    const size_t texels = size_t(t.width) * t.height * t.layers;
     if (!staging.create(texels * floats * sizeof(float), error)) return false;
     auto* dst = static_cast<float*>(staging.mapped);
     for (size_t i = 0; i < texels; ++i)
@@ -457,10 +460,13 @@ bool Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record, s
 }
 
 bool createDepthImage(Device& device, const image::Image& depth, VkImageLayout layout,
-                      DeviceImage* out, std::string* error) {
+                      DeviceImage* out, std::string* error, uint32_t layers) {
     if (depth.channels != 1) return fail(error, "createDepthImage: the image must have 1 channel");
-    if (!createImage(device, VK_FORMAT_D32_SFLOAT, depth.width, depth.height,
-                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, layout, out, error) ||
+    if (layers > 0 && depth.height % layers != 0)
+        return fail(error, "createDepthImage: the height must be a multiple of the layers");
+    if (!createImage(device, VK_FORMAT_D32_SFLOAT, depth.width,
+                     layers > 0 ? depth.height / layers : depth.height,
+                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, layout, out, error, layers) ||
         !uploadFrom(device, *out, depth, VK_IMAGE_LAYOUT_UNDEFINED, error)) {
         destroyImage(device, out);
         return false;

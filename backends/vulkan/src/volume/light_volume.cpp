@@ -60,7 +60,10 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     pipelineBarrier(v.vk, cmd, &toClassify, 1, nullptr, 0);
 
-    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, v.pipelines.classify);
+    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                           pass.shadowLayout == ShadowMapLayout::CascadedArray
+                               ? v.pipelines.classifyArray
+                               : v.pipelines.classify);
     pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass, nullptr, &shadowMap, false, true,
                     false);
     const uint32_t tiles = pass.mesh.tilesU * pass.mesh.tilesV;
@@ -74,7 +77,8 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
     pipelineBarrier(v.vk, cmd, &toDraw, 1, nullptr, 0);
 }
 
-void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float facing) {
+void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float facing,
+                     bool layered) {
     const VkDeviceSize stride = sizeof(VkDrawIndirectCommand);
     for (uint32_t level = 0; level < kVolumeTileLevels; ++level) {
         push(v, cmd, facing, MeshDraw::TileRows, level);
@@ -86,7 +90,9 @@ void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float f
     const uint32_t borderEdges = 2 * (mesh.tilesU + mesh.tilesV);
     push(v, cmd, facing, MeshDraw::Walls, 0);
     v.vk.vkCmdDraw(cmd, 2 * (kVolumeTileCells + 1), borderEdges, 0, 0);
-    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, v.pipelines.accumulation.volumeFan);
+    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                           layered ? v.pipelines.accumulation.volumeFanArray
+                                   : v.pipelines.accumulation.volumeFan);
     push(v, cmd, facing, MeshDraw::BorderFans, 0);
     // A fan over at most 4 kVolumeTileCells boundary vertices (a tile alone on its row and column).
     v.vk.vkCmdDraw(cmd, 3 * 4 * kVolumeTileCells, borderEdges, 0, 0);

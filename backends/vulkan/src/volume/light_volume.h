@@ -28,7 +28,9 @@ void destroyLightVolume(View& v);
 void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                          const Texture& shadowMap);
 // Inside rendering, with the accumulation attached and the pass's descriptors pushed for
-// graphics: the tiles of every level, the walls, the far quads and the border fans.
-void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront);
+// graphics: the tiles of every level, the walls, the far quads and the border fans. layered: the
+// shadow map is a CascadedArray's 2D-array view (the *Array pipelines).
+void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront,
+                     bool layered);
 
 } // namespace tyndall::vk::detail

@@ -30,8 +30,11 @@
 //   READ_ONLY_OPTIMAL or GENERAL; at least the context's maximum size (its pixel (x, y) is the
 //   scene target's pixel (x, y)). Read by FRAGMENT_SHADER (beginAccumulation, applyLighting).
 // - shadow map (ShadowMapLayout::Single or CascadedAtlas): a 2D depth texture, view of the depth
-//   aspect, usage SAMPLED, same layouts as the scene depth. Read by COMPUTE_SHADER and
-//   VERTEX_SHADER (renderVolume).
+//   aspect, usage SAMPLED, same layouts as the scene depth. CascadedArray: the engine's 2D-array
+//   depth texture with `view` of type VK_IMAGE_VIEW_TYPE_2D_ARRAY over the layers it uses (depth
+//   aspect; Texture::layers its layer count; every layer the engine's cascades are in, in the
+//   layout given), each element a whole layer (ShadowMapElement::arrayLayer, the view's layer
+//   index). Read by COMPUTE_SHADER and VERTEX_SHADER (renderVolume).
 // - scene target: a colour format listed in InitInfo::sceneTargetFormats, usage
 //   COLOR_ATTACHMENT; layout COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or GENERAL. Read and
 //   written (blended) by COLOR_ATTACHMENT_OUTPUT (applyLighting).
@@ -53,11 +56,9 @@
 // Implemented so far: directional lights, Single and CascadedAtlas shadow maps (cascades: one 2D
 // depth texture holding every cascade's element as a rectangle, ShadowMapElement::offsetX/Y,
 // width/height, read through GpuLightConstants::shadowRect; each cascade is one ShadowVolumeMesh
-// pass clamped to its split range, docs/backend-contract.md). CascadedArray is answered with
-// Unsupported for now; it will take the engine's 2D-array view of the cascades (Texture::view of
-// type VK_IMAGE_VIEW_TYPE_2D_ARRAY, depth aspect, every layer) and read
-// ShadowMapElement::arrayLayer, so an engine with its cascades in an array texture passes the
-// view it already has. Accumulation at Full, Half and Quarter resolution with the sample
+// pass clamped to its split range, docs/backend-contract.md) and CascadedArray (the engine's
+// 2D-array view of its cascades, as it has it: the light volume's shaders have a sampler2DArray
+// variant, chosen per pass, and read layer ShadowMapElement::arrayLayer). Accumulation at Full, Half and Quarter resolution with the sample
 // counts the device renders R32G32B32A32_SFLOAT with (others are reported as Unsupported), the
 // temporal filter, separate outputs.
 //
@@ -174,6 +175,9 @@ struct Texture {
     // there (see the list of accepted layouts above).
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     uint32_t width = 0, height = 0; // pixels (one layer)
+    // Layers of `view`: 1 for a 2D view; a CascadedArray shadow map's 2D-array view, its layer
+    // count (each ShadowMapElement::arrayLayer must be below it).
+    uint32_t layers = 1;
 };
 
 // Fills *out with the backend's function table (version, name, userData and every entry).

@@ -84,8 +84,10 @@ struct DeviceImage {
 
 // D32_SFLOAT depth from a 1-channel image (values uploaded verbatim to the depth aspect), left in
 // `layout` (a readable depth layout).
+// layers > 0: a 2D-array texture of that many layers (stacked top to bottom in `depth`) with a
+// 2D_ARRAY view, as a CascadedArray shadow map takes it.
 bool createDepthImage(Device& device, const image::Image& depth, VkImageLayout layout,
-                      DeviceImage* out, std::string* error);
+                      DeviceImage* out, std::string* error, uint32_t layers = 0);
 // R32G32B32A32_SFLOAT colour target from a 3- or 4-channel image (alpha 1 when absent), left in
 // COLOR_ATTACHMENT_OPTIMAL.
 bool createColorTarget(Device& device, const image::Image& colour, DeviceImage* out,
