@@ -34,7 +34,10 @@ using TextureHandle = const void*;
 // (BackendResourceDesc::separateOutputs, PassKind::WriteOutputs, getOutputs); the depth
 // conventions (GpuViewConstants::depthParams carries the sky depth every scene depth is clamped
 // to).
-constexpr uint32_t kBackendInterfaceVersion = 4;
+// 5: cascades (CascadedAtlas, CascadedArray): one ShadowVolumeMesh pass per element
+// (PassDesc::shadowElement), each counting only the ray's part inside its split range
+// (GpuLightConstants::shadowSplit, viewAxis).
+constexpr uint32_t kBackendInterfaceVersion = 5;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and

@@ -11,15 +11,15 @@ class Validator;
 
 // One element a light renders: one light volume (one ShadowVolumeMesh pass).
 struct ShadowElement {
-    uint32_t index = 0;                   // into ShadowMapDesc::elements
+    static constexpr float kUnboundedSplit = 3.0e38f;
+    uint32_t index = 0;                     // into ShadowMapDesc::elements
     const ShadowMapElement* desc = nullptr; // world → clip matrix and texel rectangle
-    uint32_t arrayLayer = 0;              // the texture layer the element's texels are in
+    uint32_t arrayLayer = 0;                // the texture layer the element's texels are in
     // The view-depth range [splitNear, splitFar) of the view ray the element shadows, metres. The
     // ranges of a light's elements partition [0, ∞) up to the last split; for the layouts that
     // are not cascades, [0, kUnboundedSplit).
     float splitNear = 0.0f;
     float splitFar = kUnboundedSplit;
-    static constexpr float kUnboundedSplit = 3.0e38f;
 };
 
 bool isCascaded(ShadowMapLayout layout);
