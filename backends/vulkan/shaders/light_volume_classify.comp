@@ -13,25 +13,24 @@ TYNDALL_DECLARE_VOLUME_TILES
 
 layout(local_size_x = 64) in;
 
-// True when all 8 corners lie strictly outside one plane of the view that bounds what view rays
-// can reach: the four side planes (through the eye) and the sky plane (view depth zFar, where
-// every scene distance ends: the far plane of a finite projection, the sky distance of an
-// infinite one; its depth is depthParams.w). Not the near plane: depth clamping draws the volume
-// between the eye and it. The corners' convex hull contains the box's image (a projective map
-// keeps planes), so the whole box is then invisible.
+// True when all 8 corners lie strictly outside one side plane of the view (through the eye): no
+// view ray meets the box. The corners' convex hull contains the box's image (a projective map
+// keeps planes), so the whole box is then invisible. Not the near plane: depth clamping draws the
+// volume between the eye and it. Nor the sky plane (view depth zFar, where every scene distance
+// ends): a view ray does meet a column beyond it, and its faces there, each ±F(d), are what
+// closes the ray's count (their signs sum to minus "the point at d is shadowed"); a column is
+// open toward its neighbours, so culling it alone would leave a neighbour's entry beyond d
+// unpaired, +F(d) too much.
 bool outsideView(vec4 clip[8]) {
-    bool reversedZ = view.depthParams.z > 0.5;
-    float sky = view.depthParams.w;
-    bool right = true, left = true, below = true, above = true, beyondFar = true;
+    bool right = true, left = true, below = true, above = true;
     for (int i = 0; i < 8; ++i) {
         vec4 c = clip[i];
         right = right && c.x > c.w;
         left = left && c.x < -c.w;
         below = below && c.y > c.w;
         above = above && c.y < -c.w;
-        beyondFar = beyondFar && (reversedZ ? c.z < sky * c.w : c.z > sky * c.w);
     }
-    return right || left || below || above || beyondFar;
+    return right || left || below || above;
 }
 
 void main() {

@@ -267,7 +267,7 @@ TEST_CASE("cascades: the scene at a split and rays grazing the splits", "[frame]
         const ShadowPlane plane = {{0, 1, -30}, glm::normalize(glm::dvec3(0.1, 1.0, 0.15))};
         const std::vector<Cascade> cascades = {{{0, 0, -15}, 60.0, 8, 20.0f, plane, 200.0},
                                                {{0, 0, -25}, 65.0, 12, 25.0f, plane, 200.0},
-                                               {{0, 0, -35}, 70.0, 14, 35.0f, plane, 200.0},
+                                               {{0, 0, -35}, 70.0, 16, 35.0f, plane, 200.0},
                                                {{0, 0, -30}, 75.0, 10, 3.0e38f, plane, 200.0}};
         shadowByCascades(f, cascades, false);
         checkFrame(gpu, f, cascades);

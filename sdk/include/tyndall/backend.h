@@ -121,8 +121,9 @@ enum class VolumeMesh : uint32_t {
     // 2^l × 2^l grid cells (its last cell shorter where the tile is), 2 triangles per cell split
     // along the diagonal from (i + 1, k) to (i, k + 1); or culls it:
     //  - culled when the shadowed column under the tile is empty (every vertex on the far plane)
-    //    or lies wholly outside one side plane or beyond the far plane of the view (the volume
-    //    between the eye and the near plane is kept: depth clamping draws it);
+    //    or lies wholly outside one side plane of the view (the volume between the eye and the
+    //    near plane is kept: depth clamping draws it; so is a column beyond the sky plane, whose
+    //    faces pair with its neighbours');
     //  - the coarsest level when the texels the tile interpolates lie on one plane within
     //    flatTolerance (then one quad is exact); a tile on the element's border only when they
     //    are constant (its border band is edge-clamped, not planar);
