@@ -85,14 +85,22 @@ void main() {
         // The shadowed column under the tile (surface to far plane), and the surface's own box.
         vec2 columnZ = reversed ? vec2(0.0, hi) : vec2(lo, 1.0);
         vec4 column[8], surface[8];
+        // A cascade's faces before its slab (view depth < splitNear) add exactly 0
+        // (shadow_volume_mesh.frag): a column wholly before it, with a margin of 1e-3 of the
+        // split for the fp32 depths of corners and fragments, is culled. Not one beyond the slab:
+        // its faces add ±(F(b) - F(a)), which pair with the neighbours' (see outsideView).
+        float farthestDepth = -3.0e38;
         for (int i = 0; i < 8; ++i) {
             vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x, (i & 2) != 0 ? clipMax.y : clipMin.y);
             bool top = (i & 4) != 0;
-            column[i] = view.viewProjection *
-                        elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x));
+            vec4 world = elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x));
+            farthestDepth = max(farthestDepth, dot(world.xyz, light.viewAxis.xyz));
+            column[i] = view.viewProjection * world;
             surface[i] = view.viewProjection * elementToWorld(vec3(uv, top ? hi : lo));
         }
-        if (outsideView(column)) {
+        bool beforeSlab = light.shadowSplit.x > 0.0 &&
+                          farthestDepth < light.shadowSplit.x * (1.0 - 1e-3);
+        if (outsideView(column) || beforeSlab) {
             level = kCulled;
         } else if (planar) {
             level = uint(kTileLevels - 1);
