@@ -13,25 +13,24 @@ TYNDALL_DECLARE_VOLUME_TILES
 
 layout(local_size_x = 64) in;
 
-// True when all 8 corners lie strictly outside one plane of the view that bounds what view rays
-// can reach: the four side planes (through the eye) and the sky plane (view depth zFar, where
-// every scene distance ends: the far plane of a finite projection, the sky distance of an
-// infinite one; its depth is depthParams.w). Not the near plane: depth clamping draws the volume
-// between the eye and it. The corners' convex hull contains the box's image (a projective map
-// keeps planes), so the whole box is then invisible.
+// True when all 8 corners lie strictly outside one side plane of the view (through the eye): no
+// view ray meets the box. The corners' convex hull contains the box's image (a projective map
+// keeps planes), so the whole box is then invisible. Not the near plane: depth clamping draws the
+// volume between the eye and it. Nor the sky plane (view depth zFar, where every scene distance
+// ends): a view ray does meet a column beyond it, and its faces there, each ±F(d), are what
+// closes the ray's count (their signs sum to minus "the point at d is shadowed"); a column is
+// open toward its neighbours, so culling it alone would leave a neighbour's entry beyond d
+// unpaired, +F(d) too much.
 bool outsideView(vec4 clip[8]) {
-    bool reversedZ = view.depthParams.z > 0.5;
-    float sky = view.depthParams.w;
-    bool right = true, left = true, below = true, above = true, beyondFar = true;
+    bool right = true, left = true, below = true, above = true;
     for (int i = 0; i < 8; ++i) {
         vec4 c = clip[i];
         right = right && c.x > c.w;
         left = left && c.x < -c.w;
         below = below && c.y > c.w;
         above = above && c.y < -c.w;
-        beyondFar = beyondFar && (reversedZ ? c.z < sky * c.w : c.z > sky * c.w);
     }
-    return right || left || below || above || beyondFar;
+    return right || left || below || above;
 }
 
 void main() {
@@ -86,14 +85,22 @@ void main() {
         // The shadowed column under the tile (surface to far plane), and the surface's own box.
         vec2 columnZ = reversed ? vec2(0.0, hi) : vec2(lo, 1.0);
         vec4 column[8], surface[8];
+        // A cascade's faces before its slab (view depth < splitNear) add exactly 0
+        // (shadow_volume_mesh.frag): a column wholly before it, with a margin of 1e-3 of the
+        // split for the fp32 depths of corners and fragments, is culled. Not one beyond the slab:
+        // its faces add ±(F(b) - F(a)), which pair with the neighbours' (see outsideView).
+        float farthestDepth = -3.0e38;
         for (int i = 0; i < 8; ++i) {
             vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x, (i & 2) != 0 ? clipMax.y : clipMin.y);
             bool top = (i & 4) != 0;
-            column[i] = view.viewProjection *
-                        elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x));
+            vec4 world = elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x));
+            farthestDepth = max(farthestDepth, dot(world.xyz, light.viewAxis.xyz));
+            column[i] = view.viewProjection * world;
             surface[i] = view.viewProjection * elementToWorld(vec3(uv, top ? hi : lo));
         }
-        if (outsideView(column)) {
+        bool beforeSlab = light.shadowSplit.x > 0.0 &&
+                          farthestDepth < light.shadowSplit.x * (1.0 - 1e-3);
+        if (outsideView(column) || beforeSlab) {
             level = kCulled;
         } else if (planar) {
             level = uint(kTileLevels - 1);

@@ -31,11 +31,11 @@ namespace tyndall::vk::detail {
 constexpr size_t kMessageChars = 1024;
 
 // A frame's slot of the constant ring: the view block, the composite block, then one block per
-// light. Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
+// (light, shadow element) (PassDesc::shadowElement: a cascaded light's passes differ in them). Offsets are multiples of 256, the largest minUniformBufferOffsetAlignment the
 // specification allows.
 constexpr VkDeviceSize kViewBlockBytes = 512;
 constexpr VkDeviceSize kCompositeBlockBytes = 256;
-constexpr VkDeviceSize kLightBlockBytes = 256;
+constexpr VkDeviceSize kLightBlockBytes = 512;
 static_assert(sizeof(GpuViewConstants) <= kViewBlockBytes &&
                   sizeof(GpuCompositeConstants) <= kCompositeBlockBytes &&
                   sizeof(GpuLightConstants) <= kLightBlockBytes,
@@ -83,6 +83,8 @@ struct AccumulationPipelines {
     VkPipeline scattering = VK_NULL_HANDLE;
     VkPipeline volume = VK_NULL_HANDLE;    // strips: tile rows, walls, far quads
     VkPipeline volumeFan = VK_NULL_HANDLE; // triangle lists: the border tiles' far fans
+    // The same for a CascadedArray shadow map (a 2D-array view).
+    VkPipeline volumeArray = VK_NULL_HANDLE, volumeFanArray = VK_NULL_HANDLE;
 };
 
 // The composite pipelines of one scene-target format (InitInfo::sceneTargetFormats), or the
@@ -109,11 +111,13 @@ struct Device : Common {
     VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,
                    volumeVert = VK_NULL_HANDLE, volumeFrag = VK_NULL_HANDLE,
                    compositeFrag = VK_NULL_HANDLE, compositeOutputsFrag = VK_NULL_HANDLE,
-                   classifyComp = VK_NULL_HANDLE,
+                   classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
+                   classifyArrayComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
     VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
+    VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
     // Created by the first context that needs them, kept until destroyBackend.
@@ -127,7 +131,8 @@ struct Device : Common {
 struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
-    VkPipeline classify = VK_NULL_HANDLE, lightFactor = VK_NULL_HANDLE,
+    VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
+               lightFactor = VK_NULL_HANDLE,
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
@@ -145,13 +150,18 @@ struct ConstantRing {
     // This frame's slot and what of it is written.
     VkDeviceSize frameOffset = 0;
     bool compositeWritten = false;
-    uint32_t lightsWritten = 0; // lights [0, lightsWritten) have their block
-    uint32_t currentLight = 0;  // the light whose block the current pass binds
+    // Light blocks [0, lightsWritten) are written; block lightIndex * kMaxShadowElements +
+    // shadowElement holds that pass's constants (the passes come in increasing block order).
+    uint32_t lightsWritten = 0;
+    uint32_t currentLight = 0; // the block the current pass binds
 
     VkDeviceSize viewOffset() const { return frameOffset; }
     VkDeviceSize compositeOffset() const { return frameOffset + kViewBlockBytes; }
-    VkDeviceSize lightOffset(uint32_t light) const {
-        return frameOffset + kViewBlockBytes + kCompositeBlockBytes + light * kLightBlockBytes;
+    static uint32_t lightBlock(uint32_t light, uint32_t element) {
+        return light * kMaxShadowElements + element;
+    }
+    VkDeviceSize lightOffset(uint32_t block) const {
+        return frameOffset + kViewBlockBytes + kCompositeBlockBytes + block * kLightBlockBytes;
     }
 };
 

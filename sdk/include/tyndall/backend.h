@@ -34,7 +34,10 @@ using TextureHandle = const void*;
 // (BackendResourceDesc::separateOutputs, PassKind::WriteOutputs, getOutputs); the depth
 // conventions (GpuViewConstants::depthParams carries the sky depth every scene depth is clamped
 // to).
-constexpr uint32_t kBackendInterfaceVersion = 4;
+// 5: cascades (CascadedAtlas, CascadedArray): one ShadowVolumeMesh pass per element
+// (PassDesc::shadowElement), each counting only the ray's part inside its split range
+// (GpuLightConstants::shadowSplit, viewAxis).
+constexpr uint32_t kBackendInterfaceVersion = 5;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and
@@ -118,8 +121,9 @@ enum class VolumeMesh : uint32_t {
     // 2^l × 2^l grid cells (its last cell shorter where the tile is), 2 triangles per cell split
     // along the diagonal from (i + 1, k) to (i, k + 1); or culls it:
     //  - culled when the shadowed column under the tile is empty (every vertex on the far plane)
-    //    or lies wholly outside one side plane or beyond the far plane of the view (the volume
-    //    between the eye and the near plane is kept: depth clamping draws it);
+    //    or lies wholly outside one side plane of the view (the volume between the eye and the
+    //    near plane is kept: depth clamping draws it; so is a column beyond the sky plane, whose
+    //    faces pair with its neighbours');
     //  - the coarsest level when the texels the tile interpolates lie on one plane within
     //    flatTolerance (then one quad is exact); a tile on the element's border only when they
     //    are constant (its border band is edge-clamped, not planar);
@@ -174,10 +178,17 @@ struct PassDesc {
     TextureHandle sceneTarget = nullptr; // Composite
     // ScatteringToSceneDepth, ShadowVolumeMesh: the light's index in this frame, counting from 0
     // in renderVolume order, < BackendResourceDesc::maxLightsPerFrame. Every pass of one light
-    // carries the same index and the same light constants; every pass of a frame the same view
-    // constants, and TemporalFilter and Composite the same composite constants, so a backend may
-    // upload each block once per frame (the Vulkan backend does).
+    // carries the same index, and every pass of one (lightIndex, shadowElement) the same light
+    // constants; every pass of a frame the same view constants, and TemporalFilter and Composite
+    // the same composite constants, so a backend may upload each block once per frame (the Vulkan
+    // backend does).
     uint32_t lightIndex = 0;
+    // ShadowVolumeMesh: the element of the light's shadow map this pass renders, an index into
+    // ShadowMapDesc::elements (< kMaxShadowElements); ScatteringToSceneDepth: 0. A light records
+    // one ScatteringToSceneDepth pass, then one ShadowVolumeMesh pass per element in increasing
+    // order (cascades: each with its own light constants, which differ in the shadow matrices,
+    // rectangle, mesh parameters and split range).
+    uint32_t shadowElement = 0;
 };
 
 // What the backend must allocate for a context: the accumulation target (accumulationWidth ×
