@@ -13,6 +13,7 @@ add_library(tyndall_core STATIC
   src/frame_plan.cpp
   src/volume/light_volume_plan.cpp
   src/pipeline/low_resolution.cpp
+  src/lights/point_light.cpp
 )
 # tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.
 add_library(tyndall::core ALIAS tyndall_core)

@@ -1,0 +1,253 @@
+#include "lights/point_light.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tyndall::lights {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kHalfPi = 0.5 * kPi;
+
+// 5-point Gauss–Legendre on [a, b]: exact to degree 9, so halving an interval shrinks its error by
+// about 2^10 on the smooth parts; the comparison with the two halves is the error estimate.
+template <class F> double gauss5(const F& f, double a, double b) {
+    static constexpr double x[3] = {0.0, 0.5384693101056831, 0.9061798459386640};
+    static constexpr double w[3] = {0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+    const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+    double s = w[0] * f(m);
+    for (int k = 1; k < 3; ++k) s += w[k] * (f(m - r * x[k]) + f(m + r * x[k]));
+    return s * r;
+}
+
+template <class F>
+double adaptive(const F& f, double a, double b, double whole, double tolerance, int depth) {
+    const double m = 0.5 * (a + b);
+    const double left = gauss5(f, a, m), right = gauss5(f, m, b);
+    if (depth <= 0 || std::abs(left + right - whole) <= tolerance) return left + right;
+    return adaptive(f, a, m, left, 0.5 * tolerance, depth - 1) +
+           adaptive(f, m, b, right, 0.5 * tolerance, depth - 1);
+}
+
+// 64 equal pieces of [a, b] by 5-point Gauss–Legendre: the scale the tolerances are relative to.
+template <class F> double estimate(const F& f, double a, double b) {
+    double sum = 0.0;
+    for (int k = 0; k < 64; ++k) sum += gauss5(f, a + (b - a) * k / 64.0, a + (b - a) * (k + 1) / 64.0);
+    return sum;
+}
+
+// ∫_a^b f for the positive integrands here, to an absolute `tolerance` (> 0): `pieces` equal
+// pieces first (the forward peak of a strongly forward-scattering phase function is narrower than
+// a piece only for g > 0.97, where the refinement finds it), each refined adaptively. The depth
+// limit only caps the work where rounding noise (~1e-16 of the piece) exceeds the tolerance.
+template <class F> double integrate(const F& f, double a, double b, double tolerance, int pieces) {
+    if (!(b > a)) return 0.0;
+    const double step = (b - a) / pieces;
+    double sum = 0.0;
+    for (int k = 0; k < pieces; ++k) {
+        const double lo = a + k * step, hi = a + (k + 1) * step;
+        sum += adaptive(f, lo, hi, gauss5(f, lo, hi), tolerance / pieces, 24);
+    }
+    return sum;
+}
+
+// The distance axis y = √τ / (1 + √τ): τ = (y / (1 − y))². Near τ = 0 the square root spends
+// rows where G bends most (G(π/2, τ) falls like τ ln(1/τ)); toward τ → ∞ the nodes reach
+// τ ≈ (M − 1)² before y = 1, so the last cell's oscillation, at most 2p(1)/τ, is small.
+double tauOf(double y) {
+    if (y >= 1.0) return INFINITY;
+    const double q = y / (1.0 - y);
+    return q * q;
+}
+double tauSlope(double y) { return 2.0 * y / ((1.0 - y) * (1.0 - y) * (1.0 - y)); }
+double tauCurvature(double y) {
+    const double q = (1.0 - y) * (1.0 - y);
+    return (2.0 + 4.0 * y) / (q * q);
+}
+
+// G at the nodes, row by row (cumulative along β); τ = ∞ (y = 1) is the limit 0.
+std::vector<double> nodeValues(PhaseFunction function, double g, uint32_t n, uint32_t m) {
+    std::vector<double> nodes(size_t(n) * m, 0.0);
+    std::vector<double> betas(n);
+    for (uint32_t i = 0; i < n; ++i) betas[i] = kHalfPi * i / (n - 1);
+    for (uint32_t j = 0; j + 1 < m; ++j)
+        pointLutRow(function, g, tauOf(double(j) / (m - 1)), betas.data(), n, &nodes[size_t(j) * n]);
+    return nodes;
+}
+
+double lerp(double a, double b, double s) { return a + (b - a) * s; }
+
+} // namespace
+
+PointRay pointRay(const Float3& eye, const Float3& direction, const Float3& lightPosition) {
+    const double cx = double(lightPosition.x) - eye.x, cy = double(lightPosition.y) - eye.y,
+                 cz = double(lightPosition.z) - eye.z;
+    const double b = cx * direction.x + cy * direction.y + cz * direction.z;
+    // The cross product's length, not |c − x − b v|: no cancellation when the light is far along
+    // the ray and close to it.
+    const double px = cy * direction.z - cz * direction.y, py = cz * direction.x - cx * direction.z,
+                 pz = cx * direction.y - cy * direction.x;
+    return {b, std::sqrt(px * px + py * py + pz * pz)};
+}
+
+double halfAngle(const PointRay& ray, double t) {
+    return 0.5 * std::atan2(t - ray.footDistance, ray.closestDistance) + 0.25 * kPi;
+}
+
+double lutDirectionCoordinate(double beta) { return std::clamp(beta / kHalfPi, 0.0, 1.0); }
+
+double lutDistanceCoordinate(double tau) {
+    if (!(tau < INFINITY)) return 1.0;
+    const double root = std::sqrt(std::max(tau, 0.0));
+    return std::clamp(root / (1.0 + root), 0.0, 1.0);
+}
+
+double pointLutIntegrand(PhaseFunction function, double g, double beta, double tau) {
+    const double p = evaluatePhase(function, std::cos(2.0 * beta), g);
+    // τ·tan β: 0 at τ = 0 even where tan β overflows at β = π/2.
+    const double optical = tau > 0.0 ? tau * std::tan(std::min(beta, kHalfPi)) : 0.0;
+    return 2.0 * p * std::exp(-optical);
+}
+
+double pointLutExact(PhaseFunction function, double g, double beta, double tau) {
+    const auto f = [&](double b) { return pointLutIntegrand(function, g, b, tau); };
+    const double to = std::clamp(beta, 0.0, kHalfPi);
+    return integrate(f, 0.0, to, 1e-13 * estimate(f, 0.0, kHalfPi) + 1e-300, 64);
+}
+
+void pointLutRow(PhaseFunction function, double g, double tau, const double* betas, uint32_t count,
+                 double* values) {
+    const auto f = [&](double b) { return pointLutIntegrand(function, g, b, tau); };
+    // Each step to 1e-13 of the whole row over the number of steps: the sum to 1e-13 of G(π/2, τ).
+    const double tolerance = 1e-13 * estimate(f, 0.0, kHalfPi) / std::max<uint32_t>(count, 1) + 1e-300;
+    double sum = 0.0, previous = 0.0;
+    for (uint32_t k = 0; k < count; ++k) {
+        const double beta = std::clamp(betas[k], previous, kHalfPi);
+        sum += integrate(f, previous, beta, tolerance, 2);
+        values[k] = sum;
+        previous = beta;
+    }
+}
+
+PointLightLut buildPointLightLut(PhaseFunction function, double g, uint32_t directions,
+                                 uint32_t distances) {
+    PointLightLut lut;
+    lut.directions = std::max<uint32_t>(directions, 2);
+    lut.distances = std::max<uint32_t>(distances, 2);
+    lut.values.resize(size_t(lut.directions) * lut.distances);
+    const std::vector<double> nodes = nodeValues(function, g, lut.directions, lut.distances);
+    for (size_t k = 0; k < nodes.size(); ++k) lut.values[k] = float(nodes[k]);
+    return lut;
+}
+
+double samplePointLightLut(const PointLightLut& lut, double beta, double tau) {
+    const double fx = lutDirectionCoordinate(beta) * (lut.directions - 1);
+    const double fy = lutDistanceCoordinate(tau) * (lut.distances - 1);
+    const uint32_t i = std::min(uint32_t(fx), lut.directions - 2);
+    const uint32_t j = std::min(uint32_t(fy), lut.distances - 2);
+    const double sx = fx - i, sy = fy - j;
+    const auto at = [&](uint32_t ii, uint32_t jj) {
+        return double(lut.values[size_t(jj) * lut.directions + ii]);
+    };
+    return lerp(lerp(at(i, j), at(i + 1, j), sx), lerp(at(i, j + 1), at(i + 1, j + 1), sx), sy);
+}
+
+double pointLightLutErrorBound(PhaseFunction function, double g, uint32_t directions,
+                               uint32_t distances, uint32_t* worstCell) {
+    const uint32_t n = std::max<uint32_t>(directions, 2), m = std::max<uint32_t>(distances, 2);
+    const double hx = 1.0 / (n - 1), hy = 1.0 / (m - 1);
+    const std::vector<double> nodes = nodeValues(function, g, n, m);
+
+    // ∂²G/∂x² = (π/2)² ∂f/∂β with f = ∂G/∂β (no quadrature); ∂²G/∂y² = ∫_0^β ∂²f/∂y² with
+    // ∂²f/∂y² = f · (w² τ'² − w τ''), w = tan β, τ' = dτ/dy, τ'' = d²τ/dy². Both maxima are taken
+    // over sampled points of each cell: kSamples² interior points (odd multiples of 1/(2 kSamples))
+    // for ∂²G/∂x²; for ∂²G/∂y², kSamples rows and the kSub + 1 piece ends along β of a cumulative
+    // quadrature per row. Signed: the two terms of ∂²f/∂y² cancel where G is nearly linear in y
+    // (G ≈ 2p(1)/τ as τ → ∞ is smooth in y), so |∫| and not ∫|·|.
+    constexpr int kSamples = 4;
+    constexpr int kSub = 16;
+    double worst = 0.0;
+    std::vector<double> maxGyy(size_t(n) * (m - 1), 0.0);
+    for (uint32_t j = 0; j + 1 < m; ++j) {
+        for (int sy = 0; sy < kSamples; ++sy) {
+            const double y = (j + (sy + 0.5) / kSamples) * hy;
+            const double tau = tauOf(y), d1 = tauSlope(y), d2 = tauCurvature(y);
+            const auto fyy = [&](double beta) {
+                const double w = std::tan(beta);
+                return pointLutIntegrand(function, g, beta, tau) * (w * w * d1 * d1 - w * d2);
+            };
+            double sum = 0.0;
+            for (uint32_t i = 0; i + 1 < n; ++i) {
+                double& cell = maxGyy[size_t(j) * n + i];
+                cell = std::max(cell, std::abs(sum));
+                for (int s = 0; s < kSub; ++s) {
+                    const double a = (i + double(s) / kSub) * hx * kHalfPi;
+                    const double b = (i + double(s + 1) / kSub) * hx * kHalfPi;
+                    sum += gauss5(fyy, a, b);
+                    cell = std::max(cell, std::abs(sum));
+                }
+            }
+        }
+    }
+    for (uint32_t j = 0; j + 1 < m; ++j) {
+        for (uint32_t i = 0; i + 1 < n; ++i) {
+            double maxGxx = 0.0;
+            for (int sx = 0; sx < kSamples; ++sx)
+                for (int sy = 0; sy < kSamples; ++sy) {
+                    const double beta = (i + (sx + 0.5) / kSamples) * hx * kHalfPi;
+                    const double tau = tauOf((j + (sy + 0.5) / kSamples) * hy);
+                    const double d = 1e-4 * hx * kHalfPi;
+                    const double fb = (pointLutIntegrand(function, g, beta + d, tau) -
+                                       pointLutIntegrand(function, g, beta - d, tau)) /
+                                      (2.0 * d);
+                    maxGxx = std::max(maxGxx, kHalfPi * kHalfPi * std::abs(fb));
+                }
+            const double taylor =
+                hx * hx / 8.0 * maxGxx + hy * hy / 8.0 * maxGyy[size_t(j) * n + i];
+            const double oscillation = nodes[size_t(j) * n + i + 1] - nodes[size_t(j + 1) * n + i];
+            // The stored nodes are floats: each within 2^-24 of its value, and bilinear weights
+            // sum to 1.
+            const double rounding = 0x1p-24 * nodes[size_t(j) * n + i + 1];
+            const double cell = std::min(taylor, oscillation) + rounding;
+            if (cell > worst && worstCell) {
+                worstCell[0] = i;
+                worstCell[1] = j;
+            }
+            worst = std::max(worst, cell);
+        }
+    }
+    return worst;
+}
+
+Rgb pointLightInScatter(const MediumDesc& medium, const Float3& intensity, const PointRay& ray,
+                        double t, const PointLightLut* luts) {
+    const Rgb sigmaT = extinction(medium);
+    const double h = ray.closestDistance;
+    const double beta0 = halfAngle(ray, 0.0), beta1 = halfAngle(ray, t);
+    const double sigma[3] = {sigmaT.r, sigmaT.g, sigmaT.b};
+    const double light[3] = {intensity.x, intensity.y, intensity.z};
+    double out[3] = {0.0, 0.0, 0.0};
+    for (int c = 0; c < 3; ++c) {
+        const double tau = sigma[c] * h;
+        const double scale = light[c] * std::exp(-sigma[c] * ray.footDistance) / h;
+        for (uint32_t k = 0; k < std::min(medium.phaseTermCount, kMaxPhaseTerms); ++k) {
+            const PhaseTerm& term = medium.phaseTerms[k];
+            const double density[3] = {term.density.x, term.density.y, term.density.z};
+            if (density[c] == 0.0) continue;
+            double difference;
+            if (luts) {
+                difference = samplePointLightLut(luts[k], beta1, tau) -
+                             samplePointLightLut(luts[k], beta0, tau);
+            } else {
+                const auto f = [&](double b) {
+                    return pointLutIntegrand(term.function, term.eccentricity, b, tau);
+                };
+                difference = integrate(f, beta0, beta1, 1e-13 * estimate(f, beta0, beta1) + 1e-300, 64);
+            }
+            out[c] += scale * density[c] * difference;
+        }
+    }
+    return {out[0], out[1], out[2]};
+}
+
+} // namespace tyndall::lights
