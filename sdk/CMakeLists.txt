@@ -14,6 +14,7 @@ add_library(tyndall_core STATIC
   src/volume/light_volume_plan.cpp
   src/pipeline/low_resolution.cpp
   src/lights/point_light.cpp
+  src/lights/spot_cone.cpp
 )
 # tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.
 add_library(tyndall::core ALIAS tyndall_core)

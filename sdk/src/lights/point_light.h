@@ -21,7 +21,7 @@
 // factor e^{-σt b}, so the table holds it exactly (no "no extinction" assumption).
 //
 // The table (PointLightLut): axes x = β / (π/2) ∈ [0, 1] (direction: half the scattering angle)
-// and y = τ / (1 + τ) ∈ [0, 1] (distance: τ ∈ [0, ∞), y = 1 is τ = ∞ where G = 0), nodes at
+// and y = √τ / (1 + √τ) ∈ [0, 1] (distance: τ ∈ [0, ∞), y = 1 is τ = ∞ where G = 0), nodes at
 // x_i = i / (N − 1), y_j = j / (M − 1) (N = kPointLutDirections, M = kPointLutDistances),
 // bilinear interpolation between nodes (a GPU samples node (i, j) at texel centre
 // ((i + 0.5) / N, (j + 0.5) / M)). G is monotone: increasing in x (the integrand is >= 0),
@@ -32,8 +32,15 @@
 //                       G(x_{i+1}, y_j) − G(x_i, y_{j+1}) )                   (monotone: oscillation)
 // plus the fp32 rounding of the stored nodes. The oscillation term takes over at the two corners
 // where G is not smooth: τ → ∞ at β → 0 (G ≈ (2p(1)/τ)(1 − e^{-τβ})) and τ → 0 at β → π/2
-// (∂G/∂τ = −∫ 2p tan β' e^{-τ tan β'} dβ' diverges logarithmically). The radiance error of one
-// lookup pair is then I·σs·e^{-σt b}/h · 2·bound (docs/accuracy.md, "Point lights").
+// (∂G/∂τ = −∫ 2p tan β' e^{-τ tan β'} dβ' diverges logarithmically); the √τ axis puts rows
+// where each corner needs them. At 128 × 64 the bound is 7.8e-4 for the isotropic phase function
+// (G ≤ 0.25), measured 2.4e-4 (docs/accuracy.md, "Point lights", for the other functions). The
+// radiance error of one lookup pair is I·σs·e^{-σt b}/h · 2·bound.
+//
+// fp32 on a GPU: e^{-σt b} alone overflows for a light far behind the eye (σt b < −88) while the
+// difference of G it multiplies underflows; their product, ≤ e^{-σt r(0)}, is representable. The
+// table as defined serves σt·|b| up to ~80 for b < 0; beyond, the light's whole contribution is
+// below e^{-80} of its intensity, and the shader skips it.
 #pragma once
 
 #include <cstdint>
