@@ -15,6 +15,7 @@ add_library(tyndall_core STATIC
   src/pipeline/low_resolution.cpp
   src/lights/point_light.cpp
   src/lights/spot_cone.cpp
+  src/lights/local_light.cpp
 )
 # tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.
 add_library(tyndall::core ALIAS tyndall_core)
