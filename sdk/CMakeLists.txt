@@ -16,6 +16,7 @@ add_library(tyndall_core STATIC
   src/lights/point_light.cpp
   src/lights/spot_cone.cpp
   src/lights/local_light.cpp
+  src/lights/solver_choice.cpp
 )
 # tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.
 add_library(tyndall::core ALIAS tyndall_core)

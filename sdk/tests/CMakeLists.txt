@@ -3,6 +3,7 @@ add_executable(tyndall_core_tests
   point_light_tests.cpp
   spot_cone_tests.cpp
   local_light_tests.cpp
+  solver_choice_tests.cpp
   validation_tests.cpp
   context_tests.cpp
   frame_plan_tests.cpp

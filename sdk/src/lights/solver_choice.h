@@ -1,0 +1,38 @@
+// Which solver renders a local light: the cheapest whose error meets the budget ("model no more
+// than the scene needs", ARCHITECTURE.md §1). Pure function of the light, the medium and the
+// tables' derived bounds, testable on the CPU; the frame reports the choice at Severity::Debug.
+#pragma once
+
+#include <cstdint>
+
+#include "tyndall/light.h"
+#include "tyndall/medium.h"
+
+namespace tyndall::lights {
+
+enum class LocalSolver : uint32_t {
+    PointTable, // two lookups per phase term and channel in the table of point_light.h
+    Numerical,  // quadrature in the half angle over the lit interval (local_light.h)
+};
+
+struct LocalSolverChoice {
+    LocalSolver solver = LocalSolver::Numerical;
+    // PointTable: the table's error relative to the light's unattenuated full-ray in-scattering,
+    // max over phase terms of 2·bound_i / G_i(π/2, 0) (G_i(π/2, 0) = ∫_0^π p_i(cos θ) dθ).
+    double relativeBound = 0.0;
+    const char* reason = ""; // static text, for the Debug message
+};
+
+// The table applies to omni lights and spots without falloff, with AttenuationMode::None (any
+// other attenuation changes the r-dependence the table integrates, a Variable falloff depends on
+// the ray's orientation to the axis, and the modified table of the Fixed falloff is not built
+// yet); it is chosen when its relative bound is within `relativeBudget` (> 0). `tableBounds[i]`
+// is pointLightLutErrorBound of the medium's phase term i (computed when the medium's phase terms
+// change, not per frame).
+LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& medium,
+                                    const double* tableBounds, double relativeBudget);
+
+// ∫_0^π p(cos θ) dθ: G(π/2, 0) of the phase function, the full ray's value without extinction.
+double fullRayPhaseIntegral(PhaseFunction function, double g);
+
+} // namespace tyndall::lights

@@ -1,0 +1,56 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "lights/point_light.h"
+#include "lights/solver_choice.h"
+
+using namespace tyndall;
+using namespace tyndall::lights;
+
+TEST_CASE("solver choice: the table where its bound meets the budget, and it stays within it") {
+    MediumDesc medium;
+    medium.absorption = {0.02f, 0.03f, 0.05f};
+    medium.phaseTermCount = 1;
+    medium.phaseTerms[0] = {PhaseFunction::Isotropic, {0.05f, 0.08f, 0.12f}, 0.0f};
+    const double bounds[1] = {pointLightLutErrorBound(PhaseFunction::Isotropic, 0.0)};
+    LightDesc light;
+    light.type = LightType::Omni;
+    light.intensity = {10.0f, 20.0f, 30.0f};
+    light.local.position = {0.5f, 0.2f, 4.0f};
+
+    // 1 %: the table's relative bound (2 · 7.8e-4 / 0.25 ≈ 0.63 %) meets it.
+    const LocalSolverChoice cheap = chooseLocalSolver(light, medium, bounds, 1e-2);
+    CHECK(cheap.solver == LocalSolver::PointTable);
+    CHECK(cheap.relativeBound <= 1e-2);
+    // And the frame's ray stays within budget × the light's unattenuated full-ray in-scattering,
+    // I σs e^{-σt b} / h · G(π/2, 0), per channel.
+    const PointLightLut lut = buildPointLightLut(PhaseFunction::Isotropic, 0.0);
+    const Float3 eye = {0.0f, 0.0f, 0.0f}, dir = {0.0f, 0.0f, 1.0f};
+    const PointRay ray = pointRay(eye, dir, light.local.position);
+    const Rgb exact = pointLightInScatter(medium, light.intensity, ray, 10.0);
+    const Rgb table = pointLightInScatter(medium, light.intensity, ray, 10.0, &lut);
+    const Rgb sigmaT = extinction(medium);
+    const double e[3] = {exact.r, exact.g, exact.b}, t[3] = {table.r, table.g, table.b};
+    const double st[3] = {sigmaT.r, sigmaT.g, sigmaT.b};
+    const double in[3] = {10.0, 20.0, 30.0}, ss[3] = {0.05f, 0.08f, 0.12f};
+    const double full = fullRayPhaseIntegral(PhaseFunction::Isotropic, 0.0);
+    CHECK(std::abs(full - 0.25) < 1e-12); // π · 1/(4π)
+    for (int c = 0; c < 3; ++c) {
+        const double scale = in[c] * ss[c] * std::exp(-st[c] * ray.footDistance) /
+                             ray.closestDistance * full;
+        CHECK(std::abs(t[c] - e[c]) <= cheap.relativeBound * scale);
+    }
+
+    // 0.1 %: beyond the table; the numerical solver.
+    CHECK(chooseLocalSolver(light, medium, bounds, 1e-3).solver == LocalSolver::Numerical);
+    // Attenuation and a Variable falloff are the numerical solver's whatever the budget.
+    light.local.attenuation = AttenuationMode::InvPolynomial;
+    CHECK(chooseLocalSolver(light, medium, bounds, 1.0).solver == LocalSolver::Numerical);
+    light.local.attenuation = AttenuationMode::None;
+    light.type = LightType::Spot;
+    light.spot.falloff = SpotFalloffMode::Variable;
+    CHECK(chooseLocalSolver(light, medium, bounds, 1.0).solver == LocalSolver::Numerical);
+    light.spot.falloff = SpotFalloffMode::None;
+    CHECK(chooseLocalSolver(light, medium, bounds, 1e-2).solver == LocalSolver::PointTable);
+}
