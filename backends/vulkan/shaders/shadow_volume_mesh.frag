@@ -16,8 +16,11 @@
 // a closed surface, F(min(t, x)) gives the shadowed part of [0, x] (a ray starting inside the
 // volume has its missing entry at t = 0, F(0) = 0, whatever x), so the difference is the shadowed
 // part of [a, b] ∩ [0, d]. The slabs partition the ray, so every interval counts in exactly one
-// cascade. Single maps have a = 0, b = 3e38: F(min(t, d)) as before.
+// cascade. Single maps have a = 0, b = 3e38: F(min(t, d)) as before, and their pipelines skip the
+// slab (kSlab false: on a CPU rasterizer a uniform branch still runs both sides under a mask).
 #include "constants.glsl"
+// Cascades (the CascadedAtlas and CascadedArray pipelines, resources.cpp): confine to the slab.
+layout(constant_id = 0) const bool kSlab = false;
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_LIGHT_FACTOR
@@ -37,7 +40,7 @@ void main() {
     float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
     vec3 sigmaT = view.extinction.rgb;
     vec3 integral;
-    if (light.shadowSplit.x == 0.0 && light.shadowSplit.y >= 3.0e38) {
+    if (!kSlab) {
         integral = transmittanceIntegral(sigmaT, min(t, d));
     } else {
         // c from the face's own direction: the ray through this fragment (t > 0 for any face the

@@ -81,11 +81,22 @@ struct Common {
 // The pipelines that draw into the accumulation, one set per sample count.
 struct AccumulationPipelines {
     VkPipeline scattering = VK_NULL_HANDLE;
-    VkPipeline volume = VK_NULL_HANDLE;    // strips: tile rows, walls, far quads
-    VkPipeline volumeFan = VK_NULL_HANDLE; // triangle lists: the border tiles' far fans
-    // The same for a CascadedArray shadow map (a 2D-array view).
-    VkPipeline volumeArray = VK_NULL_HANDLE, volumeFanArray = VK_NULL_HANDLE;
+    // The light volume, per VolumeVariant: strips (tile rows, walls, far quads) and triangle
+    // lists (the border tiles' far fans).
+    VkPipeline volume[3] = {};
+    VkPipeline volumeFan[3] = {};
 };
+
+// The light-volume pipelines of a shadow layout: the mesh fragment shader confines faces to a
+// cascade's slab only where there are cascades (a specialization constant, so a CPU rasterizer
+// that runs both sides of a branch under a mask pays for the slab only there), and a
+// CascadedArray map is read through a 2D-array view.
+enum class VolumeVariant : uint32_t { Single, CascadedAtlas, CascadedArray };
+inline VolumeVariant volumeVariant(ShadowMapLayout layout) {
+    return layout == ShadowMapLayout::CascadedArray   ? VolumeVariant::CascadedArray
+           : layout == ShadowMapLayout::CascadedAtlas ? VolumeVariant::CascadedAtlas
+                                                      : VolumeVariant::Single;
+}
 
 // The composite pipelines of one scene-target format (InitInfo::sceneTargetFormats), or the
 // WriteOutputs pipelines (two kOutputFormat attachments), of one accumulation factor, one per

@@ -351,16 +351,15 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     const VkRect2D all{{0, 0}, {v.low.width, v.low.height}};
     beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
-    const bool layered = mesh && pass.shadowLayout == ShadowMapLayout::CascadedArray;
+    const AccumulationPipelines& pipelines = v.pipelines.accumulation;
     v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                           layered ? v.pipelines.accumulation.volumeArray
-                           : mesh  ? v.pipelines.accumulation.volume
-                                   : v.pipelines.accumulation.scattering);
+                           mesh ? pipelines.volume[uint32_t(volumeVariant(pass.shadowLayout))]
+                                : pipelines.scattering);
     pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true);
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
-        drawLightVolume(v, cmd, pass.mesh, facing, layered);
+        drawLightVolume(v, cmd, pass.mesh, facing, pass.shadowLayout);
     } else {
         v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }

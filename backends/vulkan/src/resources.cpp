@@ -357,41 +357,35 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       what, &a.scattering);
             s != Status::Ok)
             return s;
-    std::snprintf(what, sizeof what, "light-volume strip pipeline (%ux)", uint32_t(samples));
-    if (!a.volume)
-        if (Status s = createPipeline(d,
-                                      {d.volumeVert, d.volumeFrag, kAccumulationFormat,
-                                       Blend::Additive, true,
-                                       VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // per instance
-                                       samples},
-                                      what, &a.volume);
-            s != Status::Ok)
-            return s;
-    std::snprintf(what, sizeof what, "light-volume fan pipeline (%ux)", uint32_t(samples));
-    if (!a.volumeFan)
-        if (Status s = createPipeline(d, {d.volumeVert, d.volumeFrag, kAccumulationFormat,
-                                          Blend::Additive, true, kList, samples},
-                                      what, &a.volumeFan);
-            s != Status::Ok)
-            return s;
-    std::snprintf(what, sizeof what, "light-volume strip pipeline, shadow-map array (%ux)",
-                  uint32_t(samples));
-    if (!a.volumeArray)
-        if (Status s = createPipeline(d,
-                                      {d.volumeArrayVert, d.volumeFrag, kAccumulationFormat,
-                                       Blend::Additive, true,
-                                       VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, samples},
-                                      what, &a.volumeArray);
-            s != Status::Ok)
-            return s;
-    std::snprintf(what, sizeof what, "light-volume fan pipeline, shadow-map array (%ux)",
-                  uint32_t(samples));
-    if (!a.volumeFanArray)
-        if (Status s = createPipeline(d, {d.volumeArrayVert, d.volumeFrag, kAccumulationFormat,
-                                          Blend::Additive, true, kList, samples},
-                                      what, &a.volumeFanArray);
-            s != Status::Ok)
-            return s;
+    // shadow_volume_mesh.frag: constant_id 0 = the cascade slab (VolumeVariant).
+    static const char* const kVariantNames[3] = {"", ", cascades", ", cascades, shadow-map array"};
+    for (uint32_t variant = 0; variant < 3; ++variant) {
+        const VkBool32 slab = variant != uint32_t(VolumeVariant::Single);
+        const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+        const VkSpecializationInfo specialization{1, &entry, sizeof slab, &slab};
+        const VkShaderModule vertex =
+            variant == uint32_t(VolumeVariant::CascadedArray) ? d.volumeArrayVert : d.volumeVert;
+        std::snprintf(what, sizeof what, "light-volume strip pipeline (%ux%s)", uint32_t(samples),
+                      kVariantNames[variant]);
+        if (!a.volume[variant])
+            if (Status s = createPipeline(d,
+                                          {vertex, d.volumeFrag, kAccumulationFormat,
+                                           Blend::Additive, true,
+                                           VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, // per instance
+                                           samples, &specialization},
+                                          what, &a.volume[variant]);
+                s != Status::Ok)
+                return s;
+        std::snprintf(what, sizeof what, "light-volume fan pipeline (%ux%s)", uint32_t(samples),
+                      kVariantNames[variant]);
+        if (!a.volumeFan[variant])
+            if (Status s = createPipeline(d,
+                                          {vertex, d.volumeFrag, kAccumulationFormat,
+                                           Blend::Additive, true, kList, samples, &specialization},
+                                          what, &a.volumeFan[variant]);
+                s != Status::Ok)
+                return s;
+    }
     // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
     const bool blocks = factor > 1;
     if (!d.depthCopyPipelines[blocks])
@@ -495,7 +489,8 @@ void destroyDeviceObjects(Device& d) {
         for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
     for (const AccumulationPipelines& p : d.accumulation)
         for (VkPipeline pipeline :
-             {p.scattering, p.volume, p.volumeFan, p.volumeArray, p.volumeFanArray})
+             {p.scattering, p.volume[0], p.volume[1], p.volume[2], p.volumeFan[0], p.volumeFan[1],
+              p.volumeFan[2]})
             vk.vkDestroyPipeline(device, pipeline, a);
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
                          d.classifyArrayPipeline,

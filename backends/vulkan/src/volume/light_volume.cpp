@@ -78,7 +78,7 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
 }
 
 void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float facing,
-                     bool layered) {
+                     ShadowMapLayout layout) {
     const VkDeviceSize stride = sizeof(VkDrawIndirectCommand);
     for (uint32_t level = 0; level < kVolumeTileLevels; ++level) {
         push(v, cmd, facing, MeshDraw::TileRows, level);
@@ -90,9 +90,9 @@ void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float f
     const uint32_t borderEdges = 2 * (mesh.tilesU + mesh.tilesV);
     push(v, cmd, facing, MeshDraw::Walls, 0);
     v.vk.vkCmdDraw(cmd, 2 * (kVolumeTileCells + 1), borderEdges, 0, 0);
-    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                           layered ? v.pipelines.accumulation.volumeFanArray
-                                   : v.pipelines.accumulation.volumeFan);
+    v.vk.vkCmdBindPipeline(
+        cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+        v.pipelines.accumulation.volumeFan[uint32_t(volumeVariant(layout))]);
     push(v, cmd, facing, MeshDraw::BorderFans, 0);
     // A fan over at most 4 kVolumeTileCells boundary vertices (a tile alone on its row and column).
     v.vk.vkCmdDraw(cmd, 3 * 4 * kVolumeTileCells, borderEdges, 0, 0);

@@ -28,9 +28,9 @@ void destroyLightVolume(View& v);
 void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                          const Texture& shadowMap);
 // Inside rendering, with the accumulation attached and the pass's descriptors pushed for
-// graphics: the tiles of every level, the walls, the far quads and the border fans. layered: the
-// shadow map is a CascadedArray's 2D-array view (the *Array pipelines).
+// graphics: the tiles of every level, the walls, the far quads and the border fans, with the
+// pipelines of the shadow map's layout (VolumeVariant); the strip pipeline is bound already.
 void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront,
-                     bool layered);
+                     ShadowMapLayout layout);
 
 } // namespace tyndall::vk::detail
