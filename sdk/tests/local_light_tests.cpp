@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "adaptive_simpson.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,22 +15,7 @@ namespace {
 
 // Adaptive Simpson in t (independent of the β form under test): |S2 − S| <= 15 ε per piece, with
 // ε = 1e-13 of the peak integrand times the length, far below the 1e-7 asserted.
-template <class F> double simpson(const F& f, double a, double b, double fa, double fm, double fb,
-                                  double whole, double eps, int depth) {
-    const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
-    const double flm = f(lm), frm = f(rm);
-    const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
-    const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
-    if (depth <= 0 || std::abs(left + right - whole) <= 15.0 * eps)
-        return left + right + (left + right - whole) / 15.0;
-    return simpson(f, a, m, fa, flm, fm, left, 0.5 * eps, depth - 1) +
-           simpson(f, m, b, fm, frm, fb, right, 0.5 * eps, depth - 1);
-}
-template <class F> double integrateT(const F& f, double a, double b, double eps) {
-    if (!(b > a)) return 0.0;
-    const double fa = f(a), fb = f(b), fm = f(0.5 * (a + b));
-    return simpson(f, a, b, fa, fm, fb, (b - a) / 6.0 * (fa + 4.0 * fm + fb), eps, 50);
-}
+using tyndall::testing::integrateT;
 
 // conformance/truth/include/tyndall/truth/integrator.h's E = intensity · A(r) · S(cos α), in t.
 double directInScatter(const MediumDesc& medium, const LightDesc& light, const Float3& eye,
