@@ -75,7 +75,8 @@
 // the light volume's tile buffer, sized for the largest grid the core plans
 // (kMaxVolumeMeshCells² cells in kVolumeTileCells² tiles: 7.3 MB, 7.0 MiB), reused by every
 // light of a frame; the constant ring (host-visible and coherent, preferably device-local too):
-// framesInFlight × (768 + 256 × maxLightsPerFrame) bytes. Each light records one compute dispatch
+// framesInFlight × (768 + 3072 × maxLightsPerFrame) bytes (a 512-byte block per light and shadow
+// element, up to kMaxShadowElements). Each light records one compute dispatch
 // (the tile classification, reading the shadow map) before its light-volume draws; the vertex
 // stage reads the tile buffer as a storage buffer and the draws take their counts from it
 // (vkCmdDrawIndirect).
