@@ -196,10 +196,8 @@ struct View : Common {
     ConstantRing constants;
     VkBuffer volumeTiles = VK_NULL_HANDLE; // volume/light_volume.h
     VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
-    bool volumeTilesUsed = false; // a light of this frame classified into it
-    Target lightFactor;           // lights/directional.h
-    bool lightFactorUsed = false; // a light of this frame wrote it
-    LowResolution low;            // pipeline/low_resolution.h
+    Target lightFactor; // lights/directional.h
+    LowResolution low;  // pipeline/low_resolution.h
     // BackendResourceDesc::separateOutputs (pipeline/composite.cpp): framebuffer-sized
     // kOutputFormat targets written by WriteOutputs, handed to the engine as these Textures (in
     // SHADER_READ_ONLY_OPTIMAL between frames).

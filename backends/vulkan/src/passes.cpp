@@ -170,7 +170,7 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
         v.vk.vkCmdResetQueryPool(cmd, v.queryPool, v.frameIndex * kTimestampSlots, kTimestampSlots);
     writeTimestamp(v, cmd, pass.timestampBefore);
     writeConstants(v, pass);
-    v.lightFactorUsed = v.volumeTilesUsed = v.low.filtered = false;
+    v.low.filtered = false;
     {
         const LabelRegion copy(v.vk, cmd, kLabelAccumulation, "Tyndall: depth copy");
         recordDepthCopy(v, cmd, pass, *depth, viewportRect(v, *pass.view));
