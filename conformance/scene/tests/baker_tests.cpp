@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "test_helpers.h"
 #include "tyndall/scene/baker.h"
 
 using namespace tyndall;
@@ -14,17 +15,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double ndc(uint32_t index, uint32_t size) {
-    return (index + 0.5) / size * 2.0 - 1.0;
-}
-
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 result;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            result[c][r] = m.m[c * 4 + r];
-    return result;
-}
+using scene_test::ndc;
+using scene_test::toGlm;
 
 // A camera at height h looking horizontally along +z over the ground plane y = 0; odd width so
 // the centre column looks straight ahead.

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "test_helpers.h"
 #include "tyndall/scene/baker.h"
 
 using namespace tyndall;
@@ -15,17 +16,8 @@ using namespace tyndall::scene;
 
 namespace {
 
-double ndc(uint32_t index, uint32_t size) {
-    return (index + 0.5) / size * 2.0 - 1.0;
-}
-
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 result;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            result[c][r] = m.m[c * 4 + r];
-    return result;
-}
+using scene_test::ndc;
+using scene_test::toGlm;
 
 // Walls around the light at (0, 0, 0): x = 2, x = −3, y = 4, y = −5, z = 6, z = −7.
 const double kWall[6] = {2, 3, 4, 5, 6, 7}; // +x, −x, +y, −y, +z, −z

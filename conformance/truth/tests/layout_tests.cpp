@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "test_support.h"
+#include "visibility_agreement.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/scene/scene.h"
 
@@ -61,6 +62,7 @@ TEST_CASE("an omni light's cube and paraboloid maps agree with analytic visibili
           "[layouts]") {
     for (const ShadowMapLayout layout : {ShadowMapLayout::Cube, ShadowMapLayout::DualParaboloid})
         for (const ShadowDepth depthMode : {ShadowDepth::Standard, ShadowDepth::Reversed}) {
+            INFO("layout " << int(layout) << " depth " << int(depthMode));
             const scene::Scene s = omniScene(layout, depthMode);
             const scene::BakedScene baked = scene::bake(s, 2);
             const scene::BakedLight& bl = baked.lights[0];
@@ -82,7 +84,7 @@ TEST_CASE("an omni light's cube and paraboloid maps agree with analytic visibili
             };
             std::mt19937 rng(11);
             std::uniform_real_distribution<double> x(-6.0, 6.0), y(0.0, 8.0);
-            int lit = 0, dark = 0, skipped = 0;
+            truth_test::Agreement agreement;
             for (int k = 0; k < 20000; ++k) {
                 const glm::dvec3 p(x(rng), y(rng), x(rng));
                 const glm::dvec3 d = p - position;
@@ -95,26 +97,13 @@ TEST_CASE("an omni light's cube and paraboloid maps agree with analytic visibili
                 const double step = 2.0 * texelAngle * r;
                 const glm::dvec3 offsets[] = {u * step,  -u * step, v * step,
                                               -v * step, radial * step, -radial * step};
-                const bool expected = analytic(p);
-                bool nearChange = false;
-                for (const glm::dvec3& o : offsets)
-                    if (analytic(p + o) != expected) nearChange = true;
-                if (nearChange) {
-                    ++skipped;
-                    continue;
-                }
-                (expected ? lit : dark)++;
-                const bool got = truth::detail::canonicallyLit(light, {p.x, p.y, p.z});
-                if (got != expected) {
-                    INFO("layout " << int(layout) << " point " << p.x << " " << p.y << " " << p.z
-                                   << " analytic " << expected);
-                    CHECK(got == expected);
-                }
+                agreement.sample(light, p, offsets, analytic);
             }
-            INFO("lit " << lit << " dark " << dark << " skipped " << skipped);
-            CHECK(lit > 2000);
-            CHECK(dark > 2000);
-            CHECK(skipped < 6000);
+            INFO("lit " << agreement.lit << " dark " << agreement.dark << " skipped "
+                    << agreement.skipped);
+            CHECK(agreement.lit > 2000);
+            CHECK(agreement.dark > 2000);
+            CHECK(agreement.skipped < 6000);
         }
 }
 
@@ -145,7 +134,7 @@ TEST_CASE("a spot light's perspective map agrees with analytic visibility inside
         };
         std::mt19937 rng(13);
         std::uniform_real_distribution<double> x(-6.0, 6.0), y(0.0, 8.0);
-        int lit = 0, dark = 0, skipped = 0;
+        truth_test::Agreement agreement;
         for (int k = 0; k < 40000; ++k) {
             const glm::dvec3 p(x(rng), y(rng), x(rng));
             const glm::dvec3 d = p - position;
@@ -158,24 +147,12 @@ TEST_CASE("a spot light's perspective map agrees with analytic visibility inside
             const double step = 2.0 * texelAngle * r;
             const glm::dvec3 offsets[] = {u * step,  -u * step, v * step,
                                           -v * step, radial * step, -radial * step};
-            const bool expected = analytic(p);
-            bool nearChange = false;
-            for (const glm::dvec3& o : offsets)
-                if (analytic(p + o) != expected) nearChange = true;
-            if (nearChange) {
-                ++skipped;
-                continue;
-            }
-            (expected ? lit : dark)++;
-            const bool got = truth::detail::canonicallyLit(light, {p.x, p.y, p.z});
-            if (got != expected) {
-                INFO("point " << p.x << " " << p.y << " " << p.z << " analytic " << expected);
-                CHECK(got == expected);
-            }
+            agreement.sample(light, p, offsets, analytic);
         }
-        INFO("lit " << lit << " dark " << dark << " skipped " << skipped);
-        CHECK(lit > 1000);
-        CHECK(dark > 1000);
+        INFO("lit " << agreement.lit << " dark " << agreement.dark << " skipped "
+                    << agreement.skipped);
+        CHECK(agreement.lit > 1000);
+        CHECK(agreement.dark > 1000);
     }
 }
 

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "test_support.h"
+#include "visibility_agreement.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/scene/scene.h"
 
@@ -79,27 +80,15 @@ TEST_CASE("canonical visibility of a baked map agrees with analytic visibility o
         };
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> clip(-1.0, 1.0), depth(0.0, 1.0);
-        int lit = 0, dark = 0, skipped = 0;
+        truth_test::Agreement agreement;
         for (int k = 0; k < 20000; ++k) {
             const glm::dvec3 p = world(clip(rng), clip(rng), depth(rng));
-            const bool expected = analytic(p);
-            bool nearChange = false;
-            for (const glm::dvec3& o : offsets)
-                if (analytic(p + o) != expected) nearChange = true;
-            if (nearChange) {
-                ++skipped;
-                continue;
-            }
-            (expected ? lit : dark)++;
-            const bool got = truth::detail::canonicallyLit(light, {p.x, p.y, p.z});
-            if (got != expected) {
-                INFO("point " << p.x << " " << p.y << " " << p.z << " analytic " << expected);
-                CHECK(got == expected);
-            }
+            agreement.sample(light, p, offsets, analytic);
         }
-        INFO("lit " << lit << " dark " << dark << " skipped " << skipped);
-        CHECK(lit > 2000);
-        CHECK(dark > 2000);
-        CHECK(skipped < 10000);
+        INFO("lit " << agreement.lit << " dark " << agreement.dark << " skipped "
+                    << agreement.skipped);
+        CHECK(agreement.lit > 2000);
+        CHECK(agreement.dark > 2000);
+        CHECK(agreement.skipped < 10000);
     }
 }
