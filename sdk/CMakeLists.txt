@@ -18,6 +18,7 @@ add_library(tyndall_core STATIC
   src/lights/spot_cone.cpp
   src/lights/local_light.cpp
   src/lights/solver_choice.cpp
+  src/lights/light_bounds.cpp
 )
 # tyndall::core in this tree; Tyndall::core, the installed package's name, works here too.
 add_library(tyndall::core ALIAS tyndall_core)

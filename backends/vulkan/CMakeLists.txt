@@ -15,6 +15,7 @@ set(shader_include_dir ${PROJECT_SOURCE_DIR}/sdk/include)
 set(shader_includes ${shader_dir}/constants.glsl ${shader_dir}/scattering.glsl
                     ${shader_dir}/scene_distance.glsl ${shader_dir}/low_resolution.glsl
                     ${shader_dir}/light_volume_tiles.glsl ${shader_dir}/composite.glsl
+                    ${shader_dir}/local_light.glsl
                     ${shader_include_dir}/tyndall/gpu_constants.h)
 set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_mesh.vert
                    shadow_volume_mesh.frag composite.frag
@@ -22,8 +23,9 @@ set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_
                    composite_outputs.frag
                    # the light volume's tile classification (src/volume/)
                    light_volume_classify.comp
-                   # the directional light's per-pixel factor (src/lights/)
-                   directional_factor.frag
+                   # the lights' solvers (src/lights/): the directional light's per-pixel
+                   # factor, a local light's ray data and its scattering by the numerical rule
+                   directional_factor.frag local_factor.frag local_scattering.frag
                    # the low-resolution pipeline (src/pipeline/)
                    scene_distance_copy.frag distance_downsample.frag temporal_filter.frag)
 set(shader_headers)
@@ -56,6 +58,26 @@ foreach(source shadow_volume_mesh.vert light_volume_classify.comp)
     VERBATIM)
   list(APPEND shader_headers ${header})
 endforeach()
+# Local lights' variants (src/lights/local.h): the point-table solver reads the table, the
+# numerical one does not, so each is a module of its own.
+foreach(variant "shadow_volume_mesh.frag|shadow_volume_mesh_table_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1"
+                "shadow_volume_mesh.frag|shadow_volume_mesh_numerical_frag|-DTYNDALL_LOCAL_LIGHT=1"
+                "local_scattering.frag|local_scattering_table_frag|-DTYNDALL_POINT_TABLE=1")
+  string(REPLACE "|" ";" parts "${variant}")
+  list(GET parts 0 source)
+  list(GET parts 1 name)
+  list(SUBLIST parts 2 -1 defines)
+  set(header ${shader_gen}/${name}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
+            ${defines} -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
+    DEPENDS ${shader_dir}/${source} ${shader_includes}
+    COMMENT "Compiling shader ${source} (${name})"
+    VERBATIM)
+  list(APPEND shader_headers ${header})
+endforeach()
 
 add_library(tyndall_vulkan STATIC
   src/backend_vulkan.cpp
@@ -66,6 +88,8 @@ add_library(tyndall_vulkan STATIC
   src/timings.cpp
   src/volume/light_volume.cpp
   src/lights/directional.cpp
+  src/lights/local.cpp
+  src/lights/point_table.cpp
   src/pipeline/targets.cpp
   src/pipeline/depth_copy.cpp
   src/pipeline/resolve.cpp

@@ -5,6 +5,9 @@
 #include <new>
 
 #include "frame_plan.h"
+#include "lights/light_bounds.h"
+#include "lights/point_light.h"
+#include "lights/solver_choice.h"
 #include "pipeline/low_resolution.h"
 #include "shadows/shadow_elements.h"
 #include "validation.h"
@@ -30,6 +33,23 @@ struct Context {
     TextureHandle sceneDepth = nullptr;
     detail::TemporalState temporal;
     OutputTextures outputs; // ContextDesc::separateOutputs: the backend's, for the context's life
+    MediumDesc medium;      // this frame's: local lights choose their solver by its phase terms
+    Viewport viewport;      // this frame's render rectangle
+    bool pointTableRecorded = false; // this frame's PointLightTable pass
+    // The frame's LightReports (maxLightsPerFrame of them, after the Context in its allocation).
+    LightReport* reports = nullptr;
+    uint32_t reportCount = 0;
+    // pointLightLutErrorBound of recent phase terms: it costs milliseconds, so it is computed
+    // when a phase term first appears, not per frame (a term whose eccentricity changes every
+    // frame pays it every frame).
+    struct TableBound {
+        PhaseFunction function;
+        float eccentricity;
+        double bound;
+    };
+    static constexpr uint32_t kTableBounds = 8;
+    TableBound tableBounds[kTableBounds] = {};
+    uint32_t tableBoundCount = 0, nextTableBound = 0;
 };
 
 namespace {
@@ -117,12 +137,19 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
         return Status::Unsupported;
     }
 
-    void* memory = allocateHost(desc.allocator, sizeof(Context), alignof(Context));
+    // The context and its light reports in one block.
+    constexpr size_t kReportsOffset =
+        (sizeof(Context) + alignof(LightReport) - 1) / alignof(LightReport) * alignof(LightReport);
+    void* memory = allocateHost(desc.allocator,
+                                kReportsOffset + sizeof(LightReport) * desc.maxLightsPerFrame,
+                                alignof(Context));
     if (!memory) {
         diagnostics.report(Severity::Error, "createContext: host allocation failed");
         return Status::OutOfMemory;
     }
     Context* context = new (memory) Context;
+    context->reports = new (static_cast<char*>(memory) + kReportsOffset)
+        LightReport[desc.maxLightsPerFrame];
     context->desc = desc;
     context->diagnostics = diagnostics;
     context->accumulationWidth = detail::accumulationSize(desc.framebufferWidth, desc.downsample);
@@ -217,6 +244,10 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
     }
     context->sceneDepth = sceneDepth;
     context->lightCount = 0;
+    context->reportCount = 0;
+    context->pointTableRecorded = false;
+    context->medium = medium;
+    context->viewport = viewer.viewport;
     PassDesc pass;
     pass.kind = PassKind::BeginAccumulation;
     pass.stage = TimingStage::Begin;
@@ -229,6 +260,79 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
     return Status::Ok;
 }
 
+namespace {
+
+const char* lightTypeName(LightType type) {
+    switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Spot: return "spot";
+    case LightType::Omni: return "omni";
+    }
+    return "?";
+}
+
+const char* solverName(LightSolver solver) {
+    switch (solver) {
+    case LightSolver::Analytic: return "analytic";
+    case LightSolver::PointTable: return "point table";
+    case LightSolver::Numerical: return "numerical";
+    }
+    return "?";
+}
+
+// The frame's report of the light renderVolume is handling (nullptr once maxLightsPerFrame are).
+LightReport* newReport(Context* context, LightType type) {
+    if (context->reportCount == context->desc.maxLightsPerFrame) return nullptr;
+    LightReport* r = &context->reports[context->reportCount++];
+    *r = LightReport{};
+    r->type = type;
+    return r;
+}
+
+double tableBound(Context* context, const PhaseTerm& term) {
+    for (uint32_t i = 0; i < context->tableBoundCount; ++i) {
+        const Context::TableBound& b = context->tableBounds[i];
+        if (b.function == term.function && b.eccentricity == term.eccentricity) return b.bound;
+    }
+    Context::TableBound& b = context->tableBounds[context->nextTableBound];
+    context->nextTableBound = (context->nextTableBound + 1) % Context::kTableBounds;
+    if (context->tableBoundCount < Context::kTableBounds) ++context->tableBoundCount;
+    b = {term.function, term.eccentricity,
+         lights::pointLightLutErrorBound(term.function, term.eccentricity)};
+    return b.bound;
+}
+
+// The cheapest solver that meets the volume's budget (lights/solver_choice.h), said at Debug.
+LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeDesc& volume,
+                         LightReport* report) {
+    const MediumDesc& medium = context->medium;
+    double bounds[kMaxPhaseTerms] = {};
+    const bool tableMayApply = light.local.attenuation == AttenuationMode::None &&
+                               (light.type == LightType::Omni ||
+                                light.spot.falloff == SpotFalloffMode::None);
+    if (tableMayApply)
+        for (uint32_t i = 0; i < medium.phaseTermCount && i < kMaxPhaseTerms; ++i)
+            bounds[i] = tableBound(context, medium.phaseTerms[i]);
+    const lights::LocalSolverChoice choice =
+        lights::chooseLocalSolver(light, medium, bounds, volume.solverErrorBudget);
+    const LightSolver solver = choice.solver == lights::LocalSolver::PointTable
+                                   ? LightSolver::PointTable
+                                   : LightSolver::Numerical;
+    if (report) {
+        report->solver = solver;
+        report->relativeBound = float(choice.relativeBound);
+    }
+    context->diagnostics.report(Severity::Debug,
+                                "renderVolume: light %u (%s): %s solver: %s (table bound %.3g of "
+                                "a whole ray, budget %.3g)",
+                                context->reportCount - 1, lightTypeName(light.type),
+                                solverName(solver), choice.reason, choice.relativeBound,
+                                double(volume.solverErrorBudget));
+    return solver;
+}
+
+} // namespace
+
 Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
                     const ShadowMapDesc& shadowMapDesc, const LightDesc& light,
                     const VolumeDesc& volume) {
@@ -238,28 +342,20 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     detail::validate(v, light);
     detail::validate(v, volume);
     // A null shadow map means an unshadowed light; its descriptor is then ignored.
-    if (shadowMap) detail::validate(v, shadowMapDesc);
+    if (shadowMap) {
+        detail::validate(v, shadowMapDesc);
+        if (v.ok()) detail::validateLightLayout(v, light, shadowMapDesc);
+    }
     if (!checkHandle(context, cmd, "renderVolume.cmd") || !v.ok()) return Status::InvalidArgument;
 
-    if (light.type != LightType::Directional) {
-        context->diagnostics.report(Severity::Error,
-                                    "LightDesc.type: spot and omni lights are not implemented yet "
-                                    "(directional only)");
-        return Status::Unsupported;
-    }
-    if (shadowMap && shadowMapDesc.layout != ShadowMapLayout::Single &&
-        !detail::isCascaded(shadowMapDesc.layout)) {
-        context->diagnostics.report(Severity::Error,
-                                    "ShadowMapDesc.layout: only Single and cascaded shadow maps "
-                                    "are implemented for directional lights so far");
-        return Status::Unsupported;
-    }
-
+    LightReport* report = newReport(context, light.type);
     // Nothing to scatter (no scattering term, or a dark light): L = 0 exactly, so the light's
     // passes would only add zeros. Cost follows what the scene needs.
     const Float3& power = light.intensity;
-    if (!context->mediumScatters || (power.x == 0 && power.y == 0 && power.z == 0))
+    if (!context->mediumScatters || (power.x == 0 && power.y == 0 && power.z == 0)) {
+        if (report) report->culled = true;
         return Status::Ok;
+    }
     if (context->lightCount == context->desc.maxLightsPerFrame) {
         context->diagnostics.report(Severity::Error,
                                     "renderVolume: this frame already rendered "
@@ -269,32 +365,72 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         return Status::InvalidState;
     }
 
+    const bool local = light.type != LightType::Directional;
+    const ShadowMapDesc* shadowDesc = shadowMap ? &shadowMapDesc : nullptr;
     detail::ShadowElement elements[kMaxShadowElements];
     const uint32_t elementCount = shadowMap ? detail::shadowElements(shadowMapDesc, elements) : 0;
+    PassDesc pass;
+    LightSolver solver = LightSolver::Analytic;
+    if (local) {
+        // Out of view: nothing recorded. Else the passes keep to the range's screen rectangle.
+        GpuLightConstants probe = detail::makeLightConstants(light, nullptr, 0, volume, context->eye);
+        const Float3 position = {probe.position[0], probe.position[1], probe.position[2]};
+        const Float3 axis = {probe.direction[0], probe.direction[1], probe.direction[2]};
+        const lights::ScreenBounds bounds = lights::localLightBounds(
+            light, context->view.viewProjection, position, axis, context->viewport);
+        if (!bounds.visible) {
+            if (report) report->culled = true;
+            context->diagnostics.report(Severity::Debug,
+                                        "renderVolume: light %u (%s): its range misses the view; "
+                                        "nothing recorded",
+                                        context->reportCount - 1, lightTypeName(light.type));
+            return Status::Ok;
+        }
+        pass.bounds = bounds.rect;
+        if (report) report->bounds = bounds.rect;
+        solver = chooseSolver(context, light, volume, report);
+        if (solver == LightSolver::PointTable && !context->pointTableRecorded) {
+            PassDesc table;
+            table.kind = PassKind::PointLightTable;
+            table.stage = TimingStage::RenderVolume;
+            table.view = &context->view;
+            if (Status s = record(context, cmd, table); s != Status::Ok) return s;
+            context->pointTableRecorded = true;
+        }
+    }
+
     // ScatteringToSceneDepth shares the first element's constants (PassDesc::shadowElement 0).
     GpuLightConstants constants =
-        detail::makeLightConstants(light, shadowMap ? &shadowMapDesc : nullptr, 0, volume,
-                                   context->eye);
+        detail::makeLightConstants(light, shadowDesc, 0, volume, context->eye, solver);
     if (elementCount > 0) detail::setShadowSplit(&constants, elements[0], context->viewAxis);
-    PassDesc pass;
     pass.stage = TimingStage::RenderVolume;
     pass.view = &context->view;
     pass.light = &constants;
     pass.sceneDepth = context->sceneDepth;
     pass.lightIndex = context->lightCount++;
 
-    // The scattering up to the scene depth counts every ray as lit, once per light; each element's
-    // light volume then subtracts what its shadowed intervals inside its split range would have
-    // added (the ranges partition the ray, so no interval counts twice or is lost).
+    // The scattering up to the scene depth counts every ray as lit, once per light (a local
+    // light: over its range and cone); each element's light volume then subtracts what its
+    // shadowed intervals inside its split range (cascades) or its half space (paraboloid
+    // hemispheres) would have added. Those partition the ray, so no interval counts twice or is
+    // lost; a cube's faces partition it by their frusta.
     pass.kind = PassKind::ScatteringToSceneDepth;
     if (Status s = record(context, cmd, pass); s != Status::Ok) return s;
     for (uint32_t i = 0; i < elementCount; ++i) {
         const detail::ShadowElement& e = elements[i];
         if (i > 0) {
-            constants = detail::makeLightConstants(light, &shadowMapDesc, e.index, volume,
-                                                   context->eye);
+            constants =
+                detail::makeLightConstants(light, shadowDesc, e.index, volume, context->eye, solver);
             detail::setShadowSplit(&constants, e, context->viewAxis);
         }
+        // A cube face whose volume (to the far vertices, 2 zFar out) misses the view draws
+        // nothing: skipped, classification and all.
+        if (shadowMapDesc.layout == ShadowMapLayout::Cube &&
+            !lights::projectiveElementVisible(
+                context->view.viewProjection, constants.shadowInverseViewProjection,
+                {constants.position[0], constants.position[1], constants.position[2]},
+                2.0 * double(light.local.zFar)))
+            continue;
         pass.kind = PassKind::ShadowVolumeMesh;
         pass.mesh = detail::planLightVolume(*e.desc, volume);
         pass.shadowMap = shadowMap;
@@ -387,6 +523,13 @@ Status getOutputTextures(Context* context, OutputTextures* out) {
         return Status::InvalidState;
     }
     *out = context->outputs;
+    return Status::Ok;
+}
+
+Status getLightReports(Context* context, const LightReport** outReports, uint32_t* outCount) {
+    if (!context || !outReports || !outCount) return Status::InvalidArgument;
+    *outReports = context->reports;
+    *outCount = context->reportCount;
     return Status::Ok;
 }
 

@@ -55,12 +55,12 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
 
 namespace {
 
-// Orthographic elements map clip space to world affinely, so the sign of the 3×3 linear part's
-// determinant is the orientation everywhere. (Perspective elements need the Jacobian of the
-// projective map; they arrive with local lights.)
-float orientation(const glm::dmat4& m) {
-    return glm::determinant(glm::dmat3(m)) * m[3][3] >= 0.0 ? 1.0f : -1.0f;
-}
+// The sign of the Jacobian determinant of the element's clip → world map, the same everywhere:
+// for a projective map p = (M c)_xyz / (M c)_w it is det(M) / w⁴, so the sign of det(M) (an
+// orthographic M: det of its 3×3 part times m33). A paraboloid element's map is the affine
+// view → world M after (x, y, depth) → r d(x, y), whose Jacobian 4 r² (zFar − zNear) / (1 + x² +
+// y²)³ is positive: again the sign of det(M).
+float orientation(const glm::dmat4& m) { return glm::determinant(m) >= 0.0 ? 1.0f : -1.0f; }
 
 } // namespace
 
@@ -69,7 +69,8 @@ float shadowOrientation(const Float4x4& inverseViewProjection) {
 }
 
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
-                                     uint32_t element, const VolumeDesc& volume, const Float3& eye) {
+                                     uint32_t element, const VolumeDesc& volume, const Float3& eye,
+                                     LightSolver solver) {
     GpuLightConstants c{};
     set(c.intensity, light.intensity.x, light.intensity.y, light.intensity.z, float(light.type));
     const Float3& axis =
@@ -95,6 +96,30 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
             volume.prefilterShadowMap ? 1.0f : 0.0f, 0.0f);
     }
     set(c.shadowSplit, 0.0f, ShadowElement::kUnboundedSplit, 0.0f, 0.0f);
+    set(c.elementPlane, 0.0f, 0.0f, 0.0f, 1.0f);
+    if (light.type == LightType::Directional) return c;
+
+    const bool paraboloid = shadowDesc && shadowDesc->layout == ShadowMapLayout::DualParaboloid;
+    set(c.localParams, light.local.zNear, light.local.zFar,
+        !shadowDesc ? 2.0f : paraboloid ? 1.0f : 0.0f, float(solver));
+    const bool spot = light.type == LightType::Spot;
+    set(c.spotParams, spot ? light.spot.cosOuter : -2.0f,
+        spot ? float(light.spot.falloff) : float(SpotFalloffMode::None),
+        spot ? light.spot.falloffPower : 1.0f, float(light.local.attenuation));
+    const float* a = light.local.attenuationFactors;
+    set(c.attenuation, a[0], a[1], a[2], float(volume.integrationPanels));
+    if (paraboloid) {
+        // Hemisphere 0 is z >= 0 of element 0's view space (the truth's split), hemisphere 1 the
+        // rest: row z of element 0's camera-relative matrix, normalized, negated for element 1.
+        const glm::dmat4 m = cameraRelative(shadowDesc->elements[0].viewProjection, eye);
+        glm::dvec4 plane(m[0][2], m[1][2], m[2][2], m[3][2]);
+        plane /= glm::length(glm::dvec3(plane));
+        if (element != 0) plane = -plane;
+        set(c.elementPlane, float(plane.x), float(plane.y), float(plane.z), float(plane.w));
+        // A tile of constant paraboloid depth is a piece of a sphere, not of a plane: no tile is
+        // merged into one quad (a negative tolerance).
+        c.meshLod[1] = -1.0f;
+    }
     return c;
 }
 

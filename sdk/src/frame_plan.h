@@ -3,6 +3,7 @@
 #pragma once
 
 #include "tyndall/backend.h"
+#include "tyndall/context.h"
 #include "tyndall/light.h"
 #include "tyndall/medium.h"
 #include "tyndall/postprocess.h"
@@ -18,8 +19,10 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
 
 // `element` indexes shadowDesc.elements; shadowDesc may be null (unshadowed light). `eye` is the
 // viewer's eye: positions and matrices come out in the camera-relative frame (backend.h).
+// `solver`: the local light's (localParams.w); directional lights take LightSolver::Analytic.
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
-                                     uint32_t element, const VolumeDesc& volume, const Float3& eye);
+                                     uint32_t element, const VolumeDesc& volume, const Float3& eye,
+                                     LightSolver solver = LightSolver::Analytic);
 
 // The viewer's forward axis (the direction clip w grows in; unit), the same in world and in the
 // camera-relative frame.

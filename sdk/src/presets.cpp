@@ -41,26 +41,37 @@ VolumeDesc presetVolume(Quality quality) {
     // TessellationQuality::Low, loses occluders thinner than two texels; on a 1080p view that
     // cost Low up to 5x the error of Medium's grid for 15 % of its time, docs/benchmark.md); targetRayResolution sets how far the view may coarsen it where cells look small;
     // flatTolerance how far from a plane a tile may be and still be drawn as one quad. Ultra never
-    // coarsens a tile that is not flat: it is the preset that keeps the method exact.
+    // coarsens a tile that is not flat: it is the preset that keeps the method exact. Local
+    // lights: the solver budget picks the point table where its derived bound allows (isotropic
+    // 6.2e-3, Rayleigh 8.6e-3, Henyey-Greenstein g = 0.5 2.1e-2 of a whole ray), the panels set
+    // the numerical solver's cost elsewhere (docs/accuracy.md "Local lights").
     VolumeDesc desc;
     desc.maxMeshResolution = kMaxVolumeMeshCells;
     switch (quality) {
     case Quality::Low:
+        desc.solverErrorBudget = 5e-2f;
+        desc.integrationPanels = 4;
         desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 8.0f;
         desc.flatTolerance = 1e-5f;
         break;
     case Quality::Medium:
+        desc.solverErrorBudget = 2e-2f;
+        desc.integrationPanels = 8;
         desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 4.0f;
         desc.flatTolerance = 4e-6f;
         break;
     case Quality::High:
+        desc.solverErrorBudget = 1e-2f;
+        desc.integrationPanels = 12;
         desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 1.0f;
         desc.flatTolerance = 1e-6f;
         break;
     case Quality::Ultra:
+        desc.solverErrorBudget = 2e-3f;
+        desc.integrationPanels = 24;
         desc.tessellationQuality = TessellationQuality::High;
         desc.targetRayResolution = 0.0f;
         desc.flatTolerance = 1e-6f;

@@ -409,6 +409,10 @@ void validate(Validator& v, const VolumeDesc& d) {
     v.range("VolumeDesc.flatTolerance", d.flatTolerance, 0.0f, 0.01f, false, false);
     if (uint32_t(d.tessellationQuality) > uint32_t(TessellationQuality::High))
         v.fail("VolumeDesc.tessellationQuality", "is not a TessellationQuality");
+    v.range("VolumeDesc.solverErrorBudget", d.solverErrorBudget, 0.0f, 1.0f, true, false);
+    if (d.integrationPanels < 2 || d.integrationPanels > 64 || (d.integrationPanels & 1u))
+        v.fail("VolumeDesc.integrationPanels", "= %u, must be even and in [2, 64]",
+               d.integrationPanels);
 }
 
 void validate(Validator& v, const PostprocessDesc& d) {

@@ -1,8 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "frame_plan.h"
 #include "volume/light_volume_plan.h"
@@ -13,6 +17,7 @@
 using namespace tyndall;
 using tyndall::testing::MessageLog;
 using tyndall::testing::RecordedContext;
+using tyndall::testing::RecordedPass;
 using tyndall::testing::RecordingBackend;
 
 namespace {
@@ -361,7 +366,7 @@ TEST_CASE("a backend failing to create its resources fails context creation clea
     CHECK(allocator.allocations == allocator.frees);
 }
 
-TEST_CASE("light types and layouts not implemented yet say so") {
+TEST_CASE("each light type takes only its shadow layouts, by name") {
     RecordedContext recorded;
     REQUIRE(recorded.status == Status::Ok);
     Context* ctx = recorded.context;
@@ -370,15 +375,158 @@ TEST_CASE("light types and layouts not implemented yet say so") {
     REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
     LightDesc omni;
     omni.type = LightType::Omni;
-    CHECK(renderVolume(ctx, &cmdStorage, nullptr, shadow(8), omni, VolumeDesc{}) == Status::Unsupported);
-    CHECK(log.mentions("LightDesc.type"));
+    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, shadow(8), omni, VolumeDesc{}) ==
+          Status::InvalidArgument);
+    CHECK(log.mentions("ShadowMapDesc.layout: an omni light takes Cube or DualParaboloid"));
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
     ShadowMapDesc paraboloid = shadow(8);
     paraboloid.layout = ShadowMapLayout::DualParaboloid;
     paraboloid.elementCount = 2;
     paraboloid.elements[1] = paraboloid.elements[0];
     CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, paraboloid, LightDesc{}, VolumeDesc{}) ==
-          Status::Unsupported);
-    CHECK(log.mentions("ShadowMapDesc.layout"));
+          Status::InvalidArgument);
+    CHECK(log.mentions("ShadowMapDesc.layout: a directional light takes Single, CascadedAtlas"));
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), MediumDesc{}) == Status::Ok);
+    LightDesc spot;
+    spot.type = LightType::Spot;
+    CHECK(renderVolume(ctx, &cmdStorage, &shadowTexture, paraboloid, spot, VolumeDesc{}) ==
+          Status::InvalidArgument);
+    CHECK(log.mentions("ShadowMapDesc.layout: a spot light takes a Single (perspective)"));
+}
+
+namespace {
+
+// A medium that scatters (isotropic), and the six faces of a cube map around `position`.
+MediumDesc foggy() {
+    MediumDesc m;
+    m.phaseTermCount = 1;
+    m.phaseTerms[0].function = PhaseFunction::Isotropic;
+    m.phaseTerms[0].density = {0.05f, 0.05f, 0.05f};
+    return m;
+}
+
+ShadowMapDesc cube(const glm::dvec3& position, uint32_t texels, double zNear, double zFar) {
+    ShadowMapDesc s;
+    s.layout = ShadowMapLayout::Cube;
+    s.width = s.height = texels;
+    s.elementCount = 6;
+    const glm::dvec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const glm::dvec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    for (uint32_t i = 0; i < 6; ++i) {
+        glm::dmat4 p = glm::perspectiveRH_ZO(glm::radians(90.0), 1.0, zNear, zFar);
+        p[1][1] = -p[1][1];
+        s.elements[i].viewProjection =
+            tyndall::testing::toFloat4x4(p * glm::lookAtRH(position, position + axes[i], ups[i]));
+        s.elements[i].width = s.elements[i].height = texels;
+        s.elements[i].arrayLayer = i;
+    }
+    return s;
+}
+
+struct DebugLog {
+    std::vector<std::string> lines;
+    static void callback(Severity, const char* text, void* user) {
+        static_cast<DebugLog*>(user)->lines.emplace_back(text);
+    }
+    bool mentions(const std::string& s) const {
+        for (const std::string& l : lines)
+            if (l.find(s) != std::string::npos) return true;
+        return false;
+    }
+};
+
+} // namespace
+
+TEST_CASE("local lights: the table once per frame, the cheaper solver by the budget, out of view "
+          "costs nothing, each light's passes keep to its screen rectangle") {
+    RecordingBackend backend;
+    DebugLog log;
+    ContextDesc desc = presetContext(Quality::High, 64, 32);
+    desc.backend = backend.table();
+    desc.messageCallback = &DebugLog::callback;
+    desc.messageUserData = &log;
+    Context* ctx = nullptr;
+    REQUIRE(createContext(desc, &ctx) == Status::Ok);
+    int depth = 0, shadowTexture = 0, cmdStorage = 0;
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), foggy()) == Status::Ok);
+    // The viewer is at (0, 2, 0) looking along -z.
+    LightDesc lamp;
+    lamp.type = LightType::Omni;
+    // Beside the view (its right edge is 11.5 m out at 10 m), its range reaching into it.
+    lamp.local.position = {14.0f, 2.0f, -10.0f};
+    lamp.local.zFar = 3.0f;
+    const ShadowMapDesc lampShadow = cube({14.0, 2.0, -10.0}, 16, 0.05, 3.0);
+    VolumeDesc volume = presetVolume(Quality::High);
+    REQUIRE(renderVolume(ctx, &cmdStorage, &shadowTexture, lampShadow, lamp, volume) == Status::Ok);
+    LightDesc second = lamp;
+    second.local.position = {-1.0f, 2.0f, -10.0f}; // unshadowed, in view
+    REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, lampShadow, second, volume) == Status::Ok);
+    LightDesc behind = lamp;
+    behind.local.position = {0.0f, 2.0f, 10.0f};
+    REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, lampShadow, behind, volume) == Status::Ok);
+    LightDesc spot;
+    spot.type = LightType::Spot;
+    spot.local.position = {0.0f, 4.0f, -8.0f};
+    spot.local.zFar = 6.0f;
+    spot.spot.direction = {0.0f, -1.0f, 0.0f};
+    spot.spot.falloff = SpotFalloffMode::Variable;
+    spot.spot.falloffPower = 3.0f;
+    REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, lampShadow, spot, volume) == Status::Ok);
+
+    // Passes after BeginAccumulation: the table once, before the first light that needs it; the
+    // lamp's scattering and its faces (those whose volume the view may see); the second lamp's
+    // scattering; nothing for the lamp behind; the spot's scattering, numerical.
+    std::vector<PassKind> kinds;
+    for (const RecordedPass& r : backend.passes) kinds.push_back(r.pass.kind);
+    REQUIRE(kinds.size() >= 4);
+    CHECK(kinds[0] == PassKind::BeginAccumulation);
+    CHECK(kinds[1] == PassKind::PointLightTable);
+    CHECK(std::count(kinds.begin(), kinds.end(), PassKind::PointLightTable) == 1);
+    CHECK(std::count(kinds.begin(), kinds.end(), PassKind::ScatteringToSceneDepth) == 3);
+    // The lamp's faces: the -x face looks into the view, the +x face (away from it, its volume
+    // out to 2 zFar) cannot show and is skipped.
+    std::vector<uint32_t> faces;
+    for (const RecordedPass& r : backend.passes)
+        if (r.pass.kind == PassKind::ShadowVolumeMesh) faces.push_back(r.pass.shadowElement);
+    CHECK(std::count(faces.begin(), faces.end(), 1u) == 1);
+    CHECK(std::count(faces.begin(), faces.end(), 0u) == 0);
+    for (const RecordedPass& r : backend.passes) {
+        if (r.pass.kind != PassKind::ScatteringToSceneDepth &&
+            r.pass.kind != PassKind::ShadowVolumeMesh)
+            continue;
+        INFO("light " << r.pass.lightIndex);
+        // Each light's passes keep to a rectangle inside the 64 x 32 viewport.
+        CHECK(r.pass.bounds.width > 0);
+        CHECK(r.pass.bounds.x + r.pass.bounds.width <= 64);
+        CHECK(r.pass.bounds.y + r.pass.bounds.height <= 32);
+        const float solver = r.light.localParams[3];
+        CHECK(solver == float(r.pass.lightIndex == 2 ? LightSolver::Numerical
+                                                      : LightSolver::PointTable));
+    }
+    const LightReport* reports = nullptr;
+    uint32_t count = 0;
+    REQUIRE(getLightReports(ctx, &reports, &count) == Status::Ok);
+    REQUIRE(count == 4);
+    CHECK(reports[0].solver == LightSolver::PointTable);
+    CHECK(reports[0].relativeBound > 0.0f);
+    CHECK(reports[0].relativeBound <= volume.solverErrorBudget);
+    CHECK_FALSE(reports[0].culled);
+    CHECK(reports[2].culled);
+    CHECK(reports[3].solver == LightSolver::Numerical);
+    CHECK(log.mentions("light 0 (omni): point table solver"));
+    CHECK(log.mentions("light 2 (omni): its range misses the view"));
+    CHECK(log.mentions("light 3 (spot): numerical solver: a Variable falloff"));
+
+    // A budget below the table's bound takes the numerical rule instead.
+    backend.passes.clear();
+    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), foggy()) == Status::Ok);
+    volume.solverErrorBudget = 1e-3f;
+    REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, lampShadow, lamp, volume) == Status::Ok);
+    REQUIRE(getLightReports(ctx, &reports, &count) == Status::Ok);
+    REQUIRE(count == 1);
+    CHECK(reports[0].solver == LightSolver::Numerical);
+    for (const RecordedPass& r : backend.passes) CHECK(r.pass.kind != PassKind::PointLightTable);
+    destroyContext(ctx);
 }
 
 TEST_CASE("a cascaded light records one scattering pass and one volume pass per cascade, each "

@@ -17,6 +17,7 @@
 #define TYNDALL_BINDING_HISTORY 7
 #define TYNDALL_BINDING_VOLUME_TILES 8
 #define TYNDALL_BINDING_LIGHT_FACTOR 9
+#define TYNDALL_BINDING_POINT_TABLE 10
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
 // (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
@@ -62,9 +63,13 @@ struct DrawIndirect {
         DrawIndirect draws[8];                                                                     \
         uint data[];                                                                               \
     } tiles;
-// The directional light's per-pixel factor K (backends/vulkan/src/lights/directional.h).
+// The light's per-pixel factor: directional K and d (backends/vulkan/src/lights/directional.h),
+// local (b, h, a, e) (lights/local.h).
 #define TYNDALL_DECLARE_LIGHT_FACTOR                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_LIGHT_FACTOR) uniform sampler2D lightFactor;
+// The point-light table (PassKind::PointLightTable), sampled bilinearly (a linear sampler).
+#define TYNDALL_DECLARE_POINT_TABLE                                                                \
+    layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE) uniform sampler2D pointTable;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
 // The scene distance at accumulation resolution, for the temporal filter and the composite.

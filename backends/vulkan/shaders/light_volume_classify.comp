@@ -93,14 +93,18 @@ void main() {
         for (int i = 0; i < 8; ++i) {
             vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x, (i & 2) != 0 ? clipMax.y : clipMin.y);
             bool top = (i & 4) != 0;
-            vec4 world = elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x));
+            // A local light's far corners twice as far out: the far vertices between them lie
+            // on a sphere, and the corners' hull must hold them: 2 R cos 60° = R for a tile
+            // spanning up to 120° (a whole cube face: 109°).
+            vec4 world = elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x), 2.0);
             farthestDepth = max(farthestDepth, dot(world.xyz, light.viewAxis.xyz));
             column[i] = view.viewProjection * world;
             surface[i] = view.viewProjection * elementToWorld(vec3(uv, top ? hi : lo));
         }
         bool beforeSlab = light.shadowSplit.x > 0.0 &&
                           farthestDepth < light.shadowSplit.x * (1.0 - 1e-3);
-        if (outsideView(column) || beforeSlab) {
+        // A paraboloid's mapping is not projective: its corners' hull need not hold the column.
+        if ((outsideView(column) && !paraboloidElement()) || beforeSlab) {
             level = kCulled;
         } else if (planar) {
             level = uint(kTileLevels - 1);

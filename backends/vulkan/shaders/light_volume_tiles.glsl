@@ -98,7 +98,35 @@ void tileLines(ivec2 tile, out ivec2 first, out ivec2 last) {
 int latticeLine(int first, int last, int i, int step) { return min(first + i * step, last); }
 int latticeCells(int first, int last, int step) { return (last - first + step - 1) / step; }
 
-vec4 elementToWorld(vec3 clip) {
+bool localLight() { return light.localParams.y > 0.0; }
+bool paraboloidElement() { return light.localParams.z > 0.5 && light.localParams.z < 1.5; }
+
+// A local light's far vertices lie 2 zFar from the light along their ray from it, not on the
+// projection's far plane: beyond the range (nothing there is lit), and the mesh's planar faces
+// between them never cut into it: a face spanning up to 120° seen from the light keeps 2 zFar
+// cos 60° = zFar from it (a whole 90° cube face, corner to corner 109°, keeps 1.15 zFar)
+// (backend.h, ShadowVolumeMesh). `reach` scales that distance (the classification's bounding
+// corners, light_volume_classify.comp).
+vec4 elementToWorld(vec3 clip, float reach) {
+    bool far = clip.z == farDepth();
+    float range = light.localParams.y;
+    if (paraboloidElement()) {
+        // (x, y) = (v.x, v.y) / (|v| + v.z) inverted: direction (2x, 2y, 1 - x² - y²) / (1 + x² +
+        // y²), distance zNear + depth (zFar - zNear).
+        float depth = reversedShadowDepth() ? 1.0 - clip.z : clip.z;
+        float s = dot(clip.xy, clip.xy);
+        vec3 direction = vec3(2.0 * clip.xy, 1.0 - s) / (1.0 + s);
+        float r = far ? reach * 2.0 * range : mix(light.localParams.x, range, depth);
+        vec4 w = light.shadowInverseViewProjection * vec4(r * direction, 1.0);
+        return vec4(w.xyz / w.w, 1.0);
+    }
+    if (far && localLight()) {
+        vec4 m = light.shadowInverseViewProjection * vec4(clip.xy, 0.5, 1.0);
+        vec3 c = light.position.xyz;
+        return vec4(c + normalize(m.xyz / m.w - c) * (reach * 2.0 * range), 1.0);
+    }
     vec4 w = light.shadowInverseViewProjection * vec4(clip, 1.0);
     return vec4(w.xyz / w.w, 1.0);
 }
+
+vec4 elementToWorld(vec3 clip) { return elementToWorld(clip, 1.0); }

@@ -18,19 +18,48 @@
 // part of [a, b] ∩ [0, d]. The slabs partition the ray, so every interval counts in exactly one
 // cascade. Single maps have a = 0, b = 3e38: F(min(t, d)) as before, and their pipelines skip the
 // slab (kSlab false: on a CPU rasterizer a uniform branch still runs both sides under a mask).
+//
+// Local lights (compiled with TYNDALL_LOCAL_LIGHT, and TYNDALL_POINT_TABLE for the table solver):
+// F(t) is the in-scattering over [a, clamp(t, a, e)], [a, e] the pixel's lit candidate interval
+// (local_factor.frag) cut to the element's half space (light.elementPlane: a paraboloid
+// hemisphere; all of space otherwise), by the light's solver (local_light.glsl). Summed over the
+// element's closed surface it is minus the shadowed part of that interval, as above; the ray
+// and the interval are the pixel's, as in ScatteringToSceneDepth, so faces beyond e cancel.
 #include "constants.glsl"
 // Cascades (the CascadedAtlas and CascadedArray pipelines, resources.cpp): confine to the slab.
 layout(constant_id = 0) const bool kSlab = false;
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_LIGHT_FACTOR
+#ifdef TYNDALL_POINT_TABLE
+TYNDALL_DECLARE_POINT_TABLE
+#endif
 #include "scattering.glsl"
+#ifdef TYNDALL_LOCAL_LIGHT
+#include "scene_distance.glsl"
+#include "local_light.glsl"
+#endif
 
 layout(location = 0) centroid in vec3 inWorld; // centroid: see shadow_volume_mesh.vert
 layout(location = 1) flat in float inFrontSign;
 layout(location = 0) out vec4 outScattering;
 
 void main() {
+#ifdef TYNDALL_LOCAL_LIGHT
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 factor = texelFetch(lightFactor, pixel, 0); // b, h, a, e
+    vec3 v = viewRayThrough(accumulationSamplePosition(pixel));
+    vec2 part = clipLinear(factor.zw, light.elementPlane.w, dot(light.elementPlane.xyz, v));
+    part.y = max(part.x, part.y);
+    float t = clamp(length(inWorld - view.eyePosition.xyz), part.x, part.y);
+    float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
+#ifdef TYNDALL_POINT_TABLE
+    vec3 integral = pointTableIntegral(factor.xy, part.x, t);
+#else
+    vec3 integral = numericalIntegral(v, factor.xy, part.x, t);
+#endif
+    outScattering = vec4(sign * integral, 0.0);
+#else
     // K and the scene distance d in one fetch; the same K, d and transmittance integral as
     // ScatteringToSceneDepth's, so a face beyond the scene (tau = d) cancels its term exactly.
     vec4 factor = texelFetch(lightFactor, ivec2(gl_FragCoord.xy), 0);
@@ -50,4 +79,5 @@ void main() {
         integral = transmittanceIntegral(sigmaT, clamp(t, a, b)) - transmittanceIntegral(sigmaT, a);
     }
     outScattering = vec4(sign * factor.rgb * integral, 0.0);
+#endif
 }

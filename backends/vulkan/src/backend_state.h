@@ -85,7 +85,23 @@ struct AccumulationPipelines {
     // lists (the border tiles' far fans).
     VkPipeline volume[3] = {};
     VkPipeline volumeFan[3] = {};
+    // Local lights (lights/local.h), per LocalSolverSlot: ScatteringToSceneDepth, and the light
+    // volume per LocalVolumeSlot (strips and fans, as above).
+    VkPipeline localScattering[2] = {};
+    VkPipeline localVolume[2][2] = {};
+    VkPipeline localVolumeFan[2][2] = {};
 };
+
+// A local light's solver (GpuLightConstants::localParams.w) picks the shaders: the point table's
+// read the table, the numerical rule's do not (two modules, no branch: a CPU rasterizer would run
+// both under a mask).
+enum class LocalSolverSlot : uint32_t { PointTable, Numerical };
+// A local light's shadow map is read as a 2D texture (spot: Single; DualParaboloid's two
+// rectangles) or a 2D array (Cube: the six faces as layers of a 2D-array view).
+enum class LocalVolumeSlot : uint32_t { Texture2D, Array };
+inline LocalVolumeSlot localVolumeSlot(ShadowMapLayout layout) {
+    return layout == ShadowMapLayout::Cube ? LocalVolumeSlot::Array : LocalVolumeSlot::Texture2D;
+}
 
 // The light-volume pipelines of a shadow layout: the mesh fragment shader confines faces to a
 // cascade's slab only where there are cascades (a specialization constant, so a CPU rasterizer
@@ -117,6 +133,7 @@ struct Device : Common {
     uint32_t viewsCreated = 0; // numbers the contexts in object names
 
     VkSampler pointSampler = VK_NULL_HANDLE;
+    VkSampler linearSampler = VK_NULL_HANDLE; // the point-light table's bilinear look-ups
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,
@@ -125,11 +142,15 @@ struct Device : Common {
                    classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
                    classifyArrayComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
-                   distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
+                   distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
+                   localFactorFrag = VK_NULL_HANDLE;
+    // Local lights, per LocalSolverSlot.
+    VkShaderModule localScatteringFrag[2] = {}, localVolumeFrag[2] = {};
     // Created with the backend: they depend on no context's configuration.
     VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
     VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
+    VkPipeline localFactorPipeline = VK_NULL_HANDLE; // lights/local.h
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
@@ -143,7 +164,7 @@ struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
     VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
-               lightFactor = VK_NULL_HANDLE,
+               lightFactor = VK_NULL_HANDLE, localFactor = VK_NULL_HANDLE,
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
@@ -196,7 +217,9 @@ struct View : Common {
     ConstantRing constants;
     VkBuffer volumeTiles = VK_NULL_HANDLE; // volume/light_volume.h
     VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
-    Target lightFactor; // lights/directional.h
+    Target lightFactor; // lights/directional.h, lights/local.h
+    Target pointTable;  // lights/point_table.h
+    uint64_t pointTableFrame = 0; // frameSerial of the frame whose PointLightTable filled it
     LowResolution low;  // pipeline/low_resolution.h
     // BackendResourceDesc::separateOutputs (pipeline/composite.cpp): framebuffer-sized
     // kOutputFormat targets written by WriteOutputs, handed to the engine as these Textures (in
@@ -238,7 +261,8 @@ Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
 // Pushes the descriptors of the bindings in constants.glsl that are given (null / false: unused).
 void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
-                     bool accumulation, bool volumeTiles, bool lightFactor);
+                     bool accumulation, bool volumeTiles, bool lightFactor,
+                     bool pointTable = false);
 
 // Shared by resources.cpp and the rooms that own pipelines.
 enum class Blend { Additive, Composite, None };

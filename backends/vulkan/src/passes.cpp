@@ -14,6 +14,8 @@
 #include "debug_labels.h"
 #include "pipeline/recording.h"
 #include "lights/directional.h"
+#include "lights/local.h"
+#include "lights/point_table.h"
 #include "volume/light_volume.h"
 
 namespace tyndall::vk::detail {
@@ -39,6 +41,8 @@ const char* passName(PassKind kind) {
         return "TemporalFilter";
     case PassKind::WriteOutputs:
         return "WriteOutputs";
+    case PassKind::PointLightTable:
+        return "PointLightTable";
     }
     return "unknown pass";
 }
@@ -269,22 +273,18 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
             c.require(isDepthFormat(shadow->format),
                       "shadowMap.format must be a depth format (VkFormat %d is not)",
                       int(shadow->format));
-        if (pass.shadowLayout != ShadowMapLayout::Single &&
-            pass.shadowLayout != ShadowMapLayout::CascadedAtlas &&
-            pass.shadowLayout != ShadowMapLayout::CascadedArray) {
-            v.report(Severity::Error,
-                     "vulkan backend, ShadowVolumeMesh: shadowLayout %u is not implemented "
-                     "(Single, CascadedAtlas and CascadedArray are)",
-                     uint32_t(pass.shadowLayout));
-            return Status::Unsupported;
-        }
+        c.require(uint32_t(pass.shadowLayout) <= uint32_t(ShadowMapLayout::Cube),
+                  "shadowLayout %u is not a ShadowMapLayout", uint32_t(pass.shadowLayout));
         c.require(pass.light == nullptr ||
                       pass.light->shadowSplit[2] == float(pass.shadowArrayLayer),
                   "light.shadowSplit.z must be shadowArrayLayer %u", pass.shadowArrayLayer);
-        if (shadow && pass.shadowLayout == ShadowMapLayout::CascadedArray)
+        const bool layered = pass.shadowLayout == ShadowMapLayout::CascadedArray ||
+                             pass.shadowLayout == ShadowMapLayout::Cube;
+        if (shadow && layered)
             c.require(pass.shadowArrayLayer < shadow->layers,
                       "shadowArrayLayer %u must be below shadowMap.layers = %u (the 2D-array "
-                      "view's layer count)",
+                      "view's layer count; a Cube map is read through a 2D-array view of its "
+                      "six faces)",
                       pass.shadowArrayLayer, shadow->layers);
         const MeshPlan& m = pass.mesh;
         c.require(m.mesh == VolumeMesh::TiledHeightfield, "mesh.mesh must be TiledHeightfield");
@@ -324,23 +324,38 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     if (mesh && c.ok)
         c.require(facing != 0.0f, "view.viewProjection and view.inverseViewProjection do not "
                                   "project a triangle ahead of the eye (degenerate view)");
+    const bool local = c.ok && isLocalLight(*pass.light);
+    if (local && mesh)
+        c.require(pass.shadowLayout == ShadowMapLayout::Single ||
+                      pass.shadowLayout == ShadowMapLayout::Cube ||
+                      pass.shadowLayout == ShadowMapLayout::DualParaboloid,
+                  "a local light's shadowLayout must be Single, Cube or DualParaboloid");
+    if (!local && mesh)
+        c.require(pass.shadowLayout == ShadowMapLayout::Single ||
+                      pass.shadowLayout == ShadowMapLayout::CascadedAtlas ||
+                      pass.shadowLayout == ShadowMapLayout::CascadedArray,
+                  "a directional light's shadowLayout must be Single, CascadedAtlas or "
+                  "CascadedArray");
+    const LocalSolverSlot solver = local ? localSolverSlot(*pass.light) : LocalSolverSlot::Numerical;
+    if (local && solver == LocalSolverSlot::PointTable)
+        c.require(v.pointTableFrame == v.frameSerial,
+                  "a point-table light needs this frame's PointLightTable pass before it");
     if (!c.ok) return Status::InvalidArgument;
-    if (pass.light->intensity[3] != float(LightType::Directional)) {
-        v.report(Severity::Error, "vulkan backend, %s: only directional lights are implemented",
-                 passName(pass.kind));
-        return Status::Unsupported;
-    }
 
     const LabelRegion region(v.vk, cmd, mesh ? kLabelVolume : kLabelScattering,
                              mesh ? "Tyndall: light %u volume" : "Tyndall: light %u scattering",
                              pass.lightIndex);
     writeTimestamp(v, cmd, pass.timestampBefore);
     writeConstants(v, pass);
+    // A local light's passes keep to its screen rectangle (PassDesc::bounds); an empty one draws
+    // nothing.
+    rect = lightScissor(v, pass, rect);
     // The light's per-pixel factor, before its first accumulation pass (the core always records
     // ScatteringToSceneDepth first); the mesh pass of the same light reads it too.
     if (!mesh) {
         const LabelRegion factor(v.vk, cmd, kLabelScattering, "Tyndall: light factor");
-        recordDirectionalFactor(v, cmd, viewportRect(v, *pass.view));
+        if (local) recordLocalFactor(v, cmd, rect);
+        else recordDirectionalFactor(v, cmd, viewportRect(v, *pass.view));
     } else {
         const LabelRegion classify(v.vk, cmd, kLabelVolume, "Tyndall: tile classification");
         classifyLightVolume(v, cmd, pass, *shadow);
@@ -352,14 +367,22 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, all);
     const AccumulationPipelines& pipelines = v.pipelines.accumulation;
-    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                           mesh ? pipelines.volume[uint32_t(volumeVariant(pass.shadowLayout))]
-                                : pipelines.scattering);
-    pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true);
+    VkPipeline pipeline = pipelines.scattering, fan = VK_NULL_HANDLE;
+    if (local) {
+        const uint32_t s = uint32_t(solver), slot = uint32_t(localVolumeSlot(pass.shadowLayout));
+        pipeline = mesh ? pipelines.localVolume[s][slot] : pipelines.localScattering[s];
+        fan = pipelines.localVolumeFan[s][slot];
+    } else if (mesh) {
+        pipeline = pipelines.volume[uint32_t(volumeVariant(pass.shadowLayout))];
+        fan = pipelines.volumeFan[uint32_t(volumeVariant(pass.shadowLayout))];
+    }
+    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true,
+                    local && solver == LocalSolverSlot::PointTable);
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
-        drawLightVolume(v, cmd, pass.mesh, facing, pass.shadowLayout);
+        drawLightVolume(v, cmd, pass.mesh, facing, fan);
     } else {
         v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }
@@ -468,11 +491,25 @@ Status temporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     return Status::Ok;
 }
 
+Status pointLightTable(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+    Checker c{v, pass};
+    c.require(v.accumulationState == AccumulationState::Accumulating,
+              "recorded outside BeginAccumulation ... EndAccumulation");
+    c.require(pass.view != nullptr, "view constants must be set");
+    if (!c.ok) return Status::InvalidArgument;
+    const LabelRegion region(v.vk, cmd, kLabelScattering, "Tyndall: point-light table");
+    writeTimestamp(v, cmd, pass.timestampBefore);
+    recordPointTable(v, cmd);
+    v.pointTableFrame = v.frameSerial;
+    writeTimestamp(v, cmd, pass.timestampAfter);
+    return Status::Ok;
+}
+
 } // namespace
 
 void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
-                     bool accumulation, bool volumeTiles, bool lightFactor) {
+                     bool accumulation, bool volumeTiles, bool lightFactor, bool pointTable) {
     Descriptors d;
     if (pass.view) d.view(v);
     if (pass.light) d.light(v);
@@ -481,6 +518,7 @@ void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bin
     if (shadowMap) d.image(kBindingShadowMap, shadowMap->view, shadowMap->layout);
     if (accumulation) d.shaderRead(kBindingAccumulation, v.accumulationView);
     if (lightFactor) d.shaderRead(kBindingLightFactor, v.lightFactor.view);
+    if (pointTable) d.shaderRead(kBindingPointTable, v.pointTable.view);
     if (volumeTiles)
         d.buffer(v.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
                  VK_WHOLE_SIZE);
@@ -512,6 +550,8 @@ Status recordPass(void*, void* resources, CommandList cmdList, const PassDesc& p
         return temporalFilter(v, cmd, pass);
     case PassKind::WriteOutputs:
         return writeOutputs(v, cmd, pass);
+    case PassKind::PointLightTable:
+        return pointLightTable(v, cmd, pass);
     }
     v.report(Severity::Error, "vulkan backend: unknown PassKind %u", uint32_t(pass.kind));
     return Status::InvalidArgument;

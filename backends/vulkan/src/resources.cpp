@@ -17,9 +17,14 @@
 #include "fullscreen_vert.h"
 #include "light_volume_classify_array_comp.h"
 #include "light_volume_classify_comp.h"
+#include "local_factor_frag.h"
+#include "local_scattering_frag.h"
+#include "local_scattering_table_frag.h"
 #include "scattering_to_scene_depth_frag.h"
 #include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
+#include "shadow_volume_mesh_numerical_frag.h"
+#include "shadow_volume_mesh_table_frag.h"
 #include "shadow_volume_mesh_array_vert.h"
 #include "shadow_volume_mesh_vert.h"
 #include "temporal_filter_frag.h"
@@ -236,11 +241,17 @@ Status createLayouts(Device& d) {
     VkResult r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.pointSampler);
     if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
     nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.pointSampler), "point sampler");
+    sampler.magFilter = VK_FILTER_LINEAR;
+    sampler.minFilter = VK_FILTER_LINEAR;
+    r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.linearSampler);
+    if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
+    nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.linearSampler), "linear sampler");
 
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
-    // tiles, 9 the directional light factor.
-    VkDescriptorSetLayoutBinding bindings[10];
-    for (uint32_t i = 0; i < 10; ++i) {
+    // tiles, 9 the light factor, 10 the point-light table (bilinear).
+    constexpr uint32_t kBindings = 11;
+    VkDescriptorSetLayoutBinding bindings[kBindings];
+    for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
         bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
@@ -249,11 +260,13 @@ Status createLayouts(Device& d) {
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                                  VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i >= 3 && i != 8 ? &d.pointSampler : nullptr;
+        bindings[i].pImmutableSamplers = i == 10 ? &d.linearSampler
+                                         : i >= 3 && i != 8 ? &d.pointSampler
+                                                            : nullptr;
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 10;
+    set.bindingCount = kBindings;
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(d.info.device, &set, d.info.allocator, &d.setLayout);
     if (r != VK_SUCCESS) return d.fail("vkCreateDescriptorSetLayout", r);
@@ -305,6 +318,15 @@ Status createModules(Device& d) {
          &d.distanceDownsampleFrag},
         {temporal_filter_frag, sizeof temporal_filter_frag, "temporal_filter.frag",
          &d.temporalFrag},
+        {local_factor_frag, sizeof local_factor_frag, "local_factor.frag", &d.localFactorFrag},
+        {local_scattering_table_frag, sizeof local_scattering_table_frag,
+         "local_scattering.frag (point table)", &d.localScatteringFrag[0]},
+        {local_scattering_frag, sizeof local_scattering_frag, "local_scattering.frag (numerical)",
+         &d.localScatteringFrag[1]},
+        {shadow_volume_mesh_table_frag, sizeof shadow_volume_mesh_table_frag,
+         "shadow_volume_mesh.frag (local light, point table)", &d.localVolumeFrag[0]},
+        {shadow_volume_mesh_numerical_frag, sizeof shadow_volume_mesh_numerical_frag,
+         "shadow_volume_mesh.frag (local light, numerical)", &d.localVolumeFrag[1]},
     };
     for (const auto& m : modules)
         if (Status s = createShaderModule(d, m.code, m.bytes, m.name, m.module); s != Status::Ok)
@@ -385,6 +407,44 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                           what, &a.volumeFan[variant]);
                 s != Status::Ok)
                 return s;
+    }
+    // Local lights (lights/local.h): ScatteringToSceneDepth per solver, the volume per solver and
+    // shadow-map view type.
+    static const char* const kSolverNames[2] = {"point table", "numerical"};
+    for (uint32_t solver = 0; solver < 2; ++solver) {
+        std::snprintf(what, sizeof what, "local scattering pipeline (%ux, %s)", uint32_t(samples),
+                      kSolverNames[solver]);
+        if (!a.localScattering[solver])
+            if (Status s = createPipeline(d, {d.fullscreenVert, d.localScatteringFrag[solver],
+                                              kAccumulationFormat, Blend::Additive, false, kList,
+                                              samples},
+                                          what, &a.localScattering[solver]);
+                s != Status::Ok)
+                return s;
+        for (uint32_t slot = 0; slot < 2; ++slot) {
+            const VkShaderModule vertex = slot == 0 ? d.volumeVert : d.volumeArrayVert;
+            const char* view = slot == 0 ? "2D" : "array";
+            std::snprintf(what, sizeof what, "local light-volume strip pipeline (%ux, %s, %s)",
+                          uint32_t(samples), kSolverNames[solver], view);
+            if (!a.localVolume[solver][slot])
+                if (Status s = createPipeline(d,
+                                              {vertex, d.localVolumeFrag[solver],
+                                               kAccumulationFormat, Blend::Additive, true,
+                                               VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, samples},
+                                              what, &a.localVolume[solver][slot]);
+                    s != Status::Ok)
+                    return s;
+            std::snprintf(what, sizeof what, "local light-volume fan pipeline (%ux, %s, %s)",
+                          uint32_t(samples), kSolverNames[solver], view);
+            if (!a.localVolumeFan[solver][slot])
+                if (Status s = createPipeline(d,
+                                              {vertex, d.localVolumeFrag[solver],
+                                               kAccumulationFormat, Blend::Additive, true, kList,
+                                               samples},
+                                              what, &a.localVolumeFan[solver][slot]);
+                    s != Status::Ok)
+                    return s;
+        }
     }
     // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
     const bool blocks = factor > 1;
@@ -472,6 +532,11 @@ Status createDeviceObjects(Device& d) {
                                   "light factor pipeline", &d.lightFactorPipeline);
         s != Status::Ok)
         return s;
+    if (Status s = createPipeline(d, {d.fullscreenVert, d.localFactorFrag, kAccumulationFormat,
+                                      Blend::None, false, kList},
+                                  "local light factor pipeline", &d.localFactorPipeline);
+        s != Status::Ok)
+        return s;
     return createPipeline(d, {d.fullscreenVert, d.temporalFrag, kAccumulationFormat, Blend::None,
                               false, kList},
                           "temporal filter pipeline", &d.temporalPipeline);
@@ -492,19 +557,30 @@ void destroyDeviceObjects(Device& d) {
              {p.scattering, p.volume[0], p.volume[1], p.volume[2], p.volumeFan[0], p.volumeFan[1],
               p.volumeFan[2]})
             vk.vkDestroyPipeline(device, pipeline, a);
+    for (const AccumulationPipelines& p : d.accumulation)
+        for (uint32_t solver = 0; solver < 2; ++solver) {
+            vk.vkDestroyPipeline(device, p.localScattering[solver], a);
+            for (uint32_t slot = 0; slot < 2; ++slot) {
+                vk.vkDestroyPipeline(device, p.localVolume[solver][slot], a);
+                vk.vkDestroyPipeline(device, p.localVolumeFan[solver][slot], a);
+            }
+        }
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
                          d.classifyArrayPipeline,
-                         d.lightFactorPipeline, d.temporalPipeline})
+                         d.lightFactorPipeline, d.localFactorPipeline, d.temporalPipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
                              d.volumeArrayVert, d.classifyArrayComp,
                              d.lightFactorFrag, d.depthCopyFrag,
-                             d.distanceDownsampleFrag, d.temporalFrag})
+                             d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag,
+                             d.localScatteringFrag[0], d.localScatteringFrag[1],
+                             d.localVolumeFrag[0], d.localVolumeFrag[1]})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
     vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
     vk.vkDestroySampler(device, d.pointSampler, a);
+    vk.vkDestroySampler(device, d.linearSampler, a);
 }
 
 // ---- One context's resources --------------------------------------------------------------------
@@ -642,6 +718,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.classify = d.classifyPipeline;
     p.classifyArray = d.classifyArrayPipeline;
     p.lightFactor = d.lightFactorPipeline;
+    p.localFactor = d.localFactorPipeline;
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];

@@ -37,7 +37,9 @@ using TextureHandle = const void*;
 // 5: cascades (CascadedAtlas, CascadedArray): one ShadowVolumeMesh pass per element
 // (PassDesc::shadowElement), each counting only the ray's part inside its split range
 // (GpuLightConstants::shadowSplit, viewAxis).
-constexpr uint32_t kBackendInterfaceVersion = 5;
+// 6: local lights (spot and omni; Cube and DualParaboloid layouts; GpuLightConstants::localParams,
+// spotParams, attenuation, elementPlane), PassKind::PointLightTable, PassDesc::bounds.
+constexpr uint32_t kBackendInterfaceVersion = 6;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and
@@ -60,14 +62,19 @@ enum class PassKind : uint32_t {
     // viewport of GpuViewConstants::accumulation): add +F(d) per accumulation pixel, d = its
     // scene distance (the accumulation-resolution distance target; the far plane for sky pixels).
     // Reads: the distance target (sceneDepth is not read). Writes: accumulation (additive). Uses
-    // view + light constants.
+    // view + light constants. Local lights (localParams.w > 0): F(d) is the in-scattering over
+    // the ray's lit candidate interval [a, b] = [0, d] ∩ the range sphere (radius zFar) ∩ the
+    // spot's cone, by the solver localParams.w names (docs/backend-contract.md, "Local lights").
     ScatteringToSceneDepth,
     // Rasterize the closed mesh of a light's shadowed region; each fragment adds +F(min(t, d))
     // where the ray enters the region and -F(min(t, d)) where it leaves (whether the outward
     // normal faces the eye; see docs/backend-contract.md for deciding it from the winding).
     // Reads: the accumulation-resolution distance target, shadowMap (texelFetch at texel
     // centres). Writes: accumulation (additive), rasterized like ScatteringToSceneDepth. Uses
-    // view + light constants and mesh.
+    // view + light constants and mesh. Local lights: F(t) is the in-scattering over
+    // [a, clamp(t, a, b)], [a, b] the candidate interval of ScatteringToSceneDepth cut to the
+    // element's half space (elementPlane), and the grid's far-plane vertices lie 2 zFar from the
+    // light along their ray from it (beyond the range, so the mesh's chords never cut into it).
     ShadowVolumeMesh,
     // End of the accumulation: resolve the MSAA samples (average) when msaaSamples > 1 and make
     // the accumulation readable by the filter and composite passes. Draws nothing. Counted in
@@ -95,6 +102,13 @@ enum class PassKind : uint32_t {
     // Reads: sceneDepth, accumulation (or this frame's history), the accumulation distance.
     // Writes: the two output textures. Uses view + composite constants.
     WriteOutputs,
+    // Fill the point-light table (sdk/src/lights/point_light.h, docs/accuracy.md "Point lights")
+    // from the view constants' phase terms: texel (i, j) of a 128 x 64 RGBA float texture holds
+    // G_k(β_i, τ_j) of phase term k in channel k (0 for unused terms), β_i = (π/2) i / 127,
+    // √τ_j / (1 + √τ_j) = j / 63. Recorded once per frame, after BeginAccumulation and before the
+    // first local light whose GpuLightConstants::localParams.w is 1 (point table); that light's
+    // passes and the later ones sample it bilinearly. Uses view constants.
+    PointLightTable,
 };
 
 // Which column of FrameTimings a pass is counted in.
@@ -189,6 +203,13 @@ struct PassDesc {
     // order (cascades: each with its own light constants, which differ in the shadow matrices,
     // rectangle, mesh parameters and split range).
     uint32_t shadowElement = 0;
+    // ScatteringToSceneDepth, ShadowVolumeMesh: the framebuffer rectangle (pixels of the scene
+    // target, inside the view's viewport) outside which this light adds nothing, so a backend may
+    // restrict the light's passes to it (the Vulkan backend scissors its accumulation pixels whose
+    // blocks meet it, one pixel wider for the jitter). Conservative: the projection of a convex
+    // hull around the light's range (its sphere, and its cone for spots). width = 0: the whole
+    // viewport (directional lights, a range around the eye).
+    Viewport bounds;
 };
 
 // What the backend must allocate for a context: the accumulation target (accumulationWidth ×

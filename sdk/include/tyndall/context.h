@@ -133,4 +133,22 @@ struct FrameTimings {
 };
 Status getFrameTimings(Context* context, FrameTimings* outTimings);
 
+// What the core decided for each renderVolume call of the current (or last) frame, in call
+// order: which solver it chose and why, and the screen rectangle its passes were restricted to.
+struct LightReport {
+    LightType type = LightType::Directional;
+    LightSolver solver = LightSolver::Analytic;
+    // The solver's derived error bound relative to the light's unattenuated whole-ray
+    // in-scattering (PointTable), 0 for Analytic; Numerical: 0 (no closed bound, see
+    // docs/accuracy.md).
+    float relativeBound = 0.0f;
+    // Nothing was recorded: the light's range misses the view (culled), or it scatters nothing
+    // (no density, no intensity).
+    bool culled = false;
+    Viewport bounds; // PassDesc::bounds of its passes (width 0: the whole viewport)
+};
+// The reports of the frame's lights; *outReports stays valid until the next beginAccumulation.
+// At most ContextDesc::maxLightsPerFrame (renderVolume calls beyond it are refused).
+Status getLightReports(Context* context, const LightReport** outReports, uint32_t* outCount);
+
 } // namespace tyndall

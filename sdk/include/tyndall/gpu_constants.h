@@ -87,6 +87,25 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // xyz = the viewer's forward axis in the camera-relative frame (unit; the direction clip w
     // grows in), w = 0. A point p's view depth is dot(p, viewAxis.xyz).
     TYNDALL_VEC4(viewAxis);
+    // Local lights (Spot, Omni; zero for directional lights). x = LocalLight::zNear, y = zFar
+    // (metres: the light's range, nothing beyond is lit), z = the element's mapping: 0 projective
+    // (shadowViewProjection a projection from the light's position; a spot's frustum also clips
+    // its lit interval), 1 dual paraboloid (shadowViewProjection maps to the hemisphere's view
+    // space, looking down +z; clip x, y are the paraboloid coordinates and depth
+    // (distance - zNear) / (zFar - zNear)), 2 unshadowed (no shadow map), w = the solver:
+    // LightSolver as float (1 point table, 2 numerical; 0 analytic, the directional light's).
+    TYNDALL_VEC4(localParams);
+    // x = SpotLight::cosOuter (omni lights: -2, no cone), y = SpotFalloffMode, z = falloffPower,
+    // w = AttenuationMode, each as float.
+    TYNDALL_VEC4(spotParams);
+    // xyz = LocalLight::attenuationFactors a0, a1, a2; w = the numerical solver's Simpson panels
+    // over a ray's lit interval (even, VolumeDesc::integrationPanels).
+    TYNDALL_VEC4(attenuation);
+    // The part of space this element shadows, a half space in the camera-relative frame: points p
+    // with dot(xyz, p) + w >= 0. Dual paraboloid: hemisphere 0 is z >= 0 of element 0's view
+    // space, hemisphere 1 the rest (the canonical split, docs/conventions.md); every other layout
+    // (0, 0, 0, 1), all of space.
+    TYNDALL_VEC4(elementPlane);
 };
 
 // Filter and composite. GLSL: CompositeConstants composite.
@@ -115,7 +134,7 @@ TYNDALL_GPU_STRUCT(GpuCompositeConstants, CompositeConstants) {
 // the macros above, or a macro that expands wrongly, changes one of them.
 static_assert(sizeof(GpuViewConstants) == 368,
               "GpuViewConstants: std140 vec4 / mat4 members only");
-static_assert(sizeof(GpuLightConstants) == 272,
+static_assert(sizeof(GpuLightConstants) == 336,
               "GpuLightConstants: std140 vec4 / mat4 members only");
 static_assert(sizeof(GpuCompositeConstants) == 160,
               "GpuCompositeConstants: std140 vec4 / mat4 members only");

@@ -25,6 +25,17 @@ enum class SpotFalloffMode : uint32_t {
     Variable, // ((cos θ - cosOuter) / (1 - cosOuter))^power (numerical solver)
 };
 
+// How a light's in-scattering along a view ray is integrated (ARCHITECTURE.md §1, the talk's
+// solvers; docs/accuracy.md "Local lights" for the bounds). The core picks one per light and
+// frame: the cheapest that meets VolumeDesc::solverErrorBudget.
+enum class LightSolver : uint32_t {
+    Analytic,   // directional lights: F(d) = K (1 - e^{-σt d}) / σt, exact
+    PointTable, // omni lights and spots without falloff, AttenuationMode::None: the 2D table of
+                // G(β, τ), two bilinear look-ups per channel
+    Numerical,  // any local light: composite Simpson in the half angle over the lit interval,
+                // VolumeDesc::integrationPanels panels
+};
+
 struct DirectionalLight {
     // Propagation direction of the light (from the light into the scene), world space, non-zero;
     // normalized by the core.

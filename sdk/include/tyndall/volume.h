@@ -45,6 +45,17 @@ struct VolumeDesc {
     // 6.4, but the mean depth it puts across a building's edge shades a ramp behind it, and the
     // default town scene's SMAPE rises from 6.4 % to 25 % (docs/accuracy.md).
     bool prefilterShadowMap = false;
+    // Local lights: the solver's error budget, relative to the light's unattenuated in-scattering
+    // along a whole ray ((0, 1]). The core takes the cheapest solver whose derived bound meets it
+    // ("model no more than the scene needs", docs/accuracy.md "Local lights"): the point table
+    // (two look-ups per channel) for omni lights and spots without falloff when its bound is
+    // within the budget, numerical integration otherwise. The choice is reported at
+    // Severity::Debug and by getLightReports.
+    float solverErrorBudget = 1e-2f;
+    // The numerical solver's composite Simpson panels over a ray's lit interval, in the half
+    // angle of the scattering (its 1/r² peak absorbed), even, [2, 64]. Its cost per fragment is
+    // panels + 1 evaluations of the phase terms.
+    uint32_t integrationPanels = 12;
 };
 
 } // namespace tyndall

@@ -10,15 +10,19 @@ bool isCascaded(ShadowMapLayout layout) {
     return layout == ShadowMapLayout::CascadedAtlas || layout == ShadowMapLayout::CascadedArray;
 }
 
+bool isLayered(ShadowMapLayout layout) {
+    return layout == ShadowMapLayout::CascadedArray || layout == ShadowMapLayout::Cube;
+}
+
 uint32_t shadowElements(const ShadowMapDesc& desc, ShadowElement (&out)[kMaxShadowElements]) {
-    const uint32_t count = isCascaded(desc.layout) ? desc.elementCount : 1;
+    const uint32_t count = desc.layout == ShadowMapLayout::Single ? 1 : desc.elementCount;
     for (uint32_t i = 0; i < count; ++i) {
         const ShadowMapElement& e = desc.elements[i];
         ShadowElement& element = out[i];
         element = ShadowElement{};
         element.index = i;
         element.desc = &e;
-        element.arrayLayer = desc.layout == ShadowMapLayout::CascadedArray ? e.arrayLayer : 0;
+        element.arrayLayer = isLayered(desc.layout) ? e.arrayLayer : 0;
         if (isCascaded(desc.layout)) {
             element.splitNear = e.splitNear;
             element.splitFar = e.splitFar;
@@ -28,16 +32,17 @@ uint32_t shadowElements(const ShadowMapDesc& desc, ShadowElement (&out)[kMaxShad
 }
 
 void validateLayout(Validator& v, const ShadowMapDesc& d) {
-    if (!isCascaded(d.layout)) return;
     const char* elements = "ShadowMapDesc.elements";
     for (uint32_t i = 0; i < d.elementCount; ++i) {
         const ShadowMapElement& e = d.elements[i];
-        if (d.layout == ShadowMapLayout::CascadedArray &&
+        if (isLayered(d.layout) &&
             (e.offsetX != 0 || e.offsetY != 0 || e.width != d.width || e.height != d.height))
             v.fail({elements, i, ".width"},
-                   "a CascadedArray element is a whole layer: offset (%u, %u), %u x %u texels, "
-                   "but the layer is %u x %u at (0, 0)",
-                   e.offsetX, e.offsetY, e.width, e.height, d.width, d.height);
+                   "a %s element is a whole layer: offset (%u, %u), %u x %u texels, but the "
+                   "layer is %u x %u at (0, 0)",
+                   d.layout == ShadowMapLayout::Cube ? "Cube" : "CascadedArray", e.offsetX,
+                   e.offsetY, e.width, e.height, d.width, d.height);
+        if (!isCascaded(d.layout)) continue;
         // Each point of a view ray is shadowed by the one cascade whose range holds its view
         // depth, so the ranges must tile [0, last split) without gaps or overlaps.
         if (i == 0 && e.splitNear != 0.0f)
@@ -52,6 +57,25 @@ void validateLayout(Validator& v, const ShadowMapDesc& d) {
             e.splitFar > ShadowElement::kUnboundedSplit)
             v.fail({elements, i, ".splitFar"}, "= %g, must be finite, > splitNear = %g and <= 3e38",
                    double(e.splitFar), double(e.splitNear));
+    }
+}
+
+void validateLightLayout(Validator& v, const LightDesc& light, const ShadowMapDesc& d) {
+    const ShadowMapLayout l = d.layout;
+    switch (light.type) {
+    case LightType::Directional:
+        if (l != ShadowMapLayout::Single && !isCascaded(l))
+            v.fail("ShadowMapDesc.layout", "a directional light takes Single, CascadedAtlas or "
+                                           "CascadedArray shadow maps");
+        break;
+    case LightType::Spot:
+        if (l != ShadowMapLayout::Single)
+            v.fail("ShadowMapDesc.layout", "a spot light takes a Single (perspective) shadow map");
+        break;
+    case LightType::Omni:
+        if (l != ShadowMapLayout::Cube && l != ShadowMapLayout::DualParaboloid)
+            v.fail("ShadowMapDesc.layout", "an omni light takes Cube or DualParaboloid shadow maps");
+        break;
     }
 }
 

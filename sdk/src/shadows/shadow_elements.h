@@ -3,6 +3,7 @@
 // elements, which layers, which split ranges) and its validation live here.
 #pragma once
 
+#include "tyndall/light.h"
 #include "tyndall/shadow_map.h"
 
 namespace tyndall::detail {
@@ -23,14 +24,20 @@ struct ShadowElement {
 };
 
 bool isCascaded(ShadowMapLayout layout);
+// CascadedArray and Cube: each element a layer of an array (a cube's faces +x, -x, +y, -y, +z, -z).
+bool isLayered(ShadowMapLayout layout);
 
 // The elements a light renders from `desc` (validated), in order, into out; returns their count.
 // Single: element 0. CascadedAtlas / CascadedArray: every element, each with its split range.
+// Cube: the six faces, each a layer. DualParaboloid: the two hemispheres.
 uint32_t shadowElements(const ShadowMapDesc& desc, ShadowElement (&out)[kMaxShadowElements]);
 
 // The layout-specific rules (validate(Validator&, const ShadowMapDesc&) calls it once the element
 // count is known to suit the layout): cascades' splits increasing and contiguous from 0, the
 // elements of an array whole layers.
 void validateLayout(Validator& v, const ShadowMapDesc& desc);
+// The layouts each light type takes: directional Single or cascades, spot Single (perspective),
+// omni Cube or DualParaboloid.
+void validateLightLayout(Validator& v, const LightDesc& light, const ShadowMapDesc& desc);
 
 } // namespace tyndall::detail

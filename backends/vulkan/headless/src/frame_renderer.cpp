@@ -97,9 +97,11 @@ bool FrameRenderer::renderFrame(const FrameInputs& in, const image::Image* targe
         return false;
     for (const FrameLight& light : in.lights) {
         shadowStorage.push_back(std::make_unique<ScopedImage>(device));
-        // CascadedArray: the layers stacked top to bottom in the image, one layer per element.
-        const uint32_t layers = light.shadowMap &&
-                                        light.shadowDesc.layout == ShadowMapLayout::CascadedArray
+        // CascadedArray and Cube: the layers stacked top to bottom in the image, one layer per
+        // element, read through a 2D-array view (a cube's six faces too).
+        const bool layered = light.shadowDesc.layout == ShadowMapLayout::CascadedArray ||
+                             light.shadowDesc.layout == ShadowMapLayout::Cube;
+        const uint32_t layers = light.shadowMap && layered
                                     ? light.shadowMap->height / light.shadowDesc.height
                                     : 0;
         if (light.shadowMap &&

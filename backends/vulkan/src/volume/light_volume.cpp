@@ -61,7 +61,8 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
     pipelineBarrier(v.vk, cmd, &toClassify, 1, nullptr, 0);
 
     v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                           pass.shadowLayout == ShadowMapLayout::CascadedArray
+                           pass.shadowLayout == ShadowMapLayout::CascadedArray ||
+                                   pass.shadowLayout == ShadowMapLayout::Cube
                                ? v.pipelines.classifyArray
                                : v.pipelines.classify);
     pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass, nullptr, &shadowMap, false, true,
@@ -78,7 +79,7 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
 }
 
 void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float facing,
-                     ShadowMapLayout layout) {
+                     VkPipeline fanPipeline) {
     const VkDeviceSize stride = sizeof(VkDrawIndirectCommand);
     for (uint32_t level = 0; level < kVolumeTileLevels; ++level) {
         push(v, cmd, facing, MeshDraw::TileRows, level);
@@ -90,9 +91,7 @@ void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float f
     const uint32_t borderEdges = 2 * (mesh.tilesU + mesh.tilesV);
     push(v, cmd, facing, MeshDraw::Walls, 0);
     v.vk.vkCmdDraw(cmd, 2 * (kVolumeTileCells + 1), borderEdges, 0, 0);
-    v.vk.vkCmdBindPipeline(
-        cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-        v.pipelines.accumulation.volumeFan[uint32_t(volumeVariant(layout))]);
+    v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fanPipeline);
     push(v, cmd, facing, MeshDraw::BorderFans, 0);
     // A fan over at most 4 kVolumeTileCells boundary vertices (a tile alone on its row and column).
     v.vk.vkCmdDraw(cmd, 3 * 4 * kVolumeTileCells, borderEdges, 0, 0);

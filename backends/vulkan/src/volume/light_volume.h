@@ -28,9 +28,10 @@ void destroyLightVolume(View& v);
 void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                          const Texture& shadowMap);
 // Inside rendering, with the accumulation attached and the pass's descriptors pushed for
-// graphics: the tiles of every level, the walls, the far quads and the border fans, with the
-// pipelines of the shadow map's layout (VolumeVariant); the strip pipeline is bound already.
+// graphics: the tiles of every level, the walls, the far quads and the border fans; the strip
+// pipeline of the pass's light and layout is bound already, `fanPipeline` is its triangle-list
+// twin.
 void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront,
-                     ShadowMapLayout layout);
+                     VkPipeline fanPipeline);
 
 } // namespace tyndall::vk::detail

@@ -1,0 +1,43 @@
+#include "local.h"
+
+#include <algorithm>
+
+#include "pipeline/recording.h"
+
+namespace tyndall::vk::detail {
+
+VkRect2D lightScissor(const View& v, const PassDesc& pass, const VkRect2D& viewScissor) {
+    if (pass.bounds.width == 0 || pass.bounds.height == 0) return viewScissor;
+    VkRect2D bounds;
+    bounds.offset = {int32_t(pass.bounds.x), int32_t(pass.bounds.y)};
+    bounds.extent = {pass.bounds.width, pass.bounds.height};
+    VkRect2D r = accumulationBlocks(v, bounds);
+    // One pixel wider: accumulation pixel i samples the ray at f (i + 0.5 + jitter), |jitter| <=
+    // 0.5, which may lie in the block beside it.
+    const int32_t x0 = std::max(viewScissor.offset.x, r.offset.x - 1);
+    const int32_t y0 = std::max(viewScissor.offset.y, r.offset.y - 1);
+    const int32_t x1 = std::min(viewScissor.offset.x + int32_t(viewScissor.extent.width),
+                                r.offset.x + int32_t(r.extent.width) + 1);
+    const int32_t y1 = std::min(viewScissor.offset.y + int32_t(viewScissor.extent.height),
+                                r.offset.y + int32_t(r.extent.height) + 1);
+    r.offset = {x0, y0};
+    r.extent = {uint32_t(std::max(0, x1 - x0)), uint32_t(std::max(0, y1 - y0))};
+    return r;
+}
+
+void recordLocalFactor(View& v, VkCommandBuffer cmd, const VkRect2D& scissor) {
+    // The previous light's passes read the target (or the previous frame's, in submission
+    // order): their reads end before this light rewrites it.
+    const VkImageMemoryBarrier2 discard = discardToAttachment(v.lightFactor.image);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &discard, 1);
+    Descriptors d;
+    d.view(v);
+    d.light(v);
+    d.shaderRead(kBindingSceneDepth, v.low.accumulationDistance.view);
+    drawFullscreen(v, cmd, v.lightFactor.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, scissor,
+                   v.pipelines.localFactor, d);
+    const VkImageMemoryBarrier2 readable = attachmentToShaderRead(v.lightFactor.image);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &readable, 1);
+}
+
+} // namespace tyndall::vk::detail
