@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -152,6 +153,14 @@ bool validateMedium(const MediumDesc& m, std::string* error) {
     return true;
 }
 
+std::string throughLightMessage(const std::string& ray, size_t light, double distance) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g", distance);
+    return ray + " passes through lights[" + std::to_string(light) + "] (closest approach " + text +
+           " m, within the rounding of the float inputs): its in-scattering integral diverges "
+           "there; move the light off the pixel centres' rays";
+}
+
 RayD toRayD(const detail::Ray& ray) {
     RayD r;
     r.origin = {ray.origin.x, ray.origin.y, ray.origin.z};
@@ -203,6 +212,18 @@ bool integrate(const Inputs& inputs, const Options& options, Result* result, std
                 return fail(error, "Inputs::depth: pixel (" + std::to_string(x) + ", " +
                                        std::to_string(y) + ") does not un-project to a point");
         }
+
+    // A ray through a local light has no finite in-scattering (1/r² is not integrable across
+    // r = 0): refused, naming the first such pixel, rather than a value rounding picked.
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x)
+            for (size_t i = 0; i < lights.size(); ++i) {
+                double distance = 0.0;
+                if (internal::passesThroughLight(lights[i], rays[size_t(y) * width + x], &distance))
+                    return fail(error, throughLightMessage("pixel (" + std::to_string(x) + ", " +
+                                                               std::to_string(y) + ")'s view ray",
+                                                           i, distance));
+            }
 
     const internal::MediumConstants constants = internal::mediumConstants(inputs.medium, options);
     result->inScatter = image::Image(width, height, 3);
@@ -285,6 +306,11 @@ bool integrateRay(const MediumDesc& medium, const LightInput* lights, uint32_t l
     std::vector<PreparedLight> prepared;
     if (!prepareLights(lights, lightCount, &prepared, error)) return false;
     const RayD r = toRayD(ray);
+    for (size_t i = 0; i < prepared.size(); ++i) {
+        double distance = 0.0;
+        if (internal::passesThroughLight(prepared[i], r, &distance))
+            return fail(error, throughLightMessage("the ray", i, distance));
+    }
     const internal::MediumConstants constants = internal::mediumConstants(medium, options);
     internal::Scratch scratch;
     *result = RayResult{};

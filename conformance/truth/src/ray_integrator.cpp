@@ -159,6 +159,31 @@ void contributingIntervals(const PreparedLight& light, const MediumConstants& co
     }
 }
 
+bool passesThroughLight(const PreparedLight& light, const RayD& ray, double* distance) {
+    if (!light.isLocal() || !(ray.length > 0.0)) return false;
+    if (light.intensity[0] == 0.0 && light.intensity[1] == 0.0 && light.intensity[2] == 0.0)
+        return false;
+    const glm::dvec3 toLight = light.position - ray.origin;
+    const double foot = std::clamp(glm::dot(toLight, ray.direction), 0.0, ray.length);
+    const glm::dvec3 offset = ray.at(foot) - light.position;
+    const double h = std::sqrt(glm::dot(offset, offset));
+    if (distance) *distance = h;
+    // The ray and the light come from single-precision inputs (the viewer's matrices, the light's
+    // position): rounding those moves the ray by about 2⁻²⁴ of the coordinates' magnitude, so a
+    // closest approach within 8 such ulps is "through the light" for any backend, and L ∝ 1/h
+    // there would be set by that rounding.
+    constexpr double kFloatUnitRoundoff = 0x1p-24;
+    const double extent = std::sqrt(glm::dot(ray.origin, ray.origin)) + ray.length +
+                          std::sqrt(glm::dot(light.position, light.position));
+    if (!(h <= 8.0 * kFloatUnitRoundoff * extent)) return false;
+    if (light.type != LightType::Spot) return true;
+    // Through a spot's apex: the integral diverges on the side of the apex inside the cone.
+    const double along = glm::dot(ray.direction, light.spotAxis);
+    const bool ahead = foot < ray.length && along >= light.cosOuter;
+    const bool behind = foot > 0.0 && -along >= light.cosOuter;
+    return ahead || behind;
+}
+
 void integrateLight(const PreparedLight& light, const MediumConstants& constants, const RayD& ray,
                     Scratch* scratch, double value[3], double error[3]) {
     if (!(ray.length > 0.0)) return;

@@ -25,6 +25,13 @@ bool validateOptions(const Options& options, std::string* error);
 void contributingIntervals(const PreparedLight& light, const MediumConstants& constants,
                            const RayD& ray, Scratch* scratch, std::vector<Interval>* out);
 
+// True where the ray passes through a local light to within the rounding of its single-precision
+// inputs (closest approach on the segment [0, length] at most 8·2⁻²⁴ of |origin| + length +
+// |light|; a spot only where the ray runs through its apex inside the cone): its 1/r²
+// in-scattering integral diverges on the exact ray, and any value for the rounded one would be
+// set by the rounding. *distance receives the closest approach, metres.
+bool passesThroughLight(const PreparedLight& light, const RayD& ray, double* distance);
+
 // Adds the light's L_S along the ray to value[] and its error estimate to error[].
 void integrateLight(const PreparedLight& light, const MediumConstants& constants, const RayD& ray,
                     Scratch* scratch, double value[3], double error[3]);

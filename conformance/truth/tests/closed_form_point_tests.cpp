@@ -198,3 +198,41 @@ TEST_CASE("range and spot cones clip the point-light integral exactly", "[closed
         }
     }
 }
+
+TEST_CASE("a ray through a local light is refused; one passing beside it is integrated",
+          "[closed-form]") {
+    const MediumDesc medium = isotropicMedium({kSigmaS, kSigmaS, kSigmaS}, {0, 0, 0});
+    RayResult got;
+    std::string error;
+    // 1/r² is not integrable across r = 0: the ray through the light has no finite L_S, and a
+    // value would only say how the direction was rounded.
+    for (const PointRay& g : {geometry(0.0, -5.0, 5.0), geometry(0.0, 0.0, 5.0),
+                              geometry(0.0, -5.0, 0.0)}) {
+        const truth::LightInput omni = pointLight(g, LightType::Omni, {1.0f, 1.0f, 1.0f});
+        INFO("[" << g.a << ", " << g.b << "]");
+        CHECK_FALSE(truth::detail::integrateRay(medium, &omni, 1, tightOptions(), g.ray(), &got,
+                                                &error));
+        CHECK(error.find("passes through lights[0]") != std::string::npos);
+    }
+    // A spot diverges only where the ray runs through its apex inside the cone.
+    const PointRay through = geometry(0.0, -5.0, 5.0);
+    truth::LightInput spot = pointLight(through, LightType::Spot, {1.0f, 1.0f, 1.0f});
+    spot.light.spot.direction = {float(through.along.x), float(through.along.y),
+                                 float(through.along.z)};
+    spot.light.spot.cosOuter = 0.9f;
+    CHECK_FALSE(truth::detail::integrateRay(medium, &spot, 1, tightOptions(), through.ray(), &got,
+                                            &error));
+    CHECK(error.find("passes through lights[0]") != std::string::npos);
+    spot.light.spot.direction = {float(through.across.x), float(through.across.y),
+                                 float(through.across.z)};
+    REQUIRE(truth::detail::integrateRay(medium, &spot, 1, tightOptions(), through.ray(), &got,
+                                        &error));
+    CHECK(got.inScatter[0] == 0.0); // across the axis, outside a 26° cone everywhere
+    // Past the light by 0.1 mm (above the inputs' rounding, ~7e-6 m here) the integral is
+    // finite and follows the closed form.
+    const PointRay beside = geometry(1e-4, -2.0, 3.0);
+    const double expected = double(kSigmaS) / (4.0 * kPi * beside.h) *
+                            (std::atan(beside.b / beside.h) - std::atan(beside.a / beside.h));
+    checkBracketed(pointLight(beside, LightType::Omni, {3.0f, 2.0f, 1.0f}), beside, expected,
+                   double(kSigmaS) / (4.0 * kPi * beside.h) * kPi, "beside");
+}

@@ -2,6 +2,7 @@
 // validation, determinism across thread counts, and (hidden, [.perf]) the timing of a typical
 // frame.
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <iostream>
 
@@ -268,6 +269,40 @@ TEST_CASE("unusable inputs are rejected with a message before any output", "[fra
     CHECK_FALSE(truth::integrate(badLight, truth::Options{}, &untouched, &error));
     CHECK(error.find("scene") != std::string::npos);
     CHECK(untouched.inScatter.data.empty());
+}
+
+TEST_CASE("a frame with a view ray through a local light is refused, naming the pixel",
+          "[frame]") {
+    // 5 x 3 pixels: the centre pixel (2, 1)'s ray is the camera's axis, and the lamp sits on it.
+    scene::Scene s;
+    std::string error;
+    REQUIRE(scene::parseScene("camera eye 0 1 -4 target 0 1 0 size 5 3 far 20\n"
+                              "phase isotropic density 0.1 0.1 0.1\n"
+                              "light omni position 0 1 0 intensity 5 5 5 far 10\n"
+                              "shadow enabled false\n",
+                              "axis.scene", &s, &error));
+    const scene::BakedScene baked = scene::bake(s, 1);
+    truth::LightInput lamp;
+    lamp.light = s.lights[0].light;
+    truth::Inputs inputs;
+    inputs.viewer = baked.viewer;
+    inputs.depth = &baked.depth;
+    inputs.medium = s.medium;
+    inputs.lights = &lamp;
+    inputs.lightCount = 1;
+    truth::Result result;
+    CHECK_FALSE(truth::integrate(inputs, truth::Options{}, &result, &error));
+    CHECK(error.find("pixel (2, 1)'s view ray passes through lights[0]") != std::string::npos);
+    CHECK(result.inScatter.data.empty());
+    // Half a pixel off the axis (6 x 4 pixels: the axis runs between four centres) it is finite.
+    s.camera.width = 6;
+    s.camera.height = 4;
+    const scene::BakedScene between = scene::bake(s, 1);
+    inputs.viewer = between.viewer;
+    inputs.depth = &between.depth;
+    REQUIRE(truth::integrate(inputs, truth::Options{}, &result, &error));
+    for (const float v : result.inScatter.data)
+        CHECK(std::isfinite(v));
 }
 
 TEST_CASE("timing: a 320x180 frame with a 512x512 shadow map", "[.perf]") {

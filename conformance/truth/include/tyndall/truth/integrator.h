@@ -140,7 +140,11 @@ struct Result {
 double sceneDistance(const ViewerDesc& viewer, const image::Image& depth, uint32_t x, uint32_t y);
 
 // In-scattered radiance and transmittance per pixel. Returns false and sets *error for unusable
-// inputs (missing depth, size mismatch, ...). Never throws.
+// inputs (missing depth, size mismatch, ...), and for a view ray that passes through a spot or
+// omni light (through a spot's apex inside its cone) to within the rounding of the float inputs,
+// 8·2⁻²⁴ of the coordinates' magnitude: 1/r² is not integrable across the light, so that pixel
+// has no finite in-scattering (and near it L ∝ 1/h is set by how the inputs were rounded); the
+// error names the pixel and the light. A ray passing farther away is integrated. Never throws.
 bool integrate(const Inputs& inputs, const Options& options, Result* result, std::string* error);
 
 // Canonical visibility of a world point under one light, in its Visibility mode (ShadowMap: the

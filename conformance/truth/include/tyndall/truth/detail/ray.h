@@ -34,7 +34,8 @@ struct RayResult {
     double transmittance[3] = {1.0, 1.0, 1.0}; // e^{-σt·length}
 };
 
-// L_S along one ray under `lightCount` lights, exactly as integrate() computes a pixel.
+// L_S along one ray under `lightCount` lights, exactly as integrate() computes a pixel (and, like
+// it, refused for a ray through a local light: its integral diverges).
 bool integrateRay(const MediumDesc& medium, const LightInput* lights, uint32_t lightCount,
                   const Options& options, const Ray& ray, RayResult* result, std::string* error);
 
