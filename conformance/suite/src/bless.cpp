@@ -1,5 +1,6 @@
 #include "tyndall/suite/bless.h"
 
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -19,6 +20,22 @@ bool store(const std::string& path, const image::Image& image, image::ExrPixel p
            image::Image* stored, std::string* error) {
     if (!image::writeExr(path, image, pixel, error)) return false;
     return image::readExr(path, stored, error);
+}
+
+// A reference must be finite as stored: half holds at most 65504, so a larger value (the
+// in-scatter of a ray passing very close to a local light, say) becomes +Inf, and a metric
+// against it, the radiance floor and the manifest's eps with it, would mean nothing.
+bool checkFinite(const std::string& path, const image::Image& stored, std::string* error) {
+    for (uint32_t y = 0; y < stored.height; ++y)
+        for (uint32_t x = 0; x < stored.width; ++x)
+            for (uint32_t c = 0; c < stored.channels; ++c)
+                if (!std::isfinite(stored.at(x, y, c)))
+                    return fail(error, path + ": pixel (" + std::to_string(x) + ", " +
+                                           std::to_string(y) + ") is not finite as stored (half "
+                                           "holds at most 65504): move the scene off whatever "
+                                           "makes it that bright there, e.g. a view ray grazing "
+                                           "a local light");
+    return true;
 }
 
 } // namespace
@@ -161,6 +178,10 @@ bool blessCase(const std::string& casesDir, const std::string& name, const Bless
         !store((refs / kCompositeFile).string(),
                composite(colour, truthResult.transmittance, truthResult.inScatter),
                image::ExrPixel::Half, &stored, error))
+        return false;
+    if (!checkFinite((refs / kInScatterFile).string(), inScatter, error) ||
+        !checkFinite((refs / kTransmittanceFile).string(), transmittance, error) ||
+        !checkFinite((refs / kCompositeFile).string(), stored, error))
         return false;
 
     manifest.eps = radianceFloor(inScatter);

@@ -31,4 +31,17 @@ expect_run(2 "broken/case.manifest:2: tolerance: field 'smape' needs a finite nu
 file(WRITE ${dir}/broken/case.manifest "note unblessed\n")
 expect_run(2 "no 'provenance': the references were never blessed"
            run --cases ${dir} --no-validation --out ${dir}/out)
+# A lamp on the centre pixel's ray (5 x 3 pixels: that ray is the camera's axis) has no finite
+# reference: bless refuses it naming the pixel, and a lamp 1 mm beside the ray, whose in-scatter
+# there overflows half, naming the stored file and the pixel.
+file(REMOVE_RECURSE ${dir}/broken)
+file(MAKE_DIRECTORY ${dir}/lamp)
+set(lamp_scene "camera eye 0 1 -4 target 0 1 0 size 5 3 far 20\nphase isotropic density 0.1 0.1 0.1\n")
+file(WRITE ${dir}/lamp/scene.scene
+     "${lamp_scene}light omni position 0 1 0 intensity 1e4 1e4 1e4 far 10\nshadow enabled false\n")
+expect_run(2 "pixel (2, 1)'s view ray passes through lights[0]" bless --cases ${dir})
+file(WRITE ${dir}/lamp/scene.scene
+     "${lamp_scene}light omni position 0.001 1 0 intensity 1e4 1e4 1e4 far 10\nshadow enabled false\n")
+file(REMOVE ${dir}/lamp/case.manifest)
+expect_run(2 "inscatter.exr: pixel (2, 1) is not finite as stored" bless --cases ${dir})
 file(REMOVE_RECURSE ${dir})
