@@ -47,6 +47,19 @@ float biasedTexel(ivec2 texel) {
     return reversedShadowDepth() ? max(stored - bias, 0.0) : min(stored + bias, 1.0);
 }
 
+bool paraboloidElement() { return light.localParams.z > 0.5 && light.localParams.z < 1.5; }
+
+// A paraboloid's stored depth, linear in the distance r, as 1 / r: what its canonical visibility
+// interpolates (docs/conventions.md), and back.
+float inverseDistance(float depth) {
+    float standard = reversedShadowDepth() ? 1.0 - depth : depth;
+    return 1.0 / mix(light.localParams.x, light.localParams.y, standard);
+}
+float depthOfInverseDistance(float q) {
+    float standard = (1.0 / q - light.localParams.x) / (light.localParams.y - light.localParams.x);
+    return reversedShadowDepth() ? 1.0 - standard : standard;
+}
+
 float biasedDepth(int iu, float fu, int iv, float fv) {
     ivec2 texels = elementTexels();
     ivec2 p0 = ivec2(iu, iv);
@@ -56,6 +69,9 @@ float biasedDepth(int iu, float fu, int iv, float fv) {
     float d10 = biasedTexel(ivec2(p1.x, p0.y));
     float d01 = biasedTexel(ivec2(p0.x, p1.y));
     float d11 = biasedTexel(p1);
+    if (paraboloidElement())
+        return depthOfInverseDistance(mix(mix(inverseDistance(d00), inverseDistance(d10), fu),
+                                          mix(inverseDistance(d01), inverseDistance(d11), fu), fv));
     return mix(mix(d00, d10, fu), mix(d01, d11, fu), fv);
 }
 
@@ -99,7 +115,6 @@ int latticeLine(int first, int last, int i, int step) { return min(first + i * s
 int latticeCells(int first, int last, int step) { return (last - first + step - 1) / step; }
 
 bool localLight() { return light.localParams.y > 0.0; }
-bool paraboloidElement() { return light.localParams.z > 0.5 && light.localParams.z < 1.5; }
 
 // A local light's far vertices lie 2 zFar from the light along their ray from it, not on the
 // projection's far plane: beyond the range (nothing there is lit), and the mesh's planar faces

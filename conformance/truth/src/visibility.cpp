@@ -252,8 +252,21 @@ bool projectiveLit(const PreparedLight& light, const ShadowElement& e, const glm
     return depthTest(light, clip.z / clip.w, bilinearDepth(e, s, t));
 }
 
+// The inverse distance 1 / r of a paraboloid texel, its stored depth biased (toward the far
+// plane) and clamped to it: r = zNear + depth (zFar − zNear).
+double inverseDistance(const PreparedLight& light, const ShadowElement& e, uint32_t i, uint32_t j) {
+    const double stored = fetch(e, i, j);
+    const double depth =
+        std::min(1.0, (light.reversedDepth ? 1.0 - stored : stored) + light.depthBias);
+    return 1.0 / (light.zNear + depth * (light.zFar - light.zNear));
+}
+
 // A paraboloid hemisphere, `v` the point in its view space (z >= 0 in its hemisphere):
-// (x, y) = (v.x, v.y) / (|v| + v.z), depth (|v| − zNear) / (zFar − zNear).
+// (x, y) = (v.x, v.y) / (|v| + v.z). The stored depth is linear in the distance,
+// (|v| − zNear) / (zFar − zNear); what is interpolated bilinearly between texel centres is the
+// inverse distance 1 / r (docs/conventions.md): the paraboloid's analog of a projective depth,
+// which is affine in 1 / z, and what a straight mesh edge between two texels' points
+// interpolates, so the light volume represents it as it does a perspective map's.
 bool paraboloidLit(const PreparedLight& light, const ShadowElement& e, const glm::dvec3& v) {
     const double r = std::sqrt(glm::dot(v, v));
     const double denominator = r + std::max(v.z, 0.0);
@@ -261,9 +274,14 @@ bool paraboloidLit(const PreparedLight& light, const ShadowElement& e, const glm
     const double x = v.x / denominator, y = v.y / denominator;
     const double s = (x + 1.0) * 0.5 * e.width - 0.5;
     const double t = (y + 1.0) * 0.5 * e.height - 0.5;
-    double depth = (r - light.zNear) / (light.zFar - light.zNear);
-    if (light.reversedDepth) depth = 1.0 - depth;
-    return depthTest(light, depth, bilinearDepth(e, s, t));
+    const AxisCell as = axisCell(s, e.width), at = axisCell(t, e.height);
+    const double fs = as.varying ? s - as.i : as.constantFraction;
+    const double ft = at.varying ? t - at.i : at.constantFraction;
+    const double q = (1 - fs) * (1 - ft) * inverseDistance(light, e, as.i, at.i) +
+                     fs * (1 - ft) * inverseDistance(light, e, as.i + 1, at.i) +
+                     (1 - fs) * ft * inverseDistance(light, e, as.i, at.i + 1) +
+                     fs * ft * inverseDistance(light, e, as.i + 1, at.i + 1);
+    return r * q <= 1.0;
 }
 
 glm::dvec3 viewPoint(const ShadowElement& e, const glm::dvec3& p) {
@@ -287,11 +305,12 @@ double viewDepth(const PreparedLight& light, const glm::dvec3& p) {
 }
 
 // Paraboloid: the mapping is not projective, so the walk samples. The step at distance r from
-// the light is max(r, zNear) / (5·W): the direction then turns by at most 1/(4W) radians per
+// the light is max(r, zNear) / (20·W): the direction then turns by at most 1/(16W) radians per
 // step, and the paraboloid's (x, y) move at most as far as the direction turns (|∂(x, y)/∂θ| <=
-// 1), so each step moves under 1/8 of a texel (2/W). Each change of the lit state between two
+// 1), so each step moves under 1/32 of a texel (2/W). Each change of the lit state between two
 // samples is bisected to rounding. A lit or dark piece lying between two samples (narrower
-// than an eighth of a texel) can be missed.
+// than a 32nd of a texel: a ray grazing the interpolated surface) can be missed; at 1/8 of a
+// texel the walk tests met one.
 void paraboloidLitIntervals(const PreparedLight& light, const RayD& ray, double begin, double end,
                             std::vector<Interval>* lit) {
     // Split at the hemispheres' boundary, z = 0 in element 0's view space (affine in t).
@@ -313,7 +332,7 @@ void paraboloidLitIntervals(const PreparedLight& light, const RayD& ray, double 
         auto litAt = [&](double t) { return paraboloidLit(light, e, viewPoint(e, ray.at(t))); };
         auto step = [&](double t) {
             const glm::dvec3 d = ray.at(t) - light.position;
-            return std::max(std::sqrt(glm::dot(d, d)), light.zNear) / (5.0 * size);
+            return std::max(std::sqrt(glm::dot(d, d)), light.zNear) / (20.0 * size);
         };
         double pieceBegin = a, previous = a;
         bool state = litAt(a);
