@@ -24,7 +24,8 @@ set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_
                    # the light volume's tile classification (src/volume/)
                    light_volume_classify.comp
                    # the lights' solvers (src/lights/): the directional light's per-pixel
-                   # factor, a local light's ray data and its scattering by the numerical rule
+                   # factor, a local light's ray data and integral (numerical rule), its
+                   # scattering
                    directional_factor.frag local_factor.frag local_scattering.frag
                    # the low-resolution pipeline (src/pipeline/)
                    scene_distance_copy.frag distance_downsample.frag temporal_filter.frag)
@@ -62,7 +63,7 @@ endforeach()
 # numerical one does not, so each is a module of its own.
 foreach(variant "shadow_volume_mesh.frag|shadow_volume_mesh_table_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_numerical_frag|-DTYNDALL_LOCAL_LIGHT=1"
-                "local_scattering.frag|local_scattering_table_frag|-DTYNDALL_POINT_TABLE=1")
+                "local_factor.frag|local_factor_table_frag|-DTYNDALL_POINT_TABLE=1")
   string(REPLACE "|" ";" parts "${variant}")
   list(GET parts 0 source)
   list(GET parts 1 name)

@@ -18,6 +18,7 @@
 #define TYNDALL_BINDING_VOLUME_TILES 8
 #define TYNDALL_BINDING_LIGHT_FACTOR 9
 #define TYNDALL_BINDING_POINT_TABLE 10
+#define TYNDALL_BINDING_LIGHT_INTEGRAL 11
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
 // (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
@@ -67,6 +68,9 @@ struct DrawIndirect {
 // local (b, h, a, e) (lights/local.h).
 #define TYNDALL_DECLARE_LIGHT_FACTOR                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_LIGHT_FACTOR) uniform sampler2D lightFactor;
+// A local light's in-scattering over each pixel's whole lit candidate interval (lights/local.h).
+#define TYNDALL_DECLARE_LIGHT_INTEGRAL                                                             \
+    layout(set = 0, binding = TYNDALL_BINDING_LIGHT_INTEGRAL) uniform sampler2D lightIntegral;
 // The point-light table (PassKind::PointLightTable), sampled bilinearly (a linear sampler).
 #define TYNDALL_DECLARE_POINT_TABLE                                                                \
     layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE) uniform sampler2D pointTable;

@@ -132,14 +132,17 @@ float spotFalloff(float cosAlpha) {
 // localLightInScatter, sdk/src/lights/local_light.h): in β the integrand
 //   (2 I / h) Σ_k σs,k p_k(cos 2β) e^{-σt (t + r)} r² A(r) S(cos α)
 // is bounded (dt / r² = 2 dβ / h), so a fixed rule converges where one in t meets the 1/r² peak.
-vec3 numericalIntegral(vec3 v, vec2 bh, float a, float t) {
+// `evaluate` false: 0 without a single evaluation (the loop's trip count, not a branch around
+// it, so a CPU rasterizer shading 4 x 4 pixels under a mask skips it where none needs it).
+vec3 numericalIntegral(vec3 v, vec2 bh, float a, float t, bool evaluate) {
     float b = bh.x, h = bh.y;
     float beta0 = atan(a - b, h) * 0.5 + kQuarterPi, beta1 = atan(t - b, h) * 0.5 + kQuarterPi;
     int n = int(light.attenuation.w + 0.5);
     float step = (beta1 - beta0) / float(n);
     bool spot = light.spotParams.x > -1.0;
     vec3 sigmaT = view.extinction.rgb, sum = vec3(0.0);
-    for (int k = 0; k <= n; ++k) {
+    int nodes = evaluate ? n + 1 : 0;
+    for (int k = 0; k < nodes; ++k) {
         float beta = beta0 + step * float(k);
         float weight = k == 0 || k == n ? 1.0 : (k & 1) != 0 ? 4.0 : 2.0;
         float sinB = sin(beta), cosB = cos(beta);

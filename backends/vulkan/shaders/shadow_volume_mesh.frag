@@ -34,6 +34,9 @@ TYNDALL_DECLARE_LIGHT_FACTOR
 #ifdef TYNDALL_POINT_TABLE
 TYNDALL_DECLARE_POINT_TABLE
 #endif
+#ifdef TYNDALL_LOCAL_LIGHT
+TYNDALL_DECLARE_LIGHT_INTEGRAL
+#endif
 #include "scattering.glsl"
 #ifdef TYNDALL_LOCAL_LIGHT
 #include "scene_distance.glsl"
@@ -53,11 +56,18 @@ void main() {
     part.y = max(part.x, part.y);
     float t = clamp(length(inWorld - view.eyePosition.xyz), part.x, part.y);
     float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
+    // A face at or beyond the end of the whole interval takes the factor pass's integral over
+    // it (the same value ScatteringToSceneDepth added); one before its start adds 0; only faces
+    // inside integrate. A paraboloid hemisphere's part may end before e: it always integrates.
+    bool whole = part == factor.zw;
+    bool stored = whole && t >= factor.w;
+    bool inside = t > part.x && !stored;
 #ifdef TYNDALL_POINT_TABLE
-    vec3 integral = pointTableIntegral(factor.xy, part.x, t);
+    vec3 integral = inside ? pointTableIntegral(factor.xy, part.x, t) : vec3(0.0);
 #else
-    vec3 integral = numericalIntegral(v, factor.xy, part.x, t);
+    vec3 integral = numericalIntegral(v, factor.xy, part.x, t, inside);
 #endif
+    if (stored) integral = texelFetch(lightIntegral, pixel, 0).rgb;
     outScattering = vec4(sign * integral, 0.0);
 #else
     // K and the scene distance d in one fetch; the same K, d and transmittance integral as

@@ -85,9 +85,9 @@ struct AccumulationPipelines {
     // lists (the border tiles' far fans).
     VkPipeline volume[3] = {};
     VkPipeline volumeFan[3] = {};
-    // Local lights (lights/local.h), per LocalSolverSlot: ScatteringToSceneDepth, and the light
+    // Local lights (lights/local.h): ScatteringToSceneDepth, and per LocalSolverSlot the light
     // volume per LocalVolumeSlot (strips and fans, as above).
-    VkPipeline localScattering[2] = {};
+    VkPipeline localScattering = VK_NULL_HANDLE;
     VkPipeline localVolume[2][2] = {};
     VkPipeline localVolumeFan[2][2] = {};
 };
@@ -143,14 +143,14 @@ struct Device : Common {
                    classifyArrayComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
-                   localFactorFrag = VK_NULL_HANDLE;
+                   localScatteringFrag = VK_NULL_HANDLE;
     // Local lights, per LocalSolverSlot.
-    VkShaderModule localScatteringFrag[2] = {}, localVolumeFrag[2] = {};
+    VkShaderModule localFactorFrag[2] = {}, localVolumeFrag[2] = {};
     // Created with the backend: they depend on no context's configuration.
     VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
     VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
-    VkPipeline localFactorPipeline = VK_NULL_HANDLE; // lights/local.h
+    VkPipeline localFactorPipelines[2] = {};         // lights/local.h, per LocalSolverSlot
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
@@ -164,7 +164,7 @@ struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
     VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
-               lightFactor = VK_NULL_HANDLE, localFactor = VK_NULL_HANDLE,
+               lightFactor = VK_NULL_HANDLE, localFactor[2] = {},
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
@@ -197,7 +197,8 @@ struct ConstantRing {
     }
 };
 
-constexpr uint32_t kMaxViewTargets = 10; // accumulation, factor, distance, MSAA, 2 histories, 2 outputs
+// accumulation, light factor and integral, 2 distances, MSAA, 2 histories, 2 outputs, point table
+constexpr uint32_t kMaxViewTargets = 12;
 
 struct View : Common {
     Device* device = nullptr;
@@ -217,7 +218,8 @@ struct View : Common {
     ConstantRing constants;
     VkBuffer volumeTiles = VK_NULL_HANDLE; // volume/light_volume.h
     VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
-    Target lightFactor; // lights/directional.h, lights/local.h
+    Target lightFactor;   // lights/directional.h, lights/local.h
+    Target lightIntegral; // lights/local.h
     Target pointTable;  // lights/point_table.h
     uint64_t pointTableFrame = 0; // frameSerial of the frame whose PointLightTable filled it
     LowResolution low;  // pipeline/low_resolution.h
@@ -262,7 +264,7 @@ Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
 void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles, bool lightFactor,
-                     bool pointTable = false);
+                     bool pointTable = false, bool lightIntegral = false);
 
 // Shared by resources.cpp and the rooms that own pipelines.
 enum class Blend { Additive, Composite, None };

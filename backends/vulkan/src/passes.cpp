@@ -354,7 +354,7 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     // ScatteringToSceneDepth first); the mesh pass of the same light reads it too.
     if (!mesh) {
         const LabelRegion factor(v.vk, cmd, kLabelScattering, "Tyndall: light factor");
-        if (local) recordLocalFactor(v, cmd, rect);
+        if (local) recordLocalFactor(v, cmd, rect, solver);
         else recordDirectionalFactor(v, cmd, viewportRect(v, *pass.view));
     } else {
         const LabelRegion classify(v.vk, cmd, kLabelVolume, "Tyndall: tile classification");
@@ -370,15 +370,18 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     VkPipeline pipeline = pipelines.scattering, fan = VK_NULL_HANDLE;
     if (local) {
         const uint32_t s = uint32_t(solver), slot = uint32_t(localVolumeSlot(pass.shadowLayout));
-        pipeline = mesh ? pipelines.localVolume[s][slot] : pipelines.localScattering[s];
+        pipeline = mesh ? pipelines.localVolume[s][slot] : pipelines.localScattering;
         fan = pipelines.localVolumeFan[s][slot];
     } else if (mesh) {
         pipeline = pipelines.volume[uint32_t(volumeVariant(pass.shadowLayout))];
         fan = pipelines.volumeFan[uint32_t(volumeVariant(pass.shadowLayout))];
     }
     v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, mesh, true,
-                    local && solver == LocalSolverSlot::PointTable);
+    // What each pipeline's shaders read: a local light's scattering only its integral.
+    const bool localScattering = local && !mesh;
+    pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, localScattering ? nullptr : depth,
+                    shadow, false, mesh, !localScattering,
+                    local && mesh && solver == LocalSolverSlot::PointTable, local);
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
@@ -509,7 +512,8 @@ Status pointLightTable(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
 
 void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
-                     bool accumulation, bool volumeTiles, bool lightFactor, bool pointTable) {
+                     bool accumulation, bool volumeTiles, bool lightFactor, bool pointTable,
+                     bool lightIntegral) {
     Descriptors d;
     if (pass.view) d.view(v);
     if (pass.light) d.light(v);
@@ -519,6 +523,7 @@ void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bin
     if (accumulation) d.shaderRead(kBindingAccumulation, v.accumulationView);
     if (lightFactor) d.shaderRead(kBindingLightFactor, v.lightFactor.view);
     if (pointTable) d.shaderRead(kBindingPointTable, v.pointTable.view);
+    if (lightIntegral) d.shaderRead(kBindingLightIntegral, v.lightIntegral.view);
     if (volumeTiles)
         d.buffer(v.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
                  VK_WHOLE_SIZE);

@@ -9,6 +9,7 @@
 #include "backend_state.h"
 #include "debug_labels.h"
 #include "lights/directional.h"
+#include "lights/local.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
 #include "composite_outputs_frag.h"
@@ -19,7 +20,7 @@
 #include "light_volume_classify_comp.h"
 #include "local_factor_frag.h"
 #include "local_scattering_frag.h"
-#include "local_scattering_table_frag.h"
+#include "local_factor_table_frag.h"
 #include "scattering_to_scene_depth_frag.h"
 #include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
@@ -248,8 +249,8 @@ Status createLayouts(Device& d) {
     nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.linearSampler), "linear sampler");
 
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
-    // tiles, 9 the light factor, 10 the point-light table (bilinear).
-    constexpr uint32_t kBindings = 11;
+    // tiles, 9 the light factor, 10 the point-light table (bilinear), 11 a local light's integral.
+    constexpr uint32_t kBindings = 12;
     VkDescriptorSetLayoutBinding bindings[kBindings];
     for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
@@ -318,11 +319,12 @@ Status createModules(Device& d) {
          &d.distanceDownsampleFrag},
         {temporal_filter_frag, sizeof temporal_filter_frag, "temporal_filter.frag",
          &d.temporalFrag},
-        {local_factor_frag, sizeof local_factor_frag, "local_factor.frag", &d.localFactorFrag},
-        {local_scattering_table_frag, sizeof local_scattering_table_frag,
-         "local_scattering.frag (point table)", &d.localScatteringFrag[0]},
-        {local_scattering_frag, sizeof local_scattering_frag, "local_scattering.frag (numerical)",
-         &d.localScatteringFrag[1]},
+        {local_factor_table_frag, sizeof local_factor_table_frag,
+         "local_factor.frag (point table)", &d.localFactorFrag[0]},
+        {local_factor_frag, sizeof local_factor_frag, "local_factor.frag (numerical)",
+         &d.localFactorFrag[1]},
+        {local_scattering_frag, sizeof local_scattering_frag, "local_scattering.frag",
+         &d.localScatteringFrag},
         {shadow_volume_mesh_table_frag, sizeof shadow_volume_mesh_table_frag,
          "shadow_volume_mesh.frag (local light, point table)", &d.localVolumeFrag[0]},
         {shadow_volume_mesh_numerical_frag, sizeof shadow_volume_mesh_numerical_frag,
@@ -408,19 +410,18 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                 s != Status::Ok)
                 return s;
     }
-    // Local lights (lights/local.h): ScatteringToSceneDepth per solver, the volume per solver and
+    // Local lights (lights/local.h): ScatteringToSceneDepth, the volume per solver and
     // shadow-map view type.
+    std::snprintf(what, sizeof what, "local scattering pipeline (%ux)", uint32_t(samples));
+    if (!a.localScattering)
+        if (Status s = createPipeline(d, {d.fullscreenVert, d.localScatteringFrag,
+                                          kAccumulationFormat, Blend::Additive, false, kList,
+                                          samples},
+                                      what, &a.localScattering);
+            s != Status::Ok)
+            return s;
     static const char* const kSolverNames[2] = {"point table", "numerical"};
     for (uint32_t solver = 0; solver < 2; ++solver) {
-        std::snprintf(what, sizeof what, "local scattering pipeline (%ux, %s)", uint32_t(samples),
-                      kSolverNames[solver]);
-        if (!a.localScattering[solver])
-            if (Status s = createPipeline(d, {d.fullscreenVert, d.localScatteringFrag[solver],
-                                              kAccumulationFormat, Blend::Additive, false, kList,
-                                              samples},
-                                          what, &a.localScattering[solver]);
-                s != Status::Ok)
-                return s;
         for (uint32_t slot = 0; slot < 2; ++slot) {
             const VkShaderModule vertex = slot == 0 ? d.volumeVert : d.volumeArrayVert;
             const char* view = slot == 0 ? "2D" : "array";
@@ -532,11 +533,18 @@ Status createDeviceObjects(Device& d) {
                                   "light factor pipeline", &d.lightFactorPipeline);
         s != Status::Ok)
         return s;
-    if (Status s = createPipeline(d, {d.fullscreenVert, d.localFactorFrag, kAccumulationFormat,
-                                      Blend::None, false, kList},
-                                  "local light factor pipeline", &d.localFactorPipeline);
-        s != Status::Ok)
-        return s;
+    // A local light's factor: its ray data and its integral, two attachments.
+    for (uint32_t solver = 0; solver < 2; ++solver) {
+        PipelineDesc factor{d.fullscreenVert, d.localFactorFrag[solver], kAccumulationFormat,
+                            Blend::None, false, kList};
+        factor.attachmentCount = 2;
+        if (Status s = createPipeline(d, factor,
+                                      solver == 0 ? "local light factor pipeline (point table)"
+                                                  : "local light factor pipeline (numerical)",
+                                      &d.localFactorPipelines[solver]);
+            s != Status::Ok)
+            return s;
+    }
     return createPipeline(d, {d.fullscreenVert, d.temporalFrag, kAccumulationFormat, Blend::None,
                               false, kList},
                           "temporal filter pipeline", &d.temporalPipeline);
@@ -559,7 +567,7 @@ void destroyDeviceObjects(Device& d) {
             vk.vkDestroyPipeline(device, pipeline, a);
     for (const AccumulationPipelines& p : d.accumulation)
         for (uint32_t solver = 0; solver < 2; ++solver) {
-            vk.vkDestroyPipeline(device, p.localScattering[solver], a);
+            if (solver == 0) vk.vkDestroyPipeline(device, p.localScattering, a);
             for (uint32_t slot = 0; slot < 2; ++slot) {
                 vk.vkDestroyPipeline(device, p.localVolume[solver][slot], a);
                 vk.vkDestroyPipeline(device, p.localVolumeFan[solver][slot], a);
@@ -567,15 +575,16 @@ void destroyDeviceObjects(Device& d) {
         }
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
                          d.classifyArrayPipeline,
-                         d.lightFactorPipeline, d.localFactorPipeline, d.temporalPipeline})
+                         d.lightFactorPipeline, d.localFactorPipelines[0],
+                         d.localFactorPipelines[1], d.temporalPipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
                              d.volumeArrayVert, d.classifyArrayComp,
                              d.lightFactorFrag, d.depthCopyFrag,
-                             d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag,
-                             d.localScatteringFrag[0], d.localScatteringFrag[1],
-                             d.localVolumeFrag[0], d.localVolumeFrag[1]})
+                             d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag[0],
+                             d.localFactorFrag[1], d.localScatteringFrag, d.localVolumeFrag[0],
+                             d.localVolumeFrag[1]})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
     vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
@@ -718,7 +727,8 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.classify = d.classifyPipeline;
     p.classifyArray = d.classifyArrayPipeline;
     p.lightFactor = d.lightFactorPipeline;
-    p.localFactor = d.localFactorPipeline;
+    p.localFactor[0] = d.localFactorPipelines[0];
+    p.localFactor[1] = d.localFactorPipelines[1];
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];
@@ -731,6 +741,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
         s != Status::Ok)
         return s;
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
+    if (Status s = createLocalSolver(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
     if (desc.separateOutputs)
         if (Status s = createOutputs(v); s != Status::Ok) return s;
@@ -755,6 +766,7 @@ void destroy(View& v) {
     destroyOutputs(v);
     destroyLightVolume(v);
     destroyDirectionalSolver(v);
+    destroyLocalSolver(v);
     vk.vkDestroyQueryPool(device, v.queryPool, a);
     vk.vkDestroyBuffer(device, v.constants.buffer, a);
     vk.vkFreeMemory(device, v.constants.memory, a); // unmaps

@@ -6,6 +6,14 @@
 
 namespace tyndall::vk::detail {
 
+Status createLocalSolver(View& v) {
+    // Float, as the light factor: the integral is one term of every +F / -F pair beyond e.
+    return createTarget(v, v.low.width, v.low.height, kAccumulationFormat, VK_SAMPLE_COUNT_1_BIT,
+                        "local light integral", &v.lightIntegral);
+}
+
+void destroyLocalSolver(View& v) { destroyTarget(v, v.lightIntegral); }
+
 VkRect2D lightScissor(const View& v, const PassDesc& pass, const VkRect2D& viewScissor) {
     if (pass.bounds.width == 0 || pass.bounds.height == 0) return viewScissor;
     VkRect2D bounds;
@@ -25,19 +33,25 @@ VkRect2D lightScissor(const View& v, const PassDesc& pass, const VkRect2D& viewS
     return r;
 }
 
-void recordLocalFactor(View& v, VkCommandBuffer cmd, const VkRect2D& scissor) {
-    // The previous light's passes read the target (or the previous frame's, in submission
-    // order): their reads end before this light rewrites it.
-    const VkImageMemoryBarrier2 discard = discardToAttachment(v.lightFactor.image);
-    pipelineBarrier(v.vk, cmd, nullptr, 0, &discard, 1);
+void recordLocalFactor(View& v, VkCommandBuffer cmd, const VkRect2D& scissor,
+                       LocalSolverSlot solver) {
+    // The previous light's passes read the targets (or the previous frame's, in submission
+    // order): their reads end before this light rewrites them.
+    const VkImageMemoryBarrier2 discard[2] = {discardToAttachment(v.lightFactor.image),
+                                              discardToAttachment(v.lightIntegral.image)};
+    pipelineBarrier(v.vk, cmd, nullptr, 0, discard, 2);
     Descriptors d;
     d.view(v);
     d.light(v);
     d.shaderRead(kBindingSceneDepth, v.low.accumulationDistance.view);
-    drawFullscreen(v, cmd, v.lightFactor.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, scissor,
-                   v.pipelines.localFactor, d);
-    const VkImageMemoryBarrier2 readable = attachmentToShaderRead(v.lightFactor.image);
-    pipelineBarrier(v.vk, cmd, nullptr, 0, &readable, 1);
+    if (solver == LocalSolverSlot::PointTable) d.shaderRead(kBindingPointTable, v.pointTable.view);
+    const VkImageView views[2] = {v.lightFactor.view, v.lightIntegral.view};
+    drawFullscreen(v, cmd, views, 2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_ATTACHMENT_LOAD_OP_LOAD, scissor, v.pipelines.localFactor[uint32_t(solver)],
+                   d);
+    const VkImageMemoryBarrier2 readable[2] = {attachmentToShaderRead(v.lightFactor.image),
+                                               attachmentToShaderRead(v.lightIntegral.image)};
+    pipelineBarrier(v.vk, cmd, nullptr, 0, readable, 2);
 }
 
 } // namespace tyndall::vk::detail

@@ -66,6 +66,7 @@ constexpr uint32_t kBindingHistory = 7;
 constexpr uint32_t kBindingVolumeTiles = 8;
 constexpr uint32_t kBindingLightFactor = 9;
 constexpr uint32_t kBindingPointTable = 10;
+constexpr uint32_t kBindingLightIntegral = 11;
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kColorReadWrite =
