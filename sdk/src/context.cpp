@@ -423,13 +423,13 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
                 detail::makeLightConstants(light, shadowDesc, e.index, volume, context->eye, solver);
             detail::setShadowSplit(&constants, e, context->viewAxis);
         }
-        // A cube face whose volume (to the far vertices, 2 zFar out) misses the view draws
+        // A cube face whose volume (its frustum, to the far plane) misses the view draws
         // nothing: skipped, classification and all.
         if (shadowMapDesc.layout == ShadowMapLayout::Cube &&
             !lights::projectiveElementVisible(
                 context->view.viewProjection, constants.shadowInverseViewProjection,
                 {constants.position[0], constants.position[1], constants.position[2]},
-                2.0 * double(light.local.zFar)))
+                shadowMapDesc.depth == ShadowDepth::Reversed))
             continue;
         pass.kind = PassKind::ShadowVolumeMesh;
         pass.mesh = detail::planLightVolume(*e.desc, volume);

@@ -119,6 +119,15 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         // A tile of constant paraboloid depth is a piece of a sphere, not of a plane: no tile is
         // merged into one quad (a negative tolerance).
         c.meshLod[1] = -1.0f;
+        // Far vertices 1 / cos(a tile's half-diagonal angle) zFar out, so the far quad over a
+        // tile keeps zFar from the light: (x, y) turn the direction by at most 2 rad per unit, a
+        // texel is 2 / W units, a tile kVolumeTileCells cells of `stride` texels.
+        const ShadowMapElement& e = shadowDesc->elements[element];
+        const MeshPlan plan = planLightVolume(e, volume);
+        const double stride = double(plan.strideNumerator) / double(plan.strideDenominator);
+        const double halfDiagonal = std::sqrt(2.0) * 0.5 * kVolumeTileCells * stride * 4.0 /
+                                    double(std::min(e.width, e.height));
+        c.meshLod[3] = float(1.0 / std::cos(std::min(halfDiagonal, 1.3)));
     }
     return c;
 }

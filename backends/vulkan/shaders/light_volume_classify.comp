@@ -79,8 +79,8 @@ void main() {
 
     uint level = 0u;
     bool reversed = reversedShadowDepth();
-    if (reversed ? hi <= 0.0 : lo >= 1.0) {
-        level = kCulled; // every vertex on the far plane: the column is empty
+    if ((reversed ? hi <= 0.0 : lo >= 1.0) && !paraboloidElement()) {
+        level = kCulled; // every vertex on the far plane: the column is empty (and flat)
     } else {
         // The shadowed column under the tile (surface to far plane), and the surface's own box.
         vec2 columnZ = reversed ? vec2(0.0, hi) : vec2(lo, 1.0);
@@ -93,13 +93,12 @@ void main() {
         for (int i = 0; i < 8; ++i) {
             vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x, (i & 2) != 0 ? clipMax.y : clipMin.y);
             bool top = (i & 4) != 0;
-            // A local light's far corners twice as far out: the far vertices between them lie
-            // on a sphere, and the corners' hull must hold them: 2 R cos 60° = R for a tile
-            // spanning up to 120° (a whole cube face: 109°).
-            vec4 world = elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x), 2.0);
+            // The column's far end is its cap (elementToWorld).
+            vec4 world = elementToWorld(vec3(uv, top ? columnZ.y : columnZ.x),
+                                        top != reversed);
             farthestDepth = max(farthestDepth, dot(world.xyz, light.viewAxis.xyz));
             column[i] = view.viewProjection * world;
-            surface[i] = view.viewProjection * elementToWorld(vec3(uv, top ? hi : lo));
+            surface[i] = view.viewProjection * elementToWorld(vec3(uv, top ? hi : lo), false);
         }
         bool beforeSlab = light.shadowSplit.x > 0.0 &&
                           farthestDepth < light.shadowSplit.x * (1.0 - 1e-3);

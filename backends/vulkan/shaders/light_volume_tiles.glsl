@@ -69,7 +69,8 @@ float biasedDepth(int iu, float fu, int iv, float fv) {
     float d10 = biasedTexel(ivec2(p1.x, p0.y));
     float d01 = biasedTexel(ivec2(p0.x, p1.y));
     float d11 = biasedTexel(p1);
-    if (paraboloidElement())
+    // (Four equal texels give that depth exactly: an empty region stays on the far plane.)
+    if (paraboloidElement() && (d00 != d10 || d00 != d01 || d00 != d11))
         return depthOfInverseDistance(mix(mix(inverseDistance(d00), inverseDistance(d10), fu),
                                           mix(inverseDistance(d01), inverseDistance(d11), fu), fv));
     return mix(mix(d00, d10, fu), mix(d01, d11, fu), fv);
@@ -116,32 +117,28 @@ int latticeCells(int first, int last, int step) { return (last - first + step - 
 
 bool localLight() { return light.localParams.y > 0.0; }
 
-// A local light's far vertices lie 2 zFar from the light along their ray from it, not on the
-// projection's far plane: beyond the range (nothing there is lit), and the mesh's planar faces
-// between them never cut into it: a face spanning up to 120° seen from the light keeps 2 zFar
-// cos 60° = zFar from it (a whole 90° cube face, corner to corner 109°, keeps 1.15 zFar)
-// (backend.h, ShadowVolumeMesh). `reach` scales that distance (the classification's bounding
-// corners, light_volume_classify.comp).
-vec4 elementToWorld(vec3 clip, float reach) {
-    bool far = clip.z == farDepth();
-    float range = light.localParams.y;
+// A grid vertex in the camera-relative world. Perspective and orthographic elements: the
+// projection's inverse; the far plane closes the columns, flat, and for a local light at least
+// zFar from it (ShadowMapDesc validation), so beyond the range. A dual-paraboloid element: its
+// mapping inverted, direction (2x, 2y, 1 - x² - y²) / (1 + x² + y²) of (x, y) = (v.x, v.y) /
+// (|v| + v.z), distance zNear + depth (zFar - zNear); its far "plane" is a sphere, which the
+// planar faces between the columns' caps (a far quad spans a whole tile) would cut into, so the
+// caps (`cap`: the walls' far ends, far quads and fans) lie at meshLod.w zFar instead (meshLod.w
+// = 1 / cos of a tile's half-diagonal angle: the chords then keep zFar from the light), while
+// surface vertices, an empty texel's too, stay on the canonical surface: an edge from an occluder
+// to an empty texel interpolates as the canonical visibility does. An empty column is then a thin
+// shell beyond the range, not flat: the classification keeps it (its faces close the
+// neighbours').
+vec4 elementToWorld(vec3 clip, bool cap) {
     if (paraboloidElement()) {
-        // (x, y) = (v.x, v.y) / (|v| + v.z) inverted: direction (2x, 2y, 1 - x² - y²) / (1 + x² +
-        // y²), distance zNear + depth (zFar - zNear).
         float depth = reversedShadowDepth() ? 1.0 - clip.z : clip.z;
         float s = dot(clip.xy, clip.xy);
         vec3 direction = vec3(2.0 * clip.xy, 1.0 - s) / (1.0 + s);
-        float r = far ? reach * 2.0 * range : mix(light.localParams.x, range, depth);
+        float r = cap ? light.meshLod.w * light.localParams.y
+                      : mix(light.localParams.x, light.localParams.y, depth);
         vec4 w = light.shadowInverseViewProjection * vec4(r * direction, 1.0);
         return vec4(w.xyz / w.w, 1.0);
-    }
-    if (far && localLight()) {
-        vec4 m = light.shadowInverseViewProjection * vec4(clip.xy, 0.5, 1.0);
-        vec3 c = light.position.xyz;
-        return vec4(c + normalize(m.xyz / m.w - c) * (reach * 2.0 * range), 1.0);
     }
     vec4 w = light.shadowInverseViewProjection * vec4(clip, 1.0);
     return vec4(w.xyz / w.w, 1.0);
 }
-
-vec4 elementToWorld(vec3 clip) { return elementToWorld(clip, 1.0); }

@@ -24,15 +24,32 @@ TYNDALL_DECLARE_POINT_TABLE
 layout(location = 0) out vec4 outRay;
 layout(location = 1) out vec4 outIntegral;
 
+vec3 integral(vec3 v, vec2 bh, vec2 part) {
+#ifdef TYNDALL_POINT_TABLE
+    return pointTableIntegral(bh, part.x, part.y);
+#else
+    return numericalIntegral(v, bh, part.x, part.y, true);
+#endif
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 v = viewRayThrough(accumulationSamplePosition(pixel));
     vec2 bh = footAndClosest(v);
     vec2 lit = litCandidate(v, bh, texelFetch(sceneDepth, pixel, 0).r);
     outRay = vec4(bh, lit);
-#ifdef TYNDALL_POINT_TABLE
-    outIntegral = vec4(pointTableIntegral(bh, lit.x, lit.y), 0.0);
-#else
-    outIntegral = vec4(numericalIntegral(v, bh, lit.x, lit.y, true), 0.0);
-#endif
+    if (light.localParams.z > 0.5 && light.localParams.z < 1.5) {
+        // Dual paraboloid: the sum of the two hemispheres' parts (these constants are element
+        // 0's, its half space; element 1's is the complement), each as the faces of its volume
+        // integrate it (shadow_volume_mesh.frag), so that the faces beyond either part cancel
+        // their share exactly: one rule over the whole interval would differ from the two by its
+        // quadrature error, left over wherever the ray is shadowed.
+        float alpha = light.elementPlane.w, beta = dot(light.elementPlane.xyz, v);
+        vec2 part0 = clipLinear(lit, alpha, beta), part1 = clipLinear(lit, -alpha, -beta);
+        part0.y = max(part0.x, part0.y);
+        part1.y = max(part1.x, part1.y);
+        outIntegral = vec4(integral(v, bh, part0) + integral(v, bh, part1), 0.0);
+    } else {
+        outIntegral = vec4(integral(v, bh, lit), 0.0);
+    }
 }

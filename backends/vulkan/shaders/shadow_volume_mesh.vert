@@ -111,10 +111,11 @@ ivec2 fanBoundary(int k, ivec2 first, ivec2 last, int step, bvec4 onBorder, out 
     return ivec2(first.x, n.w == 1 ? last.y : latticeLine(first.y, last.y, n.w - k, step));
 }
 
-void emit(vec3 clip, float stripSign) {
+// `cap`: the vertex closes the column (elementToWorld).
+void emit(vec3 clip, float stripSign, bool cap) {
     float flip = light.shadowParams.y * (reversedShadowDepth() ? -1.0 : 1.0);
     outFrontSign = meshPush.eyeFacingIsFront * flip * stripSign;
-    outWorld = elementToWorld(clip).xyz;
+    outWorld = elementToWorld(clip, cap).xyz;
     gl_Position = view.viewProjection * vec4(outWorld, 1.0);
 }
 
@@ -141,7 +142,7 @@ void main() {
         if (rowFirst >= last.y) { emitNothing(); return; } // beyond a narrow tile's last row
         ivec2 line = ivec2(latticeLine(first.x, last.x, j, step),
                            latticeLine(first.y, last.y, row + r, step));
-        emit(gridVertex(stitched(line, tile, level), false), 1.0);
+        emit(gridVertex(stitched(line, tile, level), false), 1.0, false);
         return;
     }
 
@@ -150,7 +151,8 @@ void main() {
         ivec2 tile = ivec2(index % count.x, index / count.x);
         ivec2 first, last;
         tileLines(tile, first, last);
-        emit(gridVertex(ivec2(j == 0 ? first.x : last.x, r == 0 ? first.y : last.y), true), -1.0);
+        emit(gridVertex(ivec2(j == 0 ? first.x : last.x, r == 0 ? first.y : last.y), true), -1.0,
+             true);
         return;
     }
 
@@ -171,7 +173,7 @@ void main() {
         int across = edge == 0 ? 0 : edge == 1 ? gridCells().y : edge == 2 ? 0 : gridCells().x;
         ivec2 corner = alongU ? ivec2(line, across) : ivec2(across, line);
         float stripSign = edge == 0 || edge == 3 ? -1.0 : 1.0;
-        emit(gridVertex(corner, r == 1), stripSign);
+        emit(gridVertex(corner, r == 1), stripSign, r == 1);
         return;
     }
 
@@ -188,9 +190,9 @@ void main() {
     if (triangle >= boundaryCount) { emitNothing(); return; }
     if (corner == 0) {
         vec3 a = gridVertex(first, true), b = gridVertex(last, true);
-        emit(vec3(0.5 * (a.xy + b.xy), farDepth()), 1.0);
+        emit(vec3(0.5 * (a.xy + b.xy), farDepth()), 1.0, true);
         return;
     }
     ivec2 p = fanBoundary(triangle + corner - 1, first, last, step, onBorder, boundaryCount);
-    emit(gridVertex(p, true), 1.0);
+    emit(gridVertex(p, true), 1.0, true);
 }

@@ -73,8 +73,10 @@ enum class PassKind : uint32_t {
     // centres). Writes: accumulation (additive), rasterized like ScatteringToSceneDepth. Uses
     // view + light constants and mesh. Local lights: F(t) is the in-scattering over
     // [a, clamp(t, a, b)], [a, b] the candidate interval of ScatteringToSceneDepth cut to the
-    // element's half space (elementPlane), and the grid's far-plane vertices lie 2 zFar from the
-    // light along their ray from it (beyond the range, so the mesh's chords never cut into it).
+    // element's half space (elementPlane), and the vertices that close the grid's columns (walls'
+    // far ends, far quads and fans) lie 2 zFar from the light along their ray from it (beyond the
+    // range, so the mesh's chords never cut into it); surface vertices stay on the canonical
+    // surface, an empty texel's on the far plane (within 2 zFar: ShadowMapDesc validation).
     ShadowVolumeMesh,
     // End of the accumulation: resolve the MSAA samples (average) when msaaSamples > 1 and make
     // the accumulation readable by the filter and composite passes. Draws nothing. Counted in

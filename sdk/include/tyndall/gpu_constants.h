@@ -76,7 +76,8 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // Tile classification (VolumeMesh::TiledHeightfield): x = target screen length of a cell,
     // pixels of the scene target (0: no view-dependent coarsening), y = flatTolerance (shadow
     // depth units), z = 1 when a grid stride of 2 texels or more takes tent-filtered depths
-    // (VolumeDesc::prefilterShadowMap), w = 0
+    // (VolumeDesc::prefilterShadowMap), w = a DualParaboloid element's far vertices' distance in
+    // units of zFar (> 1: its far quads, chords of a sphere, keep zFar from the light), else 0
     TYNDALL_VEC4(meshLod);
     // The view-depth range this pass's element shadows (ShadowMapElement::splitNear/splitFar;
     // cascades): x = splitNear, y = splitFar, metres along viewAxis (3e38: unbounded); the other

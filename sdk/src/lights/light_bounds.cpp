@@ -46,20 +46,14 @@ glm::dmat4 toMatrix(const float* columnMajor) {
 } // namespace
 
 bool projectiveElementVisible(const float* viewProjection, const float* shadowInverseViewProjection,
-                              const Float3& apex, double reach) {
+                              const Float3& apex, bool reversed) {
     const glm::dmat4 inv = toMatrix(shadowInverseViewProjection);
-    const glm::dvec3 c(apex.x, apex.y, apex.z);
-    const auto along = [&](double x, double y) {
-        const glm::dvec4 q = inv * glm::dvec4(x, y, 0.5, 1.0);
-        return glm::dvec3(q) / q.w - c;
-    };
-    const glm::dvec3 axis = glm::normalize(along(0.0, 0.0));
-    glm::dvec3 hull[5] = {c};
+    glm::dvec3 hull[5] = {glm::dvec3(apex.x, apex.y, apex.z)};
     for (int i = 0; i < 4; ++i) {
-        const glm::dvec3 d = along(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0);
-        const double depth = glm::dot(d, axis);
-        if (!(depth > 0.0)) return true; // not a frustum ahead of the apex: keep it
-        hull[1 + i] = c + d * (reach / depth);
+        const glm::dvec4 q =
+            inv * glm::dvec4(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, reversed ? 0.0 : 1.0, 1.0);
+        if (!(q.w != 0.0)) return true; // no finite far plane: keep it
+        hull[1 + i] = glm::dvec3(q) / q.w;
     }
     double x0, y0, x1, y1;
     return project(toMatrix(viewProjection), hull, 5, Viewport{0, 0, 1, 1}, &x0, &y0, &x1, &y1) !=

@@ -23,11 +23,11 @@ struct ScreenBounds {
 // plane gives the whole viewport; one wholly beyond a side plane of the view, or behind the eye,
 // is not visible. Rounded outward by a pixel.
 // Whether the light volume of a projective element of a local light can show: the pyramid from
-// `apex` over the element's frustum, cut at axial depth `reach` (the mesh's far vertices lie
-// `reach` from the apex, so within it; backend.h, ShadowVolumeMesh), against the view. Both
-// matrices camera-relative, column-major.
+// `apex` over the element's frustum to its far plane (depth 1, or 0 `reversed`; the mesh lies
+// within it: backend.h, ShadowVolumeMesh), against the view. Both matrices camera-relative,
+// column-major.
 bool projectiveElementVisible(const float* viewProjection, const float* shadowInverseViewProjection,
-                              const Float3& apex, double reach);
+                              const Float3& apex, bool reversed);
 
 ScreenBounds localLightBounds(const LightDesc& light, const float* viewProjection,
                               const Float3& lightPosition, const Float3& spotAxis,

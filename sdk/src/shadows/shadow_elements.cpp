@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <glm/glm.hpp>
+
+#include "matrix_conversion.h"
+
 #include "validation.h"
 
 namespace tyndall::detail {
@@ -76,6 +80,24 @@ void validateLightLayout(Validator& v, const LightDesc& light, const ShadowMapDe
         if (l != ShadowMapLayout::Cube && l != ShadowMapLayout::DualParaboloid)
             v.fail("ShadowMapDesc.layout", "an omni light takes Cube or DualParaboloid shadow maps");
         break;
+    }
+    if (!v.ok() || light.type == LightType::Directional || l == ShadowMapLayout::DualParaboloid)
+        return;
+    // A perspective element's far plane closes its light volume (backend.h, ShadowVolumeMesh):
+    // it must lie beyond the light's range, where nothing is lit, or the part of the range beyond
+    // it would count as unshadowed where the canonical visibility has it dark.
+    const glm::dvec3 c(light.local.position.x, light.local.position.y, light.local.position.z);
+    const double farDepth = d.depth == ShadowDepth::Reversed ? 0.0 : 1.0;
+    for (uint32_t i = 0; i < d.elementCount; ++i) {
+        const glm::dvec4 q = glm::inverse(toGlm(d.elements[i].viewProjection)) *
+                             glm::dvec4(0.0, 0.0, farDepth, 1.0);
+        const double distance = q.w != 0.0 ? glm::length(glm::dvec3(q) / q.w - c) : 1e300;
+        if (!(distance >= double(light.local.zFar) * (1.0 - 1e-4)))
+            v.fail({"ShadowMapDesc.elements", i, ".viewProjection"},
+                   "its far plane lies %.6g m from the light along its axis, inside the light's "
+                   "range LightDesc.local.zFar = %.6g m (set the shadow projection's far plane "
+                   "to the range or beyond)",
+                   distance, double(light.local.zFar));
     }
 }
 

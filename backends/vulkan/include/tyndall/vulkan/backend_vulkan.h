@@ -29,12 +29,14 @@
 //   layout DEPTH_STENCIL_READ_ONLY_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL, SHADER_READ_ONLY_OPTIMAL,
 //   READ_ONLY_OPTIMAL or GENERAL; at least the context's maximum size (its pixel (x, y) is the
 //   scene target's pixel (x, y)). Read by FRAGMENT_SHADER (beginAccumulation, applyLighting).
-// - shadow map (ShadowMapLayout::Single or CascadedAtlas): a 2D depth texture, view of the depth
-//   aspect, usage SAMPLED, same layouts as the scene depth. CascadedArray: the engine's 2D-array
-//   depth texture with `view` of type VK_IMAGE_VIEW_TYPE_2D_ARRAY over the layers it uses (depth
-//   aspect; Texture::layers its layer count; every layer the engine's cascades are in, in the
-//   layout given), each element a whole layer (ShadowMapElement::arrayLayer, the view's layer
-//   index). Read by COMPUTE_SHADER and VERTEX_SHADER (renderVolume).
+// - shadow map (ShadowMapLayout::Single, CascadedAtlas or DualParaboloid): a 2D depth texture,
+//   view of the depth aspect, usage SAMPLED, same layouts as the scene depth. CascadedArray and
+//   Cube: the engine's 2D-array (or cube-compatible) depth texture with `view` of type
+//   VK_IMAGE_VIEW_TYPE_2D_ARRAY over the layers it uses (depth aspect; Texture::layers its layer
+//   count; every layer the engine's elements are in, in the layout given; a cube map's six faces
+//   as layers 0-5, not a CUBE view: each face is read on its own, clamped at its edges), each
+//   element a whole layer (ShadowMapElement::arrayLayer, the view's layer index). Read by
+//   COMPUTE_SHADER and VERTEX_SHADER (renderVolume).
 // - scene target: a colour format listed in InitInfo::sceneTargetFormats, usage
 //   COLOR_ATTACHMENT; layout COLOR_ATTACHMENT_OPTIMAL, ATTACHMENT_OPTIMAL or GENERAL. Read and
 //   written (blended) by COLOR_ATTACHMENT_OUTPUT (applyLighting).
@@ -176,8 +178,8 @@ struct Texture {
     // there (see the list of accepted layouts above).
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     uint32_t width = 0, height = 0; // pixels (one layer)
-    // Layers of `view`: 1 for a 2D view; a CascadedArray shadow map's 2D-array view, its layer
-    // count (each ShadowMapElement::arrayLayer must be below it).
+    // Layers of `view`: 1 for a 2D view; a CascadedArray or Cube shadow map's 2D-array view, its
+    // layer count (each ShadowMapElement::arrayLayer must be below it).
     uint32_t layers = 1;
 };
 
