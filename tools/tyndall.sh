@@ -57,7 +57,11 @@ render)
     shift
     build
     mkdir -p out
+    # The sunset town (a sun through buildings and a tree), then a lamp behind a fence in fog
+    # (an omni light with a cube shadow map and a spot): every light type the GPU path renders.
     ./build/release/tools/tyndall-render --scene conformance/scenes/default.scene --out out/default "$@"
+    ./build/release/tools/tyndall-render --scene conformance/scenes/lamp_fence.scene \
+        --out out/lamp_fence "$@"
     ;;
 test)
     build
