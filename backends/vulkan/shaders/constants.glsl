@@ -17,6 +17,9 @@
 #define TYNDALL_BINDING_HISTORY 7
 #define TYNDALL_BINDING_VOLUME_TILES 8
 #define TYNDALL_BINDING_LIGHT_FACTOR 9
+#define TYNDALL_BINDING_POINT_TABLE 10
+// 11: reserved (the next light factor)
+#define TYNDALL_BINDING_POINT_TABLE_STORE 12
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
 // (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
@@ -65,6 +68,15 @@ struct DrawIndirect {
 // The directional light's per-pixel factor K (backends/vulkan/src/lights/directional.h).
 #define TYNDALL_DECLARE_LIGHT_FACTOR                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_LIGHT_FACTOR) uniform sampler2D lightFactor;
+// The point-light table (backends/vulkan/src/lights/point_table.h): texel (i, j) = G of the
+// medium's phase terms at direction node i, distance node j, sampled bilinearly (its own linear,
+// clamp-to-edge sampler) at texel centres ((i + 0.5) / 128, (j + 0.5) / 64). The store binding
+// is its compute pass's view of the same image.
+#define TYNDALL_DECLARE_POINT_TABLE                                                                \
+    layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE) uniform sampler2D pointTable;
+#define TYNDALL_DECLARE_POINT_TABLE_STORE                                                          \
+    layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE_STORE, rgba32f) uniform writeonly       \
+        image2D pointTableStore;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
 // The scene distance at accumulation resolution, for the temporal filter and the composite.

@@ -117,6 +117,7 @@ struct Device : Common {
     uint32_t viewsCreated = 0; // numbers the contexts in object names
 
     VkSampler pointSampler = VK_NULL_HANDLE;
+    VkSampler linearSampler = VK_NULL_HANDLE; // the point-light table's (bilinear lookups)
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,

@@ -236,24 +236,35 @@ Status createLayouts(Device& d) {
     VkResult r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.pointSampler);
     if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
     nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.pointSampler), "point sampler");
+    // The point-light table is read between its nodes (bilinear at texel centres).
+    sampler.magFilter = VK_FILTER_LINEAR;
+    sampler.minFilter = VK_FILTER_LINEAR;
+    r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.linearSampler);
+    if (r != VK_SUCCESS) return d.fail("vkCreateSampler", "linear sampler", r);
+    nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.linearSampler), "linear sampler");
 
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
-    // tiles, 9 the directional light factor.
-    VkDescriptorSetLayoutBinding bindings[10];
-    for (uint32_t i = 0; i < 10; ++i) {
+    // tiles, 9 the directional light factor, 10 the point-light table (linear sampler), 11 a
+    // texture, 12 the point-light table's storage view.
+    constexpr uint32_t kBindings = 13;
+    VkDescriptorSetLayoutBinding bindings[kBindings];
+    for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
         bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
                                      : i == 8 ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                     : i == 12 ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
                                               : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                                  VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i >= 3 && i != 8 ? &d.pointSampler : nullptr;
+        bindings[i].pImmutableSamplers = i == 10                       ? &d.linearSampler
+                                         : i >= 3 && i != 8 && i != 12 ? &d.pointSampler
+                                                                       : nullptr;
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    set.bindingCount = 10;
+    set.bindingCount = kBindings;
     set.pBindings = bindings;
     r = vk.vkCreateDescriptorSetLayout(d.info.device, &set, d.info.allocator, &d.setLayout);
     if (r != VK_SUCCESS) return d.fail("vkCreateDescriptorSetLayout", r);
@@ -505,6 +516,7 @@ void destroyDeviceObjects(Device& d) {
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
     vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
     vk.vkDestroySampler(device, d.pointSampler, a);
+    vk.vkDestroySampler(device, d.linearSampler, a);
 }
 
 // ---- One context's resources --------------------------------------------------------------------

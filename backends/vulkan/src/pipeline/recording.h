@@ -10,9 +10,9 @@ namespace tyndall::vk::detail {
 // Push descriptors of the bindings in constants.glsl, collected then pushed in one call (every
 // pass of the backend builds its set with this).
 struct Descriptors {
-    VkWriteDescriptorSet writes[10];
+    VkWriteDescriptorSet writes[13]; // at most one per binding
     VkDescriptorBufferInfo buffers[4];
-    VkDescriptorImageInfo images[6];
+    VkDescriptorImageInfo images[8];
     uint32_t count = 0, bufferCount = 0, imageCount = 0;
 
     void buffer(VkBuffer buffer, uint32_t binding, VkDescriptorType type, VkDeviceSize offset,
@@ -51,6 +51,16 @@ struct Descriptors {
     void shaderRead(uint32_t binding, VkImageView view) {
         image(binding, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
+    // A storage image, written by a compute pass in GENERAL.
+    void storageImage(uint32_t binding, VkImageView view) {
+        images[imageCount] = {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = binding;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        w.pImageInfo = &images[imageCount++];
+        writes[count++] = w;
+    }
     void push(const View& v, VkCommandBuffer cmd,
               VkPipelineBindPoint bindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS) const {
         v.vk.vkCmdPushDescriptorSetKHR(cmd, bindPoint, v.pipelines.layout, 0, count, writes);
@@ -65,6 +75,8 @@ constexpr uint32_t kBindingAccumulationDistance = 6;
 constexpr uint32_t kBindingHistory = 7;
 constexpr uint32_t kBindingVolumeTiles = 8;
 constexpr uint32_t kBindingLightFactor = 9;
+constexpr uint32_t kBindingPointTable = 10;      // sampled, the linear sampler
+constexpr uint32_t kBindingPointTableStore = 12; // storage image, its compute pass
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kColorReadWrite =
