@@ -22,8 +22,8 @@ set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_
                    composite_outputs.frag
                    # the light volume's tile classification (src/volume/)
                    light_volume_classify.comp
-                   # the directional light's per-pixel factor (src/lights/)
-                   directional_factor.frag
+                   # the directional light's per-pixel factor, the point-light table (src/lights/)
+                   directional_factor.frag point_table.comp
                    # the low-resolution pipeline (src/pipeline/)
                    scene_distance_copy.frag distance_downsample.frag temporal_filter.frag)
 set(shader_headers)
@@ -66,6 +66,7 @@ add_library(tyndall_vulkan STATIC
   src/timings.cpp
   src/volume/light_volume.cpp
   src/lights/directional.cpp
+  src/lights/point_table.cpp
   src/pipeline/targets.cpp
   src/pipeline/depth_copy.cpp
   src/pipeline/resolve.cpp

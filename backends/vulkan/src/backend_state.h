@@ -126,12 +126,14 @@ struct Device : Common {
                    classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
                    classifyArrayComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
-                   distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE;
+                   distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
+                   pointTableComp = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
     VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
     VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
+    VkPipeline pointTablePipeline = VK_NULL_HANDLE;  // lights/point_table.h
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
     AccumulationPipelines accumulation[kSampleCountSlots];
@@ -145,7 +147,8 @@ struct ViewPipelines {
     AccumulationPipelines accumulation;
     VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
                lightFactor = VK_NULL_HANDLE,
-               depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
+               depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE,
+               pointTable = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
 };
@@ -177,7 +180,8 @@ struct ConstantRing {
     }
 };
 
-constexpr uint32_t kMaxViewTargets = 10; // accumulation, factor, distance, MSAA, 2 histories, 2 outputs
+// accumulation, factor, distance, MSAA, 2 histories, 2 outputs, point-light table
+constexpr uint32_t kMaxViewTargets = 10;
 
 struct View : Common {
     Device* device = nullptr;
@@ -198,6 +202,7 @@ struct View : Common {
     VkBuffer volumeTiles = VK_NULL_HANDLE; // volume/light_volume.h
     VkDeviceMemory volumeTilesMemory = VK_NULL_HANDLE;
     Target lightFactor; // lights/directional.h
+    Target pointTable;  // lights/point_table.h
     LowResolution low;  // pipeline/low_resolution.h
     // BackendResourceDesc::separateOutputs (pipeline/composite.cpp): framebuffer-sized
     // kOutputFormat targets written by WriteOutputs, handed to the engine as these Textures (in

@@ -9,6 +9,7 @@
 #include "backend_state.h"
 #include "debug_labels.h"
 #include "lights/directional.h"
+#include "lights/point_table.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
 #include "composite_outputs_frag.h"
@@ -17,6 +18,7 @@
 #include "fullscreen_vert.h"
 #include "light_volume_classify_array_comp.h"
 #include "light_volume_classify_comp.h"
+#include "point_table_comp.h"
 #include "scattering_to_scene_depth_frag.h"
 #include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
@@ -316,6 +318,7 @@ Status createModules(Device& d) {
          &d.distanceDownsampleFrag},
         {temporal_filter_frag, sizeof temporal_filter_frag, "temporal_filter.frag",
          &d.temporalFrag},
+        {point_table_comp, sizeof point_table_comp, "point_table.comp", &d.pointTableComp},
     };
     for (const auto& m : modules)
         if (Status s = createShaderModule(d, m.code, m.bytes, m.name, m.module); s != Status::Ok)
@@ -460,12 +463,13 @@ Status createDeviceObjects(Device& d) {
         VkShaderModule module;
         VkPipeline* pipeline;
         const char* name;
-    } classifiers[] = {
+    } computes[] = {
         {d.classifyComp, &d.classifyPipeline, "tile classification pipeline"},
         {d.classifyArrayComp, &d.classifyArrayPipeline,
          "tile classification pipeline, shadow-map array"},
+        {d.pointTableComp, &d.pointTablePipeline, "point-light table pipeline"},
     };
-    for (const auto& c : classifiers) {
+    for (const auto& c : computes) {
         VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
         classify.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
         classify.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -474,7 +478,7 @@ Status createDeviceObjects(Device& d) {
         classify.layout = d.pipelineLayout;
         const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1,
                                                          &classify, d.info.allocator, c.pipeline);
-        if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines (tile classification)", r);
+        if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines", c.name, r);
         nameObject(d, VK_OBJECT_TYPE_PIPELINE, handleBits(*c.pipeline), c.name);
     }
     // The light factor is single-sampled whatever the accumulation's samples (a per-pixel value).
@@ -505,13 +509,13 @@ void destroyDeviceObjects(Device& d) {
             vk.vkDestroyPipeline(device, pipeline, a);
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
                          d.classifyArrayPipeline,
-                         d.lightFactorPipeline, d.temporalPipeline})
+                         d.lightFactorPipeline, d.temporalPipeline, d.pointTablePipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
                              d.volumeArrayVert, d.classifyArrayComp,
                              d.lightFactorFrag, d.depthCopyFrag,
-                             d.distanceDownsampleFrag, d.temporalFrag})
+                             d.distanceDownsampleFrag, d.temporalFrag, d.pointTableComp})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
     vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
@@ -656,6 +660,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.lightFactor = d.lightFactorPipeline;
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
+    p.pointTable = d.pointTablePipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];
     p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
@@ -666,6 +671,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
         s != Status::Ok)
         return s;
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
+    if (Status s = createPointTable(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
     if (desc.separateOutputs)
         if (Status s = createOutputs(v); s != Status::Ok) return s;
@@ -690,6 +696,7 @@ void destroy(View& v) {
     destroyOutputs(v);
     destroyLightVolume(v);
     destroyDirectionalSolver(v);
+    destroyPointTable(v);
     vk.vkDestroyQueryPool(device, v.queryPool, a);
     vk.vkDestroyBuffer(device, v.constants.buffer, a);
     vk.vkFreeMemory(device, v.constants.memory, a); // unmaps
