@@ -45,6 +45,17 @@ tyndall_warnings(tyndall_vulkan_memory_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_memory_tests)
 catch_discover_tests(tyndall_vulkan_memory_tests TEST_PREFIX "vulkan: ")
 
+# The point-light table's compute pass against the core's table: it calls the pass on a context's
+# resources (backend and core internals), as no frame records it yet.
+add_executable(tyndall_vulkan_table_tests point_table_tests.cpp test_support.cpp test_support.h)
+target_include_directories(tyndall_vulkan_table_tests
+  PRIVATE ${PROJECT_SOURCE_DIR}/backends/vulkan/src ${PROJECT_SOURCE_DIR}/sdk/src)
+target_link_libraries(tyndall_vulkan_table_tests PRIVATE tyndall_vulkan_headless
+                                                         Catch2::Catch2WithMain glm::glm)
+tyndall_warnings(tyndall_vulkan_table_tests)
+tyndall_vulkan_idioms(tyndall_vulkan_table_tests)
+catch_discover_tests(tyndall_vulkan_table_tests TEST_PREFIX "vulkan: ")
+
 # The accuracy test against the ground-truth integrator, when the conformance libraries are built.
 if(TARGET tyndall_truth AND TARGET tyndall_scene)
   add_executable(tyndall_vulkan_accuracy_tests accuracy_tests.cpp light_volume_tests.cpp view_tests.cpp
