@@ -31,9 +31,9 @@
 // intervals at each end, which agrees with the core's reference to 1e-15 where both were run),
 // in units of the row's G(π/2, τ): the truncation is at most 2.5e-9 (4 % of 2^-24) for
 // isotropic, Rayleigh, Henyey-Greenstein at g = 0.5, -0.3, ±0.95, ±0.99, ±0.999, Mie-hazy and
-// Mie-murky. The shader itself, in fp32, is within 4-5 · 2^-24 of the core's table for
-// isotropic, Rayleigh and Henyey-Greenstein and within 2^-24 times a few tens for Mie-murky,
-// whose c^32 multiplies the rounding of c (point_table_tests.cpp prints it per function).
+// Mie-murky. The shader itself, in fp32 on lavapipe, is within 3.7 to 6.2 · 2^-24 of G(π/2, τ)
+// of the core's table at every node (isotropic 4.0, Rayleigh 4.4, Henyey-Greenstein 0.5, -0.3
+// and 0.95 4.4, 4.4 and 5.0, Mie-hazy 3.7, Mie-murky 6.2; point_table_tests.cpp prints them).
 //
 // Evaluation: β and s = π/2 - β are both formed from the interval's index and the local
 // coordinate (s never cancels near π/2), and tan β = sin β / sin s, 1 - cos 2β = 2 sin² β,
