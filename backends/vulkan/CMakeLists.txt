@@ -25,8 +25,8 @@ set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_
                    light_volume_classify.comp
                    # the lights' solvers (src/lights/): the directional light's per-pixel
                    # factor, a local light's ray data and integral (numerical rule), its
-                   # scattering
-                   directional_factor.frag local_factor.frag local_scattering.frag
+                   # scattering, the point-light table
+                   directional_factor.frag local_factor.frag local_scattering.frag point_table.comp
                    # the low-resolution pipeline (src/pipeline/)
                    scene_distance_copy.frag distance_downsample.frag temporal_filter.frag)
 set(shader_headers)

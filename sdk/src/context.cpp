@@ -29,6 +29,7 @@ struct Context {
     GpuViewConstants view{};
     Float3 eye; // the viewer's, for rebasing each light into the camera-relative frame
     Float3 viewAxis; // the viewer's forward axis: cascades' view depths run along it
+    double viewHalfDiagonal = 0.0; // the largest angle between viewAxis and a view ray, radians
     bool mediumScatters = false; // some phase term has a non-zero density this frame
     TextureHandle sceneDepth = nullptr;
     detail::TemporalState temporal;
@@ -237,6 +238,7 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
     detail::setAccumulationView(&context->view, context->desc.downsample, jitterX, jitterY, viewer);
     context->eye = viewer.eyePosition;
     context->viewAxis = detail::viewForwardAxis(unjittered.viewProjection);
+    context->viewHalfDiagonal = detail::viewHalfDiagonal(context->view, context->viewAxis);
     context->mediumScatters = false;
     for (uint32_t i = 0; i < medium.phaseTermCount; ++i) {
         const Float3& d = medium.phaseTerms[i].density;
@@ -313,8 +315,12 @@ LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeD
     if (tableMayApply)
         for (uint32_t i = 0; i < medium.phaseTermCount && i < kMaxPhaseTerms; ++i)
             bounds[i] = tableBound(context, medium.phaseTerms[i]);
-    const lights::LocalSolverChoice choice =
-        lights::chooseLocalSolver(light, medium, bounds, volume.solverErrorBudget);
+    const GpuLightConstants probe = detail::makeLightConstants(light, nullptr, 0, volume, context->eye);
+    const double amplification = lights::viewAmplification(
+        medium, {probe.position[0], probe.position[1], probe.position[2]}, context->viewAxis,
+        context->viewHalfDiagonal);
+    const lights::LocalSolverChoice choice = lights::chooseLocalSolver(
+        light, medium, bounds, volume.solverErrorBudget, amplification);
     const LightSolver solver = choice.solver == lights::LocalSolver::PointTable
                                    ? LightSolver::PointTable
                                    : LightSolver::Numerical;

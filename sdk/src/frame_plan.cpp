@@ -138,6 +138,22 @@ Float3 viewForwardAxis(const Float4x4& viewProjection) {
     return {float(w.x), float(w.y), float(w.z)};
 }
 
+double viewHalfDiagonal(const GpuViewConstants& view, const Float3& viewAxis) {
+    glm::dmat4 inv;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) inv[c][r] = double(view.inverseViewProjection[4 * c + r]);
+    const glm::dvec3 axis(viewAxis.x, viewAxis.y, viewAxis.z);
+    const double farDepth = view.depthParams[2] > 0.5f ? 0.0 : 1.0;
+    double widest = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        // Homogeneous, so an infinite far plane (w = 0) still gives the direction.
+        const glm::dvec4 q = inv * glm::dvec4(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, farDepth, 1.0);
+        const glm::dvec3 d = glm::normalize(glm::dvec3(q) * (q.w < 0.0 ? -1.0 : 1.0));
+        widest = std::max(widest, std::acos(std::clamp(glm::dot(d, axis), -1.0, 1.0)));
+    }
+    return widest;
+}
+
 void setShadowSplit(GpuLightConstants* c, const ShadowElement& element, const Float3& viewAxis) {
     set(c->shadowSplit, element.splitNear, element.splitFar, float(element.arrayLayer), 0.0f);
     set(c->viewAxis, viewAxis.x, viewAxis.y, viewAxis.z, 0.0f);

@@ -27,6 +27,8 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
 // The viewer's forward axis (the direction clip w grows in; unit), the same in world and in the
 // camera-relative frame.
 Float3 viewForwardAxis(const Float4x4& viewProjection);
+// The largest angle (radians) between `viewAxis` and the rays through the viewport's corners.
+double viewHalfDiagonal(const GpuViewConstants& view, const Float3& viewAxis);
 
 // The split range of the element a ShadowVolumeMesh pass renders (GpuLightConstants::shadowSplit,
 // viewAxis).

@@ -54,3 +54,30 @@ TEST_CASE("solver choice: the table where its bound meets the budget, and it sta
     light.spot.falloff = SpotFalloffMode::None;
     CHECK(chooseLocalSolver(light, medium, bounds, 1e-2).solver == LocalSolver::PointTable);
 }
+
+TEST_CASE("behind the eye, e^{-σt b} multiplies the table's error: the choice counts it") {
+    MediumDesc medium;
+    medium.phaseTermCount = 1;
+    medium.phaseTerms[0].function = PhaseFunction::Isotropic;
+    medium.phaseTerms[0].density = {0.05f, 0.05f, 0.05f};
+    medium.absorption = {0.05f, 0.05f, 0.05f}; // σt = 0.1 per metre
+    const Float3 axis = {0.0f, 0.0f, -1.0f};
+    // Ahead of the eye, inside the view cone: no ray has b < 0.
+    CHECK(viewAmplification(medium, {0.0f, 0.0f, -10.0f}, axis, 0.5) == 1.0);
+    // Straight behind: b = -10 on the axis ray, e^{σt 10}.
+    CHECK(viewAmplification(medium, {0.0f, 0.0f, 10.0f}, axis, 0.5) ==
+          Approx(std::exp(1.0)).epsilon(1e-7)); // σt is a sum of floats
+    // Beside the eye, 90° off the axis, a view 0.5 rad wide: b >= -10 sin 0.5.
+    CHECK(viewAmplification(medium, {10.0f, 0.0f, 0.0f}, axis, 0.5) ==
+          Approx(std::exp(0.1 * 10.0 * std::sin(0.5))).epsilon(1e-6));
+
+    LightDesc light;
+    light.type = LightType::Omni;
+    double bounds[kMaxPhaseTerms] = {pointLightLutErrorBound(PhaseFunction::Isotropic, 0.0)};
+    const LocalSolverChoice ahead = chooseLocalSolver(light, medium, bounds, 1e-2, 1.0);
+    REQUIRE(ahead.solver == LocalSolver::PointTable);
+    const LocalSolverChoice behind = chooseLocalSolver(light, medium, bounds, 1e-2, std::exp(1.0));
+    CHECK(behind.solver == LocalSolver::Numerical);
+    CHECK(behind.relativeBound == Approx(ahead.relativeBound * std::exp(1.0)));
+    CHECK(std::string(behind.reason).find("behind the eye") != std::string::npos);
+}

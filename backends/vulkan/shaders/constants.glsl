@@ -19,6 +19,7 @@
 #define TYNDALL_BINDING_LIGHT_FACTOR 9
 #define TYNDALL_BINDING_POINT_TABLE 10
 #define TYNDALL_BINDING_LIGHT_INTEGRAL 11
+#define TYNDALL_BINDING_POINT_TABLE_STORE 12
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
 // (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
@@ -71,9 +72,15 @@ struct DrawIndirect {
 // A local light's in-scattering over each pixel's whole lit candidate interval (lights/local.h).
 #define TYNDALL_DECLARE_LIGHT_INTEGRAL                                                             \
     layout(set = 0, binding = TYNDALL_BINDING_LIGHT_INTEGRAL) uniform sampler2D lightIntegral;
-// The point-light table (PassKind::PointLightTable), sampled bilinearly (a linear sampler).
+// The point-light table (backends/vulkan/src/lights/point_table.h): texel (i, j) = G of the
+// medium's phase terms at direction node i, distance node j, sampled bilinearly (its own linear,
+// clamp-to-edge sampler) at texel centres ((i + 0.5) / 128, (j + 0.5) / 64). The store binding
+// is its compute pass's view of the same image.
 #define TYNDALL_DECLARE_POINT_TABLE                                                                \
     layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE) uniform sampler2D pointTable;
+#define TYNDALL_DECLARE_POINT_TABLE_STORE                                                          \
+    layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE_STORE, rgba32f) uniform writeonly       \
+        image2D pointTableStore;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
 // The scene distance at accumulation resolution, for the temporal filter and the composite.

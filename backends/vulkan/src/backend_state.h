@@ -133,7 +133,7 @@ struct Device : Common {
     uint32_t viewsCreated = 0; // numbers the contexts in object names
 
     VkSampler pointSampler = VK_NULL_HANDLE;
-    VkSampler linearSampler = VK_NULL_HANDLE; // the point-light table's bilinear look-ups
+    VkSampler linearSampler = VK_NULL_HANDLE; // the point-light table's (bilinear lookups)
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkShaderModule fullscreenVert = VK_NULL_HANDLE, scatteringFrag = VK_NULL_HANDLE,
@@ -143,7 +143,7 @@ struct Device : Common {
                    classifyArrayComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
-                   localScatteringFrag = VK_NULL_HANDLE;
+                   localScatteringFrag = VK_NULL_HANDLE, pointTableComp = VK_NULL_HANDLE;
     // Local lights, per LocalSolverSlot.
     VkShaderModule localFactorFrag[2] = {}, localVolumeFrag[2] = {};
     // Created with the backend: they depend on no context's configuration.
@@ -152,6 +152,7 @@ struct Device : Common {
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
     VkPipeline localFactorPipelines[2] = {};         // lights/local.h, per LocalSolverSlot
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
+    VkPipeline pointTablePipeline = VK_NULL_HANDLE;  // lights/point_table.h
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
     AccumulationPipelines accumulation[kSampleCountSlots];
@@ -165,7 +166,8 @@ struct ViewPipelines {
     AccumulationPipelines accumulation;
     VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
                lightFactor = VK_NULL_HANDLE, localFactor[2] = {},
-               depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE;
+               depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE,
+               pointTable = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
 };

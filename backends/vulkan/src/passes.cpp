@@ -500,9 +500,8 @@ Status pointLightTable(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
               "recorded outside BeginAccumulation ... EndAccumulation");
     c.require(pass.view != nullptr, "view constants must be set");
     if (!c.ok) return Status::InvalidArgument;
-    const LabelRegion region(v.vk, cmd, kLabelScattering, "Tyndall: point-light table");
     writeTimestamp(v, cmd, pass.timestampBefore);
-    recordPointTable(v, cmd);
+    recordPointTable(v, cmd); // in its own label region
     v.pointTableFrame = v.frameSerial;
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;

@@ -10,6 +10,7 @@
 #include "debug_labels.h"
 #include "lights/directional.h"
 #include "lights/local.h"
+#include "lights/point_table.h"
 #include "volume/light_volume.h"
 #include "composite_frag.h"
 #include "composite_outputs_frag.h"
@@ -21,6 +22,7 @@
 #include "local_factor_frag.h"
 #include "local_scattering_frag.h"
 #include "local_factor_table_frag.h"
+#include "point_table_comp.h"
 #include "scattering_to_scene_depth_frag.h"
 #include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
@@ -242,28 +244,31 @@ Status createLayouts(Device& d) {
     VkResult r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.pointSampler);
     if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
     nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.pointSampler), "point sampler");
+    // The point-light table is read between its nodes (bilinear at texel centres).
     sampler.magFilter = VK_FILTER_LINEAR;
     sampler.minFilter = VK_FILTER_LINEAR;
     r = vk.vkCreateSampler(d.info.device, &sampler, d.info.allocator, &d.linearSampler);
-    if (r != VK_SUCCESS) return d.fail("vkCreateSampler", r);
+    if (r != VK_SUCCESS) return d.fail("vkCreateSampler", "linear sampler", r);
     nameObject(d, VK_OBJECT_TYPE_SAMPLER, handleBits(d.linearSampler), "linear sampler");
 
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
-    // tiles, 9 the light factor, 10 the point-light table (bilinear), 11 a local light's integral.
-    constexpr uint32_t kBindings = 12;
+    // tiles, 9 the light factor, 10 the point-light table (linear sampler), 11 a local light's
+    // integral, 12 the point-light table's storage view.
+    constexpr uint32_t kBindings = 13;
     VkDescriptorSetLayoutBinding bindings[kBindings];
     for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
         bindings[i].descriptorType = i < 3   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
                                      : i == 8 ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                     : i == 12 ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
                                               : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                                  VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i == 10 ? &d.linearSampler
-                                         : i >= 3 && i != 8 ? &d.pointSampler
-                                                            : nullptr;
+        bindings[i].pImmutableSamplers = i == 10                       ? &d.linearSampler
+                                         : i >= 3 && i != 8 && i != 12 ? &d.pointSampler
+                                                                       : nullptr;
     }
     VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -329,6 +334,7 @@ Status createModules(Device& d) {
          "shadow_volume_mesh.frag (local light, point table)", &d.localVolumeFrag[0]},
         {shadow_volume_mesh_numerical_frag, sizeof shadow_volume_mesh_numerical_frag,
          "shadow_volume_mesh.frag (local light, numerical)", &d.localVolumeFrag[1]},
+        {point_table_comp, sizeof point_table_comp, "point_table.comp", &d.pointTableComp},
     };
     for (const auto& m : modules)
         if (Status s = createShaderModule(d, m.code, m.bytes, m.name, m.module); s != Status::Ok)
@@ -510,12 +516,13 @@ Status createDeviceObjects(Device& d) {
         VkShaderModule module;
         VkPipeline* pipeline;
         const char* name;
-    } classifiers[] = {
+    } computes[] = {
         {d.classifyComp, &d.classifyPipeline, "tile classification pipeline"},
         {d.classifyArrayComp, &d.classifyArrayPipeline,
          "tile classification pipeline, shadow-map array"},
+        {d.pointTableComp, &d.pointTablePipeline, "point-light table pipeline"},
     };
-    for (const auto& c : classifiers) {
+    for (const auto& c : computes) {
         VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
         classify.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
         classify.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -524,7 +531,7 @@ Status createDeviceObjects(Device& d) {
         classify.layout = d.pipelineLayout;
         const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1,
                                                          &classify, d.info.allocator, c.pipeline);
-        if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines (tile classification)", r);
+        if (r != VK_SUCCESS) return d.fail("vkCreateComputePipelines", c.name, r);
         nameObject(d, VK_OBJECT_TYPE_PIPELINE, handleBits(*c.pipeline), c.name);
     }
     // The light factor is single-sampled whatever the accumulation's samples (a per-pixel value).
@@ -576,7 +583,7 @@ void destroyDeviceObjects(Device& d) {
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
                          d.classifyArrayPipeline,
                          d.lightFactorPipeline, d.localFactorPipelines[0],
-                         d.localFactorPipelines[1], d.temporalPipeline})
+                         d.localFactorPipelines[1], d.temporalPipeline, d.pointTablePipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
@@ -584,7 +591,7 @@ void destroyDeviceObjects(Device& d) {
                              d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag[0],
                              d.localFactorFrag[1], d.localScatteringFrag, d.localVolumeFrag[0],
-                             d.localVolumeFrag[1]})
+                             d.localVolumeFrag[1], d.pointTableComp})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
     vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
@@ -731,6 +738,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.localFactor[1] = d.localFactorPipelines[1];
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
+    p.pointTable = d.pointTablePipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];
     p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
@@ -742,6 +750,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
         return s;
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
     if (Status s = createLocalSolver(v); s != Status::Ok) return s;
+    if (Status s = createPointTable(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
     if (desc.separateOutputs)
         if (Status s = createOutputs(v); s != Status::Ok) return s;
@@ -767,6 +776,7 @@ void destroy(View& v) {
     destroyLightVolume(v);
     destroyDirectionalSolver(v);
     destroyLocalSolver(v);
+    destroyPointTable(v);
     vk.vkDestroyQueryPool(device, v.queryPool, a);
     vk.vkDestroyBuffer(device, v.constants.buffer, a);
     vk.vkFreeMemory(device, v.constants.memory, a); // unmaps

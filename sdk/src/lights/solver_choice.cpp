@@ -1,6 +1,9 @@
 #include "lights/solver_choice.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "tyndall/medium_model.h"
 
 #include "lights/point_light.h"
 
@@ -10,8 +13,23 @@ double fullRayPhaseIntegral(PhaseFunction function, double g) {
     return pointLutExact(function, g, 1.57079632679489661923, 0.0);
 }
 
+double viewAmplification(const MediumDesc& medium, const Float3& toLight, const Float3& viewAxis,
+                         double maxAngle) {
+    const double d = std::sqrt(double(toLight.x) * toLight.x + double(toLight.y) * toLight.y +
+                               double(toLight.z) * toLight.z);
+    if (!(d > 0.0)) return 1.0;
+    const double c = (double(toLight.x) * viewAxis.x + double(toLight.y) * viewAxis.y +
+                      double(toLight.z) * viewAxis.z) / d;
+    const double theta = std::acos(std::clamp(c, -1.0, 1.0));
+    const double bMin = d * std::cos(std::min(3.14159265358979323846, theta + maxAngle));
+    const Rgb sigmaT = extinction(medium);
+    const double sigma = std::max({sigmaT.r, sigmaT.g, sigmaT.b});
+    return std::exp(std::min(700.0, sigma * std::max(0.0, -bMin)));
+}
+
 LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& medium,
-                                    const double* tableBounds, double relativeBudget) {
+                                    const double* tableBounds, double relativeBudget,
+                                    double amplification) {
     LocalSolverChoice choice;
     if (light.local.attenuation != AttenuationMode::None) {
         choice.reason = "attenuation other than None changes the r-dependence of the table";
@@ -31,10 +49,13 @@ LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& me
         bound = std::max(bound, 2.0 * tableBounds[i] /
                                     fullRayPhaseIntegral(term.function, term.eccentricity));
     }
-    choice.relativeBound = bound;
-    if (bound <= relativeBudget) {
+    choice.relativeBound = bound * amplification;
+    if (choice.relativeBound <= relativeBudget) {
         choice.solver = LocalSolver::PointTable;
         choice.reason = "the table's bound meets the budget";
+    } else if (bound <= relativeBudget) {
+        choice.reason = "the light lies behind the eye: e^{-σt b} multiplies the table's error "
+                        "beyond the budget";
     } else {
         choice.reason = "the table's bound exceeds the budget";
     }

@@ -28,9 +28,19 @@ struct LocalSolverChoice {
 // the ray's orientation to the axis, and the modified table of the Fixed falloff is not built
 // yet); it is chosen when its relative bound is within `relativeBudget` (> 0). `tableBounds[i]`
 // is pointLightLutErrorBound of the medium's phase term i (computed when the medium's phase terms
-// change, not per frame).
+// change, not per frame). `amplification` (>= 1) is the largest e^{-σt b} over the view's rays,
+// the factor the table's error is multiplied by (L = I e^{-σt b} / h · ΔG): 1 for a light whose
+// foot point lies ahead of the eye on every ray, e^{σt |b|} behind it, where the table's absolute
+// error swamps an in-scattering that extinction makes tiny; viewAmplification computes it.
 LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& medium,
-                                    const double* tableBounds, double relativeBudget);
+                                    const double* tableBounds, double relativeBudget,
+                                    double amplification = 1.0);
+
+// The largest e^{-σt,max b} over view rays from the eye within `maxAngle` (radians) of the unit
+// `viewAxis`, b = dot(toLight, v): with θ the angle between toLight and the axis, b >= |toLight|
+// cos(min(π, θ + maxAngle)).
+double viewAmplification(const MediumDesc& medium, const Float3& toLight, const Float3& viewAxis,
+                         double maxAngle);
 
 // ∫_0^π p(cos θ) dθ: G(π/2, 0) of the phase function, the full ray's value without extinction.
 double fullRayPhaseIntegral(PhaseFunction function, double g);

@@ -70,6 +70,9 @@ public:
     // The newest GPU timings the backend has read back.
     bool timings(FrameTimings* out, std::string* error);
 
+    // The context the frames render with (getLightReports after a frame, say).
+    Context* context() const { return context_; }
+
     // Messages of the context and backend so far (errors and warnings).
     const std::vector<std::string>& messages() const { return messages_; }
 
