@@ -20,11 +20,17 @@ template <class F> double gauss5(const F& f, double a, double b) {
     return s * r;
 }
 
+// Refines until the halves agree with the whole to `tolerance`, or to the rounding of the sum
+// itself (4e-16 of it: a tolerance below that, which halving reaches after ~10 levels on a large
+// piece, is never met and would recurse to the depth limit, 2^depth evaluations for nothing; the
+// floor adds at most 4e-16 of the integral overall).
 template <class F>
 double adaptive(const F& f, double a, double b, double whole, double tolerance, int depth) {
     const double m = 0.5 * (a + b);
     const double left = gauss5(f, a, m), right = gauss5(f, m, b);
-    if (depth <= 0 || std::abs(left + right - whole) <= tolerance) return left + right;
+    const double difference = std::abs(left + right - whole);
+    if (depth <= 0 || difference <= tolerance || difference <= 4e-16 * std::abs(left + right))
+        return left + right;
     return adaptive(f, a, m, left, 0.5 * tolerance, depth - 1) +
            adaptive(f, m, b, right, 0.5 * tolerance, depth - 1);
 }

@@ -53,7 +53,7 @@
 namespace tyndall::lights {
 
 constexpr uint32_t kPointLutDirections = 128; // N, nodes along x = β / (π/2)
-constexpr uint32_t kPointLutDistances = 64;   // M, nodes along y = τ / (1 + τ)
+constexpr uint32_t kPointLutDistances = 64;   // M, nodes along y = √τ / (1 + √τ)
 
 // A view ray against a point light: b = dot(c − x, v) (metres, any sign), h = closest distance
 // (metres, >= 0). `direction` must be unit length.
