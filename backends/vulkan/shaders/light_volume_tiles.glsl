@@ -115,8 +115,6 @@ void tileLines(ivec2 tile, out ivec2 first, out ivec2 last) {
 int latticeLine(int first, int last, int i, int step) { return min(first + i * step, last); }
 int latticeCells(int first, int last, int step) { return (last - first + step - 1) / step; }
 
-bool localLight() { return light.localParams.y > 0.0; }
-
 // A grid vertex in the camera-relative world. Perspective and orthographic elements: the
 // projection's inverse; the far plane closes the columns, flat, and for a local light at least
 // zFar from it (ShadowMapDesc validation), so beyond the range. A dual-paraboloid element: its
@@ -126,9 +124,10 @@ bool localLight() { return light.localParams.y > 0.0; }
 // caps (`cap`: the walls' far ends, far quads and fans) lie at meshLod.w zFar instead (meshLod.w
 // = 1 / cos of a tile's half-diagonal angle: the chords then keep zFar from the light), while
 // surface vertices, an empty texel's too, stay on the canonical surface: an edge from an occluder
-// to an empty texel interpolates as the canonical visibility does. An empty column is then a thin
-// shell beyond the range, not flat: the classification keeps it (its faces close the
-// neighbours').
+// to an empty texel interpolates as the canonical visibility does (an empty region's surface
+// triangles are chords of the zFar sphere, inside it by zFar (1 - cos(δ/2)) for cells of angle
+// δ: about 1e-4 zFar for a 64² map's half-texel cells). An empty column is then a thin shell at the
+// range, not flat: the classification keeps it (its faces close the neighbours').
 vec4 elementToWorld(vec3 clip, bool cap) {
     if (paraboloidElement()) {
         float depth = reversedShadowDepth() ? 1.0 - clip.z : clip.z;

@@ -108,8 +108,38 @@ double lutDistanceCoordinate(double tau) {
     return std::clamp(root / (1.0 + root), 0.0, 1.0);
 }
 
+namespace {
+
+// p(cos 2β) from the half angle without cancellation: 1 − cos θ = 2 sin²β and 1 + cos θ =
+// 2 cos²β. Through cos 2β itself a forward-scattering HG term's denominator (1 − g)² + 2g(1 −
+// cos θ) loses 1 − cos θ to rounding near θ = 0 (1e-9 relative at β = 2e-4), noise the adaptive
+// quadrature then chases to its depth limit (g = 0.95 took minutes instead of milliseconds).
+double halfAnglePhase(PhaseFunction function, double g, double beta) {
+    const double s = std::sin(beta), c = std::cos(beta);
+    const double oneMinus = 2.0 * s * s, onePlus = 2.0 * c * c;
+    switch (function) {
+    case PhaseFunction::HenyeyGreenstein: {
+        const double denom = g >= 0.0 ? (1.0 - g) * (1.0 - g) + 2.0 * g * oneMinus
+                                      : (1.0 + g) * (1.0 + g) - 2.0 * g * onePlus;
+        return (1.0 - g) * (1.0 + g) / (4.0 * kPi) / (denom * std::sqrt(denom));
+    }
+    case PhaseFunction::MieHazy:
+    case PhaseFunction::MieMurky: {
+        // (1 + cos θ) / 2 = cos²β
+        const double half = c * c;
+        const double h2 = half * half, h4 = h2 * h2, h8 = h4 * h4;
+        if (function == PhaseFunction::MieHazy) return (0.5 + 4.5 * h8) / (4.0 * kPi);
+        const double h16 = h8 * h8;
+        return (0.5 + 16.5 * h16 * h16) / (4.0 * kPi);
+    }
+    default: return evaluatePhase(function, (c - s) * (c + s), g);
+    }
+}
+
+} // namespace
+
 double pointLutIntegrand(PhaseFunction function, double g, double beta, double tau) {
-    const double p = evaluatePhase(function, std::cos(2.0 * beta), g);
+    const double p = halfAnglePhase(function, g, beta);
     // τ·tan β: 0 at τ = 0 even where tan β overflows at β = π/2.
     const double optical = tau > 0.0 ? tau * std::tan(std::min(beta, kHalfPi)) : 0.0;
     return 2.0 * p * std::exp(-optical);
