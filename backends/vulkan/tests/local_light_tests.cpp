@@ -39,6 +39,15 @@ LightDesc lamp(glm::dvec3 position, float range) {
     return l;
 }
 
+// A camera 1.5 m above a ground plane, looking along -z.
+test::Frame groundFrame() {
+    test::Frame frame;
+    frame.viewer = test::makeViewer({0.0, 1.5, 0.0}, {0.0, 1.5, -10.0}, 60.0, kWidth, kHeight,
+                                    0.1, 60.0);
+    frame.depth = test::planeDepth(frame.viewer, {0.0, 1.0, 0.0}, 0.0);
+    return frame;
+}
+
 struct Rendered {
     image::Image inScatter;
     LightReport report;
@@ -60,10 +69,7 @@ Rendered renderLamp(test::Gpu& gpu, const test::Frame& frame) {
 
 TEST_CASE("local lights: the point table where its bound meets the budget, and the frame within "
           "that bound") {
-    test::Frame frame;
-    frame.viewer = test::makeViewer({0.0, 1.5, 0.0}, {0.0, 1.5, -10.0}, 60.0, kWidth, kHeight,
-                                    0.1, 60.0);
-    frame.depth = test::planeDepth(frame.viewer, {0.0, 1.0, 0.0}, 0.0);
+    test::Frame frame = groundFrame();
     frame.medium = isotropicFog();
     frame.light = lamp({0.7, 2.0, -6.0}, 40.0f);
     frame.volume = presetVolume(Quality::High);
@@ -131,10 +137,7 @@ TEST_CASE("local lights: the point table where its bound meets the budget, and t
 
 TEST_CASE("local lights on a view ray, at the eye and far behind it stay finite, and the table "
           "is not trusted behind the eye") {
-    test::Frame frame;
-    frame.viewer = test::makeViewer({0.0, 1.5, 0.0}, {0.0, 1.5, -10.0}, 60.0, kWidth, kHeight,
-                                    0.1, 60.0);
-    frame.depth = test::planeDepth(frame.viewer, {0.0, 1.0, 0.0}, 0.0);
+    test::Frame frame = groundFrame();
     MediumDesc thick = isotropicFog();
     thick.phaseTerms[0].density = {2.0f, 2.0f, 2.0f}; // σt b < -60 for a light 40 m behind
     // Behind the eye the table's error is multiplied by e^{-σt b} (b < 0 on every ray): e^{80}

@@ -62,6 +62,18 @@ truth::LightInput shadowedSun(const scene::Scene& s, const scene::BakedScene& ba
     return in;
 }
 
+// The truth's inputs for a baked scene's camera, depth and medium, with `count` lights.
+truth::Inputs inputsOf(const scene::BakedScene& baked, const scene::Scene& s,
+                       const truth::LightInput* lights, uint32_t count) {
+    truth::Inputs inputs;
+    inputs.viewer = baked.viewer;
+    inputs.depth = &baked.depth;
+    inputs.medium = s.medium;
+    inputs.lights = lights;
+    inputs.lightCount = count;
+    return inputs;
+}
+
 } // namespace
 
 TEST_CASE("an unshadowed frame matches closed form 1 per pixel", "[frame]") {
@@ -69,12 +81,7 @@ TEST_CASE("an unshadowed frame matches closed form 1 per pixel", "[frame]") {
     const scene::BakedScene baked = scene::bake(s, 2);
     const truth::LightInput sun =
         directionalLight(s.lights[0].light.directional.direction, s.lights[0].light.intensity);
-    truth::Inputs inputs;
-    inputs.viewer = baked.viewer;
-    inputs.depth = &baked.depth;
-    inputs.medium = s.medium;
-    inputs.lights = &sun;
-    inputs.lightCount = 1;
+    const truth::Inputs inputs = inputsOf(baked, s, &sun, 1);
     truth::Options options;
     options.threads = 2;
     truth::Result result;
@@ -193,12 +200,7 @@ TEST_CASE("frames are bit-identical whatever the thread count", "[frame]") {
     lights[2].visibility = truth::Visibility::Analytic;
     lights[2].scene = &s;
     lights[2].sceneLight = &s.lights[1];
-    truth::Inputs inputs;
-    inputs.viewer = baked.viewer;
-    inputs.depth = &baked.depth;
-    inputs.medium = s.medium;
-    inputs.lights = lights;
-    inputs.lightCount = 3;
+    const truth::Inputs inputs = inputsOf(baked, s, lights, 3);
     truth::Options one, two;
     one.threads = 1;
     two.threads = 2;
@@ -226,12 +228,7 @@ TEST_CASE("unusable inputs are rejected with a message before any output", "[fra
     const scene::Scene s = frameScene(16, 9, 32);
     const scene::BakedScene baked = scene::bake(s, 1);
     const truth::LightInput sun = shadowedSun(s, baked);
-    truth::Inputs inputs;
-    inputs.viewer = baked.viewer;
-    inputs.depth = &baked.depth;
-    inputs.medium = s.medium;
-    inputs.lights = &sun;
-    inputs.lightCount = 1;
+    const truth::Inputs inputs = inputsOf(baked, s, &sun, 1);
     truth::Result result;
     std::string error;
     REQUIRE(truth::integrate(inputs, truth::Options{}, &result, &error));
@@ -284,12 +281,7 @@ TEST_CASE("a frame with a view ray through a local light is refused, naming the 
     const scene::BakedScene baked = scene::bake(s, 1);
     truth::LightInput lamp;
     lamp.light = s.lights[0].light;
-    truth::Inputs inputs;
-    inputs.viewer = baked.viewer;
-    inputs.depth = &baked.depth;
-    inputs.medium = s.medium;
-    inputs.lights = &lamp;
-    inputs.lightCount = 1;
+    truth::Inputs inputs = inputsOf(baked, s, &lamp, 1);
     truth::Result result;
     CHECK_FALSE(truth::integrate(inputs, truth::Options{}, &result, &error));
     CHECK(error.find("pixel (2, 1)'s view ray passes through lights[0]") != std::string::npos);
@@ -313,12 +305,7 @@ TEST_CASE("timing: a 320x180 frame with a 512x512 shadow map", "[.perf]") {
         s.lights[0].shadow.depthRange = 4.0f * halfExtent;
         const scene::BakedScene baked = scene::bake(s, 0);
         const truth::LightInput sun = shadowedSun(s, baked);
-        truth::Inputs inputs;
-        inputs.viewer = baked.viewer;
-        inputs.depth = &baked.depth;
-        inputs.medium = s.medium;
-        inputs.lights = &sun;
-        inputs.lightCount = 1;
+        const truth::Inputs inputs = inputsOf(baked, s, &sun, 1);
         truth::Result result;
         std::string error;
         REQUIRE(truth::integrate(inputs, truth::Options{}, &result, &error));

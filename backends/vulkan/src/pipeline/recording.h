@@ -39,12 +39,14 @@ struct Descriptors {
     void composite(const View& v) {
         constants(v, 2, v.constants.compositeOffset(), sizeof(GpuCompositeConstants));
     }
-    void image(uint32_t binding, VkImageView view, VkImageLayout layout) {
-        images[imageCount] = {VK_NULL_HANDLE, view, layout}; // immutable sampler
+    // A sampled texture (its binding's immutable sampler), or another image descriptor type.
+    void image(uint32_t binding, VkImageView view, VkImageLayout layout,
+               VkDescriptorType type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER) {
+        images[imageCount] = {VK_NULL_HANDLE, view, layout};
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = binding;
         w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.descriptorType = type;
         w.pImageInfo = &images[imageCount++];
         writes[count++] = w;
     }
@@ -53,13 +55,7 @@ struct Descriptors {
     }
     // A storage image, written by a compute pass in GENERAL.
     void storageImage(uint32_t binding, VkImageView view) {
-        images[imageCount] = {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        w.pImageInfo = &images[imageCount++];
-        writes[count++] = w;
+        image(binding, view, VK_IMAGE_LAYOUT_GENERAL, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
     }
     void push(const View& v, VkCommandBuffer cmd,
               VkPipelineBindPoint bindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS) const {
