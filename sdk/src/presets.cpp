@@ -43,8 +43,12 @@ VolumeDesc presetVolume(Quality quality) {
     // flatTolerance how far from a plane a tile may be and still be drawn as one quad. Ultra never
     // coarsens a tile that is not flat: it is the preset that keeps the method exact. Local
     // lights: the solver budget picks the point table where its derived bound allows (isotropic
-    // 6.2e-3, Rayleigh 8.6e-3, Henyey-Greenstein g = 0.5 2.1e-2 of a whole ray), the panels set
-    // the numerical solver's cost elsewhere (docs/accuracy.md "Local lights").
+    // 6.2e-3, Rayleigh 8.6e-3, Henyey-Greenstein g = 0.5 2.1e-2 of a whole ray: worst cases at
+    // the table's corners), the panels set the numerical rule's cost elsewhere. Measured on the
+    // local-light cases, the table at High (2.5e-2: every term up to HG 0.5) is as accurate as
+    // 12 Simpson panels or better and up to 2.4 times faster; at Ultra 24 panels are more accurate
+    // on a spot through a window (p99 0.26 % against 0.8 %), so Ultra keeps the numerical rule
+    // (docs/accuracy.md "Local lights on the GPU").
     VolumeDesc desc;
     desc.maxMeshResolution = kMaxVolumeMeshCells;
     switch (quality) {
@@ -56,14 +60,14 @@ VolumeDesc presetVolume(Quality quality) {
         desc.flatTolerance = 1e-5f;
         break;
     case Quality::Medium:
-        desc.solverErrorBudget = 2e-2f;
+        desc.solverErrorBudget = 5e-2f;
         desc.integrationPanels = 8;
         desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 4.0f;
         desc.flatTolerance = 4e-6f;
         break;
     case Quality::High:
-        desc.solverErrorBudget = 1e-2f;
+        desc.solverErrorBudget = 2.5e-2f;
         desc.integrationPanels = 12;
         desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 1.0f;
