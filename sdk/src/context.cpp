@@ -305,8 +305,9 @@ double tableBound(Context* context, const PhaseTerm& term) {
 }
 
 // The cheapest solver that meets the volume's budget (lights/solver_choice.h), said at Debug.
+// `toLight`: the light's position in the camera-relative frame.
 LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeDesc& volume,
-                         LightReport* report) {
+                         const Float3& toLight, LightReport* report) {
     const MediumDesc& medium = context->medium;
     double bounds[kMaxPhaseTerms] = {};
     const bool tableMayApply = light.local.attenuation == AttenuationMode::None &&
@@ -315,10 +316,8 @@ LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeD
     if (tableMayApply)
         for (uint32_t i = 0; i < medium.phaseTermCount && i < kMaxPhaseTerms; ++i)
             bounds[i] = tableBound(context, medium.phaseTerms[i]);
-    const GpuLightConstants probe = detail::makeLightConstants(light, nullptr, 0, volume, context->eye);
-    const double amplification = lights::viewAmplification(
-        medium, {probe.position[0], probe.position[1], probe.position[2]}, context->viewAxis,
-        context->viewHalfDiagonal);
+    const double amplification =
+        lights::viewAmplification(medium, toLight, context->viewAxis, context->viewHalfDiagonal);
     const lights::LocalSolverChoice choice = lights::chooseLocalSolver(
         light, medium, bounds, volume.solverErrorBudget, amplification);
     const LightSolver solver = choice.solver == lights::LocalSolver::PointTable
@@ -379,7 +378,9 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     LightSolver solver = LightSolver::Analytic;
     if (local) {
         // Out of view: nothing recorded. Else the passes keep to the range's screen rectangle.
-        GpuLightConstants probe = detail::makeLightConstants(light, nullptr, 0, volume, context->eye);
+        // The camera-relative position and unit axis, as the light's constants carry them.
+        const GpuLightConstants probe =
+            detail::makeLightConstants(light, nullptr, 0, volume, context->eye);
         const Float3 position = {probe.position[0], probe.position[1], probe.position[2]};
         const Float3 axis = {probe.direction[0], probe.direction[1], probe.direction[2]};
         const lights::ScreenBounds bounds = lights::localLightBounds(
@@ -394,7 +395,7 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         }
         pass.bounds = bounds.rect;
         if (report) report->bounds = bounds.rect;
-        solver = chooseSolver(context, light, volume, report);
+        solver = chooseSolver(context, light, volume, position, report);
         if (solver == LightSolver::PointTable && !context->pointTableRecorded) {
             PassDesc table;
             table.kind = PassKind::PointLightTable;
