@@ -439,7 +439,7 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
                 shadowMapDesc.depth == ShadowDepth::Reversed))
             continue;
         pass.kind = PassKind::ShadowVolumeMesh;
-        pass.mesh = detail::planLightVolume(*e.desc, volume);
+        pass.mesh = detail::planElementVolume(shadowMapDesc, e.index, volume);
         pass.shadowMap = shadowMap;
         pass.shadowLayout = shadowMapDesc.layout;
         pass.shadowArrayLayer = e.arrayLayer;

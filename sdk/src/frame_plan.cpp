@@ -89,7 +89,7 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         set(c.shadowParams, volume.depthBias, orientation(inv),
             shadowDesc->depth == ShadowDepth::Reversed ? 1.0f : 0.0f, 0.0f);
         set(c.shadowRect, float(e.offsetX), float(e.offsetY), float(e.width), float(e.height));
-        const MeshPlan plan = planLightVolume(e, volume);
+        const MeshPlan plan = planElementVolume(*shadowDesc, element, volume);
         set(c.meshParams, float(plan.cellsU), float(plan.cellsV), float(plan.strideNumerator),
             float(plan.strideDenominator));
         set(c.meshLod, volume.targetRayResolution, volume.flatTolerance,
@@ -123,7 +123,7 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         // tile keeps zFar from the light: (x, y) turn the direction by at most 2 rad per unit, a
         // texel is 2 / W units, a tile kVolumeTileCells cells of `stride` texels.
         const ShadowMapElement& e = shadowDesc->elements[element];
-        const MeshPlan plan = planLightVolume(e, volume);
+        const MeshPlan plan = planElementVolume(*shadowDesc, element, volume);
         const double stride = double(plan.strideNumerator) / double(plan.strideDenominator);
         const double halfDiagonal = std::sqrt(2.0) * 0.5 * kVolumeTileCells * stride * 4.0 /
                                     double(std::min(e.width, e.height));

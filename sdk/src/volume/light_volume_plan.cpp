@@ -18,10 +18,15 @@ GridAxis planGridAxis(uint32_t texels, uint32_t strideNumerator, uint32_t stride
     return axis;
 }
 
-MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volume) {
+namespace {
+
+MeshPlan plan(const ShadowMapElement& element, const VolumeDesc& volume, uint32_t refine) {
     uint32_t numerator = 1, denominator = 1;
     if (volume.tessellationQuality == TessellationQuality::High) denominator = 2;
     if (volume.tessellationQuality == TessellationQuality::Low) numerator = 2;
+    // `refine` times finer (a power of two): the stride numerator / denominator divided by it.
+    if (numerator % refine == 0) numerator /= refine;
+    else denominator *= refine;
     const uint32_t cap =
         std::max<uint32_t>(std::min(volume.maxMeshResolution, kMaxVolumeMeshCells), 3);
     GridAxis u = planGridAxis(element.width, numerator, denominator);
@@ -33,15 +38,26 @@ MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volu
         u = planGridAxis(element.width, numerator, denominator);
         v = planGridAxis(element.height, numerator, denominator);
     }
-    MeshPlan plan;
-    plan.mesh = VolumeMesh::TiledHeightfield;
-    plan.cellsU = u.cells;
-    plan.cellsV = v.cells;
-    plan.strideNumerator = numerator;
-    plan.strideDenominator = denominator;
-    plan.tilesU = (plan.cellsU + kVolumeTileCells - 1) / kVolumeTileCells;
-    plan.tilesV = (plan.cellsV + kVolumeTileCells - 1) / kVolumeTileCells;
-    return plan;
+    MeshPlan p;
+    p.mesh = VolumeMesh::TiledHeightfield;
+    p.cellsU = u.cells;
+    p.cellsV = v.cells;
+    p.strideNumerator = numerator;
+    p.strideDenominator = denominator;
+    p.tilesU = (p.cellsU + kVolumeTileCells - 1) / kVolumeTileCells;
+    p.tilesV = (p.cellsV + kVolumeTileCells - 1) / kVolumeTileCells;
+    return p;
+}
+
+} // namespace
+
+MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volume) {
+    return plan(element, volume, 1);
+}
+
+MeshPlan planElementVolume(const ShadowMapDesc& desc, uint32_t element, const VolumeDesc& volume) {
+    return plan(desc.elements[element], volume,
+                desc.layout == ShadowMapLayout::DualParaboloid ? 2 : 1);
 }
 
 void gridLinePosition(const MeshPlan& plan, uint32_t line, uint32_t texels, uint32_t* numerator,

@@ -20,6 +20,12 @@ struct GridAxis {
 // square in texels.
 GridAxis planGridAxis(uint32_t texels, uint32_t strideNumerator, uint32_t strideDenominator);
 MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volume);
+// The plan of element `element` of `desc`: planLightVolume, except that a DualParaboloid element
+// takes cells half as wide as its tessellation quality's (quarter texels at High, half texels at
+// Medium): its mapping is not projective, so a bilinear patch of the canonical surface bends in
+// world space, and two triangles per half texel left 0.094 % SMAPE, 2.4 % p99 on
+// lamp_fence_paraboloid at Ultra (0.024 %, 0.56 % at quarter texels).
+MeshPlan planElementVolume(const ShadowMapDesc& desc, uint32_t element, const VolumeDesc& volume);
 
 // Texel-centre coordinate of interior grid line j (1 <= j < cells) as numerator / denominator: the
 // lines of a whole stride are texel centres exactly.
