@@ -45,23 +45,12 @@ foreach(source ${shader_sources})
     VERBATIM)
   list(APPEND shader_headers ${header})
 endforeach()
-# The CascadedArray variants of the light volume's shaders: the shadow map is a 2D-array view.
-foreach(source shadow_volume_mesh.vert light_volume_classify.comp)
-  string(REPLACE "." "_array_" name ${source}) # shadow_volume_mesh.vert -> shadow_volume_mesh_array_vert
-  set(header ${shader_gen}/${name}.h)
-  add_custom_command(
-    OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
-            -DTYNDALL_SHADOW_ARRAY=1 -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
-    DEPENDS ${shader_dir}/${source} ${shader_includes}
-    COMMENT "Compiling shader ${source} (shadow-map array)"
-    VERBATIM)
-  list(APPEND shader_headers ${header})
-endforeach()
-# Local lights' variants (src/lights/local.h): the point-table solver reads the table, the
-# numerical one does not, so each is a module of its own.
-foreach(variant "shadow_volume_mesh.frag|shadow_volume_mesh_table_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1"
+# Variants compiled with defines, "source|name|define...": the light volume's shaders for a
+# 2D-array shadow map (CascadedArray, Cube), and the local lights' (src/lights/local.h), where the
+# point-table solver reads the table and the numerical one does not, each a module of its own.
+foreach(variant "shadow_volume_mesh.vert|shadow_volume_mesh_array_vert|-DTYNDALL_SHADOW_ARRAY=1"
+                "light_volume_classify.comp|light_volume_classify_array_comp|-DTYNDALL_SHADOW_ARRAY=1"
+                "shadow_volume_mesh.frag|shadow_volume_mesh_table_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_numerical_frag|-DTYNDALL_LOCAL_LIGHT=1"
                 "local_factor.frag|local_factor_table_frag|-DTYNDALL_POINT_TABLE=1")
   string(REPLACE "|" ";" parts "${variant}")

@@ -320,9 +320,7 @@ LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeD
         lights::viewAmplification(medium, toLight, context->viewAxis, context->viewHalfDiagonal);
     const lights::LocalSolverChoice choice = lights::chooseLocalSolver(
         light, medium, bounds, volume.solverErrorBudget, amplification);
-    const LightSolver solver = choice.solver == lights::LocalSolver::PointTable
-                                   ? LightSolver::PointTable
-                                   : LightSolver::Numerical;
+    const LightSolver solver = choice.solver;
     if (report) {
         report->solver = solver;
         report->relativeBound = float(choice.relativeBound);

@@ -21,7 +21,7 @@ TEST_CASE("solver choice: the table where its bound meets the budget, and it sta
 
     // 1 %: the table's relative bound (2 · 7.8e-4 / 0.25 ≈ 0.63 %) meets it.
     const LocalSolverChoice cheap = chooseLocalSolver(light, medium, bounds, 1e-2);
-    CHECK(cheap.solver == LocalSolver::PointTable);
+    CHECK(cheap.solver == LightSolver::PointTable);
     CHECK(cheap.relativeBound <= 1e-2);
     // And the frame's ray stays within budget × the light's unattenuated full-ray in-scattering,
     // I σs e^{-σt b} / h · G(π/2, 0), per channel.
@@ -43,16 +43,16 @@ TEST_CASE("solver choice: the table where its bound meets the budget, and it sta
     }
 
     // 0.1 %: beyond the table; the numerical solver.
-    CHECK(chooseLocalSolver(light, medium, bounds, 1e-3).solver == LocalSolver::Numerical);
+    CHECK(chooseLocalSolver(light, medium, bounds, 1e-3).solver == LightSolver::Numerical);
     // Attenuation and a Variable falloff are the numerical solver's whatever the budget.
     light.local.attenuation = AttenuationMode::InvPolynomial;
-    CHECK(chooseLocalSolver(light, medium, bounds, 1.0).solver == LocalSolver::Numerical);
+    CHECK(chooseLocalSolver(light, medium, bounds, 1.0).solver == LightSolver::Numerical);
     light.local.attenuation = AttenuationMode::None;
     light.type = LightType::Spot;
     light.spot.falloff = SpotFalloffMode::Variable;
-    CHECK(chooseLocalSolver(light, medium, bounds, 1.0).solver == LocalSolver::Numerical);
+    CHECK(chooseLocalSolver(light, medium, bounds, 1.0).solver == LightSolver::Numerical);
     light.spot.falloff = SpotFalloffMode::None;
-    CHECK(chooseLocalSolver(light, medium, bounds, 1e-2).solver == LocalSolver::PointTable);
+    CHECK(chooseLocalSolver(light, medium, bounds, 1e-2).solver == LightSolver::PointTable);
 }
 
 TEST_CASE("behind the eye, e^{-σt b} multiplies the table's error: the choice counts it") {
@@ -75,9 +75,9 @@ TEST_CASE("behind the eye, e^{-σt b} multiplies the table's error: the choice c
     light.type = LightType::Omni;
     double bounds[kMaxPhaseTerms] = {pointLightLutErrorBound(PhaseFunction::Isotropic, 0.0)};
     const LocalSolverChoice ahead = chooseLocalSolver(light, medium, bounds, 1e-2, 1.0);
-    REQUIRE(ahead.solver == LocalSolver::PointTable);
+    REQUIRE(ahead.solver == LightSolver::PointTable);
     const LocalSolverChoice behind = chooseLocalSolver(light, medium, bounds, 1e-2, std::exp(1.0));
-    CHECK(behind.solver == LocalSolver::Numerical);
+    CHECK(behind.solver == LightSolver::Numerical);
     CHECK(behind.relativeBound == Approx(ahead.relativeBound * std::exp(1.0)));
     CHECK(std::string(behind.reason).find("behind the eye") != std::string::npos);
 }

@@ -51,7 +51,7 @@ LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& me
     }
     choice.relativeBound = bound * amplification;
     if (choice.relativeBound <= relativeBudget) {
-        choice.solver = LocalSolver::PointTable;
+        choice.solver = LightSolver::PointTable;
         choice.reason = "the table's bound meets the budget";
     } else if (bound <= relativeBudget) {
         choice.reason = "the light lies behind the eye: e^{-σt b} multiplies the table's error "

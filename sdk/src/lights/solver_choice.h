@@ -10,13 +10,11 @@
 
 namespace tyndall::lights {
 
-enum class LocalSolver : uint32_t {
-    PointTable, // two lookups per phase term and channel in the table of point_light.h
-    Numerical,  // quadrature in the half angle over the lit interval (local_light.h)
-};
-
+// The solver is the public LightSolver (light.h): PointTable, two lookups per phase term and
+// channel in the table of point_light.h, or Numerical, quadrature in the half angle over the lit
+// interval (local_light.h).
 struct LocalSolverChoice {
-    LocalSolver solver = LocalSolver::Numerical;
+    LightSolver solver = LightSolver::Numerical;
     // PointTable: the table's error relative to the light's unattenuated full-ray in-scattering,
     // max over phase terms of 2·bound_i / G_i(π/2, 0) (G_i(π/2, 0) = ∫_0^π p_i(cos θ) dθ).
     double relativeBound = 0.0;
