@@ -15,6 +15,7 @@ add_library(tyndall_core STATIC
   src/shadows/shadow_elements.cpp
   src/pipeline/low_resolution.cpp
   src/lights/point_light.cpp
+  src/lights/falloff_table.cpp
   src/lights/spot_cone.cpp
   src/lights/local_light.cpp
   src/lights/solver_choice.cpp

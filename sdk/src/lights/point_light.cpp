@@ -72,12 +72,14 @@ double tauCurvature(double y) {
 }
 
 // G at the nodes, row by row (cumulative along β); τ = ∞ (y = 1) is the limit 0.
-std::vector<double> nodeValues(PhaseFunction function, double g, uint32_t n, uint32_t m) {
+std::vector<double> nodeValues(PhaseFunction function, double g, uint32_t n, uint32_t m,
+                               uint32_t moment = 0) {
     std::vector<double> nodes(size_t(n) * m, 0.0);
     std::vector<double> betas(n);
     for (uint32_t i = 0; i < n; ++i) betas[i] = kHalfPi * i / (n - 1);
     for (uint32_t j = 0; j + 1 < m; ++j)
-        pointLutRow(function, g, tauOf(double(j) / (m - 1)), betas.data(), n, &nodes[size_t(j) * n]);
+        pointLutRow(function, g, tauOf(double(j) / (m - 1)), betas.data(), n, &nodes[size_t(j) * n],
+                    moment);
     return nodes;
 }
 
@@ -151,11 +153,27 @@ double pointLutExact(PhaseFunction function, double g, double beta, double tau) 
     return integrate(f, 0.0, to, 1e-13 * estimate(f, 0.0, kHalfPi) + 1e-300, 64);
 }
 
+double lutMoment(uint32_t moment, double beta) {
+    // C = cos φ = sin 2β and S = sin φ = −cos 2β, φ = 2β − π/2.
+    const double c = std::sin(2.0 * beta), s = -std::cos(2.0 * beta);
+    switch (moment) {
+    case 1: return c;
+    case 2: return s;
+    case 3: return c * c;
+    case 4: return c * s;
+    case 5: return c * c * c;
+    case 6: return c * c * s;
+    default: return 1.0;
+    }
+}
+
 void pointLutRow(PhaseFunction function, double g, double tau, const double* betas, uint32_t count,
-                 double* values) {
-    const auto f = [&](double b) { return pointLutIntegrand(function, g, b, tau); };
-    // Each step to 1e-13 of the whole row over the number of steps: the sum to 1e-13 of G(π/2, τ).
-    const double tolerance = 1e-13 * estimate(f, 0.0, kHalfPi) / std::max<uint32_t>(count, 1) + 1e-300;
+                 double* values, uint32_t moment) {
+    const auto g0 = [&](double b) { return pointLutIntegrand(function, g, b, tau); };
+    const auto f = [&](double b) { return g0(b) * lutMoment(moment, b); };
+    // Each step to 1e-13 of the whole row over the number of steps: the sum to 1e-13 of G(π/2, τ)
+    // (which bounds every moment's row too: |m_k| <= 1).
+    const double tolerance = 1e-13 * estimate(g0, 0.0, kHalfPi) / std::max<uint32_t>(count, 1) + 1e-300;
     double sum = 0.0, previous = 0.0;
     for (uint32_t k = 0; k < count; ++k) {
         const double beta = std::clamp(betas[k], previous, kHalfPi);
@@ -166,12 +184,13 @@ void pointLutRow(PhaseFunction function, double g, double tau, const double* bet
 }
 
 PointLightLut buildPointLightLut(PhaseFunction function, double g, uint32_t directions,
-                                 uint32_t distances) {
+                                 uint32_t distances, uint32_t moment) {
     PointLightLut lut;
     lut.directions = std::max<uint32_t>(directions, 2);
     lut.distances = std::max<uint32_t>(distances, 2);
     lut.values.resize(size_t(lut.directions) * lut.distances);
-    const std::vector<double> nodes = nodeValues(function, g, lut.directions, lut.distances);
+    const std::vector<double> nodes =
+        nodeValues(function, g, lut.directions, lut.distances, moment);
     for (size_t k = 0; k < nodes.size(); ++k) lut.values[k] = float(nodes[k]);
     return lut;
 }
@@ -188,22 +207,28 @@ double samplePointLightLut(const PointLightLut& lut, double beta, double tau) {
     return lerp(lerp(at(i, j), at(i + 1, j), sx), lerp(at(i, j + 1), at(i + 1, j + 1), sx), sy);
 }
 
-double pointLightLutErrorBound(PhaseFunction function, double g, uint32_t directions,
-                               uint32_t distances, uint32_t* worstCell) {
-    const uint32_t n = std::max<uint32_t>(directions, 2), m = std::max<uint32_t>(distances, 2);
+PointLutCells pointLutCells(PhaseFunction function, double g, uint32_t directions,
+                            uint32_t distances) {
+    PointLutCells c;
+    const uint32_t n = c.directions = std::max<uint32_t>(directions, 2);
+    const uint32_t m = c.distances = std::max<uint32_t>(distances, 2);
     const double hx = 1.0 / (n - 1), hy = 1.0 / (m - 1);
-    const std::vector<double> nodes = nodeValues(function, g, n, m);
+    c.nodes = nodeValues(function, g, n, m);
+    const size_t cells = size_t(n - 1) * (m - 1);
+    c.maxDerivative.assign(cells, 0.0);
+    c.maxIntegrand.assign(cells, 0.0);
+    c.maxGyy.assign(cells, 0.0);
+    c.maxAbsGyy.assign(cells, 0.0);
 
     // ∂²G/∂x² = (π/2)² ∂f/∂β with f = ∂G/∂β (no quadrature); ∂²G/∂y² = ∫_0^β ∂²f/∂y² with
     // ∂²f/∂y² = f · (w² τ'² − w τ''), w = tan β, τ' = dτ/dy, τ'' = d²τ/dy². Both maxima are taken
     // over sampled points of each cell: kSamples² interior points (odd multiples of 1/(2 kSamples))
     // for ∂²G/∂x²; for ∂²G/∂y², kSamples rows and the kSub + 1 piece ends along β of a cumulative
-    // quadrature per row. Signed: the two terms of ∂²f/∂y² cancel where G is nearly linear in y
-    // (G ≈ 2p(1)/τ as τ → ∞ is smooth in y), so |∫| and not ∫|·|.
+    // quadrature per row. Signed for G: the two terms of ∂²f/∂y² cancel where G is nearly linear
+    // in y (G ≈ 2p(1)/τ as τ → ∞ is smooth in y), so |∫| and not ∫|·|; a weighted table's
+    // ∫ s ∂²f/∂y² has no such cancellation to rely on, so ∫|·| too.
     constexpr int kSamples = 4;
     constexpr int kSub = 16;
-    double worst = 0.0;
-    std::vector<double> maxGyy(size_t(n) * (m - 1), 0.0);
     for (uint32_t j = 0; j + 1 < m; ++j) {
         for (int sy = 0; sy < kSamples; ++sy) {
             const double y = (j + (sy + 0.5) / kSamples) * hy;
@@ -212,22 +237,26 @@ double pointLightLutErrorBound(PhaseFunction function, double g, uint32_t direct
                 const double w = std::tan(beta);
                 return pointLutIntegrand(function, g, beta, tau) * (w * w * d1 * d1 - w * d2);
             };
-            double sum = 0.0;
+            const auto absFyy = [&](double beta) { return std::abs(fyy(beta)); };
+            double sum = 0.0, absSum = 0.0;
             for (uint32_t i = 0; i + 1 < n; ++i) {
-                double& cell = maxGyy[size_t(j) * n + i];
-                cell = std::max(cell, std::abs(sum));
+                const size_t k = size_t(j) * (n - 1) + i;
+                c.maxGyy[k] = std::max(c.maxGyy[k], std::abs(sum));
+                c.maxAbsGyy[k] = std::max(c.maxAbsGyy[k], absSum);
                 for (int s = 0; s < kSub; ++s) {
                     const double a = (i + double(s) / kSub) * hx * kHalfPi;
                     const double b = (i + double(s + 1) / kSub) * hx * kHalfPi;
                     sum += gauss5(fyy, a, b);
-                    cell = std::max(cell, std::abs(sum));
+                    absSum += gauss5(absFyy, a, b);
+                    c.maxGyy[k] = std::max(c.maxGyy[k], std::abs(sum));
+                    c.maxAbsGyy[k] = std::max(c.maxAbsGyy[k], absSum);
                 }
             }
         }
     }
-    for (uint32_t j = 0; j + 1 < m; ++j) {
+    for (uint32_t j = 0; j + 1 < m; ++j)
         for (uint32_t i = 0; i + 1 < n; ++i) {
-            double maxGxx = 0.0;
+            const size_t k = size_t(j) * (n - 1) + i;
             for (int sx = 0; sx < kSamples; ++sx)
                 for (int sy = 0; sy < kSamples; ++sy) {
                     const double beta = (i + (sx + 0.5) / kSamples) * hx * kHalfPi;
@@ -236,14 +265,34 @@ double pointLightLutErrorBound(PhaseFunction function, double g, uint32_t direct
                     const double fb = (pointLutIntegrand(function, g, beta + d, tau) -
                                        pointLutIntegrand(function, g, beta - d, tau)) /
                                       (2.0 * d);
-                    maxGxx = std::max(maxGxx, kHalfPi * kHalfPi * std::abs(fb));
+                    c.maxDerivative[k] = std::max(c.maxDerivative[k], std::abs(fb));
                 }
-            const double taylor =
-                hx * hx / 8.0 * maxGxx + hy * hy / 8.0 * maxGyy[size_t(j) * n + i];
-            const double oscillation = nodes[size_t(j) * n + i + 1] - nodes[size_t(j + 1) * n + i];
+            // f is largest at the cell's lowest τ (it decreases in τ); along β, at a sample or an
+            // edge of that row.
+            const double tau = tauOf(j * hy);
+            for (int sx = 0; sx <= kSamples; ++sx)
+                c.maxIntegrand[k] = std::max(
+                    c.maxIntegrand[k],
+                    pointLutIntegrand(function, g, (i + double(sx) / kSamples) * hx * kHalfPi, tau));
+        }
+    return c;
+}
+
+double pointLightLutErrorBound(PhaseFunction function, double g, uint32_t directions,
+                               uint32_t distances, uint32_t* worstCell) {
+    const PointLutCells c = pointLutCells(function, g, directions, distances);
+    const uint32_t n = c.directions, m = c.distances;
+    const double hx = 1.0 / (n - 1), hy = 1.0 / (m - 1);
+    double worst = 0.0;
+    for (uint32_t j = 0; j + 1 < m; ++j) {
+        for (uint32_t i = 0; i + 1 < n; ++i) {
+            const size_t k = size_t(j) * (n - 1) + i;
+            const double taylor = hx * hx / 8.0 * kHalfPi * kHalfPi * c.maxDerivative[k] +
+                                  hy * hy / 8.0 * c.maxGyy[k];
+            const double oscillation = c.node(i + 1, j) - c.node(i, j + 1);
             // The stored nodes are floats: each within 2^-24 of its value, and bilinear weights
             // sum to 1.
-            const double rounding = 0x1p-24 * nodes[size_t(j) * n + i + 1];
+            const double rounding = 0x1p-24 * c.node(i + 1, j);
             const double cell = std::min(taylor, oscillation) + rounding;
             if (cell > worst && worstCell) {
                 worstCell[0] = i;

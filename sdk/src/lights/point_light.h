@@ -72,9 +72,17 @@ double lutDistanceCoordinate(double tau);
 // ∂G/∂β = 2 p(cos 2β) e^{-τ tan β}, and G itself by adaptive quadrature to ~1e-13 of G(π/2, τ).
 double pointLutIntegrand(PhaseFunction function, double g, double beta, double tau);
 double pointLutExact(PhaseFunction function, double g, double beta, double tau);
-// G(β_k, τ) for increasing β_0 <= β_1 <= ..., cumulatively (one pass along the row).
+// The moments of the Fixed spot falloff's table (falloff_table.h): m_0 = 1 (G itself) and
+// m_1 ... m_6 = C, S, C², C S, C³, C² S, with C = cos φ = sin 2β and S = sin φ = −cos 2β the
+// direction from the light to the sample in the ray's plane (φ the angle at the light from the
+// foot point). |m_k| <= 1.
+constexpr uint32_t kLutMoments = 7;
+double lutMoment(uint32_t moment, double beta);
+
+// G_k(β_k, τ) = ∫_0^β 2 p(cos 2β') m_k(β') e^{-τ tan β'} dβ' for increasing β_0 <= β_1 <= ...,
+// cumulatively (one pass along the row); moment 0 is G.
 void pointLutRow(PhaseFunction function, double g, double tau, const double* betas, uint32_t count,
-                 double* values);
+                 double* values, uint32_t moment = 0);
 
 // G of one phase function at the nodes, row-major [j][i] (distance rows of direction nodes),
 // rounded to float as the texture stores it.
@@ -83,11 +91,25 @@ struct PointLightLut {
     uint32_t distances = kPointLutDistances;
     std::vector<float> values;
 };
+// `moment` > 0: the table of G_k instead (falloff_table.h).
 PointLightLut buildPointLightLut(PhaseFunction function, double g,
                                  uint32_t directions = kPointLutDirections,
-                                 uint32_t distances = kPointLutDistances);
+                                 uint32_t distances = kPointLutDistances, uint32_t moment = 0);
 // Bilinear interpolation at (β, τ), β ∈ [0, π/2], τ >= 0.
 double samplePointLightLut(const PointLightLut& lut, double beta, double tau);
+
+// What the bounds are built from, per cell (i, j) of the table (index j (N − 1) + i), with
+// f = ∂G/∂β = 2p e^{-τ tan β}: max |∂f/∂β| and max f over the cell, max |∂²G/∂y²| (signed
+// integral) and max ∫_0^β |∂²f/∂y²| dβ', and the nodes of G in double precision.
+struct PointLutCells {
+    uint32_t directions = 0, distances = 0;
+    std::vector<double> nodes; // [j][i], N × M
+    std::vector<double> maxDerivative, maxIntegrand, maxGyy, maxAbsGyy; // [j][i], (N−1) × (M−1)
+    double node(uint32_t i, uint32_t j) const { return nodes[size_t(j) * directions + i]; }
+};
+PointLutCells pointLutCells(PhaseFunction function, double g,
+                            uint32_t directions = kPointLutDirections,
+                            uint32_t distances = kPointLutDistances);
 
 // The derived bound above, the largest over the table's cells: absolute, in units of G.
 // `worstCell`, when not null, receives (i, j) of the cell that sets it.
