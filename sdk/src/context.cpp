@@ -5,6 +5,7 @@
 #include <new>
 
 #include "frame_plan.h"
+#include "lights/falloff_table.h"
 #include "lights/light_bounds.h"
 #include "lights/point_light.h"
 #include "lights/solver_choice.h"
@@ -36,16 +37,19 @@ struct Context {
     OutputTextures outputs; // ContextDesc::separateOutputs: the backend's, for the context's life
     MediumDesc medium;      // this frame's: local lights choose their solver by its phase terms
     Viewport viewport;      // this frame's render rectangle
-    bool pointTableRecorded = false; // this frame's PointLightTable pass
+    bool pointTableRecorded = false;   // this frame's PointLightTable pass
+    bool falloffTableRecorded = false; // this frame's FalloffTable pass
     // The frame's LightReports (maxLightsPerFrame of them, after the Context in its allocation).
     LightReport* reports = nullptr;
     uint32_t reportCount = 0;
-    // pointLightLutErrorBound of recent phase terms: it costs milliseconds, so it is computed
-    // when a phase term first appears, not per frame (a term whose eccentricity changes every
-    // frame pays it every frame).
+    // pointLightLutErrorBound of recent phase terms (cosOuter 0), and fixedFalloffLutErrorBound
+    // of recent phase terms and cones: they cost milliseconds, so each is computed when a phase
+    // term or a cone first appears, not per frame (a term whose eccentricity changes every frame
+    // pays it every frame).
     struct TableBound {
         PhaseFunction function;
         float eccentricity;
+        float cosOuter; // 0: the point table's
         double bound;
     };
     static constexpr uint32_t kTableBounds = 8;
@@ -129,6 +133,8 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     if (!b.createResources) v.fail("ContextDesc.backend.createResources", "must not be null");
     if (!b.destroyResources) v.fail("ContextDesc.backend.destroyResources", "must not be null");
     if (!b.recordPass) v.fail("ContextDesc.backend.recordPass", "must not be null");
+    if (!(b.numericalNodeCost > 0.0f && b.numericalNodeCost <= 1e6f))
+        v.fail("ContextDesc.backend.numericalNodeCost", "must be finite and > 0 (and <= 1e6)");
     if (!v.ok()) return Status::InvalidArgument;
     if (desc.separateOutputs && !b.getOutputs) {
         diagnostics.report(Severity::Error,
@@ -248,6 +254,7 @@ Status beginAccumulation(Context* context, CommandList cmd, TextureHandle sceneD
     context->lightCount = 0;
     context->reportCount = 0;
     context->pointTableRecorded = false;
+    context->falloffTableRecorded = false;
     context->medium = medium;
     context->viewport = viewer.viewport;
     PassDesc pass;
@@ -278,6 +285,7 @@ const char* solverName(LightSolver solver) {
     case LightSolver::Analytic: return "analytic";
     case LightSolver::PointTable: return "point table";
     case LightSolver::Numerical: return "numerical";
+    case LightSolver::FalloffTable: return "falloff table";
     }
     return "?";
 }
@@ -291,16 +299,23 @@ LightReport* newReport(Context* context, LightType type) {
     return r;
 }
 
-double tableBound(Context* context, const PhaseTerm& term) {
+// `cosOuter` 0: the point table's bound; else the Fixed falloff table's for that cone.
+double tableBound(Context* context, const PhaseTerm& term, float cosOuter) {
     for (uint32_t i = 0; i < context->tableBoundCount; ++i) {
         const Context::TableBound& b = context->tableBounds[i];
-        if (b.function == term.function && b.eccentricity == term.eccentricity) return b.bound;
+        if (b.function == term.function && b.eccentricity == term.eccentricity &&
+            b.cosOuter == cosOuter)
+            return b.bound;
     }
     Context::TableBound& b = context->tableBounds[context->nextTableBound];
     context->nextTableBound = (context->nextTableBound + 1) % Context::kTableBounds;
     if (context->tableBoundCount < Context::kTableBounds) ++context->tableBoundCount;
-    b = {term.function, term.eccentricity,
-         lights::pointLightLutErrorBound(term.function, term.eccentricity)};
+    const double bound =
+        cosOuter == 0.0f
+            ? lights::pointLightLutErrorBound(term.function, term.eccentricity)
+            : lights::fixedFalloffLutErrorBound(
+                  lights::pointLutCells(term.function, term.eccentricity), cosOuter);
+    b = {term.function, term.eccentricity, cosOuter, bound};
     return b.bound;
 }
 
@@ -310,16 +325,18 @@ LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeD
                          const Float3& toLight, LightReport* report) {
     const MediumDesc& medium = context->medium;
     double bounds[kMaxPhaseTerms] = {};
+    const bool fixed = light.type == LightType::Spot && light.spot.falloff == SpotFalloffMode::Fixed;
     const bool tableMayApply = light.local.attenuation == AttenuationMode::None &&
                                (light.type == LightType::Omni ||
-                                light.spot.falloff == SpotFalloffMode::None);
+                                light.spot.falloff != SpotFalloffMode::Variable);
     if (tableMayApply)
         for (uint32_t i = 0; i < medium.phaseTermCount && i < kMaxPhaseTerms; ++i)
-            bounds[i] = tableBound(context, medium.phaseTerms[i]);
+            bounds[i] = tableBound(context, medium.phaseTerms[i], fixed ? light.spot.cosOuter : 0.0f);
     const double amplification =
         lights::viewAmplification(medium, toLight, context->viewAxis, context->viewHalfDiagonal);
     const lights::LocalSolverChoice choice = lights::chooseLocalSolver(
-        light, medium, bounds, volume.solverErrorBudget, amplification);
+        light, medium, bounds, volume.solverErrorBudget, amplification, volume.integrationPanels,
+        context->desc.backend.numericalNodeCost);
     const LightSolver solver = choice.solver;
     if (report) {
         report->solver = solver;
@@ -327,9 +344,11 @@ LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeD
     }
     context->diagnostics.report(Severity::Debug,
                                 "renderVolume: light %u (%s): %s solver: %s (table bound %.3g of "
-                                "a whole ray, budget %.3g)",
+                                "a whole ray, cost %.3g against the numerical rule's %.3g look-ups; "
+                                "budget %.3g)",
                                 context->reportCount - 1, lightTypeName(light.type),
                                 solverName(solver), choice.reason, choice.relativeBound,
+                                choice.tableCost, choice.numericalCost,
                                 double(volume.solverErrorBudget));
     return solver;
 }
@@ -394,13 +413,21 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         pass.bounds = bounds.rect;
         if (report) report->bounds = bounds.rect;
         solver = chooseSolver(context, light, volume, position, report);
-        if (solver == LightSolver::PointTable && !context->pointTableRecorded) {
+        // The tables the solver reads, each filled once per frame before its first reader.
+        const bool tables = solver == LightSolver::PointTable || solver == LightSolver::FalloffTable;
+        for (const PassKind kind : {PassKind::PointLightTable, PassKind::FalloffTable}) {
+            bool& recorded = kind == PassKind::PointLightTable ? context->pointTableRecorded
+                                                               : context->falloffTableRecorded;
+            const bool needed = kind == PassKind::PointLightTable
+                                    ? tables
+                                    : solver == LightSolver::FalloffTable;
+            if (!needed || recorded) continue;
             PassDesc table;
-            table.kind = PassKind::PointLightTable;
+            table.kind = kind;
             table.stage = TimingStage::RenderVolume;
             table.view = &context->view;
             if (Status s = record(context, cmd, table); s != Status::Ok) return s;
-            context->pointTableRecorded = true;
+            recorded = true;
         }
     }
 

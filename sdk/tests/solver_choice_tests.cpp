@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lights/falloff_table.h"
 #include "lights/point_light.h"
 #include "lights/solver_choice.h"
 
@@ -80,4 +81,38 @@ TEST_CASE("behind the eye, e^{-σt b} multiplies the table's error: the choice c
     CHECK(behind.solver == LightSolver::Numerical);
     CHECK(behind.relativeBound == Approx(ahead.relativeBound * std::exp(1.0)));
     CHECK(std::string(behind.reason).find("behind the eye") != std::string::npos);
+}
+
+TEST_CASE("solver choice: a table within the budget is passed over where its look-ups cost more "
+          "than the numerical rule's nodes") {
+    MediumDesc medium;
+    medium.absorption = {0.02f, 0.03f, 0.05f}; // three distinct σt: each channel looks up
+    medium.phaseTermCount = 1;
+    medium.phaseTerms[0] = {PhaseFunction::Isotropic, {0.05f, 0.08f, 0.12f}, 0.0f};
+    LightDesc spot;
+    spot.type = LightType::Spot;
+    spot.local.position = {0.5f, 3.0f, 4.0f};
+    spot.spot.cosOuter = 0.6f;
+    spot.spot.falloff = SpotFalloffMode::Fixed;
+    const double bounds[1] = {
+        fixedFalloffLutErrorBound(pointLutCells(PhaseFunction::Isotropic, 0.0), 0.6)};
+    // The falloff table: 14 look-ups per channel, 42; 12 panels of nodes at 1.2 look-ups, 15.6.
+    const LocalSolverChoice rgb = chooseLocalSolver(spot, medium, bounds, 1.0, 1.0, 12, 1.2);
+    CHECK(rgb.relativeBound <= 1.0);
+    CHECK(rgb.tableCost == 42.0);
+    CHECK(rgb.numericalCost == Approx(15.6));
+    CHECK(rgb.solver == LightSolver::Numerical);
+    // A grey medium looks up once: 14 <= 15.6, the table.
+    medium.absorption = {0.02f, 0.02f, 0.02f};
+    medium.phaseTerms[0].density = {0.05f, 0.05f, 0.05f};
+    const LocalSolverChoice grey = chooseLocalSolver(spot, medium, bounds, 1.0, 1.0, 12, 1.2);
+    CHECK(grey.tableCost == 14.0);
+    CHECK(grey.solver == LightSolver::FalloffTable);
+    // Four panels (Low) are 6 look-ups' worth: the rule again, and the point table's 2 win.
+    CHECK(chooseLocalSolver(spot, medium, bounds, 1.0, 1.0, 4, 1.2).solver ==
+          LightSolver::Numerical);
+    spot.spot.falloff = SpotFalloffMode::None;
+    const double pointBounds[1] = {pointLightLutErrorBound(PhaseFunction::Isotropic, 0.0)};
+    CHECK(chooseLocalSolver(spot, medium, pointBounds, 1.0, 1.0, 4, 1.2).solver ==
+          LightSolver::PointTable);
 }

@@ -20,6 +20,7 @@
 #define TYNDALL_BINDING_POINT_TABLE 10
 #define TYNDALL_BINDING_LIGHT_INTEGRAL 11
 #define TYNDALL_BINDING_POINT_TABLE_STORE 12
+#define TYNDALL_BINDING_FALLOFF_TABLE 13
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
 // (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
@@ -81,6 +82,11 @@ struct DrawIndirect {
 #define TYNDALL_DECLARE_POINT_TABLE_STORE                                                          \
     layout(set = 0, binding = TYNDALL_BINDING_POINT_TABLE_STORE, rgba32f) uniform writeonly       \
         image2D pointTableStore;
+// The Fixed falloff's moment tables (backends/vulkan/src/lights/point_table.h): moment k = 1..6
+// (sdk/src/lights/falloff_table.h) in rows 64 (k − 1) ... 64 (k − 1) + 63, each laid out as the
+// point table; the same linear sampler, and the same store binding for its compute pass.
+#define TYNDALL_DECLARE_FALLOFF_TABLE                                                              \
+    layout(set = 0, binding = TYNDALL_BINDING_FALLOFF_TABLE) uniform sampler2D falloffTable;
 #define TYNDALL_DECLARE_ACCUMULATION                                                               \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION) uniform sampler2D accumulation;
 // The scene distance at accumulation resolution, for the temporal filter and the composite.

@@ -6,7 +6,8 @@
 //             zw = the lit candidate interval [a, e] up to the pixel's scene distance
 //             (local_light.glsl, litCandidate; a == e when the ray misses it);
 //   target 1: rgb = the in-scattering over all of [a, e] by the light's solver (compiled with
-//             TYNDALL_POINT_TABLE the point table, without it the numerical rule).
+//             TYNDALL_POINT_TABLE the point table, with TYNDALL_FALLOFF_TABLE too the Fixed
+//             falloff's tables, without either the numerical rule).
 // Every pass of the light reads them: ScatteringToSceneDepth adds target 1, and each face of the
 // light volume beyond e takes target 1 instead of integrating again, so those faces and the
 // scattering cancel exactly, and only faces inside [a, e] integrate. Written, not blended.
@@ -17,6 +18,9 @@ TYNDALL_DECLARE_SCENE_DEPTH // the accumulation distance
 #ifdef TYNDALL_POINT_TABLE
 TYNDALL_DECLARE_POINT_TABLE
 #endif
+#ifdef TYNDALL_FALLOFF_TABLE
+TYNDALL_DECLARE_FALLOFF_TABLE
+#endif
 #include "scattering.glsl"
 #include "scene_distance.glsl"
 #include "local_light.glsl"
@@ -25,7 +29,9 @@ layout(location = 0) out vec4 outRay;
 layout(location = 1) out vec4 outIntegral;
 
 vec3 integral(vec3 v, vec2 bh, vec2 part) {
-#ifdef TYNDALL_POINT_TABLE
+#if defined(TYNDALL_FALLOFF_TABLE)
+    return falloffTableIntegral(v, bh, part.x, part.y);
+#elif defined(TYNDALL_POINT_TABLE)
     return pointTableIntegral(bh, part.x, part.y);
 #else
     return numericalIntegral(v, bh, part.x, part.y, true);

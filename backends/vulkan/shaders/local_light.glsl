@@ -1,7 +1,8 @@
 // Local lights (spot, omni; docs/backend-contract.md "Local lights", docs/accuracy.md "Local
 // lights"): the lit candidate interval of a view ray, and the two solvers of the in-scattering
 // over a part [a, t] of it. Needs `view`, `light` and scattering.glsl; the point-table solver
-// needs `pointTable` (TYNDALL_DECLARE_POINT_TABLE) and TYNDALL_POINT_TABLE defined.
+// needs `pointTable` (TYNDALL_DECLARE_POINT_TABLE) and TYNDALL_POINT_TABLE defined, the Fixed
+// falloff's table also `falloffTable` (TYNDALL_DECLARE_FALLOFF_TABLE) and TYNDALL_FALLOFF_TABLE.
 //
 // The eye is the origin of the camera-relative frame; a ray is t v, v unit. With c the light's
 // position, b = dot(c, v) is the foot point's ray parameter and h = |c × v| the ray's closest
@@ -102,6 +103,57 @@ vec3 pointTableIntegral(vec2 bh, float a, float t) {
         float tau = sigmaT[c] * h;
         float g = dot(sigmaS, pointTableAt(xt, tau) - pointTableAt(xa, tau));
         result[c] = opticalFoot < -60.0 ? 0.0 : light.intensity[c] * exp(-opticalFoot) / h * g;
+    }
+    return result;
+}
+#endif
+
+#ifdef TYNDALL_FALLOFF_TABLE
+// Σ_k c_k G_k(β(t), τ) − Σ_k c_k G_k(β(a), τ) of every phase term (sdk/src/lights/
+// falloff_table.h): G_0 the point table, G_1 ... G_6 the moment tables, rows 64 (k − 1) + j.
+vec4 falloffTableDifference(float xa, float xt, float tau, float c[7]) {
+    float s = sqrt(tau), y = s / (1.0 + s);
+    float u0 = (xa * 127.0 + 0.5) / 128.0, u1 = (xt * 127.0 + 0.5) / 128.0;
+    float row = y * 63.0 + 0.5;
+    vec4 sum = c[0] * (texture(pointTable, vec2(u1, row / 64.0)) -
+                       texture(pointTable, vec2(u0, row / 64.0)));
+    for (int k = 1; k < 7; ++k) {
+        float v = (row + 64.0 * float(k - 1)) / 384.0;
+        sum += c[k] * (texture(falloffTable, vec2(u1, v)) - texture(falloffTable, vec2(u0, v)));
+    }
+    return sum;
+}
+
+// L over [a, t] of a spot with Fixed falloff: cos α = P C + Q S along the ray (P = −a·ŵ, ŵ the
+// unit vector from the foot point b v to the light, Q = a·v), the smoothstep's exact expansion
+// in the seven moments (fixedFalloffCoefficients), and per channel
+// I e^{-σt b} / h · Σ_i σs,i Σ_k c_k ΔG_{i,k}. A grey medium (one σt) looks the tables up once.
+vec3 falloffTableIntegral(vec3 v, vec2 bh, float a, float t) {
+    float b = bh.x, h = bh.y;
+    vec3 w = (light.position.xyz - b * v) / h;
+    float m = 1.0 / (1.0 - light.spotParams.x);
+    float a0 = -light.spotParams.x * m, a1 = -dot(light.direction.xyz, w) * m,
+          a2 = dot(light.direction.xyz, v) * m;
+    float c[7];
+    c[0] = 3.0 * a0 * a0 + 3.0 * a2 * a2 - 2.0 * a0 * a0 * a0 - 6.0 * a0 * a2 * a2;
+    c[1] = 6.0 * a0 * a1 - 6.0 * a0 * a0 * a1 - 6.0 * a1 * a2 * a2;
+    c[2] = 6.0 * a0 * a2 - 6.0 * a0 * a0 * a2 - 2.0 * a2 * a2 * a2;
+    c[3] = 3.0 * a1 * a1 - 3.0 * a2 * a2 - 6.0 * a0 * a1 * a1 + 6.0 * a0 * a2 * a2;
+    c[4] = 6.0 * a1 * a2 - 12.0 * a0 * a1 * a2;
+    c[5] = -2.0 * a1 * a1 * a1 + 6.0 * a1 * a2 * a2;
+    c[6] = -6.0 * a1 * a1 * a2 + 2.0 * a2 * a2 * a2;
+    vec3 sigmaT = view.extinction.rgb;
+    float xa = atan(a - b, h) / kPi + 0.5, xt = atan(t - b, h) / kPi + 0.5;
+    bool grey = sigmaT.r == sigmaT.g && sigmaT.g == sigmaT.b;
+    vec4 shared_ = grey ? falloffTableDifference(xa, xt, sigmaT.r * h, c) : vec4(0.0);
+    vec3 result;
+    for (int ch = 0; ch < 3; ++ch) {
+        float opticalFoot = sigmaT[ch] * b;
+        vec4 sigmaS = vec4(view.phaseScattering[0][ch], view.phaseScattering[1][ch],
+                           view.phaseScattering[2][ch], view.phaseScattering[3][ch]);
+        vec4 d = grey ? shared_ : falloffTableDifference(xa, xt, sigmaT[ch] * h, c);
+        result[ch] = opticalFoot < -60.0 ? 0.0
+                                         : light.intensity[ch] * exp(-opticalFoot) / h * dot(sigmaS, d);
     }
     return result;
 }

@@ -42,6 +42,11 @@
 // below 3e-9 there): GLSL's sin and cos promise only 2^-11 absolute, which near s = 0 would be
 // no digits of sin s at all. τ = 0 (row 0) gives e^0 = 1 at every node: s > 0 at every
 // Gauss point, so tan β stays finite.
+//
+// Compiled with TYNDALL_FALLOFF_MOMENTS, the same pass fills the Fixed spot falloff's six moment
+// tables instead (sdk/src/lights/falloff_table.h): G_k with the integrand times m_k(β) = C, S,
+// C², C S, C³, C² S (C = sin 2β, S = −cos 2β, from the same sin β and cos β), moment k in rows
+// 64 (k − 1) + j of the image; the same quadrature, six prefix sums one after the other.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_POINT_TABLE_STORE
@@ -71,8 +76,15 @@ void sinCos(float a, out float sine, out float cosine) {
                 (1.0 - a2 / 90.0))));
 }
 
-// 2 p_k(cos 2β) e^{-τ tan β} of the first `count` terms (the others 0), at β and s = π/2 - β.
-vec4 integrand(float beta, float s, float tau, int count) {
+#ifdef TYNDALL_FALLOFF_MOMENTS
+const int kMoments = 6;
+#else
+const int kMoments = 1;
+#endif
+
+// 2 p_k(cos 2β) e^{-τ tan β} of the first `count` terms (the others 0), at β and s = π/2 - β;
+// `moments` the falloff moments m_1 ... m_6 at β (unused without TYNDALL_FALLOFF_MOMENTS).
+vec4 integrand(float beta, float s, float tau, int count, out float moments[6]) {
     float small, large;
     sinCos(min(beta, s), small, large);
     float sinBeta = beta <= s ? small : large;
@@ -82,6 +94,13 @@ vec4 integrand(float beta, float s, float tau, int count) {
     angle.onePlusCos = 2.0 * sinS * sinS;
     angle.cosTheta = clamp(sinS * sinS - sinBeta * sinBeta, -1.0, 1.0);
     float attenuation = exp(-tau * (sinBeta / sinS)); // 1 at τ = 0; s > 0 at every node
+    float c = 2.0 * sinBeta * sinS, sn = (sinBeta - sinS) * (sinBeta + sinS); // sin 2β, −cos 2β
+    moments[0] = c;
+    moments[1] = sn;
+    moments[2] = c * c;
+    moments[3] = c * sn;
+    moments[4] = c * c * c;
+    moments[5] = c * c * sn;
     vec4 values = vec4(0.0);
     for (int k = 0; k < count; ++k)
         values[k] = 2.0 * phaseFunction(view.phaseScattering[k].w, angle, view.phaseParams[k].x) *
@@ -91,7 +110,8 @@ vec4 integrand(float beta, float s, float tau, int count) {
 
 // ∫ over the part [lo, hi] of interval `interval` (1 ... 127: [β_{interval-1}, β_interval]),
 // lo and hi measured in units of h from its left end (fromLeft) or from its right end.
-vec4 piece(int interval, float lo, float hi, bool fromLeft, float tau, int count) {
+// The point table's integrand, or with TYNDALL_FALLOFF_MOMENTS moment m's (0 ... 5).
+vec4 piece(int interval, float lo, float hi, bool fromLeft, float tau, int count, int moment) {
     vec4 sum = vec4(0.0);
     float middle = 0.5 * (lo + hi), half_ = 0.5 * (hi - lo);
     for (int k = 0; k < 6; ++k) {
@@ -102,45 +122,54 @@ vec4 piece(int interval, float lo, float hi, bool fromLeft, float tau, int count
         float u = fromLeft ? 1.0 - t : t;
         float beta = kStep * (float(interval - 1) + x);
         float s = kStep * (float(kIntervals - interval) + u);
-        sum += w * integrand(beta, s, tau, count);
+        float moments[6];
+        vec4 base = integrand(beta, s, tau, count, moments);
+#ifdef TYNDALL_FALLOFF_MOMENTS
+        base *= moments[moment];
+#endif
+        sum += w * base;
     }
     return sum * (half_ * kStep);
 }
 
-vec4 intervalIntegral(int interval, float tau, int count) {
+vec4 intervalIntegral(int interval, float tau, int count, int moment) {
     bool first = interval == 1, last = interval == kIntervals;
-    if (!first && !last) return piece(interval, 0.0, 1.0, true, tau, count);
+    if (!first && !last) return piece(interval, 0.0, 1.0, true, tau, count, moment);
     // Smallest pieces last: they add the least.
     vec4 sum = vec4(0.0);
     float hi = 1.0;
     for (int k = 0; k < kLevels; ++k) {
-        sum += piece(interval, 0.5 * hi, hi, first, tau, count);
+        sum += piece(interval, 0.5 * hi, hi, first, tau, count, moment);
         hi *= 0.5;
     }
-    return sum + piece(interval, 0.0, hi, first, tau, count);
+    return sum + piece(interval, 0.0, hi, first, tau, count, moment);
 }
 
 void main() {
     int node = int(gl_LocalInvocationID.x);
     int row = int(gl_WorkGroupID.x);
     if (row >= kDistances - 1) { // τ = ∞
-        imageStore(pointTableStore, ivec2(node, row), vec4(0.0));
+        for (int m = 0; m < kMoments; ++m)
+            imageStore(pointTableStore, ivec2(node, row + kDistances * m), vec4(0.0));
         return;
     }
     float q = float(row) / float(kDistances - 1 - row); // √τ = y / (1 - y)
     float tau = q * q;
     int count = clamp(int(view.mediumParams.x + 0.5), 0, 4);
-    scan[0][node] = node == 0 ? vec4(0.0) : intervalIntegral(node, tau, count);
-    barrier();
-    // Inclusive prefix sum: after the step of `offset`, scan[.][n] holds the sum of the
-    // 2 · offset intervals ending at n.
-    int source = 0;
-    for (int offset = 1; offset < kDirections; offset *= 2) {
-        vec4 sum = scan[source][node];
-        if (node >= offset) sum += scan[source][node - offset];
-        scan[1 - source][node] = sum;
+    for (int m = 0; m < kMoments; ++m) {
+        scan[0][node] = node == 0 ? vec4(0.0) : intervalIntegral(node, tau, count, m);
         barrier();
-        source = 1 - source;
+        // Inclusive prefix sum: after the step of `offset`, scan[.][n] holds the sum of the
+        // 2 · offset intervals ending at n.
+        int source = 0;
+        for (int offset = 1; offset < kDirections; offset *= 2) {
+            vec4 sum = scan[source][node];
+            if (node >= offset) sum += scan[source][node - offset];
+            scan[1 - source][node] = sum;
+            barrier();
+            source = 1 - source;
+        }
+        imageStore(pointTableStore, ivec2(node, row + kDistances * m), scan[source][node]);
+        barrier(); // every invocation has read scan before the next moment overwrites it
     }
-    imageStore(pointTableStore, ivec2(node, row), scan[source][node]);
 }

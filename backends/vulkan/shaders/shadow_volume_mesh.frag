@@ -19,7 +19,8 @@
 // cascade. Single maps have a = 0, b = 3e38: F(min(t, d)) as before, and their pipelines skip the
 // slab (kSlab false: on a CPU rasterizer a uniform branch still runs both sides under a mask).
 //
-// Local lights (compiled with TYNDALL_LOCAL_LIGHT, and TYNDALL_POINT_TABLE for the table solver):
+// Local lights (compiled with TYNDALL_LOCAL_LIGHT, and TYNDALL_POINT_TABLE for the table solver,
+// TYNDALL_FALLOFF_TABLE too for the Fixed falloff's):
 // F(t) is the in-scattering over [a, clamp(t, a, e)], [a, e] the pixel's lit candidate interval
 // (local_factor.frag) cut to the element's half space (light.elementPlane: a paraboloid
 // hemisphere; all of space otherwise), by the light's solver (local_light.glsl). Summed over the
@@ -33,6 +34,9 @@ TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_LIGHT_FACTOR
 #ifdef TYNDALL_POINT_TABLE
 TYNDALL_DECLARE_POINT_TABLE
+#endif
+#ifdef TYNDALL_FALLOFF_TABLE
+TYNDALL_DECLARE_FALLOFF_TABLE
 #endif
 #ifdef TYNDALL_LOCAL_LIGHT
 TYNDALL_DECLARE_LIGHT_INTEGRAL
@@ -62,7 +66,9 @@ void main() {
     bool whole = part == factor.zw;
     bool stored = whole && t >= factor.w;
     bool inside = t > part.x && !stored;
-#ifdef TYNDALL_POINT_TABLE
+#if defined(TYNDALL_FALLOFF_TABLE)
+    vec3 integral = inside ? falloffTableIntegral(v, factor.xy, part.x, t) : vec3(0.0);
+#elif defined(TYNDALL_POINT_TABLE)
     vec3 integral = inside ? pointTableIntegral(factor.xy, part.x, t) : vec3(0.0);
 #else
     vec3 integral = numericalIntegral(v, factor.xy, part.x, t, inside);

@@ -88,14 +88,15 @@ struct AccumulationPipelines {
     // Local lights (lights/local.h): ScatteringToSceneDepth, and per LocalSolverSlot the light
     // volume per LocalVolumeSlot (strips and fans, as above).
     VkPipeline localScattering = VK_NULL_HANDLE;
-    VkPipeline localVolume[2][2] = {};
-    VkPipeline localVolumeFan[2][2] = {};
+    VkPipeline localVolume[3][2] = {};
+    VkPipeline localVolumeFan[3][2] = {};
 };
 
 // A local light's solver (GpuLightConstants::localParams.w) picks the shaders: the point table's
-// read the table, the numerical rule's do not (two modules, no branch: a CPU rasterizer would run
-// both under a mask).
-enum class LocalSolverSlot : uint32_t { PointTable, Numerical };
+// read the table, the Fixed falloff's also its moment tables, the numerical rule's neither
+// (three modules, no branch: a CPU rasterizer would run every side under a mask).
+enum class LocalSolverSlot : uint32_t { PointTable, Numerical, FalloffTable };
+constexpr uint32_t kLocalSolverSlots = 3;
 // A local light's shadow map is read as a 2D texture (spot: Single; DualParaboloid's two
 // rectangles) or a 2D array (Cube: the six faces as layers of a 2D-array view).
 enum class LocalVolumeSlot : uint32_t { Texture2D, Array };
@@ -126,6 +127,7 @@ struct Device : Common {
     uint64_t timestampMask = 0;     // the valid bits of a timestamp
     double timestampPeriodNs = 1.0; // nanoseconds per tick
     uint32_t maxImageDimension2D = 0;
+    VkPhysicalDeviceType deviceType = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     VkSampleCountFlags accumulationSampleCounts = 0; // what the accumulation format renders with
     VkFormat sceneTargetFormats[kMaxSceneTargetFormats] = {};
     uint32_t sceneTargetFormatCount = 0;
@@ -145,14 +147,16 @@ struct Device : Common {
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
                    localScatteringFrag = VK_NULL_HANDLE, pointTableComp = VK_NULL_HANDLE;
     // Local lights, per LocalSolverSlot.
-    VkShaderModule localFactorFrag[2] = {}, localVolumeFrag[2] = {};
+    VkShaderModule localFactorFrag[kLocalSolverSlots] = {}, localVolumeFrag[kLocalSolverSlots] = {};
+    VkShaderModule falloffTableComp = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
     VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
     VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
-    VkPipeline localFactorPipelines[2] = {};         // lights/local.h, per LocalSolverSlot
+    VkPipeline localFactorPipelines[kLocalSolverSlots] = {}; // lights/local.h, per LocalSolverSlot
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
     VkPipeline pointTablePipeline = VK_NULL_HANDLE;  // lights/point_table.h
+    VkPipeline falloffTablePipeline = VK_NULL_HANDLE; // the same, the Fixed falloff's moments
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
     AccumulationPipelines accumulation[kSampleCountSlots];
@@ -165,9 +169,9 @@ struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
     VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
-               lightFactor = VK_NULL_HANDLE, localFactor[2] = {},
+               lightFactor = VK_NULL_HANDLE, localFactor[kLocalSolverSlots] = {},
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE,
-               pointTable = VK_NULL_HANDLE;
+               pointTable = VK_NULL_HANDLE, falloffTable = VK_NULL_HANDLE;
     const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
     const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
 };
@@ -200,7 +204,7 @@ struct ConstantRing {
 };
 
 // accumulation, light factor and integral, 2 distances, MSAA, 2 histories, 2 outputs, point table
-constexpr uint32_t kMaxViewTargets = 12;
+constexpr uint32_t kMaxViewTargets = 13;
 
 struct View : Common {
     Device* device = nullptr;
@@ -224,6 +228,8 @@ struct View : Common {
     Target lightIntegral; // lights/local.h
     Target pointTable;  // lights/point_table.h
     uint64_t pointTableFrame = 0; // frameSerial of the frame whose PointLightTable filled it
+    Target falloffTable; // lights/point_table.h, the Fixed falloff's moment tables
+    uint64_t falloffTableFrame = 0; // the same, of its FalloffTable pass
     LowResolution low;  // pipeline/low_resolution.h
     // BackendResourceDesc::separateOutputs (pipeline/composite.cpp): framebuffer-sized
     // kOutputFormat targets written by WriteOutputs, handed to the engine as these Textures (in
@@ -266,7 +272,8 @@ Status allocateMemory(const Common& c, const VkMemoryRequirements& req,
 void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles, bool lightFactor,
-                     bool pointTable = false, bool lightIntegral = false);
+                     bool pointTable = false, bool lightIntegral = false,
+                     bool falloffTable = false);
 
 // Shared by resources.cpp and the rooms that own pipelines.
 enum class Blend { Additive, Composite, None };

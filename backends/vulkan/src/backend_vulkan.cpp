@@ -137,6 +137,7 @@ Status checkDevice(const InitInfo& info, Device& b, const Reporter& fail) {
     b.timestampPeriodNs = double(properties.limits.timestampPeriod);
     vk.vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &b.memoryProperties);
     b.maxImageDimension2D = properties.limits.maxImageDimension2D;
+    b.deviceType = properties.deviceType;
     VkPhysicalDeviceVulkan11Properties v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
     VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &v11};
     vk.vkGetPhysicalDeviceProperties2(info.physicalDevice, &properties2);
@@ -239,6 +240,12 @@ Status createBackend(const InitInfo& info, BackendInterface* out) {
     out->readTimings = detail::readTimings;
     out->abandonFrame = detail::abandonFrame;
     out->getOutputs = detail::getOutputs;
+    // A CPU implementation (lavapipe) filters a bilinear look-up in software: measured there, a
+    // lamp whose point table makes 6 look-ups per fragment renders in the time of its numerical
+    // rule's 5 nodes (docs/accuracy.md, "Solver costs"). A GPU filters in its texture units while
+    // a node is ~40 arithmetic instructions (HG phase, three exponentials, the falloff): 4 is an
+    // estimate from that count, not a measurement.
+    out->numericalNodeCost = b->deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1.2f : 4.0f;
     return Status::Ok;
 }
 

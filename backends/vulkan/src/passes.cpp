@@ -43,6 +43,8 @@ const char* passName(PassKind kind) {
         return "WriteOutputs";
     case PassKind::PointLightTable:
         return "PointLightTable";
+    case PassKind::FalloffTable:
+        return "FalloffTable";
     }
     return "unknown pass";
 }
@@ -337,9 +339,12 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                   "a directional light's shadowLayout must be Single, CascadedAtlas or "
                   "CascadedArray");
     const LocalSolverSlot solver = local ? localSolverSlot(*pass.light) : LocalSolverSlot::Numerical;
-    if (local && solver == LocalSolverSlot::PointTable)
+    if (local && solver != LocalSolverSlot::Numerical)
         c.require(v.pointTableFrame == v.frameSerial,
                   "a point-table light needs this frame's PointLightTable pass before it");
+    if (local && solver == LocalSolverSlot::FalloffTable)
+        c.require(v.falloffTableFrame == v.frameSerial,
+                  "a falloff-table light needs this frame's FalloffTable pass before it");
     if (!c.ok) return Status::InvalidArgument;
 
     const LabelRegion region(v.vk, cmd, mesh ? kLabelVolume : kLabelScattering,
@@ -381,7 +386,8 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     const bool localScattering = local && !mesh;
     pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, localScattering ? nullptr : depth,
                     shadow, false, mesh, !localScattering,
-                    local && mesh && solver == LocalSolverSlot::PointTable, local);
+                    local && mesh && solver != LocalSolverSlot::Numerical, local,
+                    local && mesh && solver == LocalSolverSlot::FalloffTable);
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
@@ -494,15 +500,25 @@ Status temporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     return Status::Ok;
 }
 
-Status pointLightTable(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
+// PointLightTable and FalloffTable: a compute pass in its own label region.
+Status lightTable(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     Checker c{v, pass};
     c.require(v.accumulationState == AccumulationState::Accumulating,
               "recorded outside BeginAccumulation ... EndAccumulation");
     c.require(pass.view != nullptr, "view constants must be set");
+    const bool falloff = pass.kind == PassKind::FalloffTable;
+    if (falloff)
+        c.require(v.pointTableFrame == v.frameSerial,
+                  "this frame's PointLightTable pass must come before FalloffTable");
     if (!c.ok) return Status::InvalidArgument;
     writeTimestamp(v, cmd, pass.timestampBefore);
-    recordPointTable(v, cmd); // in its own label region
-    v.pointTableFrame = v.frameSerial;
+    if (falloff) {
+        recordFalloffTable(v, cmd);
+        v.falloffTableFrame = v.frameSerial;
+    } else {
+        recordPointTable(v, cmd);
+        v.pointTableFrame = v.frameSerial;
+    }
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
@@ -512,7 +528,7 @@ Status pointLightTable(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
 void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
                      const PassDesc& pass, const Texture* sceneDepth, const Texture* shadowMap,
                      bool accumulation, bool volumeTiles, bool lightFactor, bool pointTable,
-                     bool lightIntegral) {
+                     bool lightIntegral, bool falloffTable) {
     Descriptors d;
     if (pass.view) d.view(v);
     if (pass.light) d.light(v);
@@ -522,6 +538,7 @@ void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bin
     if (accumulation) d.shaderRead(kBindingAccumulation, v.accumulationView);
     if (lightFactor) d.shaderRead(kBindingLightFactor, v.lightFactor.view);
     if (pointTable) d.shaderRead(kBindingPointTable, v.pointTable.view);
+    if (falloffTable) d.shaderRead(kBindingFalloffTable, v.falloffTable.view);
     if (lightIntegral) d.shaderRead(kBindingLightIntegral, v.lightIntegral.view);
     if (volumeTiles)
         d.buffer(v.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
@@ -555,7 +572,8 @@ Status recordPass(void*, void* resources, CommandList cmdList, const PassDesc& p
     case PassKind::WriteOutputs:
         return writeOutputs(v, cmd, pass);
     case PassKind::PointLightTable:
-        return pointLightTable(v, cmd, pass);
+    case PassKind::FalloffTable:
+        return lightTable(v, cmd, pass);
     }
     v.report(Severity::Error, "vulkan backend: unknown PassKind %u", uint32_t(pass.kind));
     return Status::InvalidArgument;

@@ -22,12 +22,15 @@
 #include "local_factor_frag.h"
 #include "local_scattering_frag.h"
 #include "local_factor_table_frag.h"
+#include "local_factor_falloff_frag.h"
+#include "falloff_table_comp.h"
 #include "point_table_comp.h"
 #include "scattering_to_scene_depth_frag.h"
 #include "scene_distance_copy_frag.h"
 #include "shadow_volume_mesh_frag.h"
 #include "shadow_volume_mesh_numerical_frag.h"
 #include "shadow_volume_mesh_table_frag.h"
+#include "shadow_volume_mesh_falloff_frag.h"
 #include "shadow_volume_mesh_array_vert.h"
 #include "shadow_volume_mesh_vert.h"
 #include "temporal_filter_frag.h"
@@ -253,8 +256,9 @@ Status createLayouts(Device& d) {
 
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
     // tiles, 9 the light factor, 10 the point-light table (linear sampler), 11 a local light's
-    // integral, 12 the point-light table's storage view.
-    constexpr uint32_t kBindings = 13;
+    // integral, 12 the point-light and falloff tables' storage view, 13 the falloff table (linear
+    // sampler).
+    constexpr uint32_t kBindings = 14;
     VkDescriptorSetLayoutBinding bindings[kBindings];
     for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
@@ -266,7 +270,7 @@ Status createLayouts(Device& d) {
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                                  VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings[i].pImmutableSamplers = i == 10                       ? &d.linearSampler
+        bindings[i].pImmutableSamplers = i == 10 || i == 13            ? &d.linearSampler
                                          : i >= 3 && i != 8 && i != 12 ? &d.pointSampler
                                                                        : nullptr;
     }
@@ -334,7 +338,13 @@ Status createModules(Device& d) {
          "shadow_volume_mesh.frag (local light, point table)", &d.localVolumeFrag[0]},
         {shadow_volume_mesh_numerical_frag, sizeof shadow_volume_mesh_numerical_frag,
          "shadow_volume_mesh.frag (local light, numerical)", &d.localVolumeFrag[1]},
+        {shadow_volume_mesh_falloff_frag, sizeof shadow_volume_mesh_falloff_frag,
+         "shadow_volume_mesh.frag (local light, falloff table)", &d.localVolumeFrag[2]},
+        {local_factor_falloff_frag, sizeof local_factor_falloff_frag,
+         "local_factor.frag (falloff table)", &d.localFactorFrag[2]},
         {point_table_comp, sizeof point_table_comp, "point_table.comp", &d.pointTableComp},
+        {falloff_table_comp, sizeof falloff_table_comp, "point_table.comp (falloff moments)",
+         &d.falloffTableComp},
     };
     for (const auto& m : modules)
         if (Status s = createShaderModule(d, m.code, m.bytes, m.name, m.module); s != Status::Ok)
@@ -426,8 +436,9 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       what, &a.localScattering);
             s != Status::Ok)
             return s;
-    static const char* const kSolverNames[2] = {"point table", "numerical"};
-    for (uint32_t solver = 0; solver < 2; ++solver) {
+    static const char* const kSolverNames[kLocalSolverSlots] = {"point table", "numerical",
+                                                                "falloff table"};
+    for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver) {
         for (uint32_t slot = 0; slot < 2; ++slot) {
             const VkShaderModule vertex = slot == 0 ? d.volumeVert : d.volumeArrayVert;
             const char* view = slot == 0 ? "2D" : "array";
@@ -521,6 +532,7 @@ Status createDeviceObjects(Device& d) {
         {d.classifyArrayComp, &d.classifyArrayPipeline,
          "tile classification pipeline, shadow-map array"},
         {d.pointTableComp, &d.pointTablePipeline, "point-light table pipeline"},
+        {d.falloffTableComp, &d.falloffTablePipeline, "falloff table pipeline"},
     };
     for (const auto& c : computes) {
         VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -541,13 +553,14 @@ Status createDeviceObjects(Device& d) {
         s != Status::Ok)
         return s;
     // A local light's factor: its ray data and its integral, two attachments.
-    for (uint32_t solver = 0; solver < 2; ++solver) {
+    static const char* const kFactorNames[kLocalSolverSlots] = {
+        "local light factor pipeline (point table)", "local light factor pipeline (numerical)",
+        "local light factor pipeline (falloff table)"};
+    for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver) {
         PipelineDesc factor{d.fullscreenVert, d.localFactorFrag[solver], kAccumulationFormat,
                             Blend::None, false, kList};
         factor.attachmentCount = 2;
-        if (Status s = createPipeline(d, factor,
-                                      solver == 0 ? "local light factor pipeline (point table)"
-                                                  : "local light factor pipeline (numerical)",
+        if (Status s = createPipeline(d, factor, kFactorNames[solver],
                                       &d.localFactorPipelines[solver]);
             s != Status::Ok)
             return s;
@@ -573,7 +586,7 @@ void destroyDeviceObjects(Device& d) {
               p.volumeFan[2]})
             vk.vkDestroyPipeline(device, pipeline, a);
     for (const AccumulationPipelines& p : d.accumulation)
-        for (uint32_t solver = 0; solver < 2; ++solver) {
+        for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver) {
             if (solver == 0) vk.vkDestroyPipeline(device, p.localScattering, a);
             for (uint32_t slot = 0; slot < 2; ++slot) {
                 vk.vkDestroyPipeline(device, p.localVolume[solver][slot], a);
@@ -583,15 +596,17 @@ void destroyDeviceObjects(Device& d) {
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
                          d.classifyArrayPipeline,
                          d.lightFactorPipeline, d.localFactorPipelines[0],
-                         d.localFactorPipelines[1], d.temporalPipeline, d.pointTablePipeline})
+                         d.localFactorPipelines[1], d.localFactorPipelines[2], d.temporalPipeline,
+                         d.pointTablePipeline, d.falloffTablePipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
                              d.volumeArrayVert, d.classifyArrayComp,
                              d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag[0],
-                             d.localFactorFrag[1], d.localScatteringFrag, d.localVolumeFrag[0],
-                             d.localVolumeFrag[1], d.pointTableComp})
+                             d.localFactorFrag[1], d.localFactorFrag[2], d.localScatteringFrag,
+                             d.localVolumeFrag[0], d.localVolumeFrag[1], d.localVolumeFrag[2],
+                             d.pointTableComp, d.falloffTableComp})
         vk.vkDestroyShaderModule(device, m, a);
     vk.vkDestroyPipelineLayout(device, d.pipelineLayout, a);
     vk.vkDestroyDescriptorSetLayout(device, d.setLayout, a);
@@ -734,11 +749,12 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.classify = d.classifyPipeline;
     p.classifyArray = d.classifyArrayPipeline;
     p.lightFactor = d.lightFactorPipeline;
-    p.localFactor[0] = d.localFactorPipelines[0];
-    p.localFactor[1] = d.localFactorPipelines[1];
+    for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver)
+        p.localFactor[solver] = d.localFactorPipelines[solver];
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
     p.temporal = d.temporalPipeline;
     p.pointTable = d.pointTablePipeline;
+    p.falloffTable = d.falloffTablePipeline;
     p.composite = &d.composite[0][factorSlot(v.low.factor)];
     p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
@@ -751,6 +767,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
     if (Status s = createDirectionalSolver(v); s != Status::Ok) return s;
     if (Status s = createLocalSolver(v); s != Status::Ok) return s;
     if (Status s = createPointTable(v); s != Status::Ok) return s;
+    if (Status s = createFalloffTable(v); s != Status::Ok) return s;
     if (Status s = createLowResolution(v); s != Status::Ok) return s;
     if (desc.separateOutputs)
         if (Status s = createOutputs(v); s != Status::Ok) return s;
@@ -777,6 +794,7 @@ void destroy(View& v) {
     destroyDirectionalSolver(v);
     destroyLocalSolver(v);
     destroyPointTable(v);
+    destroyFalloffTable(v);
     vk.vkDestroyQueryPool(device, v.queryPool, a);
     vk.vkDestroyBuffer(device, v.constants.buffer, a);
     vk.vkFreeMemory(device, v.constants.memory, a); // unmaps

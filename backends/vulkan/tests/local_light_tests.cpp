@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <glm/glm.hpp>
 
+#include "lights/falloff_table.h"
 #include "lights/local_light.h"
 #include "lights/point_light.h"
 #include "lights/solver_choice.h"
@@ -133,6 +134,85 @@ TEST_CASE("local lights: the point table where its bound meets the budget, and t
     const Rendered numerical = renderLamp(gpu2, frame);
     gpu2.finish();
     CHECK(numerical.report.solver == LightSolver::Numerical);
+}
+
+TEST_CASE("local lights: a Fixed-falloff spot takes the falloff table where its bound meets the "
+          "budget, and the frame stays within that bound") {
+    test::Frame frame = groundFrame();
+    // Grey (one σt for the three channels): the falloff table's 14 look-ups are then made once,
+    // fewer than the cost of High's 13 numerical nodes on every backend the cost model knows.
+    frame.medium = isotropicFog();
+    frame.medium.absorption = {0.01f, 0.01f, 0.01f};
+    frame.medium.phaseTerms[0].density = {0.05f, 0.05f, 0.05f};
+    LightDesc spot = lamp({0.5, 4.0, -7.0}, 30.0f);
+    spot.type = LightType::Spot;
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(-0.2, -1.0, -0.3));
+    spot.spot.direction = {float(axis.x), float(axis.y), float(axis.z)};
+    spot.spot.falloff = SpotFalloffMode::Fixed;
+    spot.spot.cosOuter = 0.6f; // a wide lamp cone: 53 degrees
+    frame.light = spot;
+    frame.volume = presetVolume(Quality::High);
+
+    test::Gpu gpu;
+    const Rendered r = renderLamp(gpu, frame);
+    gpu.finish();
+
+    // The choice: the falloff table's bound at this cone (falloff_table.h) within High's budget.
+    const lights::PointLutCells cells = lights::pointLutCells(PhaseFunction::Isotropic, 0.0);
+    const double bound = lights::fixedFalloffLutErrorBound(cells, spot.spot.cosOuter);
+    const double wholeRay = lights::fullRayPhaseIntegral(PhaseFunction::Isotropic, 0.0);
+    std::printf("falloff table: cosOuter %.2f, bound %.3g of G (%.3g of a whole ray)\n",
+                double(spot.spot.cosOuter), bound, 2.0 * bound / wholeRay);
+    CHECK(r.report.solver == LightSolver::FalloffTable);
+    CHECK(r.report.relativeBound == Approx(2.0 * bound / wholeRay).epsilon(1e-6));
+    CHECK(r.report.relativeBound <= frame.volume.solverErrorBudget);
+
+    // Per pixel: |L − L_exact| <= I e^{-σt b} / h · σs · 2 bound (the bound has the fp32 nodes,
+    // coefficients and sums in it), plus the shader's atan and exp (1e-4 of L).
+    const glm::dvec3 c(spot.local.position.x, spot.local.position.y, spot.local.position.z);
+    const glm::dvec3 eye(frame.viewer.eyePosition.x, frame.viewer.eyePosition.y,
+                         frame.viewer.eyePosition.z);
+    const Rgb sigmaT = extinction(frame.medium);
+    double worst = 0.0, lit = 0.0;
+    for (uint32_t y = 0; y < kHeight; ++y)
+        for (uint32_t x = 0; x < kWidth; ++x) {
+            const test::Ray ray = test::pixelRay(frame.viewer, frame.depth, x, y);
+            const Float3 dir = {float(ray.direction.x), float(ray.direction.y),
+                                float(ray.direction.z)};
+            const Rgb exact = lights::localLightInScatter(frame.medium, spot,
+                                                          frame.viewer.eyePosition, dir,
+                                                          ray.distance, 2048);
+            const double b = glm::dot(c - eye, ray.direction);
+            const double h = glm::length(glm::cross(c - eye, ray.direction));
+            const double e[3] = {exact.r, exact.g, exact.b};
+            const double st[3] = {sigmaT.r, sigmaT.g, sigmaT.b};
+            const double intensity[3] = {spot.intensity.x, spot.intensity.y, spot.intensity.z};
+            const double ss[3] = {frame.medium.phaseTerms[0].density.x,
+                                  frame.medium.phaseTerms[0].density.y,
+                                  frame.medium.phaseTerms[0].density.z};
+            lit += e[0] > 0.0 ? 1.0 : 0.0;
+            for (int k = 0; k < 3; ++k) {
+                const double scale = intensity[k] * std::exp(-st[k] * b) / h * ss[k];
+                const double tolerance = scale * 2.0 * bound + 1e-4 * std::abs(e[k]);
+                const double error = std::abs(double(r.inScatter.at(x, y, uint32_t(k))) - e[k]);
+                worst = std::max(worst, error / tolerance);
+                if (!(error <= tolerance)) {
+                    INFO("pixel " << x << ", " << y << " channel " << k << ": "
+                                  << r.inScatter.at(x, y, uint32_t(k)) << " against " << e[k]
+                                  << ", tolerance " << tolerance);
+                    CHECK(error <= tolerance);
+                }
+            }
+        }
+    CHECK(lit > 0.25 * kWidth * kHeight); // the cone covers much of the frame
+    std::printf("falloff table frame: worst error %.3g of its derived bound\n", worst);
+
+    // A narrow cone's coefficients put the bound beyond every preset's budget: the numerical rule.
+    frame.light.spot.cosOuter = 0.95f;
+    test::Gpu gpu2;
+    const Rendered narrow = renderLamp(gpu2, frame);
+    gpu2.finish();
+    CHECK(narrow.report.solver == LightSolver::Numerical);
 }
 
 TEST_CASE("local lights on a view ray, at the eye and far behind it stay finite, and the table "

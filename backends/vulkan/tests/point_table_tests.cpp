@@ -134,7 +134,8 @@ class TableFixture {
     // A frame's BeginAccumulation with `medium`, then the table pass, twice (the second fill
     // waits on the first through the same barriers as a fill after a frame's reads); returns the
     // table, 4 channels.
-    image::Image fill(const MediumDesc& medium) {
+    // falloff: the Fixed falloff's moment tables instead (6 blocks of 64 rows).
+    image::Image fill(const MediumDesc& medium, bool falloff = false) {
         const GpuViewConstants constants = detail::makeViewConstants(viewer, medium);
         PassDesc begin;
         begin.kind = PassKind::BeginAccumulation;
@@ -148,16 +149,21 @@ class TableFixture {
                 status = backend.recordPass(backend.userData, resources, cmd, begin);
                 vk::detail::recordPointTable(view, cmd);
                 vk::detail::recordPointTable(view, cmd);
+                if (falloff) {
+                    vk::detail::recordFalloffTable(view, cmd);
+                    vk::detail::recordFalloffTable(view, cmd);
+                }
             },
             &error);
         REQUIRE(status == Status::Ok);
+        const vk::detail::Target& target = falloff ? view.falloffTable : view.pointTable;
         vk::Texture table;
-        table.image = view.pointTable.image;
-        table.view = view.pointTable.view;
+        table.image = target.image;
+        table.view = target.view;
         table.format = vk::detail::kPointTableFormat;
         table.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
         table.width = vk::detail::kPointTableDirections;
-        table.height = vk::detail::kPointTableDistances;
+        table.height = vk::detail::kPointTableDistances * (falloff ? vk::detail::kFalloffMoments : 1);
         image::Image out;
         ok = ok && vk::headless::readback(gpu.device, table, 4, &out, &error);
         INFO(error);
@@ -268,6 +274,48 @@ TEST_CASE("point-light table: the compute pass matches the core's table at every
     for (const Case& c : cases) {
         INFO(c.name);
         compare(f.fill(c.medium), c.medium, references);
+    }
+    f.finish();
+}
+
+TEST_CASE("falloff table: the compute pass matches the core's moment tables at every node") {
+    // The same quadrature times the moment m_k(β) (|m_k| <= 1, formed from the same sines), so the
+    // point table's tolerance per row, in units of the row's G(π/2, τ) (which bounds every
+    // moment's integral): fixedFalloffLutErrorBound's rounding term assumes 8 u of it per node.
+    TableFixture f;
+    const MediumDesc media[] = {mediumOf({{PhaseFunction::Isotropic, 0.0f}}),
+                                mediumOf({{PhaseFunction::HenyeyGreenstein, 0.5f},
+                                          {PhaseFunction::Rayleigh, 0.0f}})};
+    for (const MediumDesc& medium : media) {
+        const image::Image table = f.fill(medium, true);
+        const uint32_t n = lights::kPointLutDirections, m = lights::kPointLutDistances;
+        REQUIRE(table.width == n);
+        REQUIRE(table.height == m * vk::detail::kFalloffMoments);
+        for (uint32_t term = 0; term < medium.phaseTermCount; ++term) {
+            const PhaseTerm& t = medium.phaseTerms[term];
+            const lights::PointLightLut g = lights::buildPointLightLut(t.function, t.eccentricity);
+            double worst = 0.0;
+            for (uint32_t moment = 1; moment < lights::kLutMoments; ++moment) {
+                const lights::PointLightLut reference = lights::buildPointLightLut(
+                    t.function, t.eccentricity, n, m, moment);
+                for (uint32_t j = 0; j + 1 < m; ++j)
+                    for (uint32_t i = 0; i < n; ++i) {
+                        const size_t row = size_t(m) * (moment - 1) + j;
+                        const double gpu = table.data[(row * n + i) * 4 + term];
+                        const double rowMax = g.values[size_t(j) * n + n - 1];
+                        worst = std::max(
+                            worst, std::abs(gpu - reference.values[size_t(j) * n + i]) / rowMax);
+                    }
+                for (uint32_t i = 0; i < n; ++i) // τ = ∞: exactly 0
+                    REQUIRE(table.data[((size_t(m) * (moment - 1) + m - 1) * n + i) * 4 + term] ==
+                            0.0f);
+            }
+            std::printf("falloff table, %s g = %g: max |GPU - CPU| over the six moments = %.3g of "
+                        "G(pi/2, tau) (%.1f u)\n",
+                        phaseName(t.function), double(t.eccentricity), worst,
+                        worst / kUnitRoundoff);
+            CHECK(worst <= 8.0 * kUnitRoundoff);
+        }
     }
     f.finish();
 }

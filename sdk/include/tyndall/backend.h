@@ -39,7 +39,9 @@ using TextureHandle = const void*;
 // (GpuLightConstants::shadowSplit, viewAxis).
 // 6: local lights (spot and omni; Cube and DualParaboloid layouts; GpuLightConstants::localParams,
 // spotParams, attenuation, elementPlane), PassKind::PointLightTable, PassDesc::bounds.
-constexpr uint32_t kBackendInterfaceVersion = 6;
+// 7: the Fixed spot falloff's table (LightSolver::FalloffTable, localParams.w = 3),
+// PassKind::FalloffTable, BackendInterface::numericalNodeCost.
+constexpr uint32_t kBackendInterfaceVersion = 7;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and
@@ -108,9 +110,16 @@ enum class PassKind : uint32_t {
     // from the view constants' phase terms: texel (i, j) of a 128 x 64 RGBA float texture holds
     // G_k(β_i, τ_j) of phase term k in channel k (0 for unused terms), β_i = (π/2) i / 127,
     // √τ_j / (1 + √τ_j) = j / 63. Recorded once per frame, after BeginAccumulation and before the
-    // first local light whose GpuLightConstants::localParams.w is 1 (point table); that light's
-    // passes and the later ones sample it bilinearly. Uses view constants.
+    // first local light whose GpuLightConstants::localParams.w is 1 (point table) or 3 (falloff
+    // table); that light's passes and the later ones sample it bilinearly. Uses view constants.
     PointLightTable,
+    // Compute: fill the Fixed spot falloff's six moment tables (sdk/src/lights/falloff_table.h),
+    // G_k(β, τ) = ∫_0^β 2 p_i(cos 2β') m_k(β') e^{-τ tan β'} dβ' with m_1..m_6 = C, S, C², C S, C³,
+    // C² S (C = sin 2β, S = −cos 2β), each on the point table's nodes. Recorded once per frame,
+    // after this frame's PointLightTable and before the first local light whose localParams.w is
+    // 3; that light's passes and the later ones sample it with the point table. Uses view
+    // constants.
+    FalloffTable,
 };
 
 // Which column of FrameTimings a pass is counted in.
@@ -269,6 +278,12 @@ struct BackendInterface {
     // backend's TextureHandle, valid until destroyResources.
     Status (*getOutputs)(void* userData, void* resources, TextureHandle* inScatter,
                          TextureHandle* transmittance) = nullptr;
+    // The solver choice's cost model (LightSolver; sdk/src/lights/solver_choice.h): what one node
+    // of the numerical rule costs a fragment (every phase term, three channels: a phase
+    // evaluation and three exponentials) in units of one bilinear look-up of a solver table (four
+    // phase terms per texel), on this backend's device. Finite, > 0. A table is taken only where
+    // its bound meets the budget and its look-ups cost no more than the numerical rule's nodes.
+    float numericalNodeCost = 4.0f;
 };
 
 } // namespace tyndall

@@ -94,7 +94,8 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // its lit interval), 1 dual paraboloid (shadowViewProjection maps to the hemisphere's view
     // space, looking down +z; clip x, y are the paraboloid coordinates and depth
     // (distance - zNear) / (zFar - zNear)), 2 unshadowed (no shadow map), w = the solver:
-    // LightSolver as float (1 point table, 2 numerical; 0 analytic, the directional light's).
+    // LightSolver as float (1 point table, 2 numerical, 3 falloff table; 0 analytic, the
+    // directional light's).
     TYNDALL_VEC4(localParams);
     // x = SpotLight::cosOuter (omni lights: -2, no cone), y = SpotFalloffMode, z = falloffPower,
     // w = AttenuationMode, each as float.

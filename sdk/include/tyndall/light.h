@@ -21,7 +21,7 @@ enum class AttenuationMode : uint32_t {
 // Angular falloff of spot lights, cosθ between the spot axis and the direction to the point.
 enum class SpotFalloffMode : uint32_t {
     None,     // 1 inside the cone
-    Fixed,    // smoothstep x²(3 − 2x), x = (cos θ − cosOuter) / (1 − cosOuter) (LUT solver)
+    Fixed,    // smoothstep x²(3 − 2x), x = (cos θ − cosOuter) / (1 − cosOuter) (its table solver)
     Variable, // ((cos θ - cosOuter) / (1 - cosOuter))^power (numerical solver)
 };
 
@@ -34,6 +34,10 @@ enum class LightSolver : uint32_t {
                 // G(β, τ), two bilinear look-ups per channel
     Numerical,  // any local light: composite Simpson in the half angle over the lit interval,
                 // VolumeDesc::integrationPanels panels
+    FalloffTable, // spots with SpotFalloffMode::Fixed, AttenuationMode::None: the point table and
+                  // six tables of the falloff's moments, fourteen bilinear look-ups per channel
+                  // (seven per grey medium); wide cones only (its bound grows like
+                  // (1 − cosOuter)^-3)
 };
 
 struct DirectionalLight {

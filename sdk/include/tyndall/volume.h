@@ -48,8 +48,10 @@ struct VolumeDesc {
     // Local lights: the solver's error budget, relative to the light's unattenuated in-scattering
     // along a whole ray ((0, 1]). The core takes the cheapest solver whose derived bound meets it
     // ("model no more than the scene needs", docs/accuracy.md "Local lights"): the point table
-    // (two look-ups per channel) for omni lights and spots without falloff when its bound is
-    // within the budget, numerical integration otherwise. The choice is reported at
+    // (two look-ups per channel) for omni lights and spots without falloff, the falloff table
+    // (fourteen) for spots with Fixed falloff, when the table's bound is within the budget and
+    // its look-ups cost no more than the numerical rule's nodes (BackendInterface::
+    // numericalNodeCost); numerical integration otherwise. The choice is reported at
     // Severity::Debug and by getLightReports.
     float solverErrorBudget = 1e-2f;
     // The numerical solver's composite Simpson panels over a ray's lit interval, in the half

@@ -29,7 +29,8 @@ double viewAmplification(const MediumDesc& medium, const Float3& toLight, const 
 
 LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& medium,
                                     const double* tableBounds, double relativeBudget,
-                                    double amplification) {
+                                    double amplification, uint32_t panels,
+                                    double numericalNodeCost) {
     LocalSolverChoice choice;
     if (light.local.attenuation != AttenuationMode::None) {
         choice.reason = "attenuation other than None changes the r-dependence of the table";
@@ -39,10 +40,8 @@ LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& me
         choice.reason = "a Variable falloff depends on the ray's orientation to the spot axis";
         return choice;
     }
-    if (light.type == LightType::Spot && light.spot.falloff == SpotFalloffMode::Fixed) {
-        choice.reason = "the Fixed falloff's modified table is not built";
-        return choice;
-    }
+    const bool falloff =
+        light.type == LightType::Spot && light.spot.falloff == SpotFalloffMode::Fixed;
     double bound = 0.0;
     for (uint32_t i = 0; i < std::min(medium.phaseTermCount, kMaxPhaseTerms); ++i) {
         const PhaseTerm& term = medium.phaseTerms[i];
@@ -50,14 +49,29 @@ LocalSolverChoice chooseLocalSolver(const LightDesc& light, const MediumDesc& me
                                     fullRayPhaseIntegral(term.function, term.eccentricity));
     }
     choice.relativeBound = bound * amplification;
-    if (choice.relativeBound <= relativeBudget) {
-        choice.solver = LightSolver::PointTable;
+    // As the shaders test it, on the view constants' fp32 extinction (summed as
+    // makeViewConstants sums it).
+    Float3 sigmaT = medium.absorption;
+    for (uint32_t i = 0; i < std::min(medium.phaseTermCount, kMaxPhaseTerms); ++i) {
+        const Float3& d = medium.phaseTerms[i].density;
+        sigmaT.x += d.x, sigmaT.y += d.y, sigmaT.z += d.z;
+    }
+    const bool grey = sigmaT.x == sigmaT.y && sigmaT.y == sigmaT.z;
+    choice.tableCost = (falloff ? 14.0 : 2.0) * (grey ? 1.0 : 3.0);
+    choice.numericalCost = double(panels + 1) * numericalNodeCost;
+    if (choice.relativeBound <= relativeBudget && choice.tableCost > choice.numericalCost) {
+        choice.reason = "the table's bound meets the budget, but its look-ups cost more than the "
+                        "numerical rule's nodes on this backend";
+    } else if (choice.relativeBound <= relativeBudget) {
+        choice.solver = falloff ? LightSolver::FalloffTable : LightSolver::PointTable;
         choice.reason = "the table's bound meets the budget";
     } else if (bound <= relativeBudget) {
         choice.reason = "the light lies behind the eye: e^{-σt b} multiplies the table's error "
                         "beyond the budget";
     } else {
-        choice.reason = "the table's bound exceeds the budget";
+        choice.reason = falloff ? "the falloff table's bound exceeds the budget (its coefficients "
+                                  "grow like (1 - cosOuter)^-3: a narrow cone)"
+                                : "the table's bound exceeds the budget";
     }
     return choice;
 }

@@ -44,7 +44,9 @@ void recordLocalFactor(View& v, VkCommandBuffer cmd, const VkRect2D& scissor,
     d.view(v);
     d.light(v);
     d.shaderRead(kBindingSceneDepth, v.low.accumulationDistance.view);
-    if (solver == LocalSolverSlot::PointTable) d.shaderRead(kBindingPointTable, v.pointTable.view);
+    if (solver != LocalSolverSlot::Numerical) d.shaderRead(kBindingPointTable, v.pointTable.view);
+    if (solver == LocalSolverSlot::FalloffTable)
+        d.shaderRead(kBindingFalloffTable, v.falloffTable.view);
     const VkImageView views[2] = {v.lightFactor.view, v.lightIntegral.view};
     drawFullscreen(v, cmd, views, 2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_LOAD, scissor, v.pipelines.localFactor[uint32_t(solver)],

@@ -26,11 +26,14 @@ VkRect2D lightScissor(const View& v, const PassDesc& pass, const VkRect2D& viewS
 
 // The solver slot of the pass's light constants.
 inline LocalSolverSlot localSolverSlot(const GpuLightConstants& light) {
-    return light.localParams[3] > 1.5f ? LocalSolverSlot::Numerical : LocalSolverSlot::PointTable;
+    // LightSolver: 1 PointTable, 2 Numerical, 3 FalloffTable.
+    return light.localParams[3] > 2.5f   ? LocalSolverSlot::FalloffTable
+           : light.localParams[3] > 1.5f ? LocalSolverSlot::Numerical
+                                         : LocalSolverSlot::PointTable;
 }
 
 // Outside rendering, with the pass's constants uploaded and readable (and this frame's point
-// table, for its solver): the ray data and the integral of every accumulation pixel in
+// table and falloff table, for its solver): the ray data and the integral of every accumulation pixel in
 // `scissor`, left readable by the fragment stage (TYNDALL_BINDING_LIGHT_FACTOR,
 // TYNDALL_BINDING_LIGHT_INTEGRAL). Pixels outside it keep stale data that no pass of the light
 // reads (its passes use the same scissor).

@@ -15,6 +15,10 @@ namespace tyndall::vk::detail {
 constexpr uint32_t kPointTableDirections = 128; // tyndall::lights::kPointLutDirections
 constexpr uint32_t kPointTableDistances = 64;   // tyndall::lights::kPointLutDistances
 constexpr VkFormat kPointTableFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+// The Fixed falloff's six moment tables (sdk/src/lights/falloff_table.h) in one image, moment k
+// in rows kPointTableDistances (k − 1) + j: the point table's layout stacked, so that a bilinear
+// look-up at a row's texel centre never reaches the next block.
+constexpr uint32_t kFalloffMoments = 6;
 
 // The table of one context, a target of the context's allocation (createTarget, before
 // bindTargets). Usage STORAGE (the compute pass writes it), SAMPLED (local lights read it) and
@@ -22,6 +26,8 @@ constexpr VkFormat kPointTableFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 // (resources.cpp).
 Status createPointTable(View& v);
 void destroyPointTable(View& v);
+Status createFalloffTable(View& v);
+void destroyFalloffTable(View& v);
 
 // Outside rendering, with this frame's view constants in the constant ring (every pass after
 // BeginAccumulation): refills the table from the medium's phase terms (view.phaseScattering[i].w,
@@ -31,5 +37,7 @@ void destroyPointTable(View& v);
 // SHADER_READ_ONLY_OPTIMAL, its writes visible to SHADER_SAMPLED_READ in FRAGMENT_SHADER. Any
 // other reader is the caller's to synchronize from FRAGMENT_SHADER on.
 void recordPointTable(View& v, VkCommandBuffer cmd);
+// The same for the falloff table (its own pipeline, the same barriers and readers).
+void recordFalloffTable(View& v, VkCommandBuffer cmd);
 
 } // namespace tyndall::vk::detail

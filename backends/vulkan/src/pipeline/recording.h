@@ -73,7 +73,8 @@ constexpr uint32_t kBindingVolumeTiles = 8;
 constexpr uint32_t kBindingLightFactor = 9;
 constexpr uint32_t kBindingPointTable = 10;      // sampled, the linear sampler
 constexpr uint32_t kBindingLightIntegral = 11;   // a local light's integral (lights/local.h)
-constexpr uint32_t kBindingPointTableStore = 12; // storage image, its compute pass
+constexpr uint32_t kBindingPointTableStore = 12; // storage image, its compute pass (and the falloff table's)
+constexpr uint32_t kBindingFalloffTable = 13;    // sampled, the linear sampler
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kColorReadWrite =
