@@ -2,6 +2,7 @@
 // (headless), integrates the ground truth on the same inputs, writes both frames as EXR and PNG
 // and prints the error between them and the GPU stage timings.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cctype>
 #include <cstdlib>
@@ -33,6 +34,8 @@ const char* kUsage = R"(usage: tyndall-render [options]
   --repeat N          render N frames and print the median stage timings (default 1)
   --downsample M      accumulation resolution: full | half | quarter (default: the preset's)
   --msaa N            accumulation samples, e.g. 1 or 4 (default: the preset's)
+  --solver-budget B   VolumeDesc::solverErrorBudget, > 0 (default: the preset's): the error a
+                      local light's solver may make, relative to its whole-ray in-scattering
   --upsample U        point | bilinear | bilateral (default: the preset's)
   --exposure E        preview exposure (default: automatic, shared by all previews)
   --no-truth          skip the ground-truth integrator
@@ -54,6 +57,7 @@ struct Options {
     uint32_t repeat = 1;
     int downsample = -1;  // DownsampleMode, -1: the preset's
     uint32_t msaa = 0;    // 0: the preset's
+    double solverBudget = 0.0; // 0: the preset's
     int upsample = -1;    // UpsampleQuality, -1: the preset's
     float exposure = 0.0f;
     bool truth = true;
@@ -133,6 +137,10 @@ int parseArgs(int argc, char** argv, Options* o) {
                 for (int k = 0; k < 3; ++k)
                     if (v == names[k]) o->downsample = k;
             if (o->downsample < 0) return usageError("--downsample takes full, half or quarter");
+        } else if (arg == "--solver-budget") {
+            if (!value(&v) || !(std::isfinite(o->solverBudget = std::strtod(v.c_str(), nullptr)) &&
+                                o->solverBudget > 0.0 && o->solverBudget <= 1e30))
+                return usageError("--solver-budget takes a positive number, e.g. 0.01");
         } else if (arg == "--msaa") {
             if (!value(&v) || (o->msaa = uint32_t(std::strtoul(v.c_str(), nullptr, 10))) == 0)
                 return usageError("--msaa takes a sample count (1, 2, 4 or 8)");
@@ -206,12 +214,32 @@ struct Measured {
     double cpuMs = 0.0;
     size_t timedFrames = 0;
     image::Metrics error; // against the truth, when integrated
+    std::string solvers;  // the last frame's LightReports, summed up: which solver took how many
 };
+
+// "3 analytic, 10 point table, 1 culled": the core's per-light choice (getLightReports).
+std::string solverSummary(Context* context) {
+    const LightReport* reports = nullptr;
+    uint32_t count = 0;
+    if (getLightReports(context, &reports, &count) != Status::Ok) return "no reports";
+    const char* const names[] = {"analytic", "point table", "numerical", "falloff table"};
+    uint32_t bySolver[4] = {}, culled = 0;
+    for (uint32_t i = 0; i < count; ++i) {
+        if (reports[i].culled) ++culled;
+        else if (uint32_t(reports[i].solver) < 4) ++bySolver[uint32_t(reports[i].solver)];
+    }
+    std::string text;
+    for (uint32_t s = 0; s < 4; ++s)
+        if (bySolver[s]) text += (text.empty() ? "" : ", ") + std::to_string(bySolver[s]) + " " + names[s];
+    if (culled) text += (text.empty() ? "" : ", ") + std::to_string(culled) + " out of view";
+    return text;
+}
 
 bool renderQuality(vk::headless::Device& device, vk::headless::FrameInputs in, Quality quality,
                    uint32_t w, uint32_t h, const Options& o, Measured* out, std::string* error) {
     const uint32_t repeat = o.repeat;
     in.volume = presetVolume(quality);
+    if (o.solverBudget > 0.0) in.volume.solverErrorBudget = float(o.solverBudget);
     in.postprocess = presetPostprocess(quality);
     if (o.upsample >= 0) in.postprocess.upsampleQuality = UpsampleQuality(o.upsample);
     ContextDesc desc = presetContext(quality, w, h);
@@ -230,6 +258,7 @@ bool renderQuality(vk::headless::Device& device, vk::headless::FrameInputs in, Q
         cpu.push_back(out->frame.cpuMs);
     }
     out->quality = quality;
+    out->solvers = solverSummary(renderer.context());
     out->timedFrames = total.size();
     out->median.valid = !total.empty();
     out->median.beginMs = median(begin);
@@ -344,6 +373,7 @@ int main(int argc, char** argv) {
                         toString(m.quality), m.timedFrames, m.median.beginMs,
                         m.median.renderVolumeMs, m.median.filterCompositeMs, m.median.totalMs,
                         m.cpuMs);
+        std::printf("%s: lights by solver: %s\n", toString(m.quality), m.solvers.c_str());
     }
     if (refused > 0)
         std::printf("the GPU frame holds %zu of %zu light(s)\n", rendered.size(),
