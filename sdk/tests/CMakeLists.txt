@@ -11,6 +11,7 @@ add_executable(tyndall_core_tests
   frame_plan_tests.cpp
   pipeline_tests.cpp
   recording_backend.h
+  test_vectors.h
 )
 target_link_libraries(tyndall_core_tests PRIVATE tyndall_core Catch2::Catch2WithMain glm::glm)
 target_include_directories(tyndall_core_tests PRIVATE ../src)

@@ -9,6 +9,7 @@
 #include "lights/falloff_table.h"
 #include "lights/local_light.h"
 #include "lights/solver_choice.h"
+#include "test_vectors.h"
 
 using namespace tyndall;
 using namespace tyndall::lights;
@@ -20,10 +21,7 @@ double smoothstepFalloff(double cosOuter, double cosAlpha) {
     return x * x * (3.0 - 2.0 * x);
 }
 
-Float3 unit(double x, double y, double z) {
-    const double l = std::sqrt(x * x + y * y + z * z);
-    return {float(x / l), float(y / l), float(z / l)};
-}
+using tyndall::testing::unit;
 
 } // namespace
 

@@ -4,16 +4,14 @@
 #include <random>
 
 #include "lights/spot_cone.h"
+#include "test_vectors.h"
 
 using namespace tyndall;
 using namespace tyndall::lights;
 
 namespace {
 
-Float3 unit(double x, double y, double z) {
-    const double l = std::sqrt(x * x + y * y + z * z);
-    return {float(x / l), float(y / l), float(z / l)};
-}
+using tyndall::testing::unit;
 
 
 } // namespace
