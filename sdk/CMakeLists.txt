@@ -9,6 +9,7 @@ add_library(tyndall_core STATIC
   src/presets.cpp
   src/status.cpp
   src/validation.cpp
+  src/validation_api.cpp
   src/view_geometry.cpp
   src/frame_plan.cpp
   src/volume/light_volume_plan.cpp

@@ -5,6 +5,7 @@ find_package(glm REQUIRED)
 add_library(tyndall_scene STATIC
   src/statement.cpp
   src/scene_parse.cpp
+  src/scene_checks.cpp
   src/scene_format.cpp
   src/scene_equality.cpp
   src/descriptors.cpp

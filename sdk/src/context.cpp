@@ -342,13 +342,9 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     if (Status s = checkState(context, FrameState::Accumulating, "renderVolume"); s != Status::Ok)
         return s;
     Validator v(context->diagnostics);
-    detail::validate(v, light);
-    detail::validate(v, volume);
     // A null shadow map means an unshadowed light; its descriptor is then ignored.
-    if (shadowMap) {
-        detail::validate(v, shadowMapDesc);
-        if (v.ok()) detail::validateLightLayout(v, light, shadowMapDesc);
-    }
+    detail::validate(v, light, shadowMap ? &shadowMapDesc : nullptr);
+    detail::validate(v, volume);
     if (!checkHandle(context, cmd, "renderVolume.cmd") || !v.ok()) return Status::InvalidArgument;
 
     LightReport* report = newReport(context, light.type);

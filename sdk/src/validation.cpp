@@ -400,6 +400,13 @@ void validate(Validator& v, const ShadowMapDesc& d) {
     validateLayout(v, d);
 }
 
+void validate(Validator& v, const LightDesc& light, const ShadowMapDesc* shadowMap) {
+    validate(v, light);
+    if (!shadowMap) return;
+    validate(v, *shadowMap);
+    if (v.ok()) validateLightLayout(v, light, *shadowMap);
+}
+
 void validate(Validator& v, const VolumeDesc& d) {
     v.range("VolumeDesc.targetRayResolution", d.targetRayResolution, 0.0f, 64.0f, false, false);
     if (d.maxMeshResolution < 1 || d.maxMeshResolution > kMaxVolumeMeshCells)

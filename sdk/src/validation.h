@@ -56,6 +56,9 @@ void validate(Validator& v, const MediumDesc& desc);
 void validate(Validator& v, const LightDesc& desc);
 void validate(Validator& v, const ShadowMapDesc& desc);
 void validate(Validator& v, const VolumeDesc& desc);
+// A light with the descriptor of its shadow map (null: unshadowed): each alone, then the pair.
+// renderVolume and tyndall::validateLight share it.
+void validate(Validator& v, const LightDesc& light, const ShadowMapDesc* shadowMap);
 void validate(Validator& v, const PostprocessDesc& desc);
 
 // Largest |det| / Π|column| below which a matrix counts as singular (Hadamard's bound makes the

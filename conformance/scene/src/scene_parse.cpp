@@ -11,14 +11,15 @@
 #include <utility>
 #include <vector>
 
+#include "scene_checks.h"
 #include "scene_names.h"
+#include "tyndall/scene/limits.h"
 #include "tyndall/scene/scene.h"
 #include "tyndall/scene/statement.h"
+#include "tyndall/validation.h"
 
 namespace tyndall::scene {
 namespace {
-
-constexpr uint32_t kMaxImageSize = 16384;
 
 // A scene statement: the shared Statement with the readers of numbers and named values.
 class SceneStatement : public Statement {
@@ -132,8 +133,8 @@ bool parseCamera(SceneStatement& st, Camera* camera) {
             ok = st.number(key, &c.zFar) && positive(st, key, c.zFar);
         else if (key == "size")
             ok = st.integer(key, &c.width) && st.integer(key, &c.height) &&
-                 inRange(st, key, c.width, 1, kMaxImageSize) &&
-                 inRange(st, key, c.height, 1, kMaxImageSize);
+                 inRange(st, key, c.width, 1, kMaxImageSide) &&
+                 inRange(st, key, c.height, 1, kMaxImageSide);
         else if (key == "depth")
             ok = st.named(key, kCameraDepthNames, &c.depth);
         else
@@ -180,7 +181,11 @@ bool parsePhase(SceneStatement& st, MediumDesc* medium) {
             ok = st.float3(key, &term.density) && nonNegative(st, key, term.density);
         else if (key == "g" && term.function == PhaseFunction::HenyeyGreenstein)
             ok = st.number(key, &term.eccentricity) &&
-                 openInterval(st, key, term.eccentricity, -1.0f, 1.0f);
+                 ((term.eccentricity >= -kMaxEccentricity &&
+                   term.eccentricity <= kMaxEccentricity) ||
+                  st.fieldFail(key, "must lie in [" + formatFloat(-kMaxEccentricity) + ", " +
+                                        formatFloat(kMaxEccentricity) + "], got " +
+                                        formatFloat(term.eccentricity)));
         else if (key == "g")
             return st.fieldFail(key, "applies to hg only, not " + functionName);
         else
@@ -269,7 +274,7 @@ bool parseShadow(SceneStatement& st, LightType type, ShadowSetup* shadow) {
         if (key == "layout")
             ok = st.named(key, kLayoutNames, &s.layout);
         else if (key == "resolution")
-            ok = st.integer(key, &s.resolution) && inRange(st, key, s.resolution, 2, 8192);
+            ok = st.integer(key, &s.resolution) && inRange(st, key, s.resolution, 2, kMaxShadowResolution);
         else if (key == "depth")
             ok = st.named(key, kDepthNames, &s.depth);
         else if (key == "centre")
@@ -317,6 +322,17 @@ bool parseColour(SceneStatement& st, Float3* colour) {
     if (!st.atEnd()) return st.fail("expects exactly 3 numbers");
     *colour = {v[0], v[1], v[2]};
     return nonNegative(st, st.keyword(), *colour);
+}
+
+// The medium so far as the SDK sees it: a phase term the SDK would refuse is refused on its line.
+bool sdkAcceptsMedium(const Statement& st, const MediumDesc& medium) {
+    std::string message;
+    const MessageCallback first = [](Severity severity, const char* text, void* userData) {
+        std::string* out = static_cast<std::string*>(userData);
+        if (severity == Severity::Error && out->empty()) *out = text;
+    };
+    return validateMedium(medium, first, &message) == Status::Ok ||
+           st.fail("makes a medium that the SDK refuses: " + message);
 }
 
 bool parsePlane(SceneStatement& st, Plane* plane) {
@@ -415,6 +431,8 @@ bool parseText(const std::string& text, const std::string& sourceName, Scene* sc
     result.medium = MediumDesc{};
     std::map<std::string, size_t> singletonLines; // statements allowed once: where they were
     std::set<size_t> lightsWithShadow;
+    StatementLines lines;
+    size_t primitives = 0;
     const bool parsed = forEachStatement(
         text, sourceName,
         [&](Statement& statement) {
@@ -431,11 +449,22 @@ bool parseText(const std::string& text, const std::string& sourceName, Scene* sc
                 result.name = st.restOfLine();
                 return !result.name.empty() || st.fail("missing the name");
             }
-            if (keyword == "camera") return parseCamera(st, &result.camera);
-            if (keyword == "medium") return parseMedium(st, &result.medium);
-            if (keyword == "phase") return parsePhase(st, &result.medium);
+            if (keyword == "camera") {
+                lines.camera = st.line();
+                return parseCamera(st, &result.camera);
+            }
+            if (keyword == "medium")
+                return parseMedium(st, &result.medium) && sdkAcceptsMedium(st, result.medium);
+            if (keyword == "phase")
+                return parsePhase(st, &result.medium) && sdkAcceptsMedium(st, result.medium);
             if (keyword == "light") {
+                // Refused before it is stored: a file of a million lights costs nothing.
+                if (result.lights.size() >= kMaxLights)
+                    return st.fail("more than " + std::to_string(kMaxLights) +
+                                   " lights (docs/scene-format.md, Limits)");
                 result.lights.emplace_back();
+                lines.light.push_back(st.line());
+                lines.shadow.push_back(0);
                 return parseLight(st, &result.lights.back());
             }
             if (keyword == "shadow") {
@@ -444,11 +473,18 @@ bool parseText(const std::string& text, const std::string& sourceName, Scene* sc
                         "no light before it (a shadow statement sets up the light above it)");
                 if (!lightsWithShadow.insert(result.lights.size() - 1).second)
                     return st.fail("given twice for the same light");
+                lines.shadow.back() = st.line();
                 SceneLight& light = result.lights.back();
                 return parseShadow(st, light.light.type, &light.shadow);
             }
             if (keyword == "ambient") return parseColour(st, &result.ambient);
             if (keyword == "sky") return parseColour(st, &result.sky);
+            const bool primitive = keyword == "plane" || keyword == "box" ||
+                                   keyword == "sphere" || keyword == "quad";
+            if (primitive && ++primitives > kMaxPrimitives)
+                return st.fail("more than " + std::to_string(kMaxPrimitives) +
+                               " primitives (planes, boxes, spheres and quads; "
+                               "docs/scene-format.md, Limits)");
             if (keyword == "plane") return parsePlane(st, &result.planes.emplace_back());
             if (keyword == "box") return parseBox(st, &result.boxes.emplace_back());
             if (keyword == "sphere") return parseSphere(st, &result.spheres.emplace_back());
@@ -457,6 +493,9 @@ bool parseText(const std::string& text, const std::string& sourceName, Scene* sc
         },
         error);
     if (!parsed) return false;
+    if (!checkLimits(result, &lines, sourceName, error) ||
+        !checkWithSdk(result, lines, sourceName, error))
+        return false;
     if (scene) *scene = std::move(result);
     return true;
 }

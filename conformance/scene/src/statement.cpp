@@ -9,11 +9,15 @@ std::string quoted(const std::string& text) {
     return "'" + text + "'";
 }
 
+bool isBlank(char ch) {
+    return ch == ' ' || ch == '\t' || ch == '\r';
+}
+
 std::vector<std::string> splitTokens(const std::string& line) {
     std::vector<std::string> tokens;
     std::string token;
     for (char ch : line) {
-        if (ch == ' ' || ch == '\t') {
+        if (isBlank(ch)) {
             if (!token.empty()) tokens.push_back(token), token.clear();
         } else {
             token += ch;
@@ -31,9 +35,9 @@ Statement::Statement(const std::string& source, size_t line, std::string text,
 std::string Statement::restOfLine() const {
     // Only blanks come before the keyword, so its first occurrence is the keyword itself.
     const size_t start = text_.find(keyword()) + keyword().size();
-    const size_t first = text_.find_first_not_of(" \t", start);
+    const size_t first = text_.find_first_not_of(kBlanks, start);
     if (first == std::string::npos) return "";
-    const size_t last = text_.find_last_not_of(" \t");
+    const size_t last = text_.find_last_not_of(kBlanks);
     return text_.substr(first, last - first + 1);
 }
 
@@ -84,7 +88,8 @@ bool forEachStatement(const std::string& text, const std::string& sourceName,
     size_t lineNumber = 0;
     for (std::string line; std::getline(in, line);) {
         ++lineNumber;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
+        // The comment goes first: a `\r` before a `#` is then trailing and a blank like the line
+        // ending's, so free text reads the same whatever line endings the file has.
         const size_t hash = line.find('#');
         if (hash != std::string::npos) line.erase(hash);
         std::vector<std::string> tokens = splitTokens(line);

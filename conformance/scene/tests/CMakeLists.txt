@@ -4,6 +4,8 @@ add_executable(tyndall_scene_tests
   intersection_tests.cpp
   baker_tests.cpp
   shadow_layout_tests.cpp
+  scene_sdk_agreement_tests.cpp
+  scene_limits_tests.cpp
 )
 target_link_libraries(tyndall_scene_tests PRIVATE tyndall_scene glm::glm Catch2::Catch2WithMain)
 # The default scene is data the tests read; its location is fixed at build time.

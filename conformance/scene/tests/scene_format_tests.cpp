@@ -180,3 +180,24 @@ TEST_CASE("loadScene names a missing file") {
     CHECK_FALSE(loadScene("no/such/file.scene", &scene, &error));
     CHECK(error.find("no/such/file.scene") != std::string::npos);
 }
+
+TEST_CASE("a carriage return before a comment or the line end is a blank, not part of the name") {
+    // A `\r` followed by a comment used to stay in the name (the line's `\r` was dropped before
+    // the comment was), so formatScene wrote "name x\r\n" and the CRLF reading dropped it.
+    for (const char* text : {"name lamp in fog\r# a comment\n", "name lamp in fog \r\r\n",
+                             "name\tlamp in fog\r #\r\n", "name lamp in fog\r"}) {
+        Scene scene;
+        std::string error;
+        REQUIRE(parseScene(text, "cr.scene", &scene, &error));
+        CHECK(scene.name == "lamp in fog");
+        Scene back;
+        REQUIRE(parseScene(formatScene(scene), "formatted", &back, &error));
+        CHECK(back == scene);
+        CHECK(back.name == scene.name);
+    }
+    // A carriage return between words is a blank between tokens too.
+    Scene scene;
+    std::string error;
+    REQUIRE(parseScene("camera size\r64 32\r\n", "cr.scene", &scene, &error));
+    CHECK(scene.camera.width == 64);
+}

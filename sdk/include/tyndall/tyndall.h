@@ -13,6 +13,7 @@
 #include "tyndall/shadow_map.h"
 #include "tyndall/status.h"
 #include "tyndall/types.h"
+#include "tyndall/validation.h"
 #include "tyndall/version.h"
 #include "tyndall/viewer.h"
 #include "tyndall/volume.h"

@@ -1,7 +1,8 @@
 // The line-based statement text shared by scene files (docs/scene-format.md) and case manifests
 // (docs/conformance.md): one statement per line, `keyword [word] key value… key value…`. `#`
-// starts a comment that runs to the end of the line, a trailing `\r` (CRLF) is dropped, blank
-// lines are skipped and tokens are separated by spaces or tabs. Statement reads the words and
+// starts a comment that runs to the end of the line, blank lines are skipped and tokens are
+// separated by blanks: spaces, tabs and carriage returns (so CRLF line endings read as LF ones,
+// and a `\r` is never part of a token or of free text's ends). Statement reads the words and
 // keys common to both formats and writes every message as `<file>:<line>: <keyword>: <what>`;
 // each format derives its own value readers from it, so the two formats cannot drift apart.
 #pragma once
@@ -17,7 +18,11 @@ namespace tyndall::scene {
 // `'text'`: how messages quote a token or a field name.
 std::string quoted(const std::string& text);
 
-// The tokens of one line whose comment is already removed, split at spaces and tabs.
+// The characters that separate tokens and are trimmed from free text: space, tab, CR.
+constexpr const char* kBlanks = " \t\r";
+bool isBlank(char ch);
+
+// The tokens of one line whose comment is already removed, split at blanks.
 std::vector<std::string> splitTokens(const std::string& line);
 
 // One statement: its tokens, where it came from, and the keys read so far. Every reader returns
