@@ -5,6 +5,7 @@
 add_library(tyndall_suite STATIC
   src/manifest.cpp
   src/case_data.cpp
+  src/case_checks.cpp
   src/bless.cpp
   src/suite_support.cpp
   src/runner.cpp

@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 
+#include "exr_header.h"
 #include "tyndall/image/image.h"
 
 namespace tyndall::image {
@@ -72,7 +73,37 @@ bool writeExrOrThrow(const std::string& path, const Image& image, ExrPixel pixel
     return true;
 }
 
-bool readExrOrThrow(const std::string& path, Image* image, std::string* error) {
+std::string sizeText(int64_t width, int64_t height) {
+    return std::to_string(width) + " x " + std::to_string(height);
+}
+
+// The header against the limits, before OpenEXR opens the file.
+bool checkHeader(const std::string& path, const ExrLimits& limits, std::string* error) {
+    detail::ExrHeaderFacts facts;
+    std::string what;
+    if (!detail::readExrHeaderFacts(path, &facts, &what)) return fail(error, path, what);
+    if (facts.multiPartOrDeep) return fail(error, path, "multi-part and deep files are not read");
+    const int64_t w = facts.width, h = facts.height;
+    if (w <= 0 || h <= 0) return fail(error, path, "empty data window (" + sizeText(w, h) + ")");
+    if (limits.width != 0 && (w != limits.width || h != limits.height))
+        return fail(error, path,
+                    "data window " + sizeText(w, h) + ", expected " +
+                        sizeText(limits.width, limits.height));
+    if (w > limits.maxWidth || h > limits.maxHeight)
+        return fail(error, path,
+                    "data window " + sizeText(w, h) + " exceeds the limit of " +
+                        sizeText(limits.maxWidth, limits.maxHeight));
+    // At least one channel is read; the channel count is checked once OpenEXR has the list.
+    if (uint64_t(w) * uint64_t(h) > limits.maxSamples)
+        return fail(error, path,
+                    "data window " + sizeText(w, h) + " has more than the " +
+                        std::to_string(limits.maxSamples) + " samples a read may allocate");
+    return true;
+}
+
+bool readExrOrThrow(const std::string& path, Image* image, const ExrLimits& limits,
+                    std::string* error) {
+    if (!checkHeader(path, limits, error)) return false;
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imf::ChannelList& list = header.channels();
@@ -90,10 +121,24 @@ bool readExrOrThrow(const std::string& path, Image* image, std::string* error) {
     else
         return fail(error, path, "no Y, RGB, RGBA or RG channels");
 
+    // OpenEXR's reading of the header must agree with ours: the limits were checked on ours.
     const Imath::Box2i window = header.dataWindow();
     const int64_t width = int64_t(window.max.x) - window.min.x + 1;
     const int64_t height = int64_t(window.max.y) - window.min.y + 1;
-    if (width <= 0 || height <= 0) return fail(error, path, "empty data window");
+    detail::ExrHeaderFacts facts;
+    std::string what;
+    if (!detail::readExrHeaderFacts(path, &facts, &what) || facts.width != width ||
+        facts.height != height)
+        return fail(error, path, "the data window changed while the file was read");
+    if (limits.channels != 0 && names.size() != limits.channels)
+        return fail(error, path,
+                    std::to_string(names.size()) + " channel(s), expected " +
+                        std::to_string(limits.channels));
+    if (uint64_t(width) * uint64_t(height) * names.size() > limits.maxSamples)
+        return fail(error, path,
+                    "data window " + sizeText(width, height) + " with " +
+                        std::to_string(names.size()) + " channels has more than the " +
+                        std::to_string(limits.maxSamples) + " samples a read may allocate");
 
     Image result(uint32_t(width), uint32_t(height), uint32_t(names.size()));
     const size_t xStride = sizeof(float) * result.channels;
@@ -128,10 +173,22 @@ bool writeExr(const std::string& path, const Image& image, ExrPixel pixel, std::
     }
 }
 
+ExrLimits expectedExr(uint32_t width, uint32_t height, uint32_t channels) {
+    ExrLimits limits;
+    limits.width = width;
+    limits.height = height;
+    limits.channels = channels;
+    return limits;
+}
+
 bool readExr(const std::string& path, Image* image, std::string* error) {
+    return readExr(path, image, ExrLimits{}, error);
+}
+
+bool readExr(const std::string& path, Image* image, const ExrLimits& limits, std::string* error) {
     if (!image) return fail(error, path, "no output image given");
     try {
-        return readExrOrThrow(path, image, error);
+        return readExrOrThrow(path, image, limits, error);
     } catch (const std::exception& e) {
         return fail(error, path, e.what());
     } catch (...) {

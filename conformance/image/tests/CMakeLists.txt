@@ -1,5 +1,6 @@
 add_executable(tyndall_image_tests
   exr_file_tests.cpp
+  exr_limits_tests.cpp
   png_file_tests.cpp
   metrics_tests.cpp
 )

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "suite_support.h"
+#include "tyndall/suite/case_checks.h"
 
 namespace tyndall::suite {
 namespace {
@@ -19,14 +20,9 @@ bool readImage(const std::string& path, uint32_t width, uint32_t height, uint32_
     if (!fs::exists(path, ec))
         return fail(error, path + ": missing (bless the case: tyndall-conformance bless --case "
                                   "NAME)");
-    if (!image::readExr(path, out, error)) return false;
-    if (out->width != width || out->height != height || out->channels != channels)
-        return fail(error, path + ": expected " + std::to_string(width) + "x" +
-                               std::to_string(height) + " with " + std::to_string(channels) +
-                               " channel(s), got " + std::to_string(out->width) + "x" +
-                               std::to_string(out->height) + " with " +
-                               std::to_string(out->channels));
-    return true;
+    // The size the scene implies is checked against the file's header before anything is
+    // allocated for its pixels (the scene's own size is within scene::limits).
+    return image::readExr(path, out, image::expectedExr(width, height, channels), error);
 }
 
 } // namespace
@@ -117,6 +113,7 @@ bool loadCase(const std::string& casesDir, const std::string& name, CaseData* da
                        &c.shadowMaps[i], error))
             return false;
     }
+    if (!checkCaseData(c, error)) return false;
     *data = std::move(c);
     return true;
 }

@@ -45,6 +45,15 @@ class ManifestStatement : public Statement {
         *out = v;
         return true;
     }
+    // bound() within [lo, hi] (docs/conformance.md says why each field has its range).
+    bool boundIn(const std::string& key, double* out, bool allowOff, double lo, double hi,
+                 const char* why) {
+        if (!bound(key, out, allowOff)) return false;
+        if (*out < 0.0) return true; // off
+        if (*out >= lo && *out <= hi) return true;
+        return fieldFail(key, "must lie in [" + formatDouble(lo) + ", " + formatDouble(hi) +
+                                  "] (" + why + "), got " + formatDouble(*out));
+    }
     bool count(const std::string& key, uint64_t* out, bool allowOff) {
         std::string token;
         if (!value(key, &token)) return false;
@@ -74,23 +83,36 @@ bool parseTolerance(ManifestStatement& st, Manifest* manifest) {
         if (!st.nextKey(&key)) return false;
         bool ok = true;
         if (key == "smape")
-            ok = st.bound(key, &t.bounds.smape, true);
+            ok = st.boundIn(key, &t.bounds.smape, true, 0.0, kMaxSmapeBound,
+                            "above 1/3 a SMAPE bound says nothing: use off");
         else if (key == "p99")
-            ok = st.bound(key, &t.bounds.p99RelativeError, true);
+            ok = st.boundIn(key, &t.bounds.p99RelativeError, true, 0.0, kMaxRelativeBound,
+                            "a relative error of 1 is a factor 2: use off");
         else if (key == "p50")
-            ok = st.bound(key, &t.bounds.p50RelativeError, true);
+            ok = st.boundIn(key, &t.bounds.p50RelativeError, true, 0.0, kMaxRelativeBound,
+                            "a relative error of 1 is a factor 2: use off");
         else if (key == "relmse")
-            ok = st.bound(key, &t.bounds.relMse, true);
+            ok = st.boundIn(key, &t.bounds.relMse, true, 0.0, kMaxRelativeBound,
+                            "a relative error of 1 is a factor 2: use off");
         else if (key == "max_abs")
-            ok = st.bound(key, &t.bounds.maxAbsoluteError, true);
-        else if (key == "nan_inf")
+            ok = st.boundIn(key, &t.bounds.maxAbsoluteError, true, 0.0, kMaxHalf,
+                            "no half reference exceeds 65504");
+        else if (key == "nan_inf") {
             ok = st.count(key, &t.bounds.maxNanInf, true);
-        else if (key == "transmittance_max_abs")
-            ok = st.bound(key, &t.transmittanceMaxAbs, true);
+            if (ok && t.bounds.maxNanInf != report::kNanInfNotChecked &&
+                t.bounds.maxNanInf > kMaxNanInfBound)
+                return st.fieldFail(key, "must be at most " + std::to_string(kMaxNanInfBound) +
+                                             " (the samples of the largest frame), got " +
+                                             std::to_string(t.bounds.maxNanInf));
+        } else if (key == "transmittance_max_abs")
+            ok = st.boundIn(key, &t.transmittanceMaxAbs, true, 0.0, kMaxTransmittanceBound,
+                            "T is in [0, 1]: an error of 0.1 is a tenth of the scene's light");
         else if (key == "temporal_mean_excess")
-            ok = st.bound(key, &t.bounds.temporalMeanChange, true);
+            ok = st.boundIn(key, &t.bounds.temporalMeanChange, true, 0.0, kMaxTemporalBound,
+                            "a tenth of the display range is a flicker any viewer sees");
         else if (key == "temporal_p99_excess")
-            ok = st.bound(key, &t.bounds.temporalP99Change, true);
+            ok = st.boundIn(key, &t.bounds.temporalP99Change, true, 0.0, kMaxTemporalBound,
+                            "a tenth of the display range is a flicker any viewer sees");
         else
             return st.unknownField(key);
         if (!ok) return false;
@@ -127,7 +149,10 @@ bool parseProvenance(ManifestStatement& st, Provenance* p) {
         if (key == "integrator")
             ok = st.value(key, &p->integratorVersion);
         else if (key == "relative_tolerance")
-            ok = st.bound(key, &p->relativeTolerance, false);
+            // The run integrates the jittered frames' truth at this tolerance: 0 or 1e-300 would
+            // never finish, 1 would be no truth.
+            ok = st.boundIn(key, &p->relativeTolerance, false, kMinRelativeTolerance,
+                            kMaxRelativeTolerance, "what the ground truth can be asked for");
         else if (key == "max_relative_error_bound")
             ok = st.bound(key, &p->maxRelativeErrorBound, false);
         else if (key == "seconds")
@@ -265,8 +290,10 @@ bool parseManifest(const std::string& text, const std::string& sourceName, Manif
                     std::string key;
                     if (!st.nextKey(&key)) return false;
                     if (key != "eps") return st.unknownField(key);
-                    if (!st.bound(key, &manifest.eps, false)) return false;
-                    if (manifest.eps <= 0.0) return st.fieldFail(key, "must be > 0");
+                    if (!st.boundIn(key, &manifest.eps, false, kMinEps, kMaxHalf,
+                                    "bless's floor for a black reference up to the largest "
+                                    "half"))
+                        return false;
                 }
                 return st.require("eps");
             }

@@ -17,6 +17,7 @@
 #include "tyndall/report/speed_accuracy_chart.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/suite/bless.h"
+#include "tyndall/suite/case_checks.h"
 #include "tyndall/suite/case_data.h"
 #include "tyndall/version.h"
 
@@ -372,6 +373,29 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                 extraFailures.push_back(text);
             }
 
+            // The composite the viewer sees, against the reference composite: its bound follows
+            // from the in-scatter's and the transmittance's (case_checks.h).
+            image::Metrics compositeMetrics;
+            if (!image::computeMetrics(out.composite, c.composite, c.manifest.eps,
+                                       &compositeMetrics, error))
+                return fail(error, name + ": composite: " + *error);
+            const double compositeBound = compositeSmapeBound(
+                c.colour, c.composite, c.manifest.eps, t.bounds.smape, t.transmittanceMaxAbs);
+            if (t.bounds.maxNanInf != report::kNanInfNotChecked &&
+                compositeMetrics.nonFiniteCount > t.bounds.maxNanInf)
+                extraFailures.push_back("composite: " +
+                                        std::to_string(compositeMetrics.nonFiniteCount) +
+                                        " NaN/Inf samples > " +
+                                        std::to_string(t.bounds.maxNanInf));
+            if (compositeBound >= 0.0 && !(compositeMetrics.smape <= compositeBound)) {
+                char text[200];
+                std::snprintf(text, sizeof text,
+                              "composite SMAPE %.4g > %.4g (the in-scatter's bound %.4g plus the "
+                              "transmittance's share)",
+                              compositeMetrics.smape, compositeBound, t.bounds.smape);
+                extraFailures.push_back(text);
+            }
+
             if (!frames.empty()) {
                 image::TemporalStability s;
                 if (!image::computeTemporalStability(frames, temporal.backgrounds, float(exposure),
@@ -432,7 +456,8 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
                                    "  p99 " + percent(r.p99RelativeError) + "  p50 " +
                                    percent(r.p50RelativeError) + "  off " + percent(r.fractionOff);
                 char text[200];
-                std::snprintf(text, sizeof text, "  T max %.2g", tMax);
+                std::snprintf(text, sizeof text, "  T max %.2g  composite SMAPE %s", tMax,
+                              percent(compositeMetrics.smape).c_str());
                 line += text;
                 if (r.temporal.measured) {
                     // In 8-bit display steps, the unit of the temporal bounds' argument.

@@ -28,7 +28,24 @@ enum class ExrPixel { Half, Float };
 // Channels are named Y (1), RGB (3) or RGBA (4); 2-channel images are written as "R","G".
 // Returns false and sets *error (naming the file) on failure. Never throws.
 bool writeExr(const std::string& path, const Image& image, ExrPixel pixel, std::string* error);
-// Reads Y, RGB or RGBA channels (whichever the file has, in that preference) as float.
+// What a read may cost, checked against the file's header before any pixel memory is allocated
+// (and before OpenEXR, which sizes tables from the header, opens the file): a file is data, and a
+// 55 KB file can claim a 65535 × 65535 data window.
+struct ExrLimits {
+    uint32_t maxWidth = 65536, maxHeight = 65536; // data window sides
+    // Pixels × channels read, as floats: 2^27 (512 MiB).
+    uint64_t maxSamples = uint64_t(1) << 27;
+    // The size the caller expects, when it knows it (0: any within the limits above); a file of
+    // another size, or (channels != 0) with other channels, is refused before its pixels are read.
+    uint32_t width = 0, height = 0, channels = 0;
+};
+// The limits of an image the caller knows the size of: exactly that size and channel count.
+ExrLimits expectedExr(uint32_t width, uint32_t height, uint32_t channels);
+
+// Reads Y, RGB or RGBA channels (whichever the file has, in that preference) as float. Refuses
+// multi-part and deep files, and any file past `limits`, naming the data window and the limit.
+bool readExr(const std::string& path, Image* image, const ExrLimits& limits, std::string* error);
+// readExr with the default ExrLimits.
 bool readExr(const std::string& path, Image* image, std::string* error);
 
 // 8-bit sRGB PNG of an HDR image: x · exposure, then the tone curve x / (1 + x) per channel, then

@@ -38,8 +38,10 @@ struct CaseData {
 // Names of the case folders under `casesDir` (those holding a scene file), sorted.
 bool listCases(const std::string& casesDir, std::vector<std::string>* names, std::string* error);
 
-// Reads the scene, the manifest, the stored inputs and references of one case; checks that the
-// images' sizes match the scene and that the manifest's provenance matches the scene file.
+// Reads the scene, the manifest, the stored inputs and references of one case; checks each
+// image's size against the scene in its file's header before reading it, every image's values
+// and the manifest's eps (checkCaseData, case_checks.h), and that the manifest's provenance
+// matches the scene file.
 // Errors name the file and, for manifests, the line and field. Never throws.
 bool loadCase(const std::string& casesDir, const std::string& name, CaseData* data,
               std::string* error);

@@ -13,6 +13,21 @@
 
 namespace tyndall::suite {
 
+// The ranges a manifest's numbers must lie in (docs/conformance.md, "Bounds on the manifest"): a
+// manifest is data, and a bound that cannot fail, or a radiance floor that swamps every
+// difference (`metric eps 1e308`), would switch the checks off.
+constexpr double kMinEps = 1e-9;              // bless's floor for a black reference
+constexpr double kMaxHalf = 65504.0;          // the largest half: no reference exceeds it
+constexpr double kMaxSmapeBound = 1.0 / 3.0;  // "within a factor 2 on average"
+constexpr double kMaxRelativeBound = 1.0;     // p99, p50, relmse
+constexpr double kMaxTransmittanceBound = 0.1;
+constexpr double kMaxTemporalBound = 0.1;     // display units: a tenth of the range
+constexpr uint64_t kMaxNanInfBound = uint64_t(3) << 23; // samples of the largest frame
+constexpr double kMinRelativeTolerance = 1e-9, kMaxRelativeTolerance = 1e-2;
+// How far the stored eps may be from bless's rule (radianceFloor of the stored in-scatter): a
+// factor 2 either way; loadCase checks it against the reference.
+constexpr double kEpsRuleFactor = 2.0;
+
 // The bounds one preset's result is checked against.
 struct PresetTolerances {
     Quality preset = Quality::Ultra;
