@@ -1,4 +1,4 @@
-add_executable(tyndall_suite_tests manifest_tests.cpp suite_backend_tests.cpp derive_tests.cpp
+add_executable(tyndall_suite_tests manifest_tests.cpp case_checks_tests.cpp suite_backend_tests.cpp derive_tests.cpp
                                    temporal_flicker_tests.cpp)
 target_link_libraries(tyndall_suite_tests PRIVATE tyndall_suite Catch2::Catch2WithMain)
 target_compile_definitions(tyndall_suite_tests PRIVATE
@@ -9,6 +9,7 @@ catch_discover_tests(tyndall_suite_tests TEST_PREFIX "suite: ")
 # Through the Vulkan backend (lavapipe on CI): the bounds of the fast cases catch a bright backend;
 # sunset_woods with the temporal filter on stays within the truth's p99 change + 1 %.
 add_executable(tyndall_suite_vulkan_tests bright_backend_tests.cpp
+                                          composite_backend_tests.cpp
                                           temporal_filter_tests.cpp)
 target_link_libraries(tyndall_suite_vulkan_tests PRIVATE tyndall_suite_vulkan
                                                          Catch2::Catch2WithMain)

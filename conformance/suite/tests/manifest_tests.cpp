@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <utility>
 
 #include "tyndall/suite/manifest.h"
 
@@ -97,8 +98,8 @@ TEST_CASE("bad lines are rejected with the file, the line and the field") {
     CHECK(parseError("note n\ntolerance ultra nan_inf 1.5\n") ==
           "case.manifest:2: tolerance: field 'nan_inf' needs a non-negative integer or 'off', "
           "got '1.5'");
-    CHECK(parseError("note n\nmetric eps 0\n") ==
-          "case.manifest:2: metric: field 'eps' must be > 0");
+    CHECK(parseError("note n\nmetric eps 0\n").rfind(
+              "case.manifest:2: metric: field 'eps' must lie in [1e-09, 65504]", 0) == 0);
     CHECK(parseError("note n\nmetric\n") == "case.manifest:2: metric: missing field 'eps'");
     CHECK(parseError("note n\nnote m\n") == "case.manifest:2: note: given twice (at most once)");
     CHECK(parseError("note n\nexpected easy\n") ==
@@ -144,4 +145,44 @@ TEST_CASE("FNV-1a 64 matches its published test vectors") {
     CHECK(fnv1a64("") == 0xcbf29ce484222325ull);
     CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cull);
     CHECK(fnv1a64("foobar") == 0x85944171f73967e8ull);
+}
+
+TEST_CASE("no manifest number can switch a check off: each is bounded, naming the field") {
+    // eps 1e308 made SMAPE ~2e-310 %, so every bound passed; a subnormal eps was accepted too.
+    const std::pair<const char*, const char*> bad[] = {
+        {"metric eps 1e308", "'eps'"},
+        {"metric eps 4e-320", "'eps'"},
+        {"metric eps 1e-12", "'eps'"},
+        {"metric eps 65505", "'eps'"},
+        {"tolerance ultra smape 0.34", "'smape'"},
+        {"tolerance ultra smape 1e300", "'smape'"},
+        {"tolerance ultra p99 1.5", "'p99'"},
+        {"tolerance ultra p50 2", "'p50'"},
+        {"tolerance ultra relmse 10", "'relmse'"},
+        {"tolerance ultra max_abs 1e30", "'max_abs'"},
+        {"tolerance ultra nan_inf 100000000", "'nan_inf'"},
+        {"tolerance ultra transmittance_max_abs 1", "'transmittance_max_abs'"},
+        {"tolerance ultra temporal_mean_excess 1", "'temporal_mean_excess'"},
+        {"tolerance ultra temporal_p99_excess 0.5", "'temporal_p99_excess'"},
+        {"provenance relative_tolerance 0", "'relative_tolerance'"},
+        {"provenance relative_tolerance 1e-300", "'relative_tolerance'"},
+        {"provenance relative_tolerance 0.5", "'relative_tolerance'"},
+    };
+    for (const auto& [line, field] : bad) {
+        const std::string error = parseError(std::string("note n\n") + line + "\n");
+        INFO(line << " -> " << error);
+        CHECK(error.rfind("case.manifest:2: ", 0) == 0);
+        CHECK((error.find(std::string("field ") + field + " must lie in [") != std::string::npos ||
+               error.find(std::string("field ") + field + " must be at most ") !=
+                   std::string::npos));
+    }
+    // The bounds every stored case uses stay legal, and so do the limits themselves and 'off'.
+    Manifest m;
+    std::string error;
+    CHECK(parseManifest("note n\nmetric eps 1e-9\ntolerance ultra smape 0.3333333333333333 "
+                        "p99 1 p50 0.01 relmse off max_abs 65504 nan_inf 0 "
+                        "transmittance_max_abs 0.1 temporal_mean_excess 0.00099 "
+                        "temporal_p99_excess off\n",
+                        "case.manifest", &m, &error));
+    INFO(error);
 }
