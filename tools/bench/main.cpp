@@ -19,6 +19,7 @@
 #include "tyndall/image/metrics.h"
 #include "tyndall/presets.h"
 #include "tyndall/scene/baker.h"
+#include "tyndall/scene/limits.h"
 #include "tyndall/scene/scene.h"
 #include "tyndall/suite/bless.h"
 #include "tyndall/suite/case_data.h"
@@ -262,6 +263,11 @@ bool prepareCase(const Options& o, const std::string& name, CaseInputs* c, std::
         return false;
     c->scene.camera.width = o.width;
     c->scene.camera.height = o.height;
+    // The size override is held to the scene's own limits (docs/scene-format.md, Limits).
+    if (!scene::checkSceneLimits(c->scene, error)) {
+        *error = (dir / suite::kSceneFile).string() + ": --size: " + *error;
+        return false;
+    }
     std::fprintf(stderr, "%s: baking the inputs at %ux%u ...\n", name.c_str(), o.width, o.height);
     scene::BakedScene baked = scene::bake(c->scene);
     c->viewer = baked.viewer;

@@ -14,6 +14,7 @@
 #include "tyndall/image/metrics.h"
 #include "tyndall/presets.h"
 #include "tyndall/scene/baker.h"
+#include "tyndall/scene/limits.h"
 #include "tyndall/scene/scene.h"
 #include "tyndall/suite/bless.h"
 #include "tyndall/truth/integrator.h"
@@ -269,6 +270,8 @@ int main(int argc, char** argv) {
     std::string error;
     if (!scene::loadScene(o.scene, &scene, &error)) return fail(error);
     if (o.width) scene.camera.width = o.width, scene.camera.height = o.height;
+    // The size override is held to the scene's own limits (docs/scene-format.md, Limits).
+    if (!scene::checkSceneLimits(scene, &error)) return fail(o.scene + ": --size: " + error);
     const uint32_t w = scene.camera.width, h = scene.camera.height;
     std::printf("scene '%s' (%s), %u×%u, %zu light(s)\n", scene.name.c_str(), o.scene.c_str(), w,
                 h, scene.lights.size());

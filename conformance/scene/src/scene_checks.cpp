@@ -30,7 +30,7 @@ size_t lineOf(const std::vector<size_t>& lines, size_t i) {
 
 std::string lineMessage(const std::string& source, size_t line, const char* keyword,
                         const std::string& what) {
-    if (line == 0) return source + ": " + what;
+    if (line == 0) return source.empty() ? what : source + ": " + what;
     return source + ":" + std::to_string(line) + ": " + keyword + ": " + what;
 }
 
@@ -126,7 +126,7 @@ bool checkLimits(const Scene& scene, const StatementLines* lines, const std::str
 }
 
 bool checkSceneLimits(const Scene& scene, std::string* error) {
-    return checkLimits(scene, nullptr, "scene", error);
+    return checkLimits(scene, nullptr, "", error);
 }
 
 namespace {

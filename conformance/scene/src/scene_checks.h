@@ -25,7 +25,8 @@ bool checkLimits(const Scene& scene, const StatementLines* lines, const std::str
 bool checkWithSdk(const Scene& scene, const StatementLines& lines, const std::string& source,
                   std::string* error);
 
-// "<source>:<line>: <keyword>: <what>", or "<source>: <what>" for line 0.
+// "<source>:<line>: <keyword>: <what>", or "<source>: <what>" for line 0 (just <what> when
+// `source` is empty too).
 std::string lineMessage(const std::string& source, size_t line, const char* keyword,
                         const std::string& what);
 
