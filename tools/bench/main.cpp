@@ -22,6 +22,7 @@
 #include "tyndall/scene/limits.h"
 #include "tyndall/scene/scene.h"
 #include "tyndall/suite/bless.h"
+#include "tyndall/suite/case_checks.h"
 #include "tyndall/suite/case_data.h"
 #include "tyndall/suite/manifest.h"
 #include "tyndall/truth/integrator.h"
@@ -211,9 +212,11 @@ bool truthAtSize(const Options& o, const std::string& sceneText, CaseInputs* c,
     std::error_code ec;
     if (std::filesystem::exists(path, ec)) {
         std::string readError;
-        if (image::readExr(path, &c->truthInScatter, &readError) &&
-            c->truthInScatter.width == c->depth.width &&
-            c->truthInScatter.height == c->depth.height && c->truthInScatter.channels == 3) {
+        // A cache file is data like a case's: its size is checked in its header before it is
+        // read, its values as a reference's (case_checks.h).
+        if (image::readExr(path, &c->truthInScatter,
+                           image::expectedExr(c->depth.width, c->depth.height, 3), &readError) &&
+            suite::checkValues(c->truthInScatter, suite::kRadianceRange, path, &readError)) {
             c->truthSource = "cache";
             return true;
         }

@@ -62,8 +62,8 @@ bool checkLimits(const Scene& scene, const StatementLines* lines, const std::str
     const size_t cameraLine = lines ? lines->camera : 0;
     if (c.width < 1 || c.width > kMaxImageSide || c.height < 1 || c.height > kMaxImageSide)
         return failAt(cameraLine, "camera",
-                      "field 'size' must lie in [1, " + figures(kMaxImageSide) + "] per side, got " +
-                          figures(c.width) + " x " + figures(c.height));
+                      "field 'size' must lie in [1, " + figures(kMaxImageSide) +
+                          "] per side, got " + figures(c.width) + " x " + figures(c.height));
     const uint64_t pixels = uint64_t(c.width) * c.height;
     if (pixels > kMaxImagePixels)
         return failAt(cameraLine, "camera",

@@ -274,7 +274,8 @@ bool parseShadow(SceneStatement& st, LightType type, ShadowSetup* shadow) {
         if (key == "layout")
             ok = st.named(key, kLayoutNames, &s.layout);
         else if (key == "resolution")
-            ok = st.integer(key, &s.resolution) && inRange(st, key, s.resolution, 2, kMaxShadowResolution);
+            ok = st.integer(key, &s.resolution) &&
+                 inRange(st, key, s.resolution, 2, kMaxShadowResolution);
         else if (key == "depth")
             ok = st.named(key, kDepthNames, &s.depth);
         else if (key == "centre")

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 bool store(const std::string& path, const image::Image& image, image::ExrPixel pixel,
            image::Image* stored, std::string* error) {
     if (!image::writeExr(path, image, pixel, error)) return false;
-    return image::readExr(path, stored, error);
+    return image::readExr(path, stored,
+                          image::expectedExr(image.width, image.height, image.channels), error);
 }
 
 // A reference must be finite as stored: half holds at most 65504, so a larger value (the
