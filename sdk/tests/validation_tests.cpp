@@ -3,10 +3,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "recording_backend.h"
 #include "test_viewer.h"
 #include "tyndall/presets.h"
+#include "tyndall/validation.h"
 
 using namespace tyndall;
 using tyndall::testing::MessageLog;
@@ -204,7 +206,38 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         // Validation happens before recording: a rejected call records nothing of its own.
         const size_t passCount = backend.passes.size();
         CHECK((passCount == 0 || passCount == 2)); // begin + end when renderVolume was the bad call
+
+        // The checks without a context (tyndall/validation.h) are the same rule: they refuse the
+        // same descriptors with the same messages.
+        MessageLog direct;
+        const bool accepted =
+            validateViewer(viewer, 64, 32, &MessageLog::callback, &direct) == Status::Ok &&
+            validateMedium(medium, &MessageLog::callback, &direct) == Status::Ok &&
+            validateLight(light, &shadow, &MessageLog::callback, &direct) == Status::Ok;
+        if (std::string(c.field).rfind("VolumeDesc.", 0) == 0) {
+            CHECK(accepted);
+        } else {
+            CHECK_FALSE(accepted);
+            CHECK(direct.errors == log.errors);
+        }
     }
+}
+
+TEST_CASE("the checks without a context take a null callback and an unshadowed light") {
+    LightDesc light;
+    light.directional.direction = {0, 0, 0};
+    CHECK(validateLight(light, nullptr, nullptr, nullptr) == Status::InvalidArgument);
+    light.directional.direction = {0, -1, 0};
+    CHECK(validateLight(light, nullptr, nullptr, nullptr) == Status::Ok);
+    ShadowMapDesc shadow = goodShadow();
+    shadow.layout = ShadowMapLayout::Cube; // a directional light cannot have one
+    MessageLog log;
+    CHECK(validateLight(light, &shadow, &MessageLog::callback, &log) == Status::InvalidArgument);
+    CHECK_FALSE(log.errors.empty());
+    CHECK(validateViewer(goodViewer(), 64, 32, nullptr, nullptr) == Status::Ok);
+    // The framebuffer the viewport must fit in is the caller's.
+    CHECK(validateViewer(goodViewer(), 32, 32, nullptr, nullptr) == Status::InvalidArgument);
+    CHECK(validateMedium(goodMedium(), nullptr, nullptr) == Status::Ok);
 }
 
 TEST_CASE("every depth convention is accepted, also far from the origin and jittered, and its "
