@@ -17,6 +17,9 @@
 namespace tyndall::image {
 namespace {
 
+// More channels than any image the suite writes (4) and a few to spare; every one is decoded.
+constexpr uint32_t kMaxFileChannels = 16;
+
 bool fail(std::string* error, const std::string& path, const std::string& what) {
     if (error) *error = path + ": " + what;
     return false;
@@ -83,6 +86,12 @@ bool checkHeader(const std::string& path, const ExrLimits& limits, std::string* 
     std::string what;
     if (!detail::readExrHeaderFacts(path, &facts, &what)) return fail(error, path, what);
     if (facts.multiPartOrDeep) return fail(error, path, "multi-part and deep files are not read");
+    if (facts.tiled) return fail(error, path, "tiled files are not read (scan lines only)");
+    if (facts.subsampled) return fail(error, path, "subsampled channels are not read");
+    if (facts.channels < 1 || facts.channels > kMaxFileChannels)
+        return fail(error, path,
+                    std::to_string(facts.channels) + " channels in the file (1 to " +
+                        std::to_string(kMaxFileChannels) + " are read)");
     const int64_t w = facts.width, h = facts.height;
     if (w <= 0 || h <= 0) return fail(error, path, "empty data window (" + sizeText(w, h) + ")");
     if (limits.width != 0 && (w != limits.width || h != limits.height))
@@ -93,11 +102,13 @@ bool checkHeader(const std::string& path, const ExrLimits& limits, std::string* 
         return fail(error, path,
                     "data window " + sizeText(w, h) + " exceeds the limit of " +
                         sizeText(limits.maxWidth, limits.maxHeight));
-    // At least one channel is read; the channel count is checked once OpenEXR has the list.
-    if (uint64_t(w) * uint64_t(h) > limits.maxSamples)
+    // OpenEXR decodes every channel of the file, read or not: the samples counted are the
+    // file's.
+    if (uint64_t(w) * uint64_t(h) * facts.channels > limits.maxSamples)
         return fail(error, path,
-                    "data window " + sizeText(w, h) + " has more than the " +
-                        std::to_string(limits.maxSamples) + " samples a read may allocate");
+                    "data window " + sizeText(w, h) + " with " + std::to_string(facts.channels) +
+                        " channel(s) has more than the " + std::to_string(limits.maxSamples) +
+                        " samples a read may allocate");
     return true;
 }
 

@@ -8,7 +8,7 @@ namespace tyndall::image::detail {
 namespace {
 
 constexpr unsigned char kMagic[4] = {0x76, 0x2f, 0x31, 0x01};
-constexpr uint32_t kLongNames = 0x400, kNonImage = 0x800, kMultiPart = 0x1000;
+constexpr uint32_t kTiled = 0x200, kLongNames = 0x400, kNonImage = 0x800, kMultiPart = 0x1000;
 
 int32_t littleEndian32(const unsigned char* p) {
     return int32_t(uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 |
@@ -57,6 +57,7 @@ bool readExrHeaderFacts(const std::string& path, ExrHeaderFacts* facts, std::str
         return *what = "not an OpenEXR file (no magic number)", false;
     const uint32_t flags = uint32_t(littleEndian32(start + 4));
     facts->multiPartOrDeep = (flags & (kNonImage | kMultiPart)) != 0;
+    facts->tiled = (flags & kTiled) != 0;
     const size_t maxName = (flags & kLongNames) ? 255 : 31;
     bool haveWindow = false;
     for (;;) {
@@ -80,6 +81,28 @@ bool readExrHeaderFacts(const std::string& path, ExrHeaderFacts* facts, std::str
             facts->width = xMax - xMin + 1;
             facts->height = yMax - yMin + 1;
             haveWindow = true;
+        } else if (name == "channels" && type == "chlist") {
+            // Entries: name NUL, pixel type (int32), pLinear (1 byte), 3 reserved, x and y
+            // sampling (int32 each); a NUL ends the list.
+            size_t left = size_t(bytes);
+            for (;;) {
+                std::string channel;
+                if (left == 0 || !reader.text(&channel, maxName))
+                    return *what = "attribute 'channels' is cut short", false;
+                if (channel.size() + 1 > left)
+                    return *what = "attribute 'channels' overruns its size", false;
+                left -= channel.size() + 1;
+                if (channel.empty()) break;
+                unsigned char entry[16];
+                if (left < sizeof entry || !reader.bytes(entry, sizeof entry))
+                    return *what = "attribute 'channels' is cut short", false;
+                left -= sizeof entry;
+                ++facts->channels;
+                facts->subsampled = facts->subsampled || littleEndian32(entry + 8) != 1 ||
+                                    littleEndian32(entry + 12) != 1;
+            }
+            if (left != 0 && !reader.skip(left))
+                return *what = "header cut short in attribute 'channels'", false;
         } else if (!reader.skip(size_t(bytes))) {
             return *what = "header cut short in attribute '" + name + "'", false;
         }

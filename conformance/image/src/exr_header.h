@@ -12,10 +12,14 @@ namespace tyndall::image::detail {
 struct ExrHeaderFacts {
     int64_t width = 0, height = 0; // of the data window (max - min + 1; may be <= 0 in a bad file)
     bool multiPartOrDeep = false;  // a layout readExr does not read
+    bool tiled = false;            // tiles: OpenEXR allocates a tile buffer the header sizes
+    // The channel list: OpenEXR decodes every channel of a line, read or not.
+    uint32_t channels = 0;
+    bool subsampled = false; // a channel with x or y sampling other than 1
 };
 
 // Reads the magic number, the version flags and the attributes up to the end of the header (at
-// most kMaxExrHeaderBytes), and takes dataWindow from them. False with *what set (no path) when
+// most kMaxExrHeaderBytes), and takes dataWindow and the channel list from them. False with *what set (no path) when
 // the file is not an EXR, is cut short, or has no data window.
 constexpr size_t kMaxExrHeaderBytes = size_t(1) << 20;
 bool readExrHeaderFacts(const std::string& path, ExrHeaderFacts* facts, std::string* what);

@@ -112,11 +112,16 @@ TEST_CASE("the expected size is checked against the header before the pixels are
     CHECK(gLargestRequest.load() < size_t(1) << 20);
     CHECK_FALSE(readExr(path, &image, tyndall::image::expectedExr(16, 8, 1), &error));
     CHECK(error.find("3 channel(s), expected 1") != std::string::npos);
-    // Explicit limits: sides and samples.
+    // Explicit limits: sides and samples. The samples are the file's: every channel is decoded.
     ExrLimits small;
-    small.maxSamples = 100;
+    small.maxSamples = 16 * 8 * 2; // two channels' worth of a three-channel file
     CHECK_FALSE(readExr(path, &image, small, &error));
-    CHECK(error.find("samples") != std::string::npos);
+    CHECK(error.find("with 3 channel(s) has more than the 256 samples") != std::string::npos);
+    small.maxSamples = 16 * 8 * 3;
+    CHECK(readExr(path, &image, small, &error));
+    small.maxWidth = 15;
+    CHECK_FALSE(readExr(path, &image, small, &error));
+    CHECK(error.find("exceeds the limit of 15 x 65536") != std::string::npos);
 }
 
 TEST_CASE("truncated and foreign files fail with a message, never a crash") {

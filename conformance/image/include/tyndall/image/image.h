@@ -33,7 +33,7 @@ bool writeExr(const std::string& path, const Image& image, ExrPixel pixel, std::
 // 55 KB file can claim a 65535 × 65535 data window.
 struct ExrLimits {
     uint32_t maxWidth = 65536, maxHeight = 65536; // data window sides
-    // Pixels × channels read, as floats: 2^27 (512 MiB).
+    // Pixels × the file's channels (each is decoded, read or not): 2^27 (512 MiB as floats).
     uint64_t maxSamples = uint64_t(1) << 27;
     // The size the caller expects, when it knows it (0: any within the limits above); a file of
     // another size, or (channels != 0) with other channels, is refused before its pixels are read.
@@ -42,8 +42,9 @@ struct ExrLimits {
 // The limits of an image the caller knows the size of: exactly that size and channel count.
 ExrLimits expectedExr(uint32_t width, uint32_t height, uint32_t channels);
 
-// Reads Y, RGB or RGBA channels (whichever the file has, in that preference) as float. Refuses
-// multi-part and deep files, and any file past `limits`, naming the data window and the limit.
+// Reads Y, RGB or RGBA channels (whichever the file has, in that preference) as float. Reads
+// single-part scan-line files with at most 16 channels, none subsampled (what writeExr writes);
+// refuses any file past `limits`, naming the data window and the limit.
 bool readExr(const std::string& path, Image* image, const ExrLimits& limits, std::string* error);
 // readExr with the default ExrLimits.
 bool readExr(const std::string& path, Image* image, std::string* error);
