@@ -131,11 +131,13 @@ bool checkSceneLimits(const Scene& scene, std::string* error) {
 
 namespace {
 
-// A field of a statement and how to put it back to its default.
+// A field of a statement (or two that only make sense together: `second`) and how to put it
+// back to its default.
 template <class T>
 struct Field {
     const char* name;
     void (*reset)(T&);
+    const char* second = nullptr;
 };
 
 const Field<Camera> kCameraFields[] = {
@@ -147,6 +149,12 @@ const Field<Camera> kCameraFields[] = {
     {"far", [](Camera& c) { c.zFar = Camera{}.zFar; }},
     {"size", [](Camera& c) { c.width = Camera{}.width, c.height = Camera{}.height; }},
     {"depth", [](Camera& c) { c.depth = Camera{}.depth; }},
+    {"near",
+     [](Camera& c) {
+         c.zNear = Camera{}.zNear;
+         c.zFar = Camera{}.zFar;
+     },
+     "far"},
 };
 
 const Field<ShadowSetup> kShadowFields[] = {
@@ -165,6 +173,13 @@ const Field<ShadowSetup> kShadowFields[] = {
 const Field<LightDesc> kLightFields[] = {
     {"near", [](LightDesc& l) { l.local.zNear = LocalLight{}.zNear; }},
     {"far", [](LightDesc& l) { l.local.zFar = LocalLight{}.zFar; }},
+    // Both out of reach (near 1e-38, far 1e-37): a lone reset of either leaves far <= near.
+    {"near",
+     [](LightDesc& l) {
+         l.local.zNear = LocalLight{}.zNear;
+         l.local.zFar = LocalLight{}.zFar;
+     },
+     "far"},
     {"cos_outer", [](LightDesc& l) { l.spot.cosOuter = SpotLight{}.cosOuter; }},
     {"power", [](LightDesc& l) { l.spot.falloffPower = SpotLight{}.falloffPower; }},
     {"direction",
@@ -181,16 +196,19 @@ const Field<LightDesc> kLightFields[] = {
      }},
 };
 
-// The field whose default alone makes `accepts` true: the one to blame. Null when no single
-// field is (the fields together are).
+// "field 'x' makes" (or "fields 'x' and 'y' make") for the field whose default alone makes
+// `accepts` true: the one to blame. Empty when none is (the fields together are).
 template <class T, size_t N, class Accepts>
-const char* blame(const T& value, const Field<T> (&fields)[N], Accepts accepts) {
+std::string blame(const T& value, const Field<T> (&fields)[N], Accepts accepts) {
     for (const Field<T>& field : fields) {
         T changed = value;
         field.reset(changed);
-        if (accepts(changed)) return field.name;
+        if (!accepts(changed)) continue;
+        if (field.second)
+            return "fields '" + std::string(field.name) + "' and '" + field.second + "' make";
+        return "field '" + std::string(field.name) + "' makes";
     }
-    return nullptr;
+    return "";
 }
 
 bool viewerAccepted(const Camera& camera, std::string* message) {
@@ -203,9 +221,9 @@ bool shadowAccepted(const SceneLight& light, const Camera& camera, std::string* 
     return validateLight(light.light, &desc, collectFirst, message) == Status::Ok;
 }
 
-// "field 'x' makes", or `together` when no single field is to blame.
-std::string subject(const char* field, const char* together) {
-    return field ? "field '" + std::string(field) + "' makes" : std::string(together);
+// The blamed field's words, or `together` when none is to blame.
+std::string subject(const std::string& blamed, const char* together) {
+    return blamed.empty() ? std::string(together) : blamed;
 }
 
 } // namespace
@@ -223,7 +241,7 @@ bool checkWithSdk(const Scene& scene, const StatementLines& lines, const std::st
     std::string message, ignored;
     const Camera& camera = scene.camera;
     if (!viewerAccepted(camera, &message)) {
-        const char* field = blame(camera, kCameraFields,
+        const std::string field = blame(camera, kCameraFields,
                                   [&](const Camera& c) { return viewerAccepted(c, &ignored); });
         return sdkFail(lines.camera, "camera",
                        subject(field, "the fields together make") + " a viewer", message);
@@ -246,28 +264,27 @@ bool checkWithSdk(const Scene& scene, const StatementLines& lines, const std::st
         // The shadow line's fields first, then the light's (its direction or planes shape the
         // map), then the camera's (cascades are fitted to its frustum).
         const size_t shadowLine = lineOf(lines.shadow, i);
-        const char* field = blame(light.shadow, kShadowFields, [&](const ShadowSetup& s) {
+        std::string field = blame(light.shadow, kShadowFields, [&](const ShadowSetup& s) {
             SceneLight changed = light;
             changed.shadow = s;
             return shadowAccepted(changed, camera, &ignored);
         });
-        if (field && shadowLine != 0)
-            return sdkFail(shadowLine, "shadow", subject(field, "") + " a shadow map",
-                           message);
+        if (!field.empty() && shadowLine != 0)
+            return sdkFail(shadowLine, "shadow", field + " a shadow map", message);
         field = blame(light.light, kLightFields, [&](const LightDesc& l) {
             SceneLight changed = light;
             changed.light = l;
             return shadowAccepted(changed, camera, &ignored);
         });
-        if (field)
-            return sdkFail(lightLine, "light", subject(field, "") + " a shadow map", message);
+        if (!field.empty())
+            return sdkFail(lightLine, "light", field + " a shadow map", message);
         field = blame(camera, kCameraFields, [&](const Camera& c) {
             return viewerAccepted(c, &ignored) && shadowAccepted(light, c, &ignored);
         });
-        if (field)
+        if (!field.empty())
             return sdkFail(lines.camera, "camera",
-                           subject(field, "") + " the shadow map of light " +
-                               std::to_string(i) + " (line " + std::to_string(lightLine) + ")",
+                           field + " the shadow map of light " + std::to_string(i) + " (line " +
+                               std::to_string(lightLine) + ")",
                            message);
         return sdkFail(shadowLine != 0 ? shadowLine : lightLine,
                        shadowLine != 0 ? "shadow" : "light",

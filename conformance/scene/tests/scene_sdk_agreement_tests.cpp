@@ -1,7 +1,8 @@
 // One rule for the parser and the SDK: a scene the parser accepts is one whose descriptors the
 // SDK accepts. Each line below was accepted by the parser and refused by the SDK only after
 // baking (singular or non-finite matrices, out-of-range descriptor fields); each must now be
-// refused by the parser, naming the line and the field.
+// refused by the parser, naming the line and the field. Candidates the SDK accepts (fov 1e-5, a
+// spot's cos_outer 1e-38, an omni far of 3e38, ...) are legal scenes and are not listed.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -38,6 +39,13 @@ const Hostile kHostile[] = {
     {"light omni position 0 1 0 near 1e-30 far 30", "'near'"},
     {"shadow half_extent 3e38", "'half_extent'"},
     {"shadow layout array depth_range 3e38", "'depth_range'"},
+    {"camera near 0.001 far 1000", "'near'"},
+    {"camera depth reversed near 1e-30", "'near'"},
+    {"camera depth reversed_infinite far 1e13", "'far'"},
+    {"light omni position 0 1 0 near 1e-38 far 1e-37", "fields 'near' and 'far'"},
+    {"shadow depth_range 1e-7", "'depth_range'"},
+    {"shadow half_extent 1e-12", "'half_extent'"},
+    {"shadow centre 0 1e30 0", "'centre'"},
 };
 
 std::string parseError(const std::string& text) {
