@@ -12,12 +12,6 @@
 namespace tyndall::scene {
 namespace {
 
-// The SDK's first message (its checks report every failed field; the first names the cause).
-void collectFirst(Severity severity, const char* text, void* userData) {
-    std::string* first = static_cast<std::string*>(userData);
-    if (severity == Severity::Error && first->empty()) *first = text;
-}
-
 std::string figures(uint64_t value) {
     return std::to_string(value);
 }
@@ -27,6 +21,11 @@ size_t lineOf(const std::vector<size_t>& lines, size_t i) {
 }
 
 } // namespace
+
+void collectFirstError(Severity severity, const char* text, void* userData) {
+    std::string* first = static_cast<std::string*>(userData);
+    if (severity == Severity::Error && first->empty()) *first = text;
+}
 
 std::string lineMessage(const std::string& source, size_t line, const char* keyword,
                         const std::string& what) {
@@ -212,13 +211,13 @@ std::string blame(const T& value, const Field<T> (&fields)[N], Accepts accepts) 
 }
 
 bool viewerAccepted(const Camera& camera, std::string* message) {
-    return validateViewer(viewerDesc(camera), camera.width, camera.height, collectFirst,
+    return validateViewer(viewerDesc(camera), camera.width, camera.height, collectFirstError,
                           message) == Status::Ok;
 }
 
 bool shadowAccepted(const SceneLight& light, const Camera& camera, std::string* message) {
     const ShadowMapDesc desc = shadowMapDesc(light, camera);
-    return validateLight(light.light, &desc, collectFirst, message) == Status::Ok;
+    return validateLight(light.light, &desc, collectFirstError, message) == Status::Ok;
 }
 
 // The blamed field's words, or `together` when none is to blame.
@@ -246,15 +245,15 @@ bool checkWithSdk(const Scene& scene, const StatementLines& lines, const std::st
         return sdkFail(lines.camera, "camera",
                        subject(field, "the fields together make") + " a viewer", message);
     }
-    if (validateMedium(scene.medium, collectFirst, &message) != Status::Ok)
+    if (validateMedium(scene.medium, collectFirstError, &message) != Status::Ok)
         return sdkFail(0, "", "the medium", message);
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const SceneLight& light = scene.lights[i];
         const size_t lightLine = lineOf(lines.light, i);
         auto lightAccepted = [&](const LightDesc& l) {
-            return validateLight(l, nullptr, collectFirst, &ignored) == Status::Ok;
+            return validateLight(l, nullptr, collectFirstError, &ignored) == Status::Ok;
         };
-        if (validateLight(light.light, nullptr, collectFirst, &message) != Status::Ok)
+        if (validateLight(light.light, nullptr, collectFirstError, &message) != Status::Ok)
             return sdkFail(lightLine, "light",
                            subject(blame(light.light, kLightFields, lightAccepted),
                                    "the fields together make") +

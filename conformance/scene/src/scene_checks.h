@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tyndall/scene/scene.h"
+#include "tyndall/status.h"
 
 namespace tyndall::scene {
 
@@ -24,6 +25,10 @@ bool checkLimits(const Scene& scene, const StatementLines* lines, const std::str
                  std::string* error);
 bool checkWithSdk(const Scene& scene, const StatementLines& lines, const std::string& source,
                   std::string* error);
+
+// A MessageCallback for the SDK's checks that keeps its first error in the std::string at
+// `userData` (the checks report every failed field; the first names the cause).
+void collectFirstError(Severity severity, const char* text, void* userData);
 
 // "<source>:<line>: <keyword>: <what>", or "<source>: <what>" for line 0 (just <what> when
 // `source` is empty too).

@@ -328,11 +328,7 @@ bool parseColour(SceneStatement& st, Float3* colour) {
 // The medium so far as the SDK sees it: a phase term the SDK would refuse is refused on its line.
 bool sdkAcceptsMedium(const Statement& st, const MediumDesc& medium) {
     std::string message;
-    const MessageCallback first = [](Severity severity, const char* text, void* userData) {
-        std::string* out = static_cast<std::string*>(userData);
-        if (severity == Severity::Error && out->empty()) *out = text;
-    };
-    return validateMedium(medium, first, &message) == Status::Ok ||
+    return validateMedium(medium, collectFirstError, &message) == Status::Ok ||
            st.fail("makes a medium that the SDK refuses: " + message);
 }
 
