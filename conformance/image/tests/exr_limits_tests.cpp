@@ -1,7 +1,9 @@
 // A file is data: its header cannot make a read allocate what the limits do not allow. The files
 // here claim huge data windows in a header of a few hundred bytes; an allocation guard (this test
 // program's operator new) records the largest request and refuses any above 64 MiB, so a read
-// that trusted the header fails the test instead of exhausting the machine.
+// that trusted the header fails the test instead of exhausting the machine. Under AddressSanitizer
+// the guard is left out (the sanitizer owns operator new, and a replacement of only some of its
+// forms mismatches allocations with frees); the messages are checked either way.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -15,9 +17,20 @@
 #include "test_files.h"
 #include "tyndall/image/image.h"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TYNDALL_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define TYNDALL_TEST_ASAN 1
+#endif
+
 namespace {
 
 std::atomic<size_t> gLargestRequest{0};
+#ifndef TYNDALL_TEST_ASAN
+constexpr bool kGuarded = true;
 constexpr size_t kRefusedAbove = size_t(64) << 20;
 
 void* guardedAllocate(size_t size) {
@@ -37,6 +50,10 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, size_t) noexcept { std::free(p); }
 void operator delete[](void* p, size_t) noexcept { std::free(p); }
+#else
+constexpr bool kGuarded = false;
+} // namespace
+#endif
 
 using tyndall::image::ExrLimits;
 using tyndall::image::ExrPixel;
@@ -80,7 +97,7 @@ TEST_CASE("a header claiming 65535 x 65535 is refused before anything is allocat
         INFO(error);
         CHECK(error.find(path) != std::string::npos);
         CHECK(error.find("65535 x 65535") != std::string::npos);
-        CHECK(gLargestRequest.load() < size_t(1) << 20);
+        if (kGuarded) CHECK(gLargestRequest.load() < size_t(1) << 20);
         CHECK(image.data.empty());
     }
 }
@@ -93,7 +110,7 @@ TEST_CASE("a header claiming 2^31 lines is refused before OpenEXR sizes its tabl
     CHECK_FALSE(readExr(path, &image, &error));
     INFO(error);
     CHECK(error.find("exceeds the limit") != std::string::npos);
-    CHECK(gLargestRequest.load() < size_t(1) << 20);
+    if (kGuarded) CHECK(gLargestRequest.load() < size_t(1) << 20);
 }
 
 TEST_CASE("the expected size is checked against the header before the pixels are read") {
@@ -109,7 +126,7 @@ TEST_CASE("the expected size is checked against the header before the pixels are
     gLargestRequest = 0;
     CHECK_FALSE(readExr(big, &image, tyndall::image::expectedExr(320, 180, 3), &error));
     CHECK(error.find("data window 4096 x 4096, expected 320 x 180") != std::string::npos);
-    CHECK(gLargestRequest.load() < size_t(1) << 20);
+    if (kGuarded) CHECK(gLargestRequest.load() < size_t(1) << 20);
     CHECK_FALSE(readExr(path, &image, tyndall::image::expectedExr(16, 8, 1), &error));
     CHECK(error.find("3 channel(s), expected 1") != std::string::npos);
     // Explicit limits: sides and samples. The samples are the file's: every channel is decoded.
