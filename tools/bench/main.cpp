@@ -19,8 +19,10 @@
 #include "tyndall/image/metrics.h"
 #include "tyndall/presets.h"
 #include "tyndall/scene/baker.h"
+#include "tyndall/scene/limits.h"
 #include "tyndall/scene/scene.h"
 #include "tyndall/suite/bless.h"
+#include "tyndall/suite/case_checks.h"
 #include "tyndall/suite/case_data.h"
 #include "tyndall/suite/manifest.h"
 #include "tyndall/truth/integrator.h"
@@ -210,9 +212,11 @@ bool truthAtSize(const Options& o, const std::string& sceneText, CaseInputs* c,
     std::error_code ec;
     if (std::filesystem::exists(path, ec)) {
         std::string readError;
-        if (image::readExr(path, &c->truthInScatter, &readError) &&
-            c->truthInScatter.width == c->depth.width &&
-            c->truthInScatter.height == c->depth.height && c->truthInScatter.channels == 3) {
+        // A cache file is data like a case's: its size is checked in its header before it is
+        // read, its values as a reference's (case_checks.h).
+        if (image::readExr(path, &c->truthInScatter,
+                           image::expectedExr(c->depth.width, c->depth.height, 3), &readError) &&
+            suite::checkValues(c->truthInScatter, suite::kRadianceRange, path, &readError)) {
             c->truthSource = "cache";
             return true;
         }
@@ -262,6 +266,11 @@ bool prepareCase(const Options& o, const std::string& name, CaseInputs* c, std::
         return false;
     c->scene.camera.width = o.width;
     c->scene.camera.height = o.height;
+    // The size override is held to the scene's own limits (docs/scene-format.md, Limits).
+    if (!scene::checkSceneLimits(c->scene, error)) {
+        *error = (dir / suite::kSceneFile).string() + ": --size: " + *error;
+        return false;
+    }
     std::fprintf(stderr, "%s: baking the inputs at %ux%u ...\n", name.c_str(), o.width, o.height);
     scene::BakedScene baked = scene::bake(c->scene);
     c->viewer = baked.viewer;
