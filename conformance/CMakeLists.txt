@@ -6,3 +6,5 @@ add_subdirectory(scene)
 add_subdirectory(truth)
 add_subdirectory(report)
 add_subdirectory(suite)
+# The comparison methods (ray march, froxel grid) the suite and the benchmark measure beside Tyndall.
+add_subdirectory(peers)

@@ -23,7 +23,7 @@ tyndall_warnings(tyndall_suite_vulkan)
 target_compile_options(tyndall_suite_vulkan PRIVATE -Wno-missing-field-initializers)
 
 add_executable(tyndall-conformance cli/tyndall_conformance.cpp)
-target_link_libraries(tyndall-conformance PRIVATE tyndall_suite tyndall_suite_vulkan)
+target_link_libraries(tyndall-conformance PRIVATE tyndall_suite tyndall_suite_vulkan tyndall_peers)
 tyndall_warnings(tyndall-conformance)
 
 if(TYNDALL_BUILD_TESTS)

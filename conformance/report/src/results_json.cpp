@@ -55,6 +55,9 @@ Value caseValue(const CaseResult& c) {
     v.add("note", Value::fromString(c.note));
     v.add("preset", Value::fromString(c.preset));
     v.add("backend", Value::fromString(c.backend));
+    v.add("method", Value::fromString(c.method));
+    v.add("judged", Value::fromBool(c.judged));
+    v.add("skipReason", Value::fromString(c.skipReason));
     v.add("smape", Value::fromNumber(c.smape));
     v.add("relMse", Value::fromNumber(c.relMse));
     v.add("p99RelativeError", Value::fromNumber(c.p99RelativeError));
@@ -207,15 +210,29 @@ bool readTolerances(const Value& v, const std::string& path, Tolerances* t, std:
            r.read("temporalP99Change", &t->temporalP99Change);
 }
 
-bool readCase(const Value& v, const std::string& path, CaseResult* c, std::string* error) {
+bool readCase(const Value& v, const std::string& path, uint64_t version, CaseResult* c,
+              std::string* error) {
     ObjectReader r(v, path, error);
-    if (!r.expectKeys({"caseName",    "note",           "preset",           "backend",
-                       "smape",       "relMse",         "p99RelativeError", "p50RelativeError",
-                       "fractionOff", "maxAbsoluteError",
-                       "nanInfCount", "hasFlip",        "flipMean",         "gpu",
-                       "cpuMs",       "temporal",       "tolerances",       "passed",
-                       "failures",    "referenceImage", "resultImage",      "differenceImage"}))
+    if (version >= 3) {
+        if (!r.expectKeys({"caseName",    "note",          "preset",           "backend",
+                           "method",      "judged",        "skipReason",       "smape",
+                           "relMse",      "p99RelativeError", "p50RelativeError",
+                           "fractionOff", "maxAbsoluteError",
+                           "nanInfCount", "hasFlip",       "flipMean",         "gpu",
+                           "cpuMs",       "temporal",      "tolerances",       "passed",
+                           "failures",    "referenceImage", "resultImage",     "differenceImage"}) ||
+            !(r.read("method", &c->method) && r.read("judged", &c->judged) &&
+              r.read("skipReason", &c->skipReason)))
+            return false;
+    } else if (!r.expectKeys({"caseName",    "note",           "preset",           "backend",
+                              "smape",       "relMse",         "p99RelativeError",
+                              "p50RelativeError", "fractionOff", "maxAbsoluteError",
+                              "nanInfCount", "hasFlip",        "flipMean",         "gpu",
+                              "cpuMs",       "temporal",       "tolerances",       "passed",
+                              "failures",    "referenceImage", "resultImage",
+                              "differenceImage"})) {
         return false;
+    }
     if (!(r.read("caseName", &c->caseName) && r.read("note", &c->note) &&
           r.read("preset", &c->preset) && r.read("backend", &c->backend) &&
           r.read("smape", &c->smape) && r.read("relMse", &c->relMse) &&
@@ -278,10 +295,10 @@ bool fromJson(const std::string& text, RunResult* run, std::string* error) {
         return ObjectReader::fail(r.member("format"), "format",
                                   "expected \"" + std::string(kResultsFormat) + "\"", error);
     if (!r.read("formatVersion", &version)) return false;
-    if (version != uint64_t(kResultsFormatVersion))
+    if (version != 2 && version != uint64_t(kResultsFormatVersion))
         return ObjectReader::fail(r.member("formatVersion"), "formatVersion",
                                   "version " + std::to_string(version) +
-                                      " is not supported (this reader knows version " +
+                                      " is not supported (this reader knows versions 2 and " +
                                       std::to_string(kResultsFormatVersion) + ")",
                                   error);
     RunResult result;
@@ -293,7 +310,8 @@ bool fromJson(const std::string& text, RunResult* run, std::string* error) {
         return ObjectReader::fail(cases, "cases", "expected an array of cases", error);
     result.cases.resize(cases.array.size());
     for (size_t i = 0; i < cases.array.size(); ++i)
-        if (!readCase(cases.array[i], "cases[" + std::to_string(i) + "]", &result.cases[i], error))
+        if (!readCase(cases.array[i], "cases[" + std::to_string(i) + "]", version,
+                      &result.cases[i], error))
             return false;
     if (run) *run = std::move(result);
     return true;

@@ -145,9 +145,9 @@ TEST_CASE("results JSON: wrong documents are rejected naming the field, line and
     CHECK(readError(edited("\"format\": \"tyndall-conformance-results\"",
                            "\"format\": \"something-else\"")) ==
           "line 2, column 13: format: expected \"tyndall-conformance-results\"");
-    CHECK(readError(edited("\"formatVersion\": 2", "\"formatVersion\": 1")) ==
+    CHECK(readError(edited("\"formatVersion\": 3", "\"formatVersion\": 1")) ==
           "line 3, column 20: formatVersion: version 1 is not supported (this reader knows "
-          "version 2)");
+          "versions 2 and 3)");
     const std::string wrongType = readError(edited("\"smape\": 0.01,", "\"smape\": \"0.01\","));
     CHECK(wrongType.find("cases[0].tolerances.smape: expected a number or null") !=
           std::string::npos);

@@ -5,13 +5,16 @@
 //   derive-tolerances  measure low/medium/high and rewrite their bounds by the documented rule
 // docs/conformance.md has the details. Exit status: 0 all passed, 1 a case failed or the
 // backend's checking reported a problem, 2 the suite could not run (usage, files, device).
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "tyndall/peers/vulkan_peer_backend.h"
 #include "tyndall/suite/bless.h"
 #include "tyndall/suite/case_data.h"
 #include "tyndall/suite/derive.h"
@@ -41,6 +44,11 @@ const char* kUsage =
     "                          all with --full)\n"
     "  --case NAME             only this case (repeatable)\n"
     "  --tag TAG               only cases with this tag (repeatable), e.g. fast\n"
+    "  --methods M,M,...       the method axis: tyndall (the presets), march (a per-pixel\n"
+    "                          ray march), froxel (a froxel grid); default tyndall. The peers\n"
+    "                          are measured at their default setting (march 64, froxel 12px\n"
+    "                          x64), at their ladders with --full, never judged against the\n"
+    "                          tolerances\n"
     "  --full                  every preset, temporal stability over 8 frames\n"
     "  --temporal-frames N     jittered frames for temporal stability (0: off; default 4, 8\n"
     "                          with --full)\n"
@@ -179,6 +187,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     RunOptions options;
+    std::vector<std::string> methods = {"tyndall"};
     std::string backendName = "vulkan";
     bool validation = true;
     int threads = 0;
@@ -221,6 +230,20 @@ int main(int argc, char** argv) {
         } else if (arg == "--tag") {
             if (!value(&v)) return usageError("--tag needs a tag");
             options.tags.push_back(v);
+        } else if (arg == "--methods") {
+            if (!value(&v)) return usageError("--methods needs a list, e.g. tyndall,march,froxel");
+            methods.clear();
+            size_t start = 0;
+            while (start <= v.size()) {
+                const size_t comma = std::min(v.find(',', start), v.size());
+                const std::string name = v.substr(start, comma - start);
+                peers::PeerMethod m;
+                if (name != "tyndall" && !peers::parseMethodName(name, &m))
+                    return usageError("unknown method '" + name + "' (tyndall, march, froxel)");
+                if (std::find(methods.begin(), methods.end(), name) == methods.end())
+                    methods.push_back(name);
+                start = comma + 1;
+            }
         } else if (arg == "--full") {
             options.full = true;
         } else if (arg == "--temporal-frames") {
@@ -254,9 +277,21 @@ int main(int argc, char** argv) {
     VulkanSuiteBackend backend;
     if (!backend.create(validation, &error)) return fatal("vulkan: " + error);
     std::fprintf(stderr, "backend vulkan on %s\n", backend.device().c_str());
+    options.tyndall = std::find(methods.begin(), methods.end(), "tyndall") != methods.end();
+    std::vector<std::unique_ptr<peers::VulkanPeerBackend>> peerBackends;
+    for (const std::string& name : methods) {
+        peers::PeerMethod m;
+        if (!peers::parseMethodName(name, &m)) continue;
+        peerBackends.push_back(
+            std::make_unique<peers::VulkanPeerBackend>(m, backend.headlessDevice()));
+        if (!peerBackends.back()->create(&error)) return fatal(name + ": " + error);
+        options.peers.push_back(peerBackends.back().get());
+    }
     report::RunResult run;
     RunSummary summary;
     const bool ran = runSuite(backend, options, &run, &summary, &error);
+    peerBackends.clear(); // before the device goes
+
     const std::vector<std::string> late = backend.finish();
     if (!ran) return fatal(error);
     for (const std::string& s : summary.skipped)

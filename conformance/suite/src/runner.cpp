@@ -1,6 +1,8 @@
 #include "tyndall/suite/runner.h"
 
 #include <algorithm>
+#include <cctype>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -150,6 +152,115 @@ ViewerDesc filteredViewer(const JitteredFrame& j, const Float4x4& unjitteredView
     return viewer;
 }
 
+// A label as a file name part: "march 64" -> "march-64".
+std::string fileLabel(const std::string& label) {
+    std::string out;
+    for (char ch : label)
+        out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-') ? ch : '-';
+    return out;
+}
+
+// One case through one peer method at each of its settings: the same inputs, references and
+// metrics as the presets, images under the setting's label, no tolerances but the NaN/Inf count
+// (a measurement, not a verdict). A case the method cannot render is one skipped result.
+bool runPeer(PeerBackend& peer, SuiteBackend& backend, const CaseData& c,
+             const RunOptions& options, const fs::path& caseOut, double exposure, size_t total,
+             size_t* index, report::RunResult* result, RunSummary* summary, std::string* error) {
+    const SuiteFrame frame = frameOf(c, scene::viewerDesc(c.scene.camera), c.depth, c.colour);
+    const std::vector<std::string> settings = peer.settings(options.full);
+    const std::string reason = peer.unsupportedReason(frame);
+    const auto base = [&](const std::string& label) {
+        report::CaseResult r;
+        r.caseName = c.name;
+        r.note = (c.manifest.expectedHard ? "expected hard: " : "") + c.manifest.note;
+        r.preset = label;
+        r.backend = backend.name();
+        r.method = peer.method();
+        r.judged = false;
+        r.tolerances = report::Tolerances{}; // the NaN/Inf count alone
+        return r;
+    };
+    if (!reason.empty()) {
+        report::CaseResult r = base(peer.method());
+        r.skipReason = reason;
+        r.passed = true;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        r.smape = r.relMse = r.p99RelativeError = r.p50RelativeError = r.fractionOff =
+            r.maxAbsoluteError = nan;
+        *index += settings.size();
+        ++summary->skippedResults;
+        summary->skipped.push_back(c.name + " " + peer.method() + ": " + reason);
+        if (options.progress) {
+            std::fprintf(options.progress, "[%zu/%zu] %s %s: skipped (%s)\n", *index, total,
+                         c.name.c_str(), peer.method().c_str(), reason.c_str());
+            std::fflush(options.progress);
+        }
+        result->cases.push_back(std::move(r));
+        return true;
+    }
+    for (const std::string& setting : settings) {
+        const auto start = std::chrono::steady_clock::now();
+        ++*index;
+        report::CaseResult r = base(setting);
+        SuiteOutputs out;
+        if (!peer.render(frame, setting, &out, error))
+            return fail(error, c.name + " " + setting + ": " + *error);
+        const uint32_t w = c.scene.camera.width, h = c.scene.camera.height;
+        if (out.inScatter.width != w || out.inScatter.height != h || out.inScatter.channels != 3 ||
+            out.composite.width != w || out.composite.height != h || out.composite.channels != 3)
+            return fail(error, c.name + " " + setting +
+                                   ": outputs are not 3-channel images of the frame's size");
+        image::Metrics m;
+        if (!image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, error))
+            return fail(error, c.name + ": " + *error);
+        r.smape = m.smape;
+        r.relMse = m.relMse;
+        r.p99RelativeError = m.relErrorP99;
+        r.p50RelativeError = m.relErrorP50;
+        r.fractionOff = m.fractionOff;
+        r.maxAbsoluteError = m.maxAbsError;
+        r.nanInfCount = m.nonFiniteCount;
+        r.gpu = out.gpu;
+        r.cpuMs = out.cpuMs;
+        if (!options.outDir.empty()) {
+            const std::string prefix = peer.method() + "-" + fileLabel(setting) + "-";
+            const image::Image difference = image::magnifiedDifference(
+                out.inScatter, c.inScatter, kDifferenceScale, c.manifest.eps);
+            if (!image::writePngPreview((caseOut / (prefix + "result.png")).string(),
+                                        out.composite, float(exposure), error) ||
+                !image::writePng8((caseOut / (prefix + "difference.png")).string(), difference,
+                                  error) ||
+                !image::writeExr((caseOut / (prefix + "inscatter.exr")).string(), out.inScatter,
+                                 image::ExrPixel::Float, error))
+                return false;
+            r.referenceImage = c.name + "/reference.png";
+            r.resultImage = c.name + "/" + prefix + "result.png";
+            r.differenceImage = c.name + "/" + prefix + "difference.png";
+        }
+        report::checkTolerances(r);
+        for (const std::string& problem : peer.takeProblems())
+            r.failures.push_back(peer.method() + ": " + problem);
+        for (const std::string& problem : backend.takeProblems())
+            r.failures.push_back(backend.name() + ": " + problem);
+        r.passed = r.failures.empty();
+        (r.passed ? summary->passed : summary->failed)++;
+        if (options.progress) {
+            std::fprintf(options.progress,
+                         "[%zu/%zu] %s %s: %s  SMAPE %s  p99 %s  p50 %s  off %s  (measured, not "
+                         "judged)  %.2f ms  (%.1f s)\n",
+                         *index, total, c.name.c_str(), setting.c_str(),
+                         r.passed ? "ok" : "FAIL", percent(r.smape).c_str(),
+                         percent(r.p99RelativeError).c_str(), percent(r.p50RelativeError).c_str(),
+                         percent(r.fractionOff).c_str(), r.gpu.totalMs, seconds(start));
+            for (const std::string& f : r.failures)
+                std::fprintf(options.progress, "    %s\n", f.c_str());
+            std::fflush(options.progress);
+        }
+        result->cases.push_back(std::move(r));
+    }
+    return true;
+}
+
 } // namespace
 
 uint32_t filterWarmupFrames(float temporalFactor) {
@@ -241,7 +352,11 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
     result.device = backend.device();
     result.startedAt = utcNow();
 
-    const size_t total = selected.size() * presets.size();
+    if (!options.tyndall) presets.clear();
+    size_t peerSettings = 0;
+    for (const PeerBackend* peer : options.peers)
+        peerSettings += peer->settings(options.full).size();
+    const size_t total = selected.size() * (presets.size() + peerSettings);
     size_t index = 0;
     for (const std::string& name : selected) {
         CaseData c;
@@ -459,6 +574,10 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             }
             result.cases.push_back(std::move(r));
         }
+        for (PeerBackend* peer : options.peers)
+            if (!runPeer(*peer, backend, c, options, caseOut, exposure, total, &index, &result,
+                         summary, error))
+                return false;
     }
 
     if (!options.outDir.empty()) {
@@ -470,8 +589,12 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             return false;
     }
     if (options.progress)
-        std::fprintf(options.progress, "%u passed, %u failed (%.1f s)\n", summary->passed,
-                     summary->failed, seconds(runStart));
+        std::fprintf(options.progress, "%u passed, %u failed%s (%.1f s)\n", summary->passed,
+                     summary->failed,
+                     summary->skippedResults
+                         ? (", " + std::to_string(summary->skippedResults) + " skipped").c_str()
+                         : "",
+                     seconds(runStart));
     *run = std::move(result);
     return true;
 }

@@ -34,6 +34,8 @@ std::vector<std::string> VulkanSuiteBackend::finish() {
     return takeProblems();
 }
 
+vk::headless::Device& VulkanSuiteBackend::headlessDevice() { return state_->device; }
+
 std::string VulkanSuiteBackend::device() const {
     const VkPhysicalDeviceProperties& p = state_->device.properties;
     return std::string(p.deviceName) + ", Vulkan " +

@@ -54,12 +54,24 @@ struct TemporalStability {
     bool filtered = false; // rendered with the temporal filter on (run --temporal-filter)
 };
 
-// One case rendered with one quality preset on one backend, compared with its stored reference.
+// The method axis of a run: Tyndall's presets are "tyndall"; a peer method (what a team would
+// otherwise ship, suite/peer_backend.h) has its own name, e.g. "march" or "froxel".
+constexpr const char* kTyndallMethod = "tyndall";
+
+// One case rendered with one quality preset (or one peer method's setting) on one backend,
+// compared with its stored reference.
 struct CaseResult {
     std::string caseName;
-    std::string note; // what the case stresses, one line
-    std::string preset;
+    std::string note;   // what the case stresses, one line
+    std::string preset; // the preset's name, or for a peer method its setting ("march 64")
     std::string backend;
+    std::string method = kTyndallMethod;
+    // false: a measurement, not checked against the case's tolerances (peer methods; only a
+    // render failure or a NaN/Inf fails it).
+    bool judged = true;
+    // Not empty: the method could not render the case, and why (e.g. a light type it does not
+    // implement). The metrics mean nothing then; the result counts as neither passed nor failed.
+    std::string skipReason;
 
     double smape = 0.0; // [0, 1]
     double relMse = 0.0;

@@ -10,6 +10,7 @@
 
 #include "tyndall/presets.h"
 #include "tyndall/report/results.h"
+#include "tyndall/suite/peer_backend.h"
 #include "tyndall/suite/suite_backend.h"
 
 namespace tyndall::suite {
@@ -21,6 +22,12 @@ struct RunOptions {
     std::vector<std::string> tags;          // a case runs when it has any of them; empty: all
     std::vector<Quality> presets;           // empty: ultra, or all four with `full`
     bool full = false;
+    // The method axis. tyndall: the presets above through the SuiteBackend. peers: comparison
+    // methods (not owned; they may render on the backend's device), each at its settings
+    // (PeerBackend::settings(full): the ladder with `full`, else its default), after the presets
+    // of each case, with the same references and metrics, never judged against the tolerances.
+    bool tyndall = true;
+    std::vector<PeerBackend*> peers;
     // Jittered frames compared for temporal stability after warmupFrames; 0: not measured (the
     // temporal bounds are then not checked, and the case result says so). < 0: 4, or 8 with full.
     int temporalFrames = -1;
@@ -40,6 +47,7 @@ struct RunOptions {
 // What the run did besides the results: for the CLI's summary.
 struct RunSummary {
     uint32_t passed = 0, failed = 0;
+    uint32_t skippedResults = 0; // peer results a method could not render (CaseResult::skipReason)
     std::vector<std::string> skipped; // what --full would have added, one line each
     bool flipAvailable = false;
 };

@@ -10,6 +10,10 @@
 
 #include "tyndall/suite/suite_backend.h"
 
+namespace tyndall::vk::headless {
+class Device;
+} // namespace tyndall::vk::headless
+
 namespace tyndall::suite {
 
 class VulkanSuiteBackend : public SuiteBackend {
@@ -23,6 +27,9 @@ class VulkanSuiteBackend : public SuiteBackend {
     // Destroys the device; returns the validation messages raised since the last takeProblems(),
     // destruction included.
     std::vector<std::string> finish();
+    // The headless device (after create), for comparison methods that render on it beside the
+    // backend (conformance/peers): its validation messages are this backend's takeProblems.
+    vk::headless::Device& headlessDevice();
 
     std::string name() const override { return "vulkan"; }
     std::string device() const override;

@@ -1,0 +1,48 @@
+# The peer methods: what a team would otherwise ship for volumetric light (a per-pixel ray march,
+# a froxel grid), rendered on the same headless Vulkan device, inputs and conventions as Tyndall,
+# so the conformance suite and the benchmark can chart them beside its presets. Not part of the
+# SDK and not installed. The shaders include the Vulkan backend's scattering.glsl (the same phase
+# functions, view rays and scene distances) and are compiled to SPIR-V at build time.
+
+if(Vulkan_GLSLANG_VALIDATOR_EXECUTABLE)
+  set(TYNDALL_GLSLANG ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE})
+else()
+  find_program(TYNDALL_GLSLANG glslangValidator REQUIRED)
+endif()
+set(peer_shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(peer_shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(backend_shader_dir ${PROJECT_SOURCE_DIR}/backends/vulkan/shaders)
+set(peer_shader_includes ${peer_shader_dir}/peer_common.glsl ${peer_shader_dir}/peer_constants.h
+                         ${backend_shader_dir}/constants.glsl ${backend_shader_dir}/scattering.glsl
+                         ${backend_shader_dir}/low_resolution.glsl
+                         ${PROJECT_SOURCE_DIR}/sdk/include/tyndall/gpu_constants.h)
+set(peer_shader_headers)
+foreach(source ray_march.comp froxel_inject.comp froxel_integrate.comp froxel_apply.comp)
+  string(REPLACE "." "_" name ${source})
+  set(header ${peer_shader_gen}/${name}.h)
+  # Vulkan 1.2 SPIR-V, as the backend's (no LocalSizeId, which needs maintenance4).
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${peer_shader_gen}
+    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
+            -I${PROJECT_SOURCE_DIR}/sdk/include -I${backend_shader_dir} -I${peer_shader_dir}
+            -o ${header} ${peer_shader_dir}/${source}
+    DEPENDS ${peer_shader_dir}/${source} ${peer_shader_includes}
+    COMMENT "Compiling peer shader ${source}"
+    VERBATIM)
+  list(APPEND peer_shader_headers ${header})
+endforeach()
+
+find_package(glm REQUIRED)
+add_library(tyndall_peers STATIC src/peer_settings.cpp src/peer_renderer.cpp
+                                 src/vulkan_peer_backend.cpp ${peer_shader_headers})
+add_library(tyndall::peers ALIAS tyndall_peers)
+target_include_directories(tyndall_peers PUBLIC include PRIVATE src shaders ${peer_shader_gen})
+target_link_libraries(tyndall_peers PUBLIC tyndall_vulkan_headless tyndall_suite
+                                    PRIVATE glm::glm)
+tyndall_warnings(tyndall_peers)
+target_compile_options(tyndall_peers PRIVATE -Wno-missing-field-initializers)
+
+if(TYNDALL_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

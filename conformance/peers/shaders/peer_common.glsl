@@ -1,0 +1,104 @@
+// What the peer methods share: the core's view block (the same phase functions, scene distance
+// and view rays as Tyndall's own passes, backends/vulkan/shaders/), the peers' block, the frame's
+// depth and shadow texels, and the canonical shadow-map visibility of docs/conventions.md.
+//
+// Bindings (one descriptor set, src/peer_renderer.cpp): 0 the core's ViewConstants, 1
+// PeerConstants, 2 the camera depth (one float per pixel, row-major), 3 every light's shadow
+// image (one float per texel, layers stacked top to bottom), 4 the result (per pixel: in-scatter
+// rgb, then transmittance rgb), 5 the froxel grid.
+#include "constants.glsl"
+TYNDALL_DECLARE_VIEW
+#include "scattering.glsl"
+#include "low_resolution.glsl"
+#include "peer_constants.h"
+
+layout(std140, set = 0, binding = 1) uniform PeerBlock { PeerConstants peer; };
+layout(std430, set = 0, binding = 2) readonly buffer DepthTexels { float depthTexels[]; };
+layout(std430, set = 0, binding = 3) readonly buffer ShadowTexels { float shadowTexels[]; };
+
+// Jimenez 2014's interleaved gradient noise, [0, 1): neighbouring pixels get well-spread offsets,
+// so a jittered march's error turns into fine noise instead of banding.
+float interleavedGradientNoise(vec2 pixel) {
+    return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
+
+int lightCount() { return int(peer.frame.z + 0.5); }
+
+// Irradiance times Σ σs,i p_i(θ) of light `l` for a view ray of direction `ray`: constant along
+// the ray for a directional light (W·m⁻³·sr⁻¹ per channel).
+vec3 lightPhase(int l, vec3 ray) {
+    return peer.lights[l].intensity.rgb *
+           scatteringPhase(phaseAngle(peer.lights[l].direction.xyz, -ray));
+}
+
+float shadowTexel(int l, ivec2 texel) {
+    uint row = uint(peer.lights[l].shadowImage.x + 0.5);
+    uint base = uint(peer.lights[l].shadowImage.w + 0.5);
+    return shadowTexels[base + uint(texel.y) * row + uint(texel.x)];
+}
+
+int elementCount(int l) { return int(peer.lights[l].intensity.w + 0.5); }
+bool cascaded(int l) { return peer.lights[l].direction.w > 0.5; }
+
+// Canonical visibility under element e of light l of the point whose element clip coordinates
+// are `clip`: 1 lit, 0 shadowed. Outside the element's volume the medium is lit (directional
+// lights). Lit iff the point's element depth is <= the stored depth interpolated bilinearly
+// between texel centres (edge texels extend to the border); >= with reversed depth. The depth
+// bias is 0, as in the suite's references.
+float elementVisibility(int l, int e, vec4 clip) {
+    if (!(clip.w > 0.0) || abs(clip.x) > clip.w || abs(clip.y) > clip.w || clip.z < 0.0 ||
+        clip.z > clip.w)
+        return 1.0;
+    vec4 rect = peer.lights[l].elementRect[e];
+    ivec2 size = ivec2(rect.zw + 0.5);
+    vec2 st = clamp((clip.xy / clip.w + 1.0) * 0.5 * rect.zw - 0.5, vec2(0.0), rect.zw - 1.0);
+    ivec2 i0 = min(ivec2(st), max(size - 2, ivec2(0)));
+    ivec2 i1 = min(i0 + 1, size - 1);
+    vec2 f = st - vec2(i0);
+    ivec2 origin = ivec2(rect.xy + 0.5);
+    float d00 = shadowTexel(l, origin + i0);
+    float d10 = shadowTexel(l, origin + ivec2(i1.x, i0.y));
+    float d01 = shadowTexel(l, origin + ivec2(i0.x, i1.y));
+    float d11 = shadowTexel(l, origin + i1);
+    float surface = mix(mix(d00, d10, f.x), mix(d01, d11, f.x), f.y);
+    float depth = clip.z / clip.w;
+    bool lit = peer.lights[l].shadowImage.z > 0.5 ? depth >= surface : depth <= surface;
+    return lit ? 1.0 : 0.0;
+}
+
+// Canonical visibility of camera-relative point p at view depth `viewDepth` under light l. The
+// element is the one cascade whose split range holds the view depth (or the single element);
+// beyond the last split the medium is lit.
+float lightVisibility(int l, vec3 p, float viewDepth) {
+    int count = elementCount(l);
+    if (count == 0) return 1.0;
+    int e = 0;
+    if (cascaded(l)) {
+        e = -1;
+        for (int k = 0; k < count; ++k) {
+            vec4 split = peer.lights[l].elementSplit[k];
+            if (viewDepth >= split.x && viewDepth < split.y) {
+                e = k;
+                break;
+            }
+        }
+        if (e < 0) return 1.0;
+    }
+    return elementVisibility(l, e, peer.lights[l].elementMatrix[e] * vec4(p, 1.0));
+}
+
+// The pixel's scene distance (metres, the sky clamped to zFar) and view ray, as Tyndall's passes
+// compute them.
+float pixelDistance(ivec2 pixel) {
+    return engineDepthDistance(pixel, depthTexels[uint(pixel.y) * uint(peer.frame.x + 0.5) +
+                                                  uint(pixel.x)]);
+}
+
+// Froxel slice boundary s (in [0, grid.z]) -> view depth, metres.
+float sliceDepth(float s) {
+    return peer.froxelDepth.x * (exp2(s / peer.froxelDepth.y) - 1.0);
+}
+// View depth -> continuous slice coordinate.
+float depthSlice(float viewDepth) {
+    return peer.froxelDepth.y * log2(viewDepth / peer.froxelDepth.x + 1.0);
+}

@@ -1,0 +1,177 @@
+// The peer methods against the suite's stored references: what each must get right by its own
+// math (the march is exact without shadows; its visibility error is first order in the step; the
+// froxel grid's discretisation error shrinks with its cells), what it must refuse (local lights),
+// and its settings' validation. Every frame under the validation layer.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tyndall/image/metrics.h"
+#include "tyndall/peers/peer_renderer.h"
+#include "tyndall/peers/vulkan_peer_backend.h"
+#include "tyndall/scene/baker.h"
+#include "tyndall/suite/case_data.h"
+#include "tyndall/suite/runner.h"
+
+using namespace tyndall;
+
+namespace {
+
+struct Fixture {
+    vk::headless::Device device;
+    peers::PeerRenderer renderer;
+    Fixture() {
+        std::string error;
+        vk::headless::DeviceOptions options;
+        options.validation = true;
+        REQUIRE(device.create(options, &error));
+        REQUIRE(renderer.create(device, &error));
+    }
+    ~Fixture() {
+        renderer.destroy();
+        device.destroy();
+        CHECK(device.validationMessages == 0);
+    }
+};
+
+suite::CaseData loadCase(const std::string& name) {
+    suite::CaseData c;
+    std::string error;
+    INFO(error);
+    REQUIRE(suite::loadCase(TYNDALL_CASES_DIR, name, &c, &error));
+    return c;
+}
+
+vk::headless::FrameInputs inputsOf(const suite::CaseData& c) {
+    vk::headless::FrameInputs in;
+    in.viewer = scene::viewerDesc(c.scene.camera);
+    in.medium = c.scene.medium;
+    in.depth = &c.depth;
+    for (size_t i = 0; i < c.scene.lights.size(); ++i)
+        in.lights.push_back({c.scene.lights[i].light,
+                             c.shadowDescs[i].elementCount > 0 ? &c.shadowMaps[i] : nullptr,
+                             c.shadowDescs[i]});
+    return in;
+}
+
+image::Metrics render(Fixture& f, const suite::CaseData& c, const peers::PeerSetting& setting,
+                      double* maxRelative = nullptr) {
+    std::string error;
+    peers::PeerOutputs out;
+    INFO(error);
+    REQUIRE(f.renderer.setFrame(inputsOf(c), &error));
+    REQUIRE(f.renderer.render(setting, &out, &error));
+    image::Metrics m;
+    REQUIRE(image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, &error));
+    if (maxRelative) {
+        *maxRelative = 0.0;
+        for (size_t i = 0; i < out.inScatter.data.size(); ++i)
+            *maxRelative = std::max(*maxRelative,
+                                    std::fabs(double(out.inScatter.data[i]) - c.inScatter.data[i]) /
+                                        std::fabs(double(c.inScatter.data[i])));
+    }
+    // T is the homogeneous medium's e^{-σt d}: no method may lose it.
+    double worstT = 0.0;
+    for (size_t i = 0; i < out.transmittance.data.size(); ++i)
+        worstT = std::max(worstT, std::fabs(double(out.transmittance.data[i]) -
+                                            double(c.transmittance.data[i])));
+    CHECK(worstT <= 1e-3); // the manifests' transmittance_max_abs
+    return m;
+}
+
+peers::PeerSetting march(uint32_t steps) { return {peers::PeerMethod::RayMarch, steps, 12, 64}; }
+peers::PeerSetting froxel(uint32_t tile, uint32_t slices) {
+    return {peers::PeerMethod::Froxel, 64, tile, slices};
+}
+
+} // namespace
+
+TEST_CASE("without shadows the ray march is exact at any step count") {
+    // The medium's transmittance is integrated exactly per step, the phase term is constant
+    // along a ray: with V = 1 the march's only error is rounding. The reference is stored in
+    // half precision (2^-11 relative rounding); the march's fp32 sum of N = 8 steps and the view
+    // ray's un-projection add a few 2^-24: 2^-11 + 2^-13 bounds every sample.
+    Fixture f;
+    const suite::CaseData c = loadCase("unshadowed_sun");
+    double worst = 0.0;
+    const image::Metrics m = render(f, c, march(8), &worst);
+    CHECK(m.nonFiniteCount == 0);
+    CHECK(worst <= std::ldexp(1.0, -11) + std::ldexp(1.0, -13));
+}
+
+TEST_CASE("the ray march's shadow error falls with the step") {
+    // A step of length Δ holding a change of visibility contributes at most σs p E Δ of error;
+    // the rest are exact. The bound is first order in Δ: 16 times finer steps bound the error
+    // 16 times lower; at least 4 times lower is required (the 64-step error may sit below its
+    // bound).
+    Fixture f;
+    const suite::CaseData c = loadCase("sunset_town");
+    const image::Metrics coarse = render(f, c, march(64));
+    const image::Metrics fine = render(f, c, march(1024));
+    CHECK(coarse.nonFiniteCount == 0);
+    CHECK(fine.nonFiniteCount == 0);
+    CHECK(fine.smape * 4.0 <= coarse.smape);
+    // Cascades: the same, each step shadowed by the cascade of its view depth.
+    const suite::CaseData street = loadCase("cascaded_street");
+    const image::Metrics streetCoarse = render(f, street, march(64));
+    const image::Metrics streetFine = render(f, street, march(1024));
+    CHECK(streetFine.smape * 4.0 <= streetCoarse.smape);
+}
+
+TEST_CASE("the froxel grid's error shrinks with its cells") {
+    // Unshadowed, the grid's error is its discretisation: the in-scatter interpolated linearly
+    // between slice boundaries (second order in the slice) and bilinearly between the columns'
+    // rays (second order in the cell). Cells 6 times smaller and slices 6 times thinner bound it
+    // ~36 times lower; at least 4 times lower is required.
+    Fixture f;
+    const suite::CaseData c = loadCase("unshadowed_sun");
+    const image::Metrics coarse = render(f, c, froxel(24, 32));
+    const image::Metrics fine = render(f, c, froxel(4, 192));
+    CHECK(coarse.nonFiniteCount == 0);
+    CHECK(fine.nonFiniteCount == 0);
+    CHECK(fine.smape * 4.0 <= coarse.smape);
+    // Reversed infinite depth: sky pixels integrate to zFar, no NaN from w = 0.
+    const suite::CaseData infinite = loadCase("reversed_infinite");
+    CHECK(render(f, infinite, froxel(12, 64)).nonFiniteCount == 0);
+    CHECK(render(f, infinite, march(64)).nonFiniteCount == 0);
+}
+
+TEST_CASE("local lights are refused with the reason") {
+    Fixture f;
+    const suite::CaseData c = loadCase("spot_variable_inside");
+    std::string error;
+    CHECK_FALSE(f.renderer.setFrame(inputsOf(c), &error));
+    CHECK(error.find("spot lights are not implemented") != std::string::npos);
+    CHECK(peers::unsupportedReason(inputsOf(loadCase("lamp_fence_cube")).lights)
+              .find("omni lights") != std::string::npos);
+    CHECK(peers::unsupportedReason(inputsOf(loadCase("cascaded_woods")).lights).empty());
+    peers::PeerOutputs out;
+    CHECK_FALSE(f.renderer.render(march(64), &out, &error));
+    CHECK(error.find("without a frame") != std::string::npos);
+}
+
+TEST_CASE("settings are validated naming the field, and the ladders") {
+    CHECK(peers::settingError(march(0)).find("PeerSetting::steps") != std::string::npos);
+    CHECK(peers::settingError(march(4097)).find("PeerSetting::steps") != std::string::npos);
+    CHECK(peers::settingError(froxel(0, 64)).find("PeerSetting::tilePixels") != std::string::npos);
+    CHECK(peers::settingError(froxel(12, 1)).find("PeerSetting::slices") != std::string::npos);
+    CHECK(peers::settingError(froxel(12, 64)).empty());
+    uint32_t grid[3];
+    peers::froxelGrid(froxel(12, 64), 1920, 1080, grid);
+    CHECK((grid[0] == 160 && grid[1] == 90 && grid[2] == 64));
+    peers::froxelGrid(froxel(12, 64), 320, 180, grid);
+    CHECK((grid[0] == 27 && grid[1] == 15));
+    const auto marches = peers::settingLadder(peers::PeerMethod::RayMarch, true);
+    REQUIRE(marches.size() == 8);
+    CHECK((marches.front().steps == 8 && marches.back().steps == 1024));
+    const auto defaults = peers::settingLadder(peers::PeerMethod::RayMarch, false);
+    REQUIRE(defaults.size() == 1);
+    CHECK(peers::settingLabel(defaults[0]) == "march 64");
+    CHECK(peers::settingLabel(peers::settingLadder(peers::PeerMethod::Froxel, false)[0]) ==
+          "froxel 12px x64");
+    peers::PeerMethod m;
+    CHECK(peers::parseMethodName("froxel", &m));
+    CHECK(m == peers::PeerMethod::Froxel);
+    CHECK_FALSE(peers::parseMethodName("tyndall", &m));
+}
