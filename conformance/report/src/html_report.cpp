@@ -1,5 +1,8 @@
 #include "tyndall/report/html_report.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <filesystem>
 #include <system_error>
 
@@ -7,6 +10,7 @@
 #include "file_io.h"
 #include "markup.h"
 #include "number_text.h"
+#include "tyndall/report/speed_accuracy_chart.h"
 
 namespace tyndall::report {
 namespace {
@@ -116,13 +120,36 @@ std::string frameTimeText(const CaseResult& c) {
     return "—";
 }
 
+// The verdict of a result: a skipped one has none, a peer's (not judged) is a measurement that
+// fails only on a render problem or NaN/Inf.
+std::string verdictWord(const CaseResult& c) {
+    if (!c.skipReason.empty()) return "skipped";
+    if (!c.passed) return "FAIL";
+    return c.judged ? "pass" : "measured";
+}
+
+std::string verdictCell(const CaseResult& c) {
+    if (!c.skipReason.empty()) return "<td class=\"unchecked\">skipped</td>";
+    return std::string("<td class=\"") + (c.passed ? "pass" : "fail") + "\">" + verdictWord(c) +
+           "</td>";
+}
+
 std::string caseSection(const std::filesystem::path& folder, const CaseResult& c, size_t index) {
     const Tolerances& t = c.tolerances;
     std::string out = "<section class=\"case\" id=\"" + caseAnchor(index) + "\">\n<h2>" +
                       text(c.caseName) + " <span class=\"preset\">· " + text(c.preset) + " · " +
-                      text(c.backend) + "</span> <span class=\"badge " +
-                      (c.passed ? "pass\">PASS" : "fail\">FAIL") + "</span></h2>\n";
+                      text(c.method) + " · " + text(c.backend) + "</span> <span class=\"badge " +
+                      (!c.skipReason.empty() ? "unchecked\">SKIPPED"
+                       : c.passed            ? (c.judged ? "pass\">PASS" : "pass\">MEASURED")
+                                             : "fail\">FAIL") +
+                      "</span></h2>\n";
     if (!c.note.empty()) out += "<p class=\"note\">" + text(c.note) + "</p>\n";
+    if (!c.skipReason.empty())
+        return out + "<p class=\"note\">Not rendered: " + text(c.skipReason) + "</p>\n</section>\n";
+    if (!c.judged)
+        out += "<p class=\"note\">A peer method's measurement: the same references and metrics, "
+               "not judged against the case's tolerances (only NaN/Inf and render problems fail "
+               "it).</p>\n";
     if (!c.failures.empty()) {
         out += "<ul class=\"failures\">\n";
         for (const std::string& failure : c.failures)
@@ -209,15 +236,18 @@ bool writeHtmlReport(const std::string& path, const RunResult& run, const std::s
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
     if (folder.empty()) folder = ".";
 
-    size_t passed = 0;
-    for (const CaseResult& c : run.cases)
-        passed += c.passed;
-    const size_t failed = run.cases.size() - passed;
-    const std::string verdict = run.cases.empty() ? "No results"
-                                : failed == 0
-                                    ? "All " + std::to_string(run.cases.size()) + " results passed"
-                                    : std::to_string(failed) + " of " +
-                                          std::to_string(run.cases.size()) + " results failed";
+    size_t passed = 0, skipped = 0;
+    for (const CaseResult& c : run.cases) {
+        skipped += !c.skipReason.empty();
+        passed += c.passed && c.skipReason.empty();
+    }
+    const size_t rendered = run.cases.size() - skipped;
+    const size_t failed = rendered - passed;
+    const std::string verdict =
+        rendered == 0 ? "No results"
+        : failed == 0 ? "All " + std::to_string(rendered) + " results passed"
+                      : std::to_string(failed) + " of " + std::to_string(rendered) +
+                            " results failed";
 
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
@@ -229,19 +259,36 @@ bool writeHtmlReport(const std::string& path, const RunResult& run, const std::s
     html += "<table>\n" + fact("Backend", run.backend) + fact("Device", run.device) +
             fact("Tyndall version", run.tyndallVersion) + fact("Started", run.startedAt) +
             fact("Passed", std::to_string(passed)) + fact("Failed", std::to_string(failed)) +
-            "</table>\n";
+            (skipped ? fact("Skipped", std::to_string(skipped)) : std::string()) + "</table>\n";
 
     html +=
         "<h2>Speed vs. accuracy</h2>\n<div class=\"chart\">\n" + inlineSvg(svgChart) + "</div>\n";
 
-    html += "<h2>Results</h2>\n<table>\n<tr><th>Case</th><th>Preset</th><th>Backend</th>"
+    // With peer methods in the run, one chart per case: a curve per method, the Pareto front.
+    const bool peers = std::any_of(run.cases.begin(), run.cases.end(), [](const CaseResult& c) {
+        return c.method != kTyndallMethod;
+    });
+    if (peers) {
+        std::vector<std::string> names;
+        for (const CaseResult& c : run.cases)
+            if (std::find(names.begin(), names.end(), c.caseName) == names.end())
+                names.push_back(c.caseName);
+        html += "<h2>Speed vs. accuracy per case and method</h2>\n<p class=\"note\">Tyndall's "
+                "presets and the peer methods' settings on the same inputs and references; peer "
+                "times are their passes' host time from submission to the fence.</p>\n";
+        for (const std::string& name : names)
+            html += "<div class=\"chart\">\n" + inlineSvg(speedAccuracyCaseSvg(run, name)) +
+                    "</div>\n";
+    }
+
+    html += "<h2>Results</h2>\n<table>\n<tr><th>Case</th><th>Preset</th><th>Method</th><th>Backend</th>"
             "<th>Result</th><th>SMAPE</th><th>p99 relative error</th><th>Frame time (ms)</th>"
             "<th>What it stresses</th></tr>\n";
     for (size_t i = 0; i < run.cases.size(); ++i) {
         const CaseResult& c = run.cases[i];
         html += "<tr><td><a href=\"#" + caseAnchor(i) + "\">" + text(c.caseName) + "</a></td><td>" +
-                text(c.preset) + "</td><td>" + text(c.backend) + "</td>" +
-                (c.passed ? "<td class=\"pass\">pass</td>" : "<td class=\"fail\">FAIL</td>") +
+                text(c.preset) + "</td><td>" + text(c.method) + "</td><td>" + text(c.backend) +
+                "</td>" + verdictCell(c) +
                 "<td class=\"number\">" + text(number(c.smape)) + "</td><td class=\"number\">" +
                 text(number(c.p99RelativeError)) + "</td><td class=\"number\">" +
                 text(frameTimeText(c)) + "</td><td>" + text(c.note) + "</td></tr>\n";

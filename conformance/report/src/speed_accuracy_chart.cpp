@@ -178,6 +178,62 @@ std::string plural(size_t n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+// The plot's frame, grid, decade ticks and labels.
+std::string gridSvg(const LogAxis& x, const LogAxis& y) {
+    std::string svg;
+    svg += "<rect x=\"" + px(kPlotLeft) + "\" y=\"" + px(kPlotTop) + "\" width=\"" +
+           px(kPlotWidth) + "\" height=\"" + px(kPlotHeight) +
+           "\" fill=\"#fbfbfb\" stroke=\"#999999\" stroke-width=\"1\"/>\n";
+    // At most about 10 decade labels, however wide the range.
+    const auto labelStep = [](const LogAxis& axis) { return (axis.hi - axis.lo + 9) / 10; };
+    const auto minorTicks = [](const LogAxis& axis) { return axis.hi - axis.lo <= 6; };
+    // Only where every label of the axis is decimal: "0.0002" next to a 10^-4 would mix styles.
+    const auto minorLabels = [](const LogAxis& axis) {
+        return axis.hi - axis.lo <= 2 && axis.lo >= -3 && axis.hi <= 4;
+    };
+    for (int k = x.lo; k <= x.hi; ++k) {
+        const double px0 = x.position(std::pow(10.0, k));
+        if (minorTicks(x) && k < x.hi)
+            for (int m = 2; m <= 9; ++m) {
+                const double pm = x.position(m * std::pow(10.0, k));
+                if (minorLabels(x) && (m == 2 || m == 5))
+                    svg += minorLabel(m, k, pm, kPlotTop + kPlotHeight + 19.0, true);
+                svg += "<line x1=\"" + px(pm) + "\" y1=\"" + px(kPlotTop) + "\" x2=\"" + px(pm) +
+                       "\" y2=\"" + px(kPlotTop + kPlotHeight) +
+                       "\" stroke=\"#ececec\" stroke-width=\"1\"/>\n";
+            }
+        svg += "<line class=\"x-tick\" data-decade=\"" + std::to_string(k) + "\" x1=\"" + px(px0) +
+               "\" y1=\"" + px(kPlotTop) + "\" x2=\"" + px(px0) + "\" y2=\"" +
+               px(kPlotTop + kPlotHeight + 5.0) + "\" stroke=\"#cfcfcf\" stroke-width=\"1\"/>\n";
+        if ((k - x.lo) % labelStep(x) == 0)
+            svg += decadeLabel(k, px0, kPlotTop + kPlotHeight + 20.0, true);
+    }
+    for (int k = y.lo; k <= y.hi; ++k) {
+        const double py0 = y.position(std::pow(10.0, k));
+        if (minorTicks(y) && k < y.hi)
+            for (int m = 2; m <= 9; ++m) {
+                const double pm = y.position(m * std::pow(10.0, k));
+                if (minorLabels(y) && (m == 2 || m == 5))
+                    svg += minorLabel(m, k, kPlotLeft - 9.0, pm + 3.5, false);
+                svg += "<line x1=\"" + px(kPlotLeft) + "\" y1=\"" + px(pm) + "\" x2=\"" +
+                       px(kPlotLeft + kPlotWidth) + "\" y2=\"" + px(pm) +
+                       "\" stroke=\"#ececec\" stroke-width=\"1\"/>\n";
+            }
+        svg += "<line class=\"y-tick\" data-decade=\"" + std::to_string(k) + "\" x1=\"" +
+               px(kPlotLeft - 5.0) + "\" y1=\"" + px(py0) + "\" x2=\"" +
+               px(kPlotLeft + kPlotWidth) + "\" y2=\"" + px(py0) +
+               "\" stroke=\"#cfcfcf\" stroke-width=\"1\"/>\n";
+        if ((k - y.lo) % labelStep(y) == 0)
+            svg += decadeLabel(k, kPlotLeft - 9.0, py0 + 4.0, false);
+    }
+    svg += "<rect x=\"" + px(kPlotLeft) + "\" y=\"" + px(kPlotTop) + "\" width=\"" +
+           px(kPlotWidth) + "\" height=\"" + px(kPlotHeight) +
+           "\" fill=\"none\" stroke=\"#888888\" stroke-width=\"1\"/>\n";
+
+    return svg;
+}
+
+
 } // namespace
 
 std::string speedAccuracySvg(const RunResult& run) {
@@ -192,7 +248,12 @@ std::string speedAccuracySvg(const RunResult& run) {
     const double floorSmape = std::isfinite(minPositiveSmape)
                                   ? std::pow(10.0, std::floor(std::log10(minPositiveSmape)) - 1.0)
                                   : 1e-6;
+    size_t skipped = 0;
     for (const CaseResult& c : run.cases) {
+        if (!c.skipReason.empty()) {
+            ++skipped;
+            continue;
+        }
         const bool gpuTime = c.gpu.valid && std::isfinite(c.gpu.totalMs) && c.gpu.totalMs > 0.0;
         const bool cpuTime = std::isfinite(c.cpuMs) && c.cpuMs > 0.0;
         if (!gpuTime && !cpuTime) {
@@ -248,6 +309,9 @@ std::string speedAccuracySvg(const RunResult& run) {
                         " not shown: no frame time (GPU or CPU) was measured.");
     if (nanError)
         notes.push_back(plural(nanError, "result", "results") + " not shown: SMAPE is NaN.");
+    if (skipped)
+        notes.push_back(plural(skipped, "result", "results") +
+                        " not shown: skipped (the method cannot render the case).");
 
     const double legendBottom = kPlotTop + 26.0 + 20.0 * double(presets.size() + 2);
     const double height =
@@ -283,55 +347,7 @@ std::string speedAccuracySvg(const RunResult& run) {
     svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"63\" font-size=\"11.5\" fill=\"#555555\">" +
            escapeMarkup(summary) + "</text>\n";
 
-    // Frame, grid and ticks.
-    svg += "<rect x=\"" + px(kPlotLeft) + "\" y=\"" + px(kPlotTop) + "\" width=\"" +
-           px(kPlotWidth) + "\" height=\"" + px(kPlotHeight) +
-           "\" fill=\"#fbfbfb\" stroke=\"#999999\" stroke-width=\"1\"/>\n";
-    // At most about 10 decade labels, however wide the range.
-    const auto labelStep = [](const LogAxis& axis) { return (axis.hi - axis.lo + 9) / 10; };
-    const auto minorTicks = [](const LogAxis& axis) { return axis.hi - axis.lo <= 6; };
-    // Only where every label of the axis is decimal: "0.0002" next to a 10^-4 would mix styles.
-    const auto minorLabels = [](const LogAxis& axis) {
-        return axis.hi - axis.lo <= 2 && axis.lo >= -3 && axis.hi <= 4;
-    };
-    for (int k = x.lo; k <= x.hi; ++k) {
-        const double px0 = x.position(std::pow(10.0, k));
-        if (minorTicks(x) && k < x.hi)
-            for (int m = 2; m <= 9; ++m) {
-                const double pm = x.position(m * std::pow(10.0, k));
-                if (minorLabels(x) && (m == 2 || m == 5))
-                    svg += minorLabel(m, k, pm, kPlotTop + kPlotHeight + 19.0, true);
-                svg += "<line x1=\"" + px(pm) + "\" y1=\"" + px(kPlotTop) + "\" x2=\"" + px(pm) +
-                       "\" y2=\"" + px(kPlotTop + kPlotHeight) +
-                       "\" stroke=\"#ececec\" stroke-width=\"1\"/>\n";
-            }
-        svg += "<line class=\"x-tick\" data-decade=\"" + std::to_string(k) + "\" x1=\"" + px(px0) +
-               "\" y1=\"" + px(kPlotTop) + "\" x2=\"" + px(px0) + "\" y2=\"" +
-               px(kPlotTop + kPlotHeight + 5.0) + "\" stroke=\"#cfcfcf\" stroke-width=\"1\"/>\n";
-        if ((k - x.lo) % labelStep(x) == 0)
-            svg += decadeLabel(k, px0, kPlotTop + kPlotHeight + 20.0, true);
-    }
-    for (int k = y.lo; k <= y.hi; ++k) {
-        const double py0 = y.position(std::pow(10.0, k));
-        if (minorTicks(y) && k < y.hi)
-            for (int m = 2; m <= 9; ++m) {
-                const double pm = y.position(m * std::pow(10.0, k));
-                if (minorLabels(y) && (m == 2 || m == 5))
-                    svg += minorLabel(m, k, kPlotLeft - 9.0, pm + 3.5, false);
-                svg += "<line x1=\"" + px(kPlotLeft) + "\" y1=\"" + px(pm) + "\" x2=\"" +
-                       px(kPlotLeft + kPlotWidth) + "\" y2=\"" + px(pm) +
-                       "\" stroke=\"#ececec\" stroke-width=\"1\"/>\n";
-            }
-        svg += "<line class=\"y-tick\" data-decade=\"" + std::to_string(k) + "\" x1=\"" +
-               px(kPlotLeft - 5.0) + "\" y1=\"" + px(py0) + "\" x2=\"" +
-               px(kPlotLeft + kPlotWidth) + "\" y2=\"" + px(py0) +
-               "\" stroke=\"#cfcfcf\" stroke-width=\"1\"/>\n";
-        if ((k - y.lo) % labelStep(y) == 0)
-            svg += decadeLabel(k, kPlotLeft - 9.0, py0 + 4.0, false);
-    }
-    svg += "<rect x=\"" + px(kPlotLeft) + "\" y=\"" + px(kPlotTop) + "\" width=\"" +
-           px(kPlotWidth) + "\" height=\"" + px(kPlotHeight) +
-           "\" fill=\"none\" stroke=\"#888888\" stroke-width=\"1\"/>\n";
+    svg += gridSvg(x, y);
 
     // Axis titles, with units.
     const char* timeSource = cpuCount == 0               ? "total GPU time"
@@ -394,6 +410,189 @@ std::string speedAccuracySvg(const RunResult& run) {
                "\" font-size=\"12.5\" fill=\"#222222\">failed a tolerance</text>\n";
     }
 
+    double ny = kNotesTop;
+    for (const std::string& note : notes) {
+        svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"" + px(ny) +
+               "\" font-size=\"12\" font-style=\"italic\" fill=\"#8a4b00\">Note: " +
+               escapeMarkup(note) + "</text>\n";
+        ny += kNoteHeight;
+    }
+    svg += "</svg>\n";
+    return svg;
+}
+
+std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseName) {
+    struct CasePoint {
+        const CaseResult* result;
+        double ms, smape;
+        bool clamped, cpuTime, pareto = false;
+        size_t method;
+    };
+    std::vector<std::string> methods;
+    std::vector<CasePoint> points;
+    std::vector<std::string> skips;
+    double minPositiveSmape = std::numeric_limits<double>::infinity();
+    for (const CaseResult& c : run.cases)
+        if (c.caseName == caseName && c.skipReason.empty() && std::isfinite(c.smape) &&
+            c.smape > 0.0)
+            minPositiveSmape = std::min(minPositiveSmape, c.smape);
+    const double floorSmape = std::isfinite(minPositiveSmape)
+                                  ? std::pow(10.0, std::floor(std::log10(minPositiveSmape)) - 1.0)
+                                  : 1e-6;
+    size_t unusable = 0;
+    for (const CaseResult& c : run.cases) {
+        if (c.caseName != caseName) continue;
+        if (!c.skipReason.empty()) {
+            skips.push_back(c.method + ": skipped, " + c.skipReason);
+            continue;
+        }
+        const bool gpuTime = c.gpu.valid && std::isfinite(c.gpu.totalMs) && c.gpu.totalMs > 0.0;
+        const bool cpuTime = std::isfinite(c.cpuMs) && c.cpuMs > 0.0;
+        if ((!gpuTime && !cpuTime) || std::isnan(c.smape)) {
+            ++unusable;
+            continue;
+        }
+        size_t method = std::find(methods.begin(), methods.end(), c.method) - methods.begin();
+        if (method == methods.size()) methods.push_back(c.method);
+        const bool clamped = !(c.smape > 0.0);
+        points.push_back({&c, gpuTime ? c.gpu.totalMs : c.cpuMs,
+                          clamped ? floorSmape : std::min(c.smape, 1.0), clamped, !gpuTime, false,
+                          method});
+    }
+    // The Pareto front: no other point at least as good in both and better in one.
+    for (CasePoint& p : points) {
+        p.pareto = true;
+        for (const CasePoint& q : points)
+            if (&q != &p && q.ms <= p.ms && q.smape <= p.smape && (q.ms < p.ms || q.smape < p.smape))
+                p.pareto = false;
+    }
+
+    LogAxis x, y;
+    if (points.empty()) {
+        x.lo = -1, x.hi = 2;
+        y.lo = -5, y.hi = -1;
+    } else {
+        double minMs = points[0].ms, maxMs = points[0].ms;
+        double minSmape = points[0].smape, maxSmape = points[0].smape;
+        for (const CasePoint& p : points) {
+            minMs = std::min(minMs, p.ms), maxMs = std::max(maxMs, p.ms);
+            minSmape = std::min(minSmape, p.smape), maxSmape = std::max(maxSmape, p.smape);
+        }
+        fitDecades(minMs, maxMs, &x);
+        fitDecades(minSmape, maxSmape, &y);
+    }
+    x.from = kPlotLeft, x.to = kPlotLeft + kPlotWidth;
+    y.from = kPlotTop + kPlotHeight, y.to = kPlotTop;
+
+    std::vector<std::string> notes;
+    size_t cpuCount = 0;
+    for (const CasePoint& p : points)
+        cpuCount += p.cpuTime;
+    if (points.empty()) notes.push_back("No result of this case has a frame time and a SMAPE.");
+    if (cpuCount && cpuCount < points.size())
+        notes.push_back(plural(cpuCount, "result uses", "results use") +
+                        " CPU time: the backend gave no GPU timing for it.");
+    if (unusable)
+        notes.push_back(plural(unusable, "result", "results") +
+                        " not shown: no frame time or a NaN SMAPE.");
+    for (const std::string& skip : skips)
+        notes.push_back(skip);
+
+    const double legendBottom = kPlotTop + 26.0 + 20.0 * double(methods.size() + 3);
+    const double height =
+        std::max(kNotesTop + kNoteHeight * double(notes.size()) + 8.0, legendBottom + 16.0);
+    std::string svg;
+    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(kWidth) + "\" height=\"" +
+           px(height) + "\" viewBox=\"0 0 " + px(kWidth) + " " + px(height) + "\" " + kFont + ">\n";
+    svg += "<rect x=\"0\" y=\"0\" width=\"" + px(kWidth) + "\" height=\"" + px(height) +
+           "\" fill=\"#ffffff\"/>\n";
+    svg += "<text x=\"" + px(kPlotLeft) +
+           "\" y=\"30\" font-size=\"19\" font-weight=\"bold\" fill=\"#111111\">" +
+           escapeMarkup(caseName) + ": speed vs. accuracy per method</text>\n";
+    svg += "<text x=\"" + px(kPlotLeft) +
+           "\" y=\"52\" font-size=\"11.5\" fill=\"#555555\">lower left is better; grey "
+           "staircase: the Pareto front (no result faster and more accurate)</text>\n";
+    svg += gridSvg(x, y);
+    const char* timeSource = cpuCount == 0               ? "total GPU time"
+                             : cpuCount == points.size() ? "CPU time"
+                                                         : "total GPU time, CPU where none";
+    svg += "<text x=\"" + px(kPlotLeft + kPlotWidth / 2.0) + "\" y=\"" +
+           px(kPlotTop + kPlotHeight + 44.0) +
+           "\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Frame time, " +
+           timeSource + " (ms, log scale)</text>\n";
+    svg += "<text x=\"0\" y=\"0\" transform=\"translate(26 " + px(kPlotTop + kPlotHeight / 2.0) +
+           ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Error, "
+           "SMAPE (unitless, log scale)</text>\n";
+
+    // The front as a staircase: sorted by time, each point's error holds until the next one.
+    std::vector<const CasePoint*> front;
+    for (const CasePoint& p : points)
+        if (p.pareto) front.push_back(&p);
+    std::sort(front.begin(), front.end(),
+              [](const CasePoint* a, const CasePoint* b) { return a->ms < b->ms; });
+    if (!front.empty()) {
+        std::string d = "M" + px(x.position(front[0]->ms)) + " " + px(y.position(front[0]->smape));
+        for (size_t i = 1; i < front.size(); ++i)
+            d += " L" + px(x.position(front[i]->ms)) + " " + px(y.position(front[i - 1]->smape)) +
+                 " L" + px(x.position(front[i]->ms)) + " " + px(y.position(front[i]->smape));
+        d += " L" + px(kPlotLeft + kPlotWidth) + " " + px(y.position(front.back()->smape));
+        svg += "<path class=\"pareto-front\" d=\"" + d +
+               "\" fill=\"none\" stroke=\"#bdbdbd\" stroke-width=\"7\" "
+               "stroke-linejoin=\"round\" stroke-opacity=\"0.8\"/>\n";
+    }
+    // One line per method through its points in result order.
+    for (size_t m = 0; m < methods.size(); ++m) {
+        std::string d;
+        for (const CasePoint& p : points)
+            if (p.method == m)
+                d += (d.empty() ? "M" : " L") + px(x.position(p.ms)) + " " + px(y.position(p.smape));
+        svg += "<path class=\"method-curve\" data-method=\"" + escapeMarkup(methods[m]) +
+               "\" d=\"" + d + "\" fill=\"none\" stroke=\"" + presetStyle(m).colour +
+               "\" stroke-width=\"1.6\"/>\n";
+    }
+    for (const CasePoint& p : points) {
+        const Style style = presetStyle(p.method);
+        const CaseResult& c = *p.result;
+        const std::string tooltip = c.preset + " (" + c.method + "): " + numberText(p.ms) + " ms " +
+                                    (p.cpuTime ? "CPU" : "GPU") + ", SMAPE " +
+                                    numberText(c.smape) + (p.pareto ? ", on the Pareto front" : "");
+        svg += "<g class=\"point\" data-method=\"" + escapeMarkup(c.method) + "\" data-preset=\"" +
+               escapeMarkup(c.preset) + "\" data-pareto=\"" + (p.pareto ? "1" : "0") +
+               "\" data-ms=\"" + numberText(p.ms, 17) + "\" data-smape=\"" +
+               numberText(c.smape, 17) + "\" transform=\"translate(" + px(x.position(p.ms)) + " " +
+               px(y.position(p.smape)) + ")\"><title>" + escapeMarkup(tooltip) + "</title>";
+        if (p.pareto)
+            svg += "<circle r=\"" + px(kMarkerRadius * 1.7) +
+                   "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"1.4\"/>";
+        const std::string paint =
+            p.clamped ? std::string("fill=\"#ffffff\" stroke=\"") + style.colour +
+                            "\" stroke-width=\"1.8\""
+                      : std::string("fill=\"") + style.colour +
+                            "\" fill-opacity=\"0.9\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
+        svg += markerShape(style.shape, kMarkerRadius, paint) + "</g>\n";
+    }
+
+    double ly = kPlotTop + 8.0;
+    svg += "<text x=\"" + px(kLegendLeft) + "\" y=\"" + px(ly) +
+           "\" font-size=\"13\" font-weight=\"bold\" fill=\"#222222\">Method</text>\n";
+    ly += 22.0;
+    for (size_t i = 0; i < methods.size(); ++i, ly += 20.0) {
+        const Style style = presetStyle(i);
+        svg += "<g transform=\"translate(" + px(kLegendLeft + 8.0) + " " + px(ly - 4.0) + ")\">" +
+               markerShape(style.shape, kMarkerRadius,
+                           std::string("fill=\"") + style.colour + "\" stroke=\"#ffffff\"") +
+               "</g>";
+        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
+               "\" font-size=\"12.5\" fill=\"#222222\">" + escapeMarkup(cutName(methods[i])) +
+               "</text>\n";
+    }
+    if (!front.empty()) {
+        ly += 6.0;
+        svg += "<circle cx=\"" + px(kLegendLeft + 8.0) + "\" cy=\"" + px(ly - 4.0) + "\" r=\"" +
+               px(kMarkerRadius * 1.7) + "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"1.4\"/>";
+        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
+               "\" font-size=\"12.5\" fill=\"#222222\">on the Pareto front</text>\n";
+    }
     double ny = kNotesTop;
     for (const std::string& note : notes) {
         svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"" + px(ny) +

@@ -5,6 +5,7 @@
 #include <map>
 #include <regex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "sample_run.h"
@@ -180,4 +181,46 @@ TEST_CASE("chart: text is escaped") {
     CHECK(svg.find("&lt;script&gt;") != std::string::npos);
     CHECK(svg.find("&lt;GPU &amp; &quot;co&quot;&gt;") != std::string::npos);
     CHECK(svg.find("p&lt;1&gt;") != std::string::npos);
+}
+
+TEST_CASE("chart per case: a curve per method, the Pareto front marked, skips named") {
+    RunResult run;
+    run.backend = "vulkan";
+    // Tyndall: low (10 ms, 1e-2) and high (40 ms, 1e-4); a march: 5 ms at 5e-2 (fastest, so on
+    // the front), 20 ms at 2e-2 (beaten by low: slower and less accurate), 80 ms at 1e-4 (as
+    // accurate as high, slower: beaten). Another case's result must not appear.
+    run.cases.push_back(sampleCase("a", "low", 10.0, 1e-2));
+    run.cases.push_back(sampleCase("a", "high", 40.0, 1e-4));
+    for (auto [label, ms, smape] : {std::tuple{"march 8", 5.0, 5e-2},
+                                    std::tuple{"march 64", 20.0, 2e-2},
+                                    std::tuple{"march 1024", 80.0, 1e-4}}) {
+        CaseResult c = sampleCase("a", label, ms, smape);
+        c.method = "march";
+        c.judged = false;
+        run.cases.push_back(c);
+    }
+    CaseResult skipped = sampleCase("a", "froxel", 1.0, 1e-3);
+    skipped.method = "froxel";
+    skipped.skipReason = "light 0: omni lights are not implemented";
+    run.cases.push_back(skipped);
+    run.cases.push_back(sampleCase("b", "low", 1.0, 1e-3));
+
+    const std::string svg = speedAccuracyCaseSvg(run, "a");
+    static const std::regex pattern(
+        R"re(<g class="point" data-method="([^"]*)" data-preset="([^"]*)" data-pareto="([01])")re");
+    std::map<std::string, bool> front;
+    for (std::sregex_iterator it(svg.begin(), svg.end(), pattern), end; it != end; ++it)
+        front[(*it)[2]] = (*it)[3] == "1";
+    REQUIRE(front.size() == 5);
+    CHECK(front["march 8"]);
+    CHECK(front["low"]);
+    CHECK(front["high"]);
+    CHECK_FALSE(front["march 64"]);
+    CHECK_FALSE(front["march 1024"]);
+    CHECK(count(svg, "class=\"method-curve\"") == 2);
+    CHECK(count(svg, "class=\"pareto-front\"") == 1);
+    CHECK(svg.find("froxel: skipped, light 0: omni lights are not implemented") !=
+          std::string::npos);
+    // The run's chart leaves the skipped result out and says so.
+    CHECK(speedAccuracySvg(run).find("1 result not shown: skipped") != std::string::npos);
 }

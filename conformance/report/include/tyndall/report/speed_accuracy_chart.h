@@ -22,6 +22,17 @@ namespace tyndall::report {
 // Never throws.
 std::string speedAccuracySvg(const RunResult& run);
 
+// The chart of one case across the method axis: every result of `caseName` (Tyndall's presets
+// and the peer methods' settings, CaseResult::method), one colour, marker shape and line per
+// method joining its points in the order of the results (the presets Low to Ultra, a peer's
+// ladder coarse to fine), and the case's Pareto front: the results no other result of the case
+// beats in both time and SMAPE (one at least as fast and at least as accurate, better in one),
+// drawn as a thick grey staircase behind the points, each front point ringed in black. Skipped
+// results (skipReason) are named in a note. Axes, time and floor as speedAccuracySvg. Each point
+// is `<g class="point" data-method=".." data-preset=".." data-pareto="1"|"0" data-ms=".."
+// data-smape=".." transform="translate(X Y)">`. Never throws.
+std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseName);
+
 // Writes speedAccuracySvg(run) to `path`, replacing the file in one step. Returns false and sets
 // *error (naming the file) on failure. Never throws.
 bool writeSpeedAccuracySvg(const std::string& path, const RunResult& run, std::string* error);
