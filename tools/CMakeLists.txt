@@ -27,12 +27,14 @@ foreach(source reference_pass.vert reference_pass.frag)
   list(APPEND bench_shader_headers ${header})
 endforeach()
 add_executable(tyndall-bench bench/main.cpp bench/preset_frames.cpp bench/reference_pass.cpp
-                             bench/bench_results.cpp ${bench_shader_headers})
+                             bench/bench_results.cpp bench/peer_comparison.cpp
+                             ${bench_shader_headers})
 # json.h is conformance/report's own JSON writer (private to tyndall_report, linked here): the
 # benchmark's file reuses it rather than carrying a second writer.
 target_include_directories(tyndall-bench PRIVATE ${bench_shader_gen}
                                                  ${PROJECT_SOURCE_DIR}/conformance/report/src)
-target_link_libraries(tyndall-bench PRIVATE tyndall_suite tyndall_vulkan_headless tyndall_truth
+target_link_libraries(tyndall-bench PRIVATE tyndall_suite tyndall_vulkan_headless tyndall_peers
+                                             tyndall_truth
                                              tyndall_scene tyndall_image tyndall_report)
 tyndall_warnings(tyndall-bench)
 # Vulkan structs written `VkFoo foo{VK_STRUCTURE_TYPE_FOO}`, as in the backend.

@@ -213,6 +213,7 @@ bool writeJson(const std::string& path, const BenchRun& run,
             presets.array.push_back(pv);
         }
         cv.add("presets", presets);
+        if (!c.peers.empty() || !c.peerSkips.empty()) cv.add("peers", peersJson(c));
         cases.array.push_back(cv);
     }
     doc.add("cases", cases);

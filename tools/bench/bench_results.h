@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "peer_comparison.h"
 #include "preset_frames.h"
 #include "tyndall/image/metrics.h"
 #include "tyndall/presets.h"
@@ -41,6 +42,8 @@ struct CaseResult {
     double referenceMs = 0.0;     // GPU median of the reference pass
     double referenceHostMs = 0.0; // host median of the reference pass
     std::vector<PresetResult> presets;
+    std::vector<PeerResult> peers; // --peers: every setting that ran, in ladder order
+    std::vector<PeerSkip> peerSkips; // --peers: methods that cannot render the case
 };
 
 struct BenchRun {

@@ -17,6 +17,7 @@
 #include "reference_pass.h"
 #include "tyndall/image/image.h"
 #include "tyndall/image/metrics.h"
+#include "tyndall/peers/peer_renderer.h"
 #include "tyndall/presets.h"
 #include "tyndall/scene/baker.h"
 #include "tyndall/scene/scene.h"
@@ -43,8 +44,13 @@ const char* kUsage = R"(usage: tyndall-bench [options]
   --cache DIR         ground-truth cache (default out/bench/cache)
   --json PATH         also write the figures as JSON
   --validation        enable the Vulkan validation layer and fail on any message
-Prints one row per case and preset, and the reference pass's row per case; docs/benchmark.md
-says what each column means.
+  --peers M,M         also measure peer methods, march and/or froxel, at each setting of their
+                      ladders, interleaved with the presets, and compare at equal error
+  --march-steps N,N   the ray march's ladder (default 8,16,32,64,128,256,512,1024)
+  --froxel-grids TxS  the froxel ladder, cells of T pixels x S slices (default
+                      24x32,16x48,12x64,8x96,6x128,4x192)
+Prints one row per case and preset, and the reference pass's row per case; with --peers one row
+per peer setting and the comparison; docs/benchmark.md says what each column means.
 )";
 
 struct Options {
@@ -58,6 +64,7 @@ struct Options {
     std::string cache = "out/bench/cache";
     std::string json;
     bool validation = false;
+    std::vector<peers::PeerSetting> peerSettings; // --peers: every setting, ladder order
 };
 
 int usageError(const std::string& text) {
@@ -86,6 +93,12 @@ bool parseCount(const std::string& s, uint32_t lo, uint32_t hi, uint32_t* out) {
 
 // Returns 0 to go on, -1 to exit 0 (help), else the exit code.
 int parseArgs(int argc, char** argv, Options* o) {
+    std::vector<peers::PeerMethod> peerMethods;
+    std::vector<uint32_t> marchSteps;
+    for (const peers::PeerSetting& s : peers::settingLadder(peers::PeerMethod::RayMarch, true))
+        marchSteps.push_back(s.steps);
+    std::vector<peers::PeerSetting> froxelGrids =
+        peers::settingLadder(peers::PeerMethod::Froxel, true);
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         std::string v;
@@ -148,12 +161,54 @@ int parseArgs(int argc, char** argv, Options* o) {
             o->json = v;
         } else if (arg == "--validation") {
             o->validation = true;
+        } else if (arg == "--peers") {
+            if (!value() || v.empty()) return usageError("--peers needs march, froxel or both");
+            for (const std::string& name : splitList(v)) {
+                peers::PeerMethod m;
+                if (!peers::parseMethodName(name, &m))
+                    return usageError("--peers: unknown method '" + name + "' (march, froxel)");
+                if (std::find(peerMethods.begin(), peerMethods.end(), m) == peerMethods.end())
+                    peerMethods.push_back(m);
+            }
+        } else if (arg == "--march-steps") {
+            if (!value()) return usageError("--march-steps needs a comma list of step counts");
+            marchSteps.clear();
+            for (const std::string& n : splitList(v)) {
+                uint32_t steps = 0;
+                if (!parseCount(n, 1, 4096, &steps))
+                    return usageError("--march-steps: each count in [1, 4096], not '" + n + "'");
+                marchSteps.push_back(steps);
+            }
+        } else if (arg == "--froxel-grids") {
+            if (!value()) return usageError("--froxel-grids needs a comma list like 12x64");
+            froxelGrids.clear();
+            for (const std::string& g : splitList(v)) {
+                unsigned tile = 0, slices = 0;
+                char tail = 0;
+                peers::PeerSetting setting;
+                setting.method = peers::PeerMethod::Froxel;
+                if (std::sscanf(g.c_str(), "%ux%u%c", &tile, &slices, &tail) == 2) {
+                    setting.tilePixels = tile;
+                    setting.slices = slices;
+                }
+                if (!peers::settingError(setting).empty() || tile == 0)
+                    return usageError("--froxel-grids: '" + g +
+                                      "' is not TxS with T in [1, 256] pixels, S in [2, 1024]");
+                froxelGrids.push_back(setting);
+            }
         } else {
             return usageError("unknown option '" + arg + "'");
         }
     }
     if (o->storedSize && o->sizeGiven)
         return usageError("--size and --stored-size exclude each other");
+    for (peers::PeerMethod m : peerMethods) {
+        if (m == peers::PeerMethod::RayMarch)
+            for (uint32_t steps : marchSteps)
+                o->peerSettings.push_back({peers::PeerMethod::RayMarch, steps, 12, 64});
+        else
+            o->peerSettings.insert(o->peerSettings.end(), froxelGrids.begin(), froxelGrids.end());
+    }
     return 0;
 }
 
@@ -333,9 +388,17 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
         BenchLight light;
         light.light = c.scene.lights[i].light;
         if (c.shadowDescs[i].elementCount > 0) {
+            // CascadedArray and Cube: the layers stacked top to bottom, a 2D-array texture.
+            const ShadowMapLayout layout = c.shadowDescs[i].layout;
+            const bool layered =
+                layout == ShadowMapLayout::CascadedArray || layout == ShadowMapLayout::Cube;
+            const uint32_t layers =
+                layered && c.shadowDescs[i].height > 0
+                    ? c.shadowMaps[i].height / c.shadowDescs[i].height
+                    : 0;
             if (!vk::headless::createDepthImage(device, c.shadowMaps[i],
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                                &images.shadowMaps[i], error))
+                                                &images.shadowMaps[i], error, layers))
                 return false;
             light.shadowMap = &images.shadowMaps[i];
             light.shadowDesc = c.shadowDescs[i];
@@ -354,6 +417,37 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     if (!reference.create(device, w, h, error) || !reference.setDepth(images.depth, error))
         return false;
 
+    // The peers read the same host inputs, copied into their buffers once per case.
+    std::vector<peers::PeerSetting> peerSettings;
+    peers::PeerRenderer peerRenderer;
+    if (!o.peerSettings.empty()) {
+        vk::headless::FrameInputs peerInputs;
+        peerInputs.viewer = c.viewer;
+        peerInputs.medium = c.scene.medium;
+        peerInputs.depth = &c.depth;
+        for (size_t i = 0; i < c.scene.lights.size(); ++i)
+            peerInputs.lights.push_back({c.scene.lights[i].light,
+                                         c.shadowDescs[i].elementCount > 0 ? &c.shadowMaps[i]
+                                                                           : nullptr,
+                                         c.shadowDescs[i]});
+        const std::string reason = peers::unsupportedReason(peerInputs.lights);
+        if (!reason.empty()) {
+            for (const peers::PeerSetting& s : o.peerSettings) {
+                const std::string method = peers::methodName(s.method);
+                bool listed = false;
+                for (const PeerSkip& k : result->peerSkips)
+                    listed = listed || k.method == method;
+                if (!listed) result->peerSkips.push_back({method, reason});
+            }
+        } else {
+            peerSettings = o.peerSettings;
+            if (!peerRenderer.create(device, error) || !peerRenderer.setFrame(peerInputs, error))
+                return false;
+        }
+    }
+    std::vector<std::vector<double>> peerHost(peerSettings.size());
+    std::vector<image::Metrics> peerError(peerSettings.size());
+
     struct Samples {
         std::vector<double> begin, volume, composite, total, host;
         FrameTimings last;
@@ -361,7 +455,7 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     };
     std::vector<Samples> samples(presets.size());
     std::vector<double> refGpu, refHost;
-    const size_t n = presets.size();
+    const size_t n = presets.size() + peerSettings.size();
     const uint32_t rounds = o.warmup + o.repeat;
     for (uint32_t round = 0; round < rounds; ++round) {
         const bool measured = round >= o.warmup;
@@ -382,6 +476,17 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
             if (measured) refGpu.push_back(gpuMs), refHost.push_back(hostMs);
 
             const size_t slot = (k + round) % n;
+            if (slot >= presets.size()) {
+                const size_t peer = slot - presets.size();
+                peers::PeerOutputs peerOut;
+                if (!peerRenderer.render(peerSettings[peer], &peerOut, error)) return false;
+                if (measured) peerHost[peer].push_back(peerOut.hostMs);
+                if (round + 1 == rounds &&
+                    !image::computeMetrics(peerOut.inScatter, c.truthInScatter, c.eps,
+                                           &peerError[peer], error))
+                    return false;
+                continue;
+            }
             PresetFrames& preset = *presets[slot];
             const vk::headless::DeviceImage& target = images.targets[slot];
             const auto record = [&](VkCommandBuffer cmd) { preset.record(cmd, frame, target); };
@@ -401,6 +506,16 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     result->referenceMs = median(refGpu);
     result->referenceHostMs = median(refHost);
 
+    for (size_t i = 0; i < peerSettings.size(); ++i) {
+        PeerResult p;
+        p.setting = peerSettings[i];
+        p.label = peers::settingLabel(p.setting);
+        p.frames = uint32_t(peerHost[i].size());
+        p.hostMs = median(peerHost[i]);
+        p.hostRatio = result->referenceHostMs > 0.0 ? p.hostMs / result->referenceHostMs : NAN;
+        p.error = peerError[i];
+        result->peers.push_back(p);
+    }
     for (size_t i = 0; i < presets.size(); ++i) {
         const Samples& s = samples[i];
         PresetResult p;
@@ -500,6 +615,7 @@ int main(int argc, char** argv) {
     run.loadAfter = loadAverage();
     const std::vector<PresetSummary> summary = summarize(run);
     printTable(stdout, run, summary);
+    printPeerTables(stdout, run);
     if (!o.json.empty()) {
         if (!writeJson(o.json, run, summary, &error)) return fail("--json: " + error);
         std::printf("\nwrote %s\n", o.json.c_str());
