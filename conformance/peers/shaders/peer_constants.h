@@ -20,16 +20,28 @@ namespace tyndall::peers {
 #define TYNDALL_PEER_MAT4_ARRAY(name, count) mat4 name[count]
 #endif
 
-#define TYNDALL_PEER_MAX_LIGHTS 4
-#define TYNDALL_PEER_MAX_ELEMENTS 4
+#define TYNDALL_PEER_MAX_LIGHTS 32
+#define TYNDALL_PEER_MAX_ELEMENTS 6
 
-// One directional light and its shadow map (docs/conventions.md, canonical visibility).
+// One light and its shadow map (docs/conventions.md: local lights, canonical visibility).
 TYNDALL_PEER_STRUCT(PeerLight) {
-    // rgb = irradiance (W·m⁻² per channel), w = shadow elements (0: unshadowed)
+    // rgb = irradiance (directional, W·m⁻² per channel) or radiant intensity (spot, omni,
+    // W·sr⁻¹), w = shadow elements (0: unshadowed)
     TYNDALL_PEER_VEC4(intensity);
-    // xyz = unit propagation direction, w = 1 when the elements are cascades (picked by view
-    // depth), 0 for a single element
+    // xyz = unit propagation direction (directional) or spot axis, w = 1 when the elements are
+    // cascades (picked by view depth), else 0
     TYNDALL_PEER_VEC4(direction);
+    // xyz = the light's camera-relative position (local lights), w = LightType as float
+    TYNDALL_PEER_VEC4(position);
+    // local lights: x = zNear, y = zFar (metres; nothing beyond is lit), z = 1 for a dual
+    // paraboloid map (else projective elements: a spot's frustum, a cube's faces), w =
+    // AttenuationMode as float
+    TYNDALL_PEER_VEC4(local);
+    // x = SpotLight::cosOuter (omni lights: -2, no cone), y = SpotFalloffMode as float, z =
+    // falloffPower, w = 0
+    TYNDALL_PEER_VEC4(spot);
+    // xyz = LocalLight::attenuationFactors a0, a1, a2, w = 0
+    TYNDALL_PEER_VEC4(attenuation);
     // x = texels per row of the shadow image, y = 0, z = 1 for reversed shadow depth, w = index of
     // the image's first texel in the shadow buffer
     TYNDALL_PEER_VEC4(shadowImage);
@@ -58,8 +70,9 @@ TYNDALL_PEER_STRUCT(PeerConstants) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(PeerLight) == 432, "PeerLight: std140 vec4 / mat4 members only");
-static_assert(sizeof(PeerConstants) == 80 + 4 * 432, "PeerConstants: std140 members only");
+static_assert(sizeof(PeerLight) == 19 * 16 + 6 * 64, "PeerLight: std140 vec4 / mat4 members only");
+static_assert(sizeof(PeerConstants) == 80 + TYNDALL_PEER_MAX_LIGHTS * sizeof(PeerLight),
+              "PeerConstants: std140 vec4 / mat4 members only");
 } // namespace tyndall::peers
 #endif
 

@@ -10,6 +10,8 @@
 // along the ray, so each light's steps only sum T · V; a step's element clip coordinates are
 // affine in t (one multiply-add instead of a matrix per step); cascades are walked as the runs of
 // steps whose view depth lies in each one's split range, in order, with no per-step search.
+// Local lights (spot, omni) evaluate their whole in-scatter at each step: emission, phase and
+// the light-to-sample transmittance change along the ray.
 #include "peer_common.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -31,6 +33,14 @@ void main() {
     vec3 inScatter = vec3(0.0);
     int lights = lightCount();
     for (int l = 0; l < lights && dt > 0.0; ++l) {
+        if (isLocal(l)) {
+            vec3 transmittance = vec3(1.0);
+            for (int i = 0; i < steps; ++i) {
+                inScatter += transmittance * localInScatter(l, ray * ((float(i) + jitter) * dt), ray);
+                transmittance *= stepTransmittance;
+            }
+            continue;
+        }
         vec3 weight = vec3(0.0); // Σ_i T(step i's start) · V(t_i)
         vec3 transmittance = vec3(1.0);
         int i = 0;

@@ -102,24 +102,15 @@ struct Buffer {
 } // namespace
 
 std::string unsupportedReason(const std::vector<vk::headless::FrameLight>& lights) {
+    if (lights.size() > TYNDALL_PEER_MAX_LIGHTS)
+        return std::to_string(lights.size()) + " lights (the peer methods take up to " +
+               std::to_string(TYNDALL_PEER_MAX_LIGHTS) + ")";
     for (size_t i = 0; i < lights.size(); ++i) {
         const vk::headless::FrameLight& l = lights[i];
-        const std::string name = "light " + std::to_string(i) + ": ";
-        if (l.light.type == LightType::Spot)
-            return name + "spot lights are not implemented by the peer methods";
-        if (l.light.type == LightType::Omni)
-            return name + "omni lights are not implemented by the peer methods";
-        if (!l.shadowMap || l.shadowDesc.elementCount == 0) continue;
-        const ShadowMapLayout layout = l.shadowDesc.layout;
-        if (layout != ShadowMapLayout::Single && layout != ShadowMapLayout::CascadedAtlas &&
-            layout != ShadowMapLayout::CascadedArray)
-            return name + "a directional light's shadow map must be Single or cascaded";
-        if (l.shadowDesc.elementCount > TYNDALL_PEER_MAX_ELEMENTS)
-            return name + "more than " + std::to_string(TYNDALL_PEER_MAX_ELEMENTS) + " cascades";
+        if (l.shadowMap && l.shadowDesc.elementCount > TYNDALL_PEER_MAX_ELEMENTS)
+            return "light " + std::to_string(i) + ": more than " +
+                   std::to_string(TYNDALL_PEER_MAX_ELEMENTS) + " shadow elements";
     }
-    if (lights.size() > TYNDALL_PEER_MAX_LIGHTS)
-        return "more than " + std::to_string(TYNDALL_PEER_MAX_LIGHTS) +
-               " lights (the peer methods take up to that many)";
     return "";
 }
 
@@ -261,6 +252,11 @@ bool PeerRenderer::create(vk::headless::Device& device, std::string* error) {
     pipelineInfo.pSetLayouts = &s.setLayout;
     r = vkCreatePipelineLayout(device.device, &pipelineInfo, nullptr, &s.pipelineLayout);
     if (r != VK_SUCCESS) return fail(error, "vkCreatePipelineLayout", r);
+    if (device.properties.limits.maxUniformBufferRange < sizeof(PeerConstants))
+        return fail(error, "the device's maxUniformBufferRange (" +
+                               std::to_string(device.properties.limits.maxUniformBufferRange) +
+                               " bytes) is below the peers' constant block (" +
+                               std::to_string(sizeof(PeerConstants)) + " bytes)");
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -327,20 +323,37 @@ bool PeerRenderer::setFrame(const vk::headless::FrameInputs& in, std::string* er
     for (size_t i = 0; i < in.lights.size(); ++i) {
         const vk::headless::FrameLight& l = in.lights[i];
         PeerLight& g = c.lights[i];
-        const Float3& dir = l.light.directional.direction;
+        const bool local = l.light.type != LightType::Directional;
+        const Float3& dir = local ? l.light.spot.direction : l.light.directional.direction;
         const glm::dvec3 d = glm::normalize(glm::dvec3(dir.x, dir.y, dir.z));
         const ShadowMapDesc& desc = l.shadowDesc;
         const bool shadowed = l.shadowMap && desc.elementCount > 0;
-        const bool cascaded = desc.layout != ShadowMapLayout::Single;
+        const bool cascaded = desc.layout == ShadowMapLayout::CascadedAtlas ||
+                              desc.layout == ShadowMapLayout::CascadedArray;
         set(g.intensity, l.light.intensity.x, l.light.intensity.y, l.light.intensity.z,
             shadowed ? desc.elementCount : 0);
-        set(g.direction, d.x, d.y, d.z, cascaded ? 1.0 : 0.0);
+        set(g.direction, d.x, d.y, d.z, shadowed && cascaded ? 1.0 : 0.0);
+        const Float3& p = l.light.local.position;
+        const Float3& eye = in.viewer.eyePosition;
+        set(g.position, double(p.x) - eye.x, double(p.y) - eye.y, double(p.z) - eye.z,
+            double(l.light.type));
+        if (local) {
+            const bool spot = l.light.type == LightType::Spot;
+            set(g.local, l.light.local.zNear, l.light.local.zFar,
+                shadowed && desc.layout == ShadowMapLayout::DualParaboloid ? 1.0 : 0.0,
+                double(l.light.local.attenuation));
+            set(g.spot, spot ? double(l.light.spot.cosOuter) : -2.0,
+                spot ? double(l.light.spot.falloff) : 0.0, l.light.spot.falloffPower, 0.0);
+            const float* a = l.light.local.attenuationFactors;
+            set(g.attenuation, a[0], a[1], a[2], 0.0);
+        }
         if (!shadowed) continue;
         const image::Image& map = *l.shadowMap;
         if (map.channels != 1) return fail(error, "light " + std::to_string(i) + ": the shadow map must have 1 channel");
         set(g.shadowImage, map.width, 0.0, desc.depth == ShadowDepth::Reversed ? 1.0 : 0.0,
             double(offset));
-        const bool layered = desc.layout == ShadowMapLayout::CascadedArray;
+        const bool layered = desc.layout == ShadowMapLayout::CascadedArray ||
+                             desc.layout == ShadowMapLayout::Cube;
         for (uint32_t e = 0; e < desc.elementCount; ++e) {
             const ShadowMapElement& el = desc.elements[e];
             const double row = layered ? double(el.arrayLayer) * desc.height : double(el.offsetY);

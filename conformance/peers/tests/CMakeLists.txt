@@ -6,13 +6,13 @@ target_compile_definitions(tyndall_peers_tests PRIVATE
   TYNDALL_CASES_DIR="${PROJECT_SOURCE_DIR}/conformance/cases")
 tyndall_warnings(tyndall_peers_tests)
 catch_discover_tests(tyndall_peers_tests TEST_PREFIX "peers: " PROPERTIES TIMEOUT 300)
-# The method axis through the CLI: a peer on a directional case is measured (not judged), on a
-# local-light case skipped with its reason; the run passes.
+# The method axis through the CLI: each peer at its default setting on a directional case and on
+# a dual-paraboloid lamp, measured (not judged) under the validation layer; the run passes.
 add_test(NAME "conformance: peer methods beside the presets"
-  COMMAND tyndall-conformance run --case unshadowed_sun --case lamp_fence_cube
+  COMMAND tyndall-conformance run --case unshadowed_sun --case lamp_fence_paraboloid
           --methods tyndall,march,froxel --temporal-frames 0
           --cases ${PROJECT_SOURCE_DIR}/conformance/cases
           --out ${CMAKE_BINARY_DIR}/conformance-peers)
 set_tests_properties("conformance: peer methods beside the presets" PROPERTIES
-  PASS_REGULAR_EXPRESSION "lamp_fence_cube march: skipped \\(light 0: omni lights"
+  PASS_REGULAR_EXPRESSION "lamp_fence_paraboloid froxel 12px x64: ok .*measured, not judged"
   FAIL_REGULAR_EXPRESSION "FAIL")

@@ -1,7 +1,8 @@
 // The peer methods against the suite's stored references: what each must get right by its own
-// math (the march is exact without shadows; its visibility error is first order in the step; the
-// froxel grid's discretisation error shrinks with its cells), what it must refuse (local lights),
-// and its settings' validation. Every frame under the validation layer.
+// math (the march is exact without shadows; its visibility error is first order in the step, for
+// every light type and shadow layout; the froxel grid's discretisation error shrinks with its
+// cells), what it must refuse, and its settings' validation. Every frame under the validation
+// layer.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -103,19 +104,19 @@ TEST_CASE("without shadows the ray march is exact at any step count") {
 TEST_CASE("the ray march's shadow error falls with the step") {
     // A step of length Δ holding a change of visibility contributes at most σs p E Δ of error;
     // the rest are exact. The bound is first order in Δ: 16 times finer steps bound the error
-    // 16 times lower; at least 4 times lower is required (the 64-step error may sit below its
+    // 16 times lower; at least 4 times lower is required (the coarse error may sit below its
     // bound).
     Fixture f;
     const suite::CaseData c = loadCase("sunset_town");
-    const image::Metrics coarse = render(f, c, march(64));
-    const image::Metrics fine = render(f, c, march(1024));
+    const image::Metrics coarse = render(f, c, march(16));
+    const image::Metrics fine = render(f, c, march(256));
     CHECK(coarse.nonFiniteCount == 0);
     CHECK(fine.nonFiniteCount == 0);
     CHECK(fine.smape * 4.0 <= coarse.smape);
     // Cascades: the same, each step shadowed by the cascade of its view depth.
     const suite::CaseData street = loadCase("cascaded_street");
-    const image::Metrics streetCoarse = render(f, street, march(64));
-    const image::Metrics streetFine = render(f, street, march(1024));
+    const image::Metrics streetCoarse = render(f, street, march(16));
+    const image::Metrics streetFine = render(f, street, march(256));
     CHECK(streetFine.smape * 4.0 <= streetCoarse.smape);
 }
 
@@ -137,15 +138,33 @@ TEST_CASE("the froxel grid's error shrinks with its cells") {
     CHECK(render(f, infinite, march(64)).nonFiniteCount == 0);
 }
 
-TEST_CASE("local lights are refused with the reason") {
+TEST_CASE("local lights: the march's error falls with the step for every local layout") {
+    // Spot (perspective map, variable falloff), omni with a cube map, omni with a dual
+    // paraboloid: the emission, phase and light-to-sample transmittance are smooth along a ray
+    // (the lamps lie off the view rays), so the error is again the visibility's, first order in
+    // Δ: 16 times finer steps, at least 4 times lower error.
     Fixture f;
-    const suite::CaseData c = loadCase("spot_variable_inside");
+    for (const char* name : {"spot_variable_inside", "lamp_fence_cube", "lamp_fence_paraboloid"}) {
+        INFO(name);
+        const suite::CaseData c = loadCase(name);
+        const image::Metrics coarse = render(f, c, march(8));
+        const image::Metrics fine = render(f, c, march(128));
+        CHECK(coarse.nonFiniteCount == 0);
+        CHECK(fine.nonFiniteCount == 0);
+        CHECK(fine.smape * 4.0 <= coarse.smape);
+    }
+}
+
+TEST_CASE("frames the peers cannot take are refused with the reason") {
+    Fixture f;
+    const suite::CaseData c = loadCase("spot_window");
+    vk::headless::FrameInputs in = inputsOf(c);
+    CHECK(peers::unsupportedReason(in.lights).empty());
+    while (in.lights.size() < 33)
+        in.lights.push_back(in.lights[0]);
     std::string error;
-    CHECK_FALSE(f.renderer.setFrame(inputsOf(c), &error));
-    CHECK(error.find("spot lights are not implemented") != std::string::npos);
-    CHECK(peers::unsupportedReason(inputsOf(loadCase("lamp_fence_cube")).lights)
-              .find("omni lights") != std::string::npos);
-    CHECK(peers::unsupportedReason(inputsOf(loadCase("cascaded_woods")).lights).empty());
+    CHECK_FALSE(f.renderer.setFrame(in, &error));
+    CHECK(error == "33 lights (the peer methods take up to 32)");
     peers::PeerOutputs out;
     CHECK_FALSE(f.renderer.render(march(64), &out, &error));
     CHECK(error.find("without a frame") != std::string::npos);

@@ -1,8 +1,9 @@
 // The peer methods on the Vulkan headless device the suite and the benchmark already use
 // (tyndall::vk::headless::Device): compute passes over storage buffers, the frame's camera depth
-// and shadow maps copied in once per frame, the result read back. Directional lights with a
-// Single, CascadedAtlas or CascadedArray shadow map, or none; local lights (spot, omni) are not
-// implemented, and unsupportedReason says so, for the caller to report the case as skipped.
+// and shadow maps copied in once per frame, the result read back. Every light type and shadow
+// layout (directional: Single, cascades, none; spot: its perspective map; omni: cube, dual
+// paraboloid, none), up to 32 lights; unsupportedReason says when a frame exceeds that, for the
+// caller to report the case as skipped.
 //
 // Single-threaded. No call throws; failures return false and set *error. The Device must outlive
 // the renderer.
@@ -29,7 +30,7 @@ struct PeerOutputs {
 };
 
 // Empty when the peer methods can render a frame with these lights, else the reason, one line
-// ("light 0: spot lights are not implemented by the peer methods").
+// ("33 lights (the peer methods take up to 32)").
 std::string unsupportedReason(const std::vector<vk::headless::FrameLight>& lights);
 
 class PeerRenderer {
