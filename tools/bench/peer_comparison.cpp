@@ -63,7 +63,9 @@ const PeerResult* march64(const CaseResult& c) {
     return nullptr;
 }
 
-// The cheapest preset (host time) whose SMAPE is below the 64-step march's, and march64 / it.
+// The cheapest preset (host time) whose SMAPE is at most the 64-step march's (equal: within 1 %,
+// as above; where the march is exact, unshadowed or without a medium, no preset can be lower),
+// and march64 / it.
 struct BelowMarch64 {
     const PresetResult* preset = nullptr;
     double ratio = NAN;
@@ -73,7 +75,8 @@ BelowMarch64 belowMarch64(const CaseResult& c) {
     const PeerResult* m = march64(c);
     if (!m) return b;
     for (const PresetResult& p : c.presets)
-        if (p.error.smape < m->error.smape && (!b.preset || p.hostMs < b.preset->hostMs))
+        if (p.error.smape <= m->error.smape * kEqualError &&
+            (!b.preset || p.hostMs < b.preset->hostMs))
             b.preset = &p;
     if (b.preset) b.ratio = m->hostMs / b.preset->hostMs;
     return b;
@@ -194,11 +197,12 @@ void printPeerTables(FILE* out, const BenchRun& run) {
             ++march64Cases;
             const BelowMarch64 b = belowMarch64(c);
             if (!b.preset)
-                march64Misses.push_back(c.name + ": no preset below march 64's SMAPE " +
+                march64Misses.push_back(c.name + ": no preset at or below march 64's SMAPE " +
                                         percent(march64(c)->error.smape) + " %");
             else if (!(b.ratio >= kMarch64Goal))
-                march64Misses.push_back(c.name + ": " + toString(b.preset->preset) + " " +
-                                        fixed(b.ratio, 2) + "x faster than march 64");
+                march64Misses.push_back(c.name + ": march 64 time / " +
+                                        std::string(toString(b.preset->preset)) + " time = " +
+                                        fixed(b.ratio, 2));
         }
     }
     std::fprintf(out, "\nGoals (docs/benchmark.md), over the %zu case(s) with peers:\n",
@@ -217,12 +221,12 @@ void printPeerTables(FILE* out, const BenchRun& run) {
                      highBound ? ">= " : "", median.first, median.second.c_str());
     }
     if (march64Cases == 0) {
-        std::fprintf(out, "  >= %.0fx faster than a 64-step march at lower error on every case: "
-                          "not measured (needs march 64)\n",
+        std::fprintf(out, "  >= %.0fx faster than a 64-step march at equal or lower error on every "
+                          "case: not measured (needs march 64)\n",
                      kMarch64Goal);
     } else {
-        std::fprintf(out, "  >= %.0fx faster than a 64-step march at lower error on every case: "
-                          "%s\n",
+        std::fprintf(out, "  >= %.0fx faster than a 64-step march at equal or lower error on every "
+                          "case: %s\n",
                      kMarch64Goal, march64Misses.empty() ? "MET" : "NOT MET");
         for (const std::string& miss : march64Misses)
             std::fprintf(out, "    %s\n", miss.c_str());
