@@ -35,8 +35,8 @@ struct PeerSkip {
 };
 
 // For one preset of one case and one peer method: the cheapest of its settings whose SMAPE is at
-// most the preset's, or within 1 % of it (null: none on the ladder reaches it), and the time ratio peer / preset of
-// host medians measured in the same rounds.
+// most the preset's, or within 1 % of it (null: none on the ladder reaches it), and the time
+// ratio peer / preset of host medians measured in the same rounds.
 struct PeerMatch {
     const PeerResult* match = nullptr;
     double timeRatio = 0.0; // match->hostMs / preset host ms

@@ -23,7 +23,8 @@ void main() {
     for (int k = 0; k < grid.z; ++k, index += sliceStride) {
         float far = sliceDepth(float(k + 1));
         float sliceLength = (far - near) / axial;
-        inScatter += transmittance * froxels[index].rgb * transmittanceIntegral(sigmaT, sliceLength);
+        inScatter +=
+            transmittance * froxels[index].rgb * transmittanceIntegral(sigmaT, sliceLength);
         transmittance *= exp(-sigmaT * sliceLength);
         froxels[index] = vec4(inScatter, 0.0);
         near = far;

@@ -36,7 +36,8 @@ void main() {
         if (isLocal(l)) {
             vec3 transmittance = vec3(1.0);
             for (int i = 0; i < steps; ++i) {
-                inScatter += transmittance * localInScatter(l, ray * ((float(i) + jitter) * dt), ray);
+                vec3 p = ray * ((float(i) + jitter) * dt);
+                inScatter += transmittance * localInScatter(l, p, ray);
                 transmittance *= stepTransmittance;
             }
             continue;

@@ -22,7 +22,8 @@ enum Binding : uint32_t { View = 0, Peer = 1, Depth = 2, Shadow = 3, Result = 4,
 
 bool fail(std::string* error, const std::string& text, VkResult r = VK_SUCCESS) {
     if (error)
-        *error = r == VK_SUCCESS ? text : text + " failed (VkResult " + std::to_string(int(r)) + ")";
+        *error = r == VK_SUCCESS ? text
+                                 : text + " failed (VkResult " + std::to_string(int(r)) + ")";
     return false;
 }
 
@@ -176,7 +177,8 @@ bool PeerRenderer::State::makeBuffer(Binding binding, VkDeviceSize size, std::st
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = type;
     r = vkAllocateMemory(d, &alloc, nullptr, &b.memory);
-    if (r != VK_SUCCESS) return fail(error, "vkAllocateMemory (" + std::to_string(size) + " bytes)", r);
+    if (r != VK_SUCCESS)
+        return fail(error, "vkAllocateMemory (" + std::to_string(size) + " bytes)", r);
     r = vkBindBufferMemory(d, b.buffer, b.memory, 0);
     if (r != VK_SUCCESS) return fail(error, "vkBindBufferMemory", r);
     r = vkMapMemory(d, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
@@ -349,7 +351,9 @@ bool PeerRenderer::setFrame(const vk::headless::FrameInputs& in, std::string* er
         }
         if (!shadowed) continue;
         const image::Image& map = *l.shadowMap;
-        if (map.channels != 1) return fail(error, "light " + std::to_string(i) + ": the shadow map must have 1 channel");
+        if (map.channels != 1)
+            return fail(error,
+                        "light " + std::to_string(i) + ": the shadow map must have 1 channel");
         set(g.shadowImage, map.width, 0.0, desc.depth == ShadowDepth::Reversed ? 1.0 : 0.0,
             double(offset));
         const bool layered = desc.layout == ShadowMapLayout::CascadedArray ||

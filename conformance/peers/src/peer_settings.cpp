@@ -36,7 +36,8 @@ std::string settingError(const PeerSetting& s) {
         return "";
     }
     if (s.method != PeerMethod::Froxel) return "PeerSetting::method is not a PeerMethod";
-    if (s.tilePixels < 1 || s.tilePixels > 256) return "PeerSetting::tilePixels must be in [1, 256]";
+    if (s.tilePixels < 1 || s.tilePixels > 256)
+        return "PeerSetting::tilePixels must be in [1, 256]";
     if (s.slices < 2 || s.slices > 1024) return "PeerSetting::slices must be in [2, 1024]";
     return "";
 }

@@ -281,7 +281,8 @@ bool writeHtmlReport(const std::string& path, const RunResult& run, const std::s
                     "</div>\n";
     }
 
-    html += "<h2>Results</h2>\n<table>\n<tr><th>Case</th><th>Preset</th><th>Method</th><th>Backend</th>"
+    html += "<h2>Results</h2>\n<table>\n<tr><th>Case</th><th>Preset</th><th>Method</th>"
+            "<th>Backend</th>"
             "<th>Result</th><th>SMAPE</th><th>p99 relative error</th><th>Frame time (ms)</th>"
             "<th>What it stresses</th></tr>\n";
     for (size_t i = 0; i < run.cases.size(); ++i) {

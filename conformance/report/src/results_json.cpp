@@ -214,13 +214,15 @@ bool readCase(const Value& v, const std::string& path, uint64_t version, CaseRes
               std::string* error) {
     ObjectReader r(v, path, error);
     if (version >= 3) {
-        if (!r.expectKeys({"caseName",    "note",          "preset",           "backend",
-                           "method",      "judged",        "skipReason",       "smape",
-                           "relMse",      "p99RelativeError", "p50RelativeError",
-                           "fractionOff", "maxAbsoluteError",
-                           "nanInfCount", "hasFlip",       "flipMean",         "gpu",
-                           "cpuMs",       "temporal",      "tolerances",       "passed",
-                           "failures",    "referenceImage", "resultImage",     "differenceImage"}) ||
+        if (!r.expectKeys({"caseName",       "note",           "preset",
+                           "backend",        "method",         "judged",
+                           "skipReason",     "smape",          "relMse",
+                           "p99RelativeError", "p50RelativeError", "fractionOff",
+                           "maxAbsoluteError", "nanInfCount",  "hasFlip",
+                           "flipMean",       "gpu",            "cpuMs",
+                           "temporal",       "tolerances",     "passed",
+                           "failures",       "referenceImage", "resultImage",
+                           "differenceImage"}) ||
             !(r.read("method", &c->method) && r.read("judged", &c->judged) &&
               r.read("skipReason", &c->skipReason)))
             return false;

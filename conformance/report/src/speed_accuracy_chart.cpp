@@ -463,7 +463,8 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
     for (CasePoint& p : points) {
         p.pareto = true;
         for (const CasePoint& q : points)
-            if (&q != &p && q.ms <= p.ms && q.smape <= p.smape && (q.ms < p.ms || q.smape < p.smape))
+            if (&q != &p && q.ms <= p.ms && q.smape <= p.smape &&
+                (q.ms < p.ms || q.smape < p.smape))
                 p.pareto = false;
     }
 
@@ -545,7 +546,8 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
         std::string d;
         for (const CasePoint& p : points)
             if (p.method == m)
-                d += (d.empty() ? "M" : " L") + px(x.position(p.ms)) + " " + px(y.position(p.smape));
+                d += (d.empty() ? "M" : " L") + px(x.position(p.ms)) + " " +
+                     px(y.position(p.smape));
         svg += "<path class=\"method-curve\" data-method=\"" + escapeMarkup(methods[m]) +
                "\" d=\"" + d + "\" fill=\"none\" stroke=\"" + presetStyle(m).colour +
                "\" stroke-width=\"1.6\"/>\n";
@@ -589,7 +591,8 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
     if (!front.empty()) {
         ly += 6.0;
         svg += "<circle cx=\"" + px(kLegendLeft + 8.0) + "\" cy=\"" + px(ly - 4.0) + "\" r=\"" +
-               px(kMarkerRadius * 1.7) + "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"1.4\"/>";
+               px(kMarkerRadius * 1.7) +
+               "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"1.4\"/>";
         svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
                "\" font-size=\"12.5\" fill=\"#222222\">on the Pareto front</text>\n";
     }

@@ -323,9 +323,15 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
         options.temporalFrames >= 0 ? uint32_t(options.temporalFrames)
                                     : (options.full ? kFullTemporalFrames : kFastTemporalFrames);
     if (!options.full) {
-        if (options.presets.empty())
+        if (options.presets.empty() && options.tyndall)
             summary->skipped.push_back("presets low, medium, high (only ultra without --full)");
-        if (options.temporalFrames < 0)
+        for (const PeerBackend* peer : options.peers)
+            if (!peer->settings(false).empty() &&
+                peer->settings(true).size() > peer->settings(false).size())
+                summary->skipped.push_back(peer->method() + " settings other than " +
+                                           peer->settings(false).front() +
+                                           " (its ladder with --full)");
+        if (options.temporalFrames < 0 && options.tyndall)
             summary->skipped.push_back("temporal stability over " +
                                        std::to_string(kFullTemporalFrames) + " frames (" +
                                        std::to_string(kFastTemporalFrames) + " without --full)");
