@@ -1,6 +1,7 @@
 # Float images: EXR files (OpenEXR), PNG previews (zlib only) and HDR-safe image metrics.
 add_library(tyndall_image STATIC
   src/exr_file.cpp
+  src/exr_memory_stream.cpp
   src/png_file.cpp
   src/metrics.cpp
   src/temporal_stability.cpp

@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 
+#include "exr_memory_stream.h"
 #include "tyndall/image/image.h"
 
 namespace tyndall::image {
@@ -72,8 +73,9 @@ bool writeExrOrThrow(const std::string& path, const Image& image, ExrPixel pixel
     return true;
 }
 
-bool readExrOrThrow(const std::string& path, Image* image, std::string* error) {
-    Imf::InputFile file(path.c_str());
+// `file` is open on the EXR named `path` (a file, or bytes in memory).
+bool readExrOrThrow(Imf::InputFile& file, const std::string& path, Image* image,
+                    std::string* error) {
     const Imf::Header& header = file.header();
     const Imf::ChannelList& list = header.channels();
     auto has = [&](const char* name) { return list.findChannel(name) != nullptr; };
@@ -131,11 +133,27 @@ bool writeExr(const std::string& path, const Image& image, ExrPixel pixel, std::
 bool readExr(const std::string& path, Image* image, std::string* error) {
     if (!image) return fail(error, path, "no output image given");
     try {
-        return readExrOrThrow(path, image, error);
+        Imf::InputFile file(path.c_str());
+        return readExrOrThrow(file, path, image, error);
     } catch (const std::exception& e) {
         return fail(error, path, e.what());
     } catch (...) {
         return fail(error, path, "unknown error reading EXR");
+    }
+}
+
+bool readExrFromMemory(const void* data, size_t size, const std::string& name, Image* image,
+                       std::string* error) {
+    if (!image) return fail(error, name, "no output image given");
+    if (!data && size > 0) return fail(error, name, "no data given");
+    try {
+        ExrMemoryStream stream(static_cast<const char*>(data), size, name);
+        Imf::InputFile file(stream);
+        return readExrOrThrow(file, name, image, error);
+    } catch (const std::exception& e) {
+        return fail(error, name, e.what());
+    } catch (...) {
+        return fail(error, name, "unknown error reading EXR");
     }
 }
 

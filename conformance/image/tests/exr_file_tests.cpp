@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "test_files.h"
 #include "tyndall/image/image.h"
@@ -67,4 +70,31 @@ TEST_CASE("EXR errors name the file and nothing throws") {
 
     CHECK_FALSE(writeExr(scratchPath("five.exr"), Image(2, 2, 5), ExrPixel::Float, &error));
     CHECK(error.find("channels") != std::string::npos);
+}
+
+TEST_CASE("EXR read from memory equals the file's read, and a cut buffer fails by name") {
+    const Image image = testImage(4);
+    const std::string path = scratchPath("memory.exr");
+    std::string error;
+    REQUIRE(writeExr(path, image, ExrPixel::Float, &error));
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    REQUIRE(!bytes.empty());
+
+    Image back;
+    REQUIRE(tyndall::image::readExrFromMemory(bytes.data(), bytes.size(), "in-memory.exr", &back,
+                                              &error));
+    CHECK(back.width == image.width);
+    CHECK(back.height == image.height);
+    CHECK(back.channels == 4);
+    CHECK(back.data == image.data);
+
+    // Every cut of the file (header, offset table, pixel data) fails with the name, never throws.
+    for (size_t cut : {size_t(0), size_t(3), size_t(40), bytes.size() / 2, bytes.size() - 1}) {
+        error.clear();
+        Image partial;
+        CHECK_FALSE(tyndall::image::readExrFromMemory(bytes.data(), cut, "cut.exr", &partial,
+                                                      &error));
+        CHECK(error.rfind("cut.exr: ", 0) == 0);
+    }
 }

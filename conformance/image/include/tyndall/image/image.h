@@ -1,6 +1,7 @@
 // Float images and their files: EXR (OpenEXR, ZIP-compressed half or float) and PNG previews.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ enum class ExrPixel { Half, Float };
 bool writeExr(const std::string& path, const Image& image, ExrPixel pixel, std::string* error);
 // Reads Y, RGB or RGBA channels (whichever the file has, in that preference) as float.
 bool readExr(const std::string& path, Image* image, std::string* error);
+// readExr of an EXR file's bytes already in memory (`size` bytes at `data`, not copied, read only
+// during the call); `name` stands for the path in messages. Same channels, checks and errors.
+bool readExrFromMemory(const void* data, size_t size, const std::string& name, Image* image,
+                       std::string* error);
 
 // 8-bit sRGB PNG of an HDR image: x · exposure, then the tone curve x / (1 + x) per channel, then
 // the sRGB transfer. 1-channel images are written grey, 2-channel ones as RGB with blue 0, and an
