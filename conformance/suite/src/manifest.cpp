@@ -361,7 +361,8 @@ std::string replaceBlessedLines(const std::string& text, const Manifest& blessed
     while (std::getline(stream, line)) {
         const std::vector<std::string> tokens = scene::splitTokens(line.substr(0, line.find('#')));
         if (!tokens.empty() && tokens[0] == "metric") {
-            out += formatMetric(blessed);
+            // As formatManifest: an unset eps (0) has no line; `metric eps 0` would not parse.
+            if (blessed.eps > 0.0) out += formatMetric(blessed);
             metricDone = true;
         } else if (!tokens.empty() && tokens[0] == "provenance") {
             out += formatProvenance(blessed.provenance);
@@ -370,7 +371,7 @@ std::string replaceBlessedLines(const std::string& text, const Manifest& blessed
             out += line + "\n";
         }
     }
-    if (!metricDone) out += formatMetric(blessed);
+    if (!metricDone && blessed.eps > 0.0) out += formatMetric(blessed);
     if (!provenanceDone && blessed.provenance.present) out += formatProvenance(blessed.provenance);
     return out;
 }

@@ -140,6 +140,23 @@ TEST_CASE("blessing replaces only the metric and provenance lines") {
     CHECK(back == blessed);
 }
 
+TEST_CASE("blessing a manifest without eps writes no metric line, so the text still parses") {
+    // Found by the manifest fuzz target: `metric eps 0` (an unset eps) was written and refused.
+    const std::string handWritten = "note n\ntolerance ultra smape 0.01\n";
+    Manifest unblessed;
+    std::string error;
+    REQUIRE(parseManifest(handWritten, "x", &unblessed, &error));
+    REQUIRE(unblessed.eps == 0.0);
+    const std::string text = replaceBlessedLines(handWritten, unblessed);
+    CHECK(text == handWritten);
+    Manifest back;
+    REQUIRE(parseManifest(text, "x", &back, &error));
+    CHECK(back == unblessed);
+    // A metric line whose replacement has no eps is dropped rather than written as eps 0.
+    unblessed.eps = 0.0;
+    CHECK(replaceBlessedLines("note n\nmetric eps 1\n", unblessed) == "note n\n");
+}
+
 TEST_CASE("FNV-1a 64 matches its published test vectors") {
     CHECK(fnv1a64("") == 0xcbf29ce484222325ull);
     CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cull);
