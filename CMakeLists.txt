@@ -14,6 +14,8 @@ option(TYNDALL_BUILD_TESTS "Build the tests" ON)
 # The core (sdk/) needs no graphics API. Everything else here is optional so the core can be built
 # and tested alone on a machine with no Vulkan SDK.
 option(TYNDALL_CORE_ONLY "Build only the API-agnostic core and its tests" OFF)
+# libFuzzer targets (tools/fuzz/README.md); needs clang, see the `fuzz` preset.
+option(TYNDALL_FUZZ "Build the fuzz targets and their short runs as tests" OFF)
 
 function(tyndall_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -28,6 +30,9 @@ if(TYNDALL_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
   include(Catch)
+endif()
+if(TYNDALL_FUZZ)
+  enable_testing()
 endif()
 
 add_subdirectory(sdk)

@@ -47,3 +47,7 @@ if(TYNDALL_BUILD_TESTS)
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_smoke
             -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/smoke_test.cmake)
 endif()
+
+if(TYNDALL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
