@@ -51,3 +51,16 @@ endif()
 if(TYNDALL_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# tyndall-soak: many frames with context re-creation and render-size changes, checking memory and
+# the backend's Vulkan objects for growth (docs/hardening.md).
+add_executable(tyndall-soak soak/main.cpp soak/vulkan_object_counter.cpp soak/resident_memory.cpp)
+target_link_libraries(tyndall-soak PRIVATE tyndall_vulkan_headless tyndall_scene)
+tyndall_warnings(tyndall-soak)
+if(TYNDALL_BUILD_TESTS)
+  # The short soak: 240 frames at 64x36, a change every 20: 12 contexts, the warm-up (4), the
+  # references (4) and 4 checked against them (docs/hardening.md, "Soak").
+  add_test(NAME "soak: 240 frames at 64x36, context and render size changed every 20"
+    COMMAND tyndall-soak --scene ${PROJECT_SOURCE_DIR}/conformance/scenes/lamp_fence.scene
+            --size 64x36 --frames 240 --interval 20)
+endif()
