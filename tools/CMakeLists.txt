@@ -48,6 +48,11 @@ if(TYNDALL_BUILD_TESTS)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/smoke_test.cmake)
 endif()
 
+# Sanitizer builds (the `debug` preset) only: the leak check of LeakSanitizer's suppressions.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  add_subdirectory(sanitizers)
+endif()
+
 if(TYNDALL_FUZZ)
   add_subdirectory(fuzz)
 endif()

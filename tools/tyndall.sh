@@ -3,7 +3,10 @@
 # runs. Usage:
 #   tools/tyndall.sh render [args for tyndall-render]   the main job (headless, writes images)
 #   tools/tyndall.sh test                               builds and runs every test, and an engine's
-#                                                       build against the installed package
+#                                                       build against the installed package; then
+#                                                       the CPU and Vulkan unit tests under ASan +
+#                                                       UBSan and the fuzz targets' short runs
+#                                                       (docs/hardening.md)
 #   tools/tyndall.sh build                              set-up and build only
 set -euo pipefail
 
@@ -12,7 +15,10 @@ cd "$root"
 
 packages=(cmake ninja-build g++ pkg-config libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
           vulkan-tools glslang-tools spirv-tools libglm-dev libopenexr-dev python3-imath zlib1g-dev
-          catch2 libglfw3-dev xvfb python3)
+          catch2 libglfw3-dev xvfb python3
+          # The fuzz build: clang 15 and its libFuzzer (Debian 12's default clang is 14); llvm
+          # gives the sanitizers' llvm-symbolizer (stack traces with names)
+          clang-15 libfuzzer-15-dev llvm)
 
 install_missing() {
     local missing=()
@@ -73,6 +79,16 @@ test)
     ctest --preset core-only
     check_installed_package core-only OFF
     ctest --preset release
+    # Sanitizers: the CPU tests and the Vulkan unit tests, built with ASan + UBSan and run under
+    # the debug test preset's options (LeakSanitizer with the driver's suppressions, UBSan
+    # halting); the conformance subset, bench and soak stay in the release run above.
+    cmake --preset debug >/dev/null
+    cmake --build --preset debug -j"$(nproc)"
+    ctest --preset debug -j"$(nproc)"
+    # Fuzzing: each target's short deterministic run from its seed corpus (clang, libFuzzer).
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz -j"$(nproc)"
+    ctest --preset fuzz
     ;;
 build)
     build
