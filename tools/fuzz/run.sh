@@ -26,7 +26,7 @@ scene)
     options+=(-dict="$here/scene.dict" -max_len=4096)
     ;;
 manifest)
-    seeds=("$root"/conformance/cases/*/case.manifest)
+    seeds=("$root"/conformance/cases/*/case.manifest "$here"/findings/*.manifest)
     options+=(-dict="$here/manifest.dict" -max_len=4096)
     ;;
 exr)
