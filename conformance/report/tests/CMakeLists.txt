@@ -12,6 +12,13 @@ target_include_directories(tyndall_report_tests PRIVATE ../src)
 target_link_libraries(tyndall_report_tests PRIVATE tyndall_report tyndall_image
                                                    Catch2::Catch2WithMain)
 tyndall_warnings(tyndall_report_tests)
+# GCC 12 at -O1 with the sanitizers (the debug preset) reports -Wmaybe-uninitialized inside
+# libstdc++'s <regex> (std::function's move in _State), a false positive -Werror would turn into a
+# failed build; this file alone includes <regex>.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(speed_accuracy_chart_tests.cpp PROPERTIES
+                              COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 catch_discover_tests(tyndall_report_tests TEST_PREFIX "report: ")
 
 # The command-line tool end to end: a results file in, a chart and a report out.
