@@ -8,10 +8,40 @@
 #include <limits>
 #include <vector>
 
+#include <dlfcn.h>
+#include <link.h>
+
 namespace tyndall::vk::headless {
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+// Under AddressSanitizer: keeps the Vulkan drivers and layers the loader has loaded (and what they
+// pulled in, e.g. LLVM) mapped until the process exits. LeakSanitizer reports at exit, after the
+// loader has unloaded them at vkDestroyInstance; their allocations would then show as
+// <unknown module>, which no suppression can name (tools/sanitizers/lsan.supp names them).
+// Elsewhere a no-op.
+#if defined(__SANITIZE_ADDRESS__)
+#define TYNDALL_KEEP_VULKAN_MODULES 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TYNDALL_KEEP_VULKAN_MODULES 1
+#endif
+#endif
+void keepVulkanModulesLoaded() {
+#ifdef TYNDALL_KEEP_VULKAN_MODULES
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void*) {
+            const char* name = info->dlpi_name;
+            if (name && (std::strstr(name, "libvulkan_") || std::strstr(name, "libVkLayer")))
+                // RTLD_NOLOAD: only what is loaded; RTLD_NODELETE: never unloaded. The handle is
+                // kept on purpose.
+                (void)dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+#endif
+}
 
 VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                          VkDebugUtilsMessageTypeFlagsEXT,
@@ -302,6 +332,7 @@ bool Device::create(const DeviceOptions& options, std::string* error) {
     instanceInfo.ppEnabledExtensionNames = extensions.data();
     VkResult r = vkCreateInstance(&instanceInfo, nullptr, &instance);
     if (r != VK_SUCCESS) return fail(error, "vkCreateInstance", r);
+    keepVulkanModulesLoaded();
     if (options.validation) {
         messengerInfo.pNext = nullptr;
         auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -367,6 +398,7 @@ bool Device::create(const DeviceOptions& options, std::string* error) {
     deviceInfo.ppEnabledExtensionNames = deviceExtensions;
     r = vkCreateDevice(physicalDevice, &deviceInfo, nullptr, &device);
     if (r != VK_SUCCESS) return fail(error, "vkCreateDevice", r);
+    keepVulkanModulesLoaded();
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
