@@ -1,6 +1,7 @@
 // The sanitizer build's check of its own leak detection (docs/hardening.md, "Sanitizers"):
-//   tyndall-leak-check driver   creates and destroys a headless Vulkan device (the driver's and
-//                               loader's own leaks, hidden by lsan.supp): exits 0
+//   tyndall-leak-check driver   creates and destroys a headless Vulkan device with the
+//                               validation layer, as every Vulkan test does (the layer's, driver's
+//                               and loader's own leaks, hidden by lsan.supp): exits 0
 //   tyndall-leak-check own      the same, and leaks 12345 bytes from this program: LeakSanitizer
 //                               must report "Direct leak of 12345 byte(s)" and fail the process
 // leak_check.cmake runs both under the test preset's options and expects exactly that.
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
     {
         tyndall::vk::headless::Device device;
         tyndall::vk::headless::DeviceOptions options;
-        options.validation = false; // the loader and the driver alone
+        options.validation = true; // as the Vulkan tests: the layer leaks the most
         std::string error;
         if (!device.create(options, &error)) {
             std::fprintf(stderr, "tyndall-leak-check: Vulkan: %s\n", error.c_str());
