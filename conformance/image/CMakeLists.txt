@@ -2,6 +2,7 @@
 add_library(tyndall_image STATIC
   src/exr_file.cpp
   src/exr_header.cpp
+  src/exr_memory_stream.cpp
   src/png_file.cpp
   src/metrics.cpp
   src/temporal_stability.cpp

@@ -1,6 +1,9 @@
 // EXR reading and writing through OpenEXR. OpenEXR reports every failure by throwing; nothing may
 // escape the public API, so each entry point catches everything and turns it into a message.
+#include <algorithm>
 #include <exception>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 
 #include "exr_header.h"
+#include "exr_memory_stream.h"
 #include "tyndall/image/image.h"
 
 namespace tyndall::image {
@@ -80,11 +84,28 @@ std::string sizeText(int64_t width, int64_t height) {
     return std::to_string(width) + " x " + std::to_string(height);
 }
 
+// Where an EXR's bytes come from: the file `name`, or `size` bytes at `data` (then `name` only
+// names them in messages).
+struct ExrSource {
+    const std::string& name;
+    const char* data = nullptr;
+    size_t size = 0;
+    bool inMemory() const { return data != nullptr; }
+    // Our own bounded read of the header (a file is opened anew each time, so a file changed
+    // between two reads is caught).
+    bool headerFacts(detail::ExrHeaderFacts* facts, std::string* what) const {
+        if (!inMemory()) return detail::readExrHeaderFacts(name, facts, what);
+        std::istringstream in(std::string(data, std::min(size, detail::kMaxExrHeaderBytes + 8)));
+        return detail::readExrHeaderFacts(in, facts, what);
+    }
+};
+
 // The header against the limits, before OpenEXR opens the file.
-bool checkHeader(const std::string& path, const ExrLimits& limits, std::string* error) {
+bool checkHeader(const ExrSource& source, const ExrLimits& limits, std::string* error) {
+    const std::string& path = source.name;
     detail::ExrHeaderFacts facts;
     std::string what;
-    if (!detail::readExrHeaderFacts(path, &facts, &what)) return fail(error, path, what);
+    if (!source.headerFacts(&facts, &what)) return fail(error, path, what);
     if (facts.multiPartOrDeep) return fail(error, path, "multi-part and deep files are not read");
     if (facts.tiled) return fail(error, path, "tiled files are not read (scan lines only)");
     if (facts.subsampled) return fail(error, path, "subsampled channels are not read");
@@ -112,10 +133,19 @@ bool checkHeader(const std::string& path, const ExrLimits& limits, std::string* 
     return true;
 }
 
-bool readExrOrThrow(const std::string& path, Image* image, const ExrLimits& limits,
+bool readExrOrThrow(const ExrSource& source, Image* image, const ExrLimits& limits,
                     std::string* error) {
-    if (!checkHeader(path, limits, error)) return false;
-    Imf::InputFile file(path.c_str());
+    const std::string& path = source.name;
+    if (!checkHeader(source, limits, error)) return false;
+    std::unique_ptr<ExrMemoryStream> stream;
+    std::unique_ptr<Imf::InputFile> opened;
+    if (source.inMemory()) {
+        stream = std::make_unique<ExrMemoryStream>(source.data, source.size, path);
+        opened = std::make_unique<Imf::InputFile>(*stream);
+    } else {
+        opened = std::make_unique<Imf::InputFile>(path.c_str());
+    }
+    Imf::InputFile& file = *opened;
     const Imf::Header& header = file.header();
     const Imf::ChannelList& list = header.channels();
     auto has = [&](const char* name) { return list.findChannel(name) != nullptr; };
@@ -138,7 +168,7 @@ bool readExrOrThrow(const std::string& path, Image* image, const ExrLimits& limi
     const int64_t height = int64_t(window.max.y) - window.min.y + 1;
     detail::ExrHeaderFacts facts;
     std::string what;
-    if (!detail::readExrHeaderFacts(path, &facts, &what) || facts.width != width ||
+    if (!source.headerFacts(&facts, &what) || facts.width != width ||
         facts.height != height)
         return fail(error, path, "the data window changed while the file was read");
     if (limits.channels != 0 && names.size() != limits.channels)
@@ -199,11 +229,31 @@ bool readExr(const std::string& path, Image* image, std::string* error) {
 bool readExr(const std::string& path, Image* image, const ExrLimits& limits, std::string* error) {
     if (!image) return fail(error, path, "no output image given");
     try {
-        return readExrOrThrow(path, image, limits, error);
+        return readExrOrThrow(ExrSource{path}, image, limits, error);
     } catch (const std::exception& e) {
         return fail(error, path, e.what());
     } catch (...) {
         return fail(error, path, "unknown error reading EXR");
+    }
+}
+
+bool readExrFromMemory(const void* data, size_t size, const std::string& name, Image* image,
+                       std::string* error) {
+    return readExrFromMemory(data, size, name, image, ExrLimits{}, error);
+}
+
+bool readExrFromMemory(const void* data, size_t size, const std::string& name, Image* image,
+                       const ExrLimits& limits, std::string* error) {
+    if (!image) return fail(error, name, "no output image given");
+    if (!data && size > 0) return fail(error, name, "no data given");
+    static const char kEmpty = 0;
+    try {
+        return readExrOrThrow(ExrSource{name, data ? static_cast<const char*>(data) : &kEmpty, size},
+                              image, limits, error);
+    } catch (const std::exception& e) {
+        return fail(error, name, e.what());
+    } catch (...) {
+        return fail(error, name, "unknown error reading EXR");
     }
 }
 

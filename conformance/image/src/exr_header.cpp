@@ -18,7 +18,7 @@ int32_t littleEndian32(const unsigned char* p) {
 // A bounded cursor over the header's bytes.
 class Reader {
   public:
-    explicit Reader(std::ifstream& file) : file_(file) {}
+    explicit Reader(std::istream& file) : file_(file) {}
     bool bytes(void* out, size_t count) {
         if (count > kMaxExrHeaderBytes - used_) return false;
         used_ += count;
@@ -42,7 +42,7 @@ class Reader {
     }
 
   private:
-    std::ifstream& file_;
+    std::istream& file_;
     size_t used_ = 0;
 };
 
@@ -51,6 +51,10 @@ class Reader {
 bool readExrHeaderFacts(const std::string& path, ExrHeaderFacts* facts, std::string* what) {
     std::ifstream file(path, std::ios::binary);
     if (!file) return *what = "cannot open", false;
+    return readExrHeaderFacts(file, facts, what);
+}
+
+bool readExrHeaderFacts(std::istream& file, ExrHeaderFacts* facts, std::string* what) {
     Reader reader(file);
     unsigned char start[8];
     if (!reader.bytes(start, sizeof start) || std::memcmp(start, kMagic, 4) != 0)

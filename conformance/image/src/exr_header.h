@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <istream>
 #include <string>
 
 namespace tyndall::image::detail {
@@ -23,5 +24,7 @@ struct ExrHeaderFacts {
 // the file is not an EXR, is cut short, or has no data window.
 constexpr size_t kMaxExrHeaderBytes = size_t(1) << 20;
 bool readExrHeaderFacts(const std::string& path, ExrHeaderFacts* facts, std::string* what);
+// The same from a stream at the file's first byte (an EXR in memory).
+bool readExrHeaderFacts(std::istream& in, ExrHeaderFacts* facts, std::string* what);
 
 } // namespace tyndall::image::detail

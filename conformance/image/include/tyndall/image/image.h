@@ -1,6 +1,7 @@
 // Float images and their files: EXR (OpenEXR, ZIP-compressed half or float) and PNG previews.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -48,6 +49,13 @@ ExrLimits expectedExr(uint32_t width, uint32_t height, uint32_t channels);
 bool readExr(const std::string& path, Image* image, const ExrLimits& limits, std::string* error);
 // readExr with the default ExrLimits.
 bool readExr(const std::string& path, Image* image, std::string* error);
+// readExr of an EXR file's bytes already in memory (`size` bytes at `data`, not copied, read only
+// during the call); `name` stands for the path in messages. Same channels, checks and errors.
+bool readExrFromMemory(const void* data, size_t size, const std::string& name, Image* image,
+                       std::string* error);
+// The same with `limits` (checked on the header before anything is allocated, as readExr does).
+bool readExrFromMemory(const void* data, size_t size, const std::string& name, Image* image,
+                       const ExrLimits& limits, std::string* error);
 
 // 8-bit sRGB PNG of an HDR image: x · exposure, then the tone curve x / (1 + x) per channel, then
 // the sRGB transfer. 1-channel images are written grey, 2-channel ones as RGB with blue 0, and an
