@@ -321,6 +321,17 @@ void validate(Validator& v, const MediumDesc& d) {
             v.range({terms, i, ".eccentricity"}, t.eccentricity, -kMaxEccentricity,
                     kMaxEccentricity, false, false);
     }
+    // The extinction the shaders take, summed in float as makeViewConstants sums it: finite
+    // coefficients can still overflow together (two terms of 3e38), and an infinite σt makes
+    // (1 − e^{−σt d}) / σt a NaN.
+    Float3 sigmaT = d.absorption;
+    for (uint32_t i = 0; i < d.phaseTermCount; ++i) {
+        const Float3& density = d.phaseTerms[i].density;
+        sigmaT.x += density.x, sigmaT.y += density.y, sigmaT.z += density.z;
+    }
+    if (v.ok() && !(std::isfinite(sigmaT.x) && std::isfinite(sigmaT.y) && std::isfinite(sigmaT.z)))
+        v.fail("MediumDesc.phaseTerms", "densities and absorption sum to an infinite extinction "
+                                        "(absorption + the densities must stay finite in float)");
 }
 
 void validate(Validator& v, const LightDesc& d) {

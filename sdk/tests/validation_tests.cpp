@@ -144,6 +144,8 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"MediumDesc.phaseTerms[1].eccentricity", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[1].eccentricity = -0.9995f; }},
         {"MediumDesc.phaseTerms[0].density", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[0].density.y = -1e-6f; }},
         {"MediumDesc.phaseTerms[0].function", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[0].function = PhaseFunction(9); }},
+        // Each coefficient finite, their sum (the extinction) not.
+        {"MediumDesc.phaseTerms", [](auto&, auto& m, auto&, auto&, auto&) { m.phaseTerms[0].density.x = 3e38f; m.phaseTerms[1].density.x = 3e38f; }},
         {"LightDesc.intensity", [](auto&, auto&, auto& l, auto&, auto&) { l.intensity.x = kInf; }},
         {"LightDesc.intensity", [](auto&, auto&, auto& l, auto&, auto&) { l.intensity.y = -2.0f; }},
         {"LightDesc.directional.direction", [](auto&, auto&, auto& l, auto&, auto&) { l.directional.direction = {0, 0, 0}; }},

@@ -70,12 +70,10 @@ template <class Block> bool finite(const Block& block) {
 
 // The view constants, but for the fields the medium ignores: the phase terms past
 // phaseTermCount, and g of a term that is not Henyey-Greenstein (MediumDesc leaves both
-// unvalidated, and the core passes them through). Known finding, excluded until validation
-// refuses it (docs/hardening.md, "Findings"): the extinction σa + Σ σs of finite coefficients
-// overflows to +Inf.
+// unvalidated, and the core passes them through). The extinction σa + Σ σs is checked too: its
+// overflow from finite coefficients (docs/hardening.md, "Findings" 3) is refused by validation.
 bool finiteView(const td::GpuViewConstants& view) {
     td::GpuViewConstants used = view;
-    for (float& e : used.extinction) e = 0.0f;
     const float count = view.mediumParams[0];
     for (uint32_t k = 0; k < td::kMaxPhaseTerms; ++k) {
         if (float(k) >= count)
