@@ -43,9 +43,10 @@ struct Context {
     LightReport* reports = nullptr;
     uint32_t reportCount = 0;
     // pointLightLutErrorBound of recent phase terms (cosOuter 0), and fixedFalloffLutErrorBound
-    // of recent phase terms and cones: they cost milliseconds, so each is computed when a phase
-    // term or a cone first appears, not per frame (a term whose eccentricity changes every frame
-    // pays it every frame).
+    // of recent phase terms and cones: each costs about half a second of one core (measured in
+    // release: 0.49-0.52 s, the quadrature of the whole table and its cells' derivatives), so it
+    // is computed when a phase term or a cone first appears, not per frame; a term whose
+    // eccentricity changes every frame pays it every frame (docs/hardening.md, finding 5).
     struct TableBound {
         PhaseFunction function;
         float eccentricity;
