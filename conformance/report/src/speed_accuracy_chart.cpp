@@ -165,14 +165,77 @@ std::string cutName(const std::string& name) {
     return name;
 }
 
+// A result as drawn, in either chart: `series` is its preset's (overall chart) or method's (case
+// chart) index in order of first appearance, which picks its colour and shape.
 struct Point {
     const CaseResult* result;
     double ms;
     double smape; // as drawn: clamped to the floor
     bool clamped;
     bool cpuTime;
-    size_t preset;
+    size_t series;
+    bool pareto = false; // case chart only
 };
+
+// One decade below the smallest positive SMAPE (infinity: none), the floor a SMAPE <= 0 is
+// drawn at; 1e-6 when there is none.
+double smapeFloor(double minPositiveSmape) {
+    return std::isfinite(minPositiveSmape)
+               ? std::pow(10.0, std::floor(std::log10(minPositiveSmape)) - 1.0)
+               : 1e-6;
+}
+
+// The frame time drawn for a result: gpu.totalMs when measured, else cpuMs (*cpuTime = true).
+// false when neither is > 0 and finite.
+bool frameTime(const CaseResult& c, double* ms, bool* cpuTime) {
+    const bool gpuTime = c.gpu.valid && std::isfinite(c.gpu.totalMs) && c.gpu.totalMs > 0.0;
+    const bool cpu = std::isfinite(c.cpuMs) && c.cpuMs > 0.0;
+    if (!gpuTime && !cpu) return false;
+    *ms = gpuTime ? c.gpu.totalMs : c.cpuMs;
+    *cpuTime = !gpuTime;
+    return true;
+}
+
+// The index of `name` in *names, appended when it is new.
+size_t seriesIndex(std::vector<std::string>* names, const std::string& name) {
+    const size_t index = size_t(std::find(names->begin(), names->end(), name) - names->begin());
+    if (index == names->size()) names->push_back(name);
+    return index;
+}
+
+// A result with a frame time and a SMAPE that is not NaN, as drawn: a SMAPE <= 0 at the floor,
+// hollow; SMAPE is at most 1 by its definition, an infinite one is drawn there.
+Point makePoint(const CaseResult& c, double ms, bool cpuTime, double floorSmape, size_t series) {
+    const bool clamped = !(c.smape > 0.0);
+    return {&c, ms, clamped ? floorSmape : std::min(c.smape, 1.0), clamped, cpuTime, series};
+}
+
+// Axes fitted to the points, mapped onto the plot; with no point an empty frame that still reads
+// as the chart (0.1 .. 100 ms, SMAPE 1e-5 .. 0.1).
+void fitAxes(const std::vector<Point>& points, LogAxis* x, LogAxis* y) {
+    if (points.empty()) {
+        x->lo = -1, x->hi = 2;
+        y->lo = -5, y->hi = -1;
+    } else {
+        double minMs = points[0].ms, maxMs = points[0].ms;
+        double minSmape = points[0].smape, maxSmape = points[0].smape;
+        for (const Point& p : points) {
+            minMs = std::min(minMs, p.ms), maxMs = std::max(maxMs, p.ms);
+            minSmape = std::min(minSmape, p.smape), maxSmape = std::max(maxSmape, p.smape);
+        }
+        fitDecades(minMs, maxMs, x);
+        fitDecades(minSmape, maxSmape, y);
+    }
+    x->from = kPlotLeft, x->to = kPlotLeft + kPlotWidth;
+    y->from = kPlotTop + kPlotHeight, y->to = kPlotTop;
+}
+
+size_t cpuTimeCount(const std::vector<Point>& points) {
+    size_t count = 0;
+    for (const Point& p : points)
+        count += p.cpuTime;
+    return count;
+}
 
 std::string plural(size_t n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -233,6 +296,108 @@ std::string gridSvg(const LogAxis& x, const LogAxis& y) {
     return svg;
 }
 
+// The document's opening tag and its white background.
+std::string documentStart(double height) {
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(kWidth) + "\" height=\"" +
+           px(height) + "\" viewBox=\"0 0 " + px(kWidth) + " " + px(height) + "\" " + kFont +
+           ">\n" + "<rect x=\"0\" y=\"0\" width=\"" + px(kWidth) + "\" height=\"" + px(height) +
+           "\" fill=\"#ffffff\"/>\n";
+}
+
+// Tall enough for the notes under the plot and for `legendRows` legend rows beside it.
+double chartHeight(size_t legendRows, size_t noteCount) {
+    const double legendBottom = kPlotTop + 26.0 + 20.0 * double(legendRows);
+    return std::max(kNotesTop + kNoteHeight * double(noteCount) + 8.0, legendBottom + 16.0);
+}
+
+// The note for results timed on the CPU among others timed on the GPU.
+void addCpuTimeNote(size_t cpuCount, size_t pointCount, std::vector<std::string>* notes) {
+    if (cpuCount && cpuCount < pointCount)
+        notes->push_back(plural(cpuCount, "result uses", "results use") +
+                         " CPU time: the backend gave no GPU timing for it.");
+}
+
+// The axis titles, with units; the time's source as the points have it.
+std::string axisTitlesSvg(size_t cpuCount, size_t pointCount) {
+    const char* timeSource = cpuCount == 0            ? "total GPU time"
+                             : cpuCount == pointCount ? "CPU time"
+                                                      : "total GPU time, CPU where none";
+    return "<text x=\"" + px(kPlotLeft + kPlotWidth / 2.0) + "\" y=\"" +
+           px(kPlotTop + kPlotHeight + 44.0) +
+           "\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Frame time, " +
+           timeSource + " (ms, log scale)</text>\n" +
+           "<text x=\"0\" y=\"0\" transform=\"translate(" + px(26.0) + " " +
+           px(kPlotTop + kPlotHeight / 2.0) +
+           ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Error, "
+           "SMAPE (unitless, log scale)</text>\n";
+}
+
+// A point's marker inside its <g>, and the group's end: a hollow one when its SMAPE was clamped.
+std::string pointMarkerEnd(const Style& style, bool clamped) {
+    const std::string paint =
+        clamped ? std::string("fill=\"#ffffff\" stroke=\"") + style.colour +
+                      "\" stroke-width=\"1.8\""
+                : std::string("fill=\"") + style.colour +
+                      "\" fill-opacity=\"0.9\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
+    return markerShape(style.shape, kMarkerRadius, paint) + "</g>\n";
+}
+
+// An open ring around a marker: a failed result (overall chart), a point on the Pareto front
+// (case chart).
+struct Ring {
+    double scale; // of kMarkerRadius
+    const char* stroke;
+    const char* strokeWidth;
+};
+constexpr Ring kFailedRing = {1.9, "#d00000", "1.6"};
+constexpr Ring kParetoRing = {1.7, "#111111", "1.4"};
+
+// `centre`: empty (the origin of the enclosing group) or "cx=\"..\" cy=\"..\" ".
+std::string ringSvg(const Ring& ring, const std::string& centre) {
+    return "<circle " + centre + "r=\"" + px(kMarkerRadius * ring.scale) +
+           "\" fill=\"none\" stroke=\"" + ring.stroke + "\" stroke-width=\"" + ring.strokeWidth +
+           "\"/>";
+}
+
+// The legend right of the plot: a bold title, a marker and label per series in the colours of
+// presetStyle, then, when `ringLabel` is not null, the ring and what it marks.
+std::string legendSvg(const char* title, const std::vector<std::string>& labels, const Ring& ring,
+                      const char* ringLabel) {
+    std::string svg;
+    double ly = kPlotTop + 8.0;
+    svg += "<text x=\"" + px(kLegendLeft) + "\" y=\"" + px(ly) +
+           "\" font-size=\"13\" font-weight=\"bold\" fill=\"#222222\">" + title + "</text>\n";
+    ly += 22.0;
+    for (size_t i = 0; i < labels.size(); ++i, ly += 20.0) {
+        const Style style = presetStyle(i);
+        svg += "<g transform=\"translate(" + px(kLegendLeft + 8.0) + " " + px(ly - 4.0) + ")\">" +
+               markerShape(style.shape, kMarkerRadius,
+                           std::string("fill=\"") + style.colour + "\" stroke=\"#ffffff\"") +
+               "</g>";
+        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
+               "\" font-size=\"12.5\" fill=\"#222222\">" + escapeMarkup(labels[i]) + "</text>\n";
+    }
+    if (ringLabel) {
+        ly += 6.0;
+        svg += ringSvg(ring, "cx=\"" + px(kLegendLeft + 8.0) + "\" cy=\"" + px(ly - 4.0) + "\" ");
+        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
+               "\" font-size=\"12.5\" fill=\"#222222\">" + ringLabel + "</text>\n";
+    }
+    return svg;
+}
+
+// The notes under the x-axis title, one line each.
+std::string notesSvg(const std::vector<std::string>& notes) {
+    std::string svg;
+    double ny = kNotesTop;
+    for (const std::string& note : notes) {
+        svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"" + px(ny) +
+               "\" font-size=\"12\" font-style=\"italic\" fill=\"#8a4b00\">Note: " +
+               escapeMarkup(note) + "</text>\n";
+        ny += kNoteHeight;
+    }
+    return svg;
+}
 
 } // namespace
 
@@ -245,18 +410,16 @@ std::string speedAccuracySvg(const RunResult& run) {
         if (std::isfinite(c.smape) && c.smape > 0.0)
             minPositiveSmape = std::min(minPositiveSmape, c.smape);
     }
-    const double floorSmape = std::isfinite(minPositiveSmape)
-                                  ? std::pow(10.0, std::floor(std::log10(minPositiveSmape)) - 1.0)
-                                  : 1e-6;
+    const double floorSmape = smapeFloor(minPositiveSmape);
     size_t skipped = 0;
     for (const CaseResult& c : run.cases) {
         if (!c.skipReason.empty()) {
             ++skipped;
             continue;
         }
-        const bool gpuTime = c.gpu.valid && std::isfinite(c.gpu.totalMs) && c.gpu.totalMs > 0.0;
-        const bool cpuTime = std::isfinite(c.cpuMs) && c.cpuMs > 0.0;
-        if (!gpuTime && !cpuTime) {
+        double ms = 0.0;
+        bool cpuTime = false;
+        if (!frameTime(c, &ms, &cpuTime)) {
             ++noTime;
             continue;
         }
@@ -264,46 +427,25 @@ std::string speedAccuracySvg(const RunResult& run) {
             ++nanError;
             continue;
         }
-        size_t preset = std::find(presets.begin(), presets.end(), c.preset) - presets.begin();
-        if (preset == presets.size()) presets.push_back(c.preset);
-        const bool clamped = !(c.smape > 0.0);
-        // SMAPE is at most 1 by its definition; an infinite one is drawn there.
-        const double smape = clamped ? floorSmape : std::min(c.smape, 1.0);
-        points.push_back({&c, gpuTime ? c.gpu.totalMs : c.cpuMs, smape, clamped, !gpuTime, preset});
+        points.push_back(makePoint(c, ms, cpuTime, floorSmape, seriesIndex(&presets, c.preset)));
     }
 
     LogAxis x, y;
-    if (points.empty()) {
-        x.lo = -1, x.hi = 2; // 0.1 .. 100 ms, an empty frame that still reads as the chart
-        y.lo = -5, y.hi = -1;
-    } else {
-        double minMs = points[0].ms, maxMs = points[0].ms;
-        double minSmape = points[0].smape, maxSmape = points[0].smape;
-        for (const Point& p : points) {
-            minMs = std::min(minMs, p.ms), maxMs = std::max(maxMs, p.ms);
-            minSmape = std::min(minSmape, p.smape), maxSmape = std::max(maxSmape, p.smape);
-        }
-        fitDecades(minMs, maxMs, &x);
-        fitDecades(minSmape, maxSmape, &y);
-    }
-    x.from = kPlotLeft, x.to = kPlotLeft + kPlotWidth;
-    y.from = kPlotTop + kPlotHeight, y.to = kPlotTop;
+    fitAxes(points, &x, &y);
 
-    size_t clampedCount = 0, cpuCount = 0, failedCount = 0;
+    size_t clampedCount = 0, failedCount = 0;
     for (const Point& p : points) {
         clampedCount += p.clamped;
-        cpuCount += p.cpuTime;
         failedCount += !p.result->passed;
     }
+    const size_t cpuCount = cpuTimeCount(points);
     std::vector<std::string> notes;
     if (points.empty()) notes.push_back("No case has both a frame time and a SMAPE to show.");
     if (clampedCount)
         notes.push_back(plural(clampedCount, "result", "results") +
                         " with SMAPE ≤ 0 drawn hollow at the floor " + numberText(floorSmape, 3) +
                         " (a log scale has no zero).");
-    if (cpuCount && cpuCount < points.size())
-        notes.push_back(plural(cpuCount, "result uses", "results use") +
-                        " CPU time: the backend gave no GPU timing for it.");
+    addCpuTimeNote(cpuCount, points.size(), &notes);
     if (noTime)
         notes.push_back(plural(noTime, "result", "results") +
                         " not shown: no frame time (GPU or CPU) was measured.");
@@ -313,15 +455,8 @@ std::string speedAccuracySvg(const RunResult& run) {
         notes.push_back(plural(skipped, "result", "results") +
                         " not shown: skipped (the method cannot render the case).");
 
-    const double legendBottom = kPlotTop + 26.0 + 20.0 * double(presets.size() + 2);
-    const double height =
-        std::max(kNotesTop + kNoteHeight * double(notes.size()) + 8.0, legendBottom + 16.0);
-
-    std::string svg;
-    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(kWidth) + "\" height=\"" +
-           px(height) + "\" viewBox=\"0 0 " + px(kWidth) + " " + px(height) + "\" " + kFont + ">\n";
-    svg += "<rect x=\"0\" y=\"0\" width=\"" + px(kWidth) + "\" height=\"" + px(height) +
-           "\" fill=\"#ffffff\"/>\n";
+    // The legend: the presets and the failed ring.
+    std::string svg = documentStart(chartHeight(presets.size() + 2, notes.size()));
 
     // Title and what the run was.
     svg += "<text x=\"" + px(kPlotLeft) +
@@ -348,97 +483,42 @@ std::string speedAccuracySvg(const RunResult& run) {
            escapeMarkup(summary) + "</text>\n";
 
     svg += gridSvg(x, y);
-
-    // Axis titles, with units.
-    const char* timeSource = cpuCount == 0               ? "total GPU time"
-                             : cpuCount == points.size() ? "CPU time"
-                                                         : "total GPU time, CPU where none";
-    svg += "<text x=\"" + px(kPlotLeft + kPlotWidth / 2.0) + "\" y=\"" +
-           px(kPlotTop + kPlotHeight + 44.0) +
-           "\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Frame time, " +
-           timeSource + " (ms, log scale)</text>\n";
-    const double yTitleX = 26.0, yTitleY = kPlotTop + kPlotHeight / 2.0;
-    svg +=
-        "<text x=\"0\" y=\"0\" transform=\"translate(" + px(yTitleX) + " " + px(yTitleY) +
-        ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Error, SMAPE "
-        "(unitless, log scale)</text>\n";
+    svg += axisTitlesSvg(cpuCount, points.size());
 
     // Points, in the order of the results: the ring of a failed one is open, hiding nothing.
     for (const Point& p : points) {
-        const Style style = presetStyle(p.preset);
-        const double cx = x.position(p.ms), cy = y.position(p.smape);
         const CaseResult& c = *p.result;
         const std::string tooltip = c.caseName + " (" + c.preset + "): " + numberText(p.ms) +
                                     " ms " + (p.cpuTime ? "CPU" : "GPU") + ", SMAPE " +
                                     numberText(c.smape) + (c.passed ? ", passed" : ", FAILED");
         svg += "<g class=\"point\" data-case=\"" + escapeMarkup(c.caseName) + "\" data-preset=\"" +
                escapeMarkup(c.preset) + "\" data-ms=\"" + numberText(p.ms, 17) +
-               "\" data-smape=\"" + numberText(c.smape, 17) + "\" transform=\"translate(" + px(cx) +
-               " " + px(cy) + ")\"><title>" + escapeMarkup(tooltip) + "</title>";
-        if (!c.passed)
-            svg += "<circle r=\"" + px(kMarkerRadius * 1.9) +
-                   "\" fill=\"none\" stroke=\"#d00000\" stroke-width=\"1.6\"/>";
-        const std::string paint =
-            p.clamped ? std::string("fill=\"#ffffff\" stroke=\"") + style.colour +
-                            "\" stroke-width=\"1.8\""
-                      : std::string("fill=\"") + style.colour +
-                            "\" fill-opacity=\"0.9\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
-        svg += markerShape(style.shape, kMarkerRadius, paint) + "</g>\n";
+               "\" data-smape=\"" + numberText(c.smape, 17) + "\" transform=\"translate(" +
+               px(x.position(p.ms)) + " " + px(y.position(p.smape)) + ")\"><title>" +
+               escapeMarkup(tooltip) + "</title>";
+        if (!c.passed) svg += ringSvg(kFailedRing, "");
+        svg += pointMarkerEnd(presetStyle(p.series), p.clamped);
     }
 
-    // Legend.
-    double ly = kPlotTop + 8.0;
-    svg += "<text x=\"" + px(kLegendLeft) + "\" y=\"" + px(ly) +
-           "\" font-size=\"13\" font-weight=\"bold\" fill=\"#222222\">Preset</text>\n";
-    ly += 22.0;
-    for (size_t i = 0; i < presets.size(); ++i, ly += 20.0) {
-        const Style style = presetStyle(i);
-        svg += "<g transform=\"translate(" + px(kLegendLeft + 8.0) + " " + px(ly - 4.0) + ")\">" +
-               markerShape(style.shape, kMarkerRadius,
-                           std::string("fill=\"") + style.colour + "\" stroke=\"#ffffff\"") +
-               "</g>";
-        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
-               "\" font-size=\"12.5\" fill=\"#222222\">" +
-               escapeMarkup(presets[i].empty() ? "(no preset)" : cutName(presets[i])) + "</text>\n";
-    }
-    if (failedCount) {
-        ly += 6.0;
-        svg += "<circle cx=\"" + px(kLegendLeft + 8.0) + "\" cy=\"" + px(ly - 4.0) + "\" r=\"" +
-               px(kMarkerRadius * 1.9) +
-               "\" fill=\"none\" stroke=\"#d00000\" stroke-width=\"1.6\"/>";
-        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
-               "\" font-size=\"12.5\" fill=\"#222222\">failed a tolerance</text>\n";
-    }
-
-    double ny = kNotesTop;
-    for (const std::string& note : notes) {
-        svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"" + px(ny) +
-               "\" font-size=\"12\" font-style=\"italic\" fill=\"#8a4b00\">Note: " +
-               escapeMarkup(note) + "</text>\n";
-        ny += kNoteHeight;
-    }
+    std::vector<std::string> labels;
+    for (const std::string& preset : presets)
+        labels.push_back(preset.empty() ? "(no preset)" : cutName(preset));
+    svg += legendSvg("Preset", labels, kFailedRing, failedCount ? "failed a tolerance" : nullptr);
+    svg += notesSvg(notes);
     svg += "</svg>\n";
     return svg;
 }
 
 std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseName) {
-    struct CasePoint {
-        const CaseResult* result;
-        double ms, smape;
-        bool clamped, cpuTime, pareto = false;
-        size_t method;
-    };
     std::vector<std::string> methods;
-    std::vector<CasePoint> points;
+    std::vector<Point> points;
     std::vector<std::string> skips;
     double minPositiveSmape = std::numeric_limits<double>::infinity();
     for (const CaseResult& c : run.cases)
         if (c.caseName == caseName && c.skipReason.empty() && std::isfinite(c.smape) &&
             c.smape > 0.0)
             minPositiveSmape = std::min(minPositiveSmape, c.smape);
-    const double floorSmape = std::isfinite(minPositiveSmape)
-                                  ? std::pow(10.0, std::floor(std::log10(minPositiveSmape)) - 1.0)
-                                  : 1e-6;
+    const double floorSmape = smapeFloor(minPositiveSmape);
     size_t unusable = 0;
     for (const CaseResult& c : run.cases) {
         if (c.caseName != caseName) continue;
@@ -446,67 +526,38 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
             skips.push_back(c.method + ": skipped, " + c.skipReason);
             continue;
         }
-        const bool gpuTime = c.gpu.valid && std::isfinite(c.gpu.totalMs) && c.gpu.totalMs > 0.0;
-        const bool cpuTime = std::isfinite(c.cpuMs) && c.cpuMs > 0.0;
-        if ((!gpuTime && !cpuTime) || std::isnan(c.smape)) {
+        double ms = 0.0;
+        bool cpuTime = false;
+        if (!frameTime(c, &ms, &cpuTime) || std::isnan(c.smape)) {
             ++unusable;
             continue;
         }
-        size_t method = std::find(methods.begin(), methods.end(), c.method) - methods.begin();
-        if (method == methods.size()) methods.push_back(c.method);
-        const bool clamped = !(c.smape > 0.0);
-        points.push_back({&c, gpuTime ? c.gpu.totalMs : c.cpuMs,
-                          clamped ? floorSmape : std::min(c.smape, 1.0), clamped, !gpuTime, false,
-                          method});
+        points.push_back(makePoint(c, ms, cpuTime, floorSmape, seriesIndex(&methods, c.method)));
     }
     // The Pareto front: no other point at least as good in both and better in one.
-    for (CasePoint& p : points) {
+    for (Point& p : points) {
         p.pareto = true;
-        for (const CasePoint& q : points)
+        for (const Point& q : points)
             if (&q != &p && q.ms <= p.ms && q.smape <= p.smape &&
                 (q.ms < p.ms || q.smape < p.smape))
                 p.pareto = false;
     }
 
     LogAxis x, y;
-    if (points.empty()) {
-        x.lo = -1, x.hi = 2;
-        y.lo = -5, y.hi = -1;
-    } else {
-        double minMs = points[0].ms, maxMs = points[0].ms;
-        double minSmape = points[0].smape, maxSmape = points[0].smape;
-        for (const CasePoint& p : points) {
-            minMs = std::min(minMs, p.ms), maxMs = std::max(maxMs, p.ms);
-            minSmape = std::min(minSmape, p.smape), maxSmape = std::max(maxSmape, p.smape);
-        }
-        fitDecades(minMs, maxMs, &x);
-        fitDecades(minSmape, maxSmape, &y);
-    }
-    x.from = kPlotLeft, x.to = kPlotLeft + kPlotWidth;
-    y.from = kPlotTop + kPlotHeight, y.to = kPlotTop;
+    fitAxes(points, &x, &y);
 
     std::vector<std::string> notes;
-    size_t cpuCount = 0;
-    for (const CasePoint& p : points)
-        cpuCount += p.cpuTime;
+    const size_t cpuCount = cpuTimeCount(points);
     if (points.empty()) notes.push_back("No result of this case has a frame time and a SMAPE.");
-    if (cpuCount && cpuCount < points.size())
-        notes.push_back(plural(cpuCount, "result uses", "results use") +
-                        " CPU time: the backend gave no GPU timing for it.");
+    addCpuTimeNote(cpuCount, points.size(), &notes);
     if (unusable)
         notes.push_back(plural(unusable, "result", "results") +
                         " not shown: no frame time or a NaN SMAPE.");
     for (const std::string& skip : skips)
         notes.push_back(skip);
 
-    const double legendBottom = kPlotTop + 26.0 + 20.0 * double(methods.size() + 3);
-    const double height =
-        std::max(kNotesTop + kNoteHeight * double(notes.size()) + 8.0, legendBottom + 16.0);
-    std::string svg;
-    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(kWidth) + "\" height=\"" +
-           px(height) + "\" viewBox=\"0 0 " + px(kWidth) + " " + px(height) + "\" " + kFont + ">\n";
-    svg += "<rect x=\"0\" y=\"0\" width=\"" + px(kWidth) + "\" height=\"" + px(height) +
-           "\" fill=\"#ffffff\"/>\n";
+    // The legend: the methods and the Pareto ring, a row to spare.
+    std::string svg = documentStart(chartHeight(methods.size() + 3, notes.size()));
     svg += "<text x=\"" + px(kPlotLeft) +
            "\" y=\"30\" font-size=\"19\" font-weight=\"bold\" fill=\"#111111\">" +
            escapeMarkup(caseName) + ": speed vs. accuracy per method</text>\n";
@@ -514,23 +565,14 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
            "\" y=\"52\" font-size=\"11.5\" fill=\"#555555\">lower left is better; grey "
            "staircase: the Pareto front (no result faster and more accurate)</text>\n";
     svg += gridSvg(x, y);
-    const char* timeSource = cpuCount == 0               ? "total GPU time"
-                             : cpuCount == points.size() ? "CPU time"
-                                                         : "total GPU time, CPU where none";
-    svg += "<text x=\"" + px(kPlotLeft + kPlotWidth / 2.0) + "\" y=\"" +
-           px(kPlotTop + kPlotHeight + 44.0) +
-           "\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Frame time, " +
-           timeSource + " (ms, log scale)</text>\n";
-    svg += "<text x=\"0\" y=\"0\" transform=\"translate(26 " + px(kPlotTop + kPlotHeight / 2.0) +
-           ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13.5\" fill=\"#222222\">Error, "
-           "SMAPE (unitless, log scale)</text>\n";
+    svg += axisTitlesSvg(cpuCount, points.size());
 
     // The front as a staircase: sorted by time, each point's error holds until the next one.
-    std::vector<const CasePoint*> front;
-    for (const CasePoint& p : points)
+    std::vector<const Point*> front;
+    for (const Point& p : points)
         if (p.pareto) front.push_back(&p);
     std::sort(front.begin(), front.end(),
-              [](const CasePoint* a, const CasePoint* b) { return a->ms < b->ms; });
+              [](const Point* a, const Point* b) { return a->ms < b->ms; });
     if (!front.empty()) {
         std::string d = "M" + px(x.position(front[0]->ms)) + " " + px(y.position(front[0]->smape));
         for (size_t i = 1; i < front.size(); ++i)
@@ -544,16 +586,15 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
     // One line per method through its points in result order.
     for (size_t m = 0; m < methods.size(); ++m) {
         std::string d;
-        for (const CasePoint& p : points)
-            if (p.method == m)
+        for (const Point& p : points)
+            if (p.series == m)
                 d += (d.empty() ? "M" : " L") + px(x.position(p.ms)) + " " +
                      px(y.position(p.smape));
         svg += "<path class=\"method-curve\" data-method=\"" + escapeMarkup(methods[m]) +
                "\" d=\"" + d + "\" fill=\"none\" stroke=\"" + presetStyle(m).colour +
                "\" stroke-width=\"1.6\"/>\n";
     }
-    for (const CasePoint& p : points) {
-        const Style style = presetStyle(p.method);
+    for (const Point& p : points) {
         const CaseResult& c = *p.result;
         const std::string tooltip = c.preset + " (" + c.method + "): " + numberText(p.ms) + " ms " +
                                     (p.cpuTime ? "CPU" : "GPU") + ", SMAPE " +
@@ -563,46 +604,16 @@ std::string speedAccuracyCaseSvg(const RunResult& run, const std::string& caseNa
                "\" data-ms=\"" + numberText(p.ms, 17) + "\" data-smape=\"" +
                numberText(c.smape, 17) + "\" transform=\"translate(" + px(x.position(p.ms)) + " " +
                px(y.position(p.smape)) + ")\"><title>" + escapeMarkup(tooltip) + "</title>";
-        if (p.pareto)
-            svg += "<circle r=\"" + px(kMarkerRadius * 1.7) +
-                   "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"1.4\"/>";
-        const std::string paint =
-            p.clamped ? std::string("fill=\"#ffffff\" stroke=\"") + style.colour +
-                            "\" stroke-width=\"1.8\""
-                      : std::string("fill=\"") + style.colour +
-                            "\" fill-opacity=\"0.9\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
-        svg += markerShape(style.shape, kMarkerRadius, paint) + "</g>\n";
+        if (p.pareto) svg += ringSvg(kParetoRing, "");
+        svg += pointMarkerEnd(presetStyle(p.series), p.clamped);
     }
 
-    double ly = kPlotTop + 8.0;
-    svg += "<text x=\"" + px(kLegendLeft) + "\" y=\"" + px(ly) +
-           "\" font-size=\"13\" font-weight=\"bold\" fill=\"#222222\">Method</text>\n";
-    ly += 22.0;
-    for (size_t i = 0; i < methods.size(); ++i, ly += 20.0) {
-        const Style style = presetStyle(i);
-        svg += "<g transform=\"translate(" + px(kLegendLeft + 8.0) + " " + px(ly - 4.0) + ")\">" +
-               markerShape(style.shape, kMarkerRadius,
-                           std::string("fill=\"") + style.colour + "\" stroke=\"#ffffff\"") +
-               "</g>";
-        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
-               "\" font-size=\"12.5\" fill=\"#222222\">" + escapeMarkup(cutName(methods[i])) +
-               "</text>\n";
-    }
-    if (!front.empty()) {
-        ly += 6.0;
-        svg += "<circle cx=\"" + px(kLegendLeft + 8.0) + "\" cy=\"" + px(ly - 4.0) + "\" r=\"" +
-               px(kMarkerRadius * 1.7) +
-               "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"1.4\"/>";
-        svg += "<text x=\"" + px(kLegendLeft + 22.0) + "\" y=\"" + px(ly) +
-               "\" font-size=\"12.5\" fill=\"#222222\">on the Pareto front</text>\n";
-    }
-    double ny = kNotesTop;
-    for (const std::string& note : notes) {
-        svg += "<text x=\"" + px(kPlotLeft) + "\" y=\"" + px(ny) +
-               "\" font-size=\"12\" font-style=\"italic\" fill=\"#8a4b00\">Note: " +
-               escapeMarkup(note) + "</text>\n";
-        ny += kNoteHeight;
-    }
+    std::vector<std::string> labels;
+    for (const std::string& method : methods)
+        labels.push_back(cutName(method));
+    svg += legendSvg("Method", labels, kParetoRing,
+                     front.empty() ? nullptr : "on the Pareto front");
+    svg += notesSvg(notes);
     svg += "</svg>\n";
     return svg;
 }
