@@ -161,6 +161,48 @@ std::string fileLabel(const std::string& label) {
     return out;
 }
 
+// The in-scatter's metrics against the case's reference and the frame's times, into *r. false:
+// the images cannot be compared, and *error says why.
+bool measure(const SuiteOutputs& out, const CaseData& c, report::CaseResult* r,
+             std::string* error) {
+    image::Metrics m;
+    if (!image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, error))
+        return false;
+    r->smape = m.smape;
+    r->relMse = m.relMse;
+    r->p99RelativeError = m.relErrorP99;
+    r->p50RelativeError = m.relErrorP50;
+    r->fractionOff = m.fractionOff;
+    r->maxAbsoluteError = m.maxAbsError;
+    r->nanInfCount = m.nonFiniteCount;
+    r->gpu = out.gpu;
+    r->cpuMs = out.cpuMs;
+    return true;
+}
+
+// A result's images in the case's folder, each name starting with `prefix`: the composite's
+// preview, the magnified difference, the in-scatter (and, with `transmittance`, the
+// transmittance) as EXR; *r names the previews relative to the output folder.
+bool writeResultImages(const SuiteOutputs& out, const CaseData& c, const fs::path& caseOut,
+                       const std::string& prefix, double exposure, bool transmittance,
+                       report::CaseResult* r, std::string* error) {
+    const image::Image difference =
+        image::magnifiedDifference(out.inScatter, c.inScatter, kDifferenceScale, c.manifest.eps);
+    if (!image::writePngPreview((caseOut / (prefix + "result.png")).string(), out.composite,
+                                float(exposure), error) ||
+        !image::writePng8((caseOut / (prefix + "difference.png")).string(), difference, error) ||
+        !image::writeExr((caseOut / (prefix + "inscatter.exr")).string(), out.inScatter,
+                         image::ExrPixel::Float, error) ||
+        (transmittance &&
+         !image::writeExr((caseOut / (prefix + "transmittance.exr")).string(), out.transmittance,
+                          image::ExrPixel::Float, error)))
+        return false;
+    r->referenceImage = c.name + "/reference.png";
+    r->resultImage = c.name + "/" + prefix + "result.png";
+    r->differenceImage = c.name + "/" + prefix + "difference.png";
+    return true;
+}
+
 // One case through one peer method at each of its settings: the same inputs, references and
 // metrics as the presets, images under the setting's label, no tolerances but the NaN/Inf count
 // (a measurement, not a verdict). A case the method cannot render is one skipped result.
@@ -211,33 +253,11 @@ bool runPeer(PeerBackend& peer, SuiteBackend& backend, const CaseData& c,
             out.composite.width != w || out.composite.height != h || out.composite.channels != 3)
             return fail(error, c.name + " " + setting +
                                    ": outputs are not 3-channel images of the frame's size");
-        image::Metrics m;
-        if (!image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, error))
-            return fail(error, c.name + ": " + *error);
-        r.smape = m.smape;
-        r.relMse = m.relMse;
-        r.p99RelativeError = m.relErrorP99;
-        r.p50RelativeError = m.relErrorP50;
-        r.fractionOff = m.fractionOff;
-        r.maxAbsoluteError = m.maxAbsError;
-        r.nanInfCount = m.nonFiniteCount;
-        r.gpu = out.gpu;
-        r.cpuMs = out.cpuMs;
-        if (!options.outDir.empty()) {
-            const std::string prefix = peer.method() + "-" + fileLabel(setting) + "-";
-            const image::Image difference = image::magnifiedDifference(
-                out.inScatter, c.inScatter, kDifferenceScale, c.manifest.eps);
-            if (!image::writePngPreview((caseOut / (prefix + "result.png")).string(),
-                                        out.composite, float(exposure), error) ||
-                !image::writePng8((caseOut / (prefix + "difference.png")).string(), difference,
-                                  error) ||
-                !image::writeExr((caseOut / (prefix + "inscatter.exr")).string(), out.inScatter,
-                                 image::ExrPixel::Float, error))
-                return false;
-            r.referenceImage = c.name + "/reference.png";
-            r.resultImage = c.name + "/" + prefix + "result.png";
-            r.differenceImage = c.name + "/" + prefix + "difference.png";
-        }
+        if (!measure(out, c, &r, error)) return fail(error, c.name + ": " + *error);
+        if (!options.outDir.empty() &&
+            !writeResultImages(out, c, caseOut, peer.method() + "-" + fileLabel(setting) + "-",
+                               exposure, false, &r, error))
+            return false;
         report::checkTolerances(r);
         for (const std::string& problem : peer.takeProblems())
             r.failures.push_back(peer.method() + ": " + problem);
@@ -468,18 +488,7 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             for (const std::string& problem : backend.takeProblems())
                 extraFailures.push_back(backend.name() + ": " + problem);
 
-            image::Metrics m;
-            if (!image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, error))
-                return fail(error, name + ": " + *error);
-            r.smape = m.smape;
-            r.relMse = m.relMse;
-            r.p99RelativeError = m.relErrorP99;
-            r.p50RelativeError = m.relErrorP50;
-            r.fractionOff = m.fractionOff;
-            r.maxAbsoluteError = m.maxAbsError;
-            r.nanInfCount = m.nonFiniteCount;
-            r.gpu = out.gpu;
-            r.cpuMs = out.cpuMs;
+            if (!measure(out, c, &r, error)) return fail(error, name + ": " + *error);
 
             uint64_t transmittanceNonFinite = 0;
             const double tMax =
@@ -539,23 +548,9 @@ bool runSuite(SuiteBackend& backend, const RunOptions& options, report::RunResul
             }
             r.tolerances = t.bounds;
 
-            const std::string prefix = r.preset + "-";
-            if (!options.outDir.empty()) {
-                const image::Image difference = image::magnifiedDifference(
-                    out.inScatter, c.inScatter, kDifferenceScale, c.manifest.eps);
-                if (!image::writePngPreview((caseOut / (prefix + "result.png")).string(),
-                                            out.composite, float(exposure), error) ||
-                    !image::writePng8((caseOut / (prefix + "difference.png")).string(), difference,
-                                      error) ||
-                    !image::writeExr((caseOut / (prefix + "inscatter.exr")).string(), out.inScatter,
-                                     image::ExrPixel::Float, error) ||
-                    !image::writeExr((caseOut / (prefix + "transmittance.exr")).string(),
-                                     out.transmittance, image::ExrPixel::Float, error))
-                    return false;
-                r.referenceImage = name + "/reference.png";
-                r.resultImage = name + "/" + prefix + "result.png";
-                r.differenceImage = name + "/" + prefix + "difference.png";
-            }
+            if (!options.outDir.empty() &&
+                !writeResultImages(out, c, caseOut, r.preset + "-", exposure, true, &r, error))
+                return false;
             if (summary->flipAvailable) {
                 double flipMean = 0.0;
                 if (hdrFlip(flipScript, c.composite, out.composite, &flipMean)) {
