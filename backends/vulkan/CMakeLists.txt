@@ -2,12 +2,6 @@
 # Its shaders are compiled to SPIR-V at build time and embedded. The headless device
 # (tyndall_vulkan_headless) stands in for an engine in tests and tools; the backend never uses it.
 
-if(Vulkan_GLSLANG_VALIDATOR_EXECUTABLE)
-  set(TYNDALL_GLSLANG ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE})
-else()
-  find_program(TYNDALL_GLSLANG glslangValidator REQUIRED)
-endif()
-
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 # constants.glsl includes the core's tyndall/gpu_constants.h, the constant blocks' one definition.
@@ -32,18 +26,9 @@ set(shader_sources fullscreen.vert scattering_to_scene_depth.frag shadow_volume_
 set(shader_headers)
 foreach(source ${shader_sources})
   string(REPLACE "." "_" name ${source}) # fullscreen.vert -> fullscreen_vert
-  set(header ${shader_gen}/${name}.h)
-  # Vulkan 1.2 SPIR-V: glslang targeting 1.3 declares compute workgroup sizes with LocalSizeId,
-  # which needs the maintenance4 feature an engine may not enable.
-  add_custom_command(
-    OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
-            -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
-    DEPENDS ${shader_dir}/${source} ${shader_includes}
-    COMMENT "Compiling shader ${source}"
-    VERBATIM)
-  list(APPEND shader_headers ${header})
+  tyndall_add_shader(shader_headers SOURCE ${shader_dir}/${source} NAME ${name}
+                     OUTPUT_DIR ${shader_gen} INCLUDE_DIRS ${shader_include_dir}
+                     DEPENDS ${shader_includes} COMMENT "Compiling shader ${source}")
 endforeach()
 # Variants compiled with defines, "source|name|define...": the light volume's shaders for a
 # 2D-array shadow map (CascadedArray, Cube), and the local lights' (src/lights/local.h), where the
@@ -61,16 +46,10 @@ foreach(variant "shadow_volume_mesh.vert|shadow_volume_mesh_array_vert|-DTYNDALL
   list(GET parts 0 source)
   list(GET parts 1 name)
   list(SUBLIST parts 2 -1 defines)
-  set(header ${shader_gen}/${name}.h)
-  add_custom_command(
-    OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
-            ${defines} -I${shader_include_dir} -o ${header} ${shader_dir}/${source}
-    DEPENDS ${shader_dir}/${source} ${shader_includes}
-    COMMENT "Compiling shader ${source} (${name})"
-    VERBATIM)
-  list(APPEND shader_headers ${header})
+  tyndall_add_shader(shader_headers SOURCE ${shader_dir}/${source} NAME ${name}
+                     OUTPUT_DIR ${shader_gen} DEFINES ${defines}
+                     INCLUDE_DIRS ${shader_include_dir} DEPENDS ${shader_includes}
+                     COMMENT "Compiling shader ${source} (${name})")
 endforeach()
 
 add_library(tyndall_vulkan STATIC

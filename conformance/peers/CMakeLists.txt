@@ -4,11 +4,6 @@
 # SDK and not installed. The shaders include the Vulkan backend's scattering.glsl (the same phase
 # functions, view rays and scene distances) and are compiled to SPIR-V at build time.
 
-if(Vulkan_GLSLANG_VALIDATOR_EXECUTABLE)
-  set(TYNDALL_GLSLANG ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE})
-else()
-  find_program(TYNDALL_GLSLANG glslangValidator REQUIRED)
-endif()
 set(peer_shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(peer_shader_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(backend_shader_dir ${PROJECT_SOURCE_DIR}/backends/vulkan/shaders)
@@ -19,18 +14,11 @@ set(peer_shader_includes ${peer_shader_dir}/peer_common.glsl ${peer_shader_dir}/
 set(peer_shader_headers)
 foreach(source ray_march.comp froxel_inject.comp froxel_integrate.comp froxel_apply.comp)
   string(REPLACE "." "_" name ${source})
-  set(header ${peer_shader_gen}/${name}.h)
-  # Vulkan 1.2 SPIR-V, as the backend's (no LocalSizeId, which needs maintenance4).
-  add_custom_command(
-    OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${peer_shader_gen}
-    COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn ${name}
-            -I${PROJECT_SOURCE_DIR}/sdk/include -I${backend_shader_dir} -I${peer_shader_dir}
-            -o ${header} ${peer_shader_dir}/${source}
-    DEPENDS ${peer_shader_dir}/${source} ${peer_shader_includes}
-    COMMENT "Compiling peer shader ${source}"
-    VERBATIM)
-  list(APPEND peer_shader_headers ${header})
+  tyndall_add_shader(peer_shader_headers SOURCE ${peer_shader_dir}/${source} NAME ${name}
+                     OUTPUT_DIR ${peer_shader_gen}
+                     INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/sdk/include ${backend_shader_dir}
+                                  ${peer_shader_dir}
+                     DEPENDS ${peer_shader_includes} COMMENT "Compiling peer shader ${source}")
 endforeach()
 
 find_package(glm REQUIRED)

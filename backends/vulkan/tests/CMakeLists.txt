@@ -4,16 +4,10 @@ find_package(glm REQUIRED)
 
 # The math tests' probe shader: the backend's shader includes evaluated on given inputs.
 set(probe_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
-add_custom_command(
-  OUTPUT ${probe_gen}/phase_probe_comp.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${probe_gen}
-  COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn phase_probe_comp
-          -I${CMAKE_CURRENT_SOURCE_DIR}/../shaders -I${shader_include_dir}
-          -o ${probe_gen}/phase_probe_comp.h
-          ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phase_probe.comp
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phase_probe.comp ${shader_includes}
-  COMMENT "Compiling shader phase_probe.comp"
-  VERBATIM)
+tyndall_add_shader(probe_headers SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phase_probe.comp
+                   NAME phase_probe_comp OUTPUT_DIR ${probe_gen}
+                   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/../shaders ${shader_include_dir}
+                   DEPENDS ${shader_includes} COMMENT "Compiling shader phase_probe.comp")
 
 add_executable(tyndall_vulkan_tests
   backend_creation_tests.cpp
@@ -26,7 +20,7 @@ add_executable(tyndall_vulkan_tests
   scattering_math_tests.cpp
   test_support.cpp
   test_support.h
-  ${probe_gen}/phase_probe_comp.h
+  ${probe_headers}
 )
 target_include_directories(tyndall_vulkan_tests PRIVATE ${probe_gen})
 target_link_libraries(tyndall_vulkan_tests PRIVATE tyndall_vulkan_headless Catch2::Catch2WithMain
