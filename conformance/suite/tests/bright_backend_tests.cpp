@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "fast_cases.h"
 #include "tyndall/suite/runner.h"
 #include "tyndall/suite/vulkan_suite_backend.h"
 
@@ -40,21 +41,11 @@ class ScaledBackend : public SuiteBackend {
     float scale_;
 };
 
+// Every preset, one frame a case: brightness is a per-frame property.
 report::RunResult runFast(VulkanSuiteBackend& vulkan, float scale) {
     ScaledBackend backend(vulkan, scale);
-    RunOptions o;
-    o.casesDir = TYNDALL_CASES_DIR;
-    o.outDir.clear();
-    o.tags = {"fast"};
-    o.presets = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
-    o.temporalFrames = 0; // brightness is a per-frame property
-    o.progress = nullptr;
-    report::RunResult run;
-    RunSummary summary;
-    std::string error;
-    INFO(error);
-    REQUIRE(runSuite(backend, o, &run, &summary, &error));
-    return run;
+    return test::runFastCases(backend,
+                              {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra});
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "fast_cases.h"
 #include "tyndall/suite/runner.h"
 #include "tyndall/suite/vulkan_suite_backend.h"
 
@@ -61,22 +62,10 @@ class BrokenCompositeBackend : public SuiteBackend {
     size_t next_ = 0;
 };
 
+// The coarsest and the finest preset: the composite's bound is the in-scatter's plus the
+// transmittance's share, loosest at Low. One frame a case: the composite is a per-frame property.
 report::RunResult runFast(BrokenCompositeBackend& backend) {
-    RunOptions o;
-    o.casesDir = TYNDALL_CASES_DIR;
-    o.outDir.clear();
-    o.tags = {"fast"};
-    // The coarsest and the finest preset: the composite's bound is the in-scatter's plus the
-    // transmittance's share, loosest at Low.
-    o.presets = {Quality::Low, Quality::Ultra};
-    o.temporalFrames = 0; // the composite is a per-frame property
-    o.progress = nullptr;
-    report::RunResult run;
-    RunSummary summary;
-    std::string error;
-    INFO(error);
-    REQUIRE(runSuite(backend, o, &run, &summary, &error));
-    return run;
+    return test::runFastCases(backend, {Quality::Low, Quality::Ultra});
 }
 
 bool failsOnComposite(const report::CaseResult& r) {
