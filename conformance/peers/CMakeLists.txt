@@ -26,7 +26,9 @@ add_library(tyndall_peers STATIC src/peer_settings.cpp src/peer_renderer.cpp
                                  src/vulkan_peer_backend.cpp ${peer_shader_headers})
 add_library(tyndall::peers ALIAS tyndall_peers)
 target_include_directories(tyndall_peers PUBLIC include PRIVATE src shaders ${peer_shader_gen})
+# tyndall_suite_vulkan: the frame inputs as the suite backend maps them (headless_frame.h).
 target_link_libraries(tyndall_peers PUBLIC tyndall_vulkan_headless tyndall_suite
+                                           tyndall_suite_vulkan
                                     PRIVATE glm::glm)
 tyndall_warnings(tyndall_peers)
 target_compile_options(tyndall_peers PRIVATE -Wno-missing-field-initializers)

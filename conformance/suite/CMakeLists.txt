@@ -18,8 +18,9 @@ target_link_libraries(tyndall_suite PUBLIC tyndall_truth tyndall_scene tyndall_i
                                             tyndall_core)
 tyndall_warnings(tyndall_suite)
 
-add_library(tyndall_suite_vulkan STATIC src/vulkan_suite_backend.cpp)
-target_link_libraries(tyndall_suite_vulkan PUBLIC tyndall_suite PRIVATE tyndall_vulkan_headless)
+add_library(tyndall_suite_vulkan STATIC src/vulkan_suite_backend.cpp src/headless_frame.cpp)
+# Public: headless_frame.h maps a SuiteFrame onto the headless device's frame inputs.
+target_link_libraries(tyndall_suite_vulkan PUBLIC tyndall_suite tyndall_vulkan_headless)
 tyndall_warnings(tyndall_suite_vulkan)
 target_compile_options(tyndall_suite_vulkan PRIVATE -Wno-missing-field-initializers)
 

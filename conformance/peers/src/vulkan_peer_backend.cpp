@@ -2,17 +2,9 @@
 
 #include <chrono>
 
+#include "tyndall/suite/headless_frame.h"
+
 namespace tyndall::peers {
-namespace {
-
-std::vector<vk::headless::FrameLight> frameLights(const suite::SuiteFrame& frame) {
-    std::vector<vk::headless::FrameLight> lights;
-    for (const suite::SuiteLight& l : frame.lights)
-        lights.push_back({l.light, l.shadowMap, l.shadowDesc});
-    return lights;
-}
-
-} // namespace
 
 VulkanPeerBackend::VulkanPeerBackend(PeerMethod method, vk::headless::Device& device)
     : method_(method), device_(device) {}
@@ -27,7 +19,7 @@ std::vector<std::string> VulkanPeerBackend::settings(bool full) const {
 }
 
 std::string VulkanPeerBackend::unsupportedReason(const suite::SuiteFrame& frame) const {
-    return peers::unsupportedReason(frameLights(frame));
+    return peers::unsupportedReason(suite::headlessLights(frame));
 }
 
 bool VulkanPeerBackend::render(const suite::SuiteFrame& frame, const std::string& setting,
@@ -41,12 +33,7 @@ bool VulkanPeerBackend::render(const suite::SuiteFrame& frame, const std::string
         if (error) *error = "no " + method() + " setting '" + setting + "'";
         return false;
     }
-    vk::headless::FrameInputs inputs;
-    inputs.viewer = frame.viewer;
-    inputs.medium = frame.medium;
-    inputs.depth = frame.depth;
-    inputs.colour = frame.colour;
-    inputs.lights = frameLights(frame);
+    const vk::headless::FrameInputs inputs = suite::headlessInputs(frame);
     PeerOutputs result;
     if (!renderer_.setFrame(inputs, error) || !renderer_.render(*chosen, &result, error))
         return false;

@@ -1,5 +1,6 @@
 #include "tyndall/suite/vulkan_suite_backend.h"
 
+#include "tyndall/suite/headless_frame.h"
 #include "tyndall/vulkan/frame_renderer.h"
 #include "tyndall/vulkan/headless.h"
 
@@ -64,13 +65,7 @@ bool VulkanSuiteBackend::renderFrame(const SuiteFrame& frame, SuiteOutputs* out,
         if (error) *error = "renderFrame outside a sequence";
         return false;
     }
-    vk::headless::FrameInputs inputs;
-    inputs.viewer = frame.viewer;
-    inputs.medium = frame.medium;
-    inputs.depth = frame.depth;
-    inputs.colour = frame.colour;
-    for (const SuiteLight& light : frame.lights)
-        inputs.lights.push_back({light.light, light.shadowMap, light.shadowDesc});
+    vk::headless::FrameInputs inputs = headlessInputs(frame);
     inputs.volume = state_->volume;
     inputs.postprocess = state_->postprocess;
     vk::headless::FrameOutputs outputs;
