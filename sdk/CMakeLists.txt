@@ -2,6 +2,13 @@
 # internal: no GLM type appears in a public header).
 find_package(glm REQUIRED)
 
+# The core's conversions between its public matrices and GLM (tyndall/detail/matrix_conversion.h),
+# header-only, for the core and the in-tree code that plans in GLM beside it. Not installed.
+add_library(tyndall_glm_conversion INTERFACE)
+add_library(tyndall::glm_conversion ALIAS tyndall_glm_conversion)
+target_include_directories(tyndall_glm_conversion INTERFACE internal/include)
+target_link_libraries(tyndall_glm_conversion INTERFACE glm::glm)
+
 add_library(tyndall_core STATIC
   src/context.cpp
   src/diagnostics.cpp
@@ -32,7 +39,8 @@ target_include_directories(tyndall_core
   PRIVATE src)
 # GLM is header-only and used by the sources alone. BUILD_INTERFACE keeps it out of the installed
 # link interface, which a static library would otherwise carry as $<LINK_ONLY:glm::glm>.
-target_link_libraries(tyndall_core PRIVATE $<BUILD_INTERFACE:glm::glm>)
+target_link_libraries(tyndall_core PRIVATE $<BUILD_INTERFACE:glm::glm>
+                                           $<BUILD_INTERFACE:tyndall_glm_conversion>)
 tyndall_warnings(tyndall_core)
 
 install(TARGETS tyndall_core EXPORT TyndallCoreTargets

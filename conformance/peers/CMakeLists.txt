@@ -29,7 +29,7 @@ target_include_directories(tyndall_peers PUBLIC include PRIVATE src shaders ${pe
 # tyndall_suite_vulkan: the frame inputs as the suite backend maps them (headless_frame.h).
 target_link_libraries(tyndall_peers PUBLIC tyndall_vulkan_headless tyndall_suite
                                            tyndall_suite_vulkan
-                                    PRIVATE glm::glm)
+                                    PRIVATE glm::glm tyndall::glm_conversion)
 tyndall_warnings(tyndall_peers)
 target_compile_options(tyndall_peers PRIVATE -Wno-missing-field-initializers)
 

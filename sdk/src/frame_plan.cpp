@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "matrix_conversion.h"
+#include "tyndall/detail/matrix_conversion.h"
 #include "view_geometry.h"
 #include "volume/light_volume_plan.h"
 

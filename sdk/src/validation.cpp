@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-#include "matrix_conversion.h"
+#include "tyndall/detail/matrix_conversion.h"
 #include "view_geometry.h"
 
 namespace tyndall::detail {

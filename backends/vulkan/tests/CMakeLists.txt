@@ -24,7 +24,7 @@ add_executable(tyndall_vulkan_tests
 )
 target_include_directories(tyndall_vulkan_tests PRIVATE ${probe_gen})
 target_link_libraries(tyndall_vulkan_tests PRIVATE tyndall_vulkan_headless Catch2::Catch2WithMain
-                                                   glm::glm)
+                                                   glm::glm tyndall::glm_conversion)
 tyndall_warnings(tyndall_vulkan_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_tests)
 catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
@@ -32,7 +32,8 @@ catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
 # Host memory: its own executable, because it replaces the global operator new to count.
 add_executable(tyndall_vulkan_memory_tests host_memory_tests.cpp test_support.cpp test_support.h)
 target_link_libraries(tyndall_vulkan_memory_tests PRIVATE tyndall_vulkan_headless
-                                                          Catch2::Catch2WithMain glm::glm)
+                                                          Catch2::Catch2WithMain glm::glm
+                                                          tyndall::glm_conversion)
 # It wraps the commands the backend calls: the backend's own list of them (src/functions.h).
 target_include_directories(tyndall_vulkan_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/vulkan/src)
 tyndall_warnings(tyndall_vulkan_memory_tests)
@@ -47,7 +48,8 @@ add_executable(tyndall_vulkan_table_tests point_table_tests.cpp local_light_test
 target_include_directories(tyndall_vulkan_table_tests
   PRIVATE ${PROJECT_SOURCE_DIR}/backends/vulkan/src ${PROJECT_SOURCE_DIR}/sdk/src)
 target_link_libraries(tyndall_vulkan_table_tests PRIVATE tyndall_vulkan_headless
-                                                         Catch2::Catch2WithMain glm::glm)
+                                                         Catch2::Catch2WithMain glm::glm
+                                                         tyndall::glm_conversion)
 tyndall_warnings(tyndall_vulkan_table_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_table_tests)
 catch_discover_tests(tyndall_vulkan_table_tests TEST_PREFIX "vulkan: ")
@@ -59,7 +61,8 @@ if(TARGET tyndall_truth AND TARGET tyndall_scene)
   target_compile_definitions(tyndall_vulkan_accuracy_tests
     PRIVATE TYNDALL_SCENES_DIR="${PROJECT_SOURCE_DIR}/conformance/scenes")
   target_link_libraries(tyndall_vulkan_accuracy_tests
-    PRIVATE tyndall_vulkan_headless tyndall_truth tyndall_scene Catch2::Catch2WithMain glm::glm)
+    PRIVATE tyndall_vulkan_headless tyndall_truth tyndall_scene Catch2::Catch2WithMain glm::glm
+            tyndall::glm_conversion)
   tyndall_warnings(tyndall_vulkan_accuracy_tests)
   tyndall_vulkan_idioms(tyndall_vulkan_accuracy_tests)
   catch_discover_tests(tyndall_vulkan_accuracy_tests TEST_PREFIX "vulkan: ")

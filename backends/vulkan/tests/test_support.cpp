@@ -32,22 +32,6 @@ void Gpu::finish() {
     REQUIRE(device.validationMessages == 0);
 }
 
-Float4x4 toFloat4x4(const glm::dmat4& m) {
-    Float4x4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            out.m[c * 4 + r] = float(m[c][r]);
-    return out;
-}
-
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            out[c][r] = double(m.m[c * 4 + r]);
-    return out;
-}
-
 ViewerDesc makeViewer(glm::dvec3 eye, glm::dvec3 target, double fovYDegrees, uint32_t width,
                       uint32_t height, double zNear, double zFar, DepthConvention convention) {
     const bool reversed = isReversed(convention);

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "tyndall/context.h"
+#include "tyndall/detail/matrix_conversion.h"
 #include "tyndall/image/image.h"
 #include "tyndall/vulkan/backend_vulkan.h"
 #include "tyndall/vulkan/frame_renderer.h"
@@ -32,10 +33,11 @@ class Gpu {
     vk::headless::Device device;
 };
 
-Float4x4 toFloat4x4(const glm::dmat4& m);
+// The core's conversions (GLM double <-> the API's float matrices).
+inline Float4x4 toFloat4x4(const glm::dmat4& m) { return detail::fromGlm(m); }
+using detail::toGlm;
 bool isReversed(DepthConvention convention); // 1 at the near plane
 bool isInfinite(DepthConvention convention); // no far plane: zFar is the sky distance
-glm::dmat4 toGlm(const Float4x4& m);
 
 // A right-handed camera at `eye` looking at `target`, Vulkan clip space (y down, z in [0, 1] by
 // `convention`; with an infinite one zFar is the sky distance).

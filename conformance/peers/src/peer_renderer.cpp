@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "peer_constants.h"
+#include "tyndall/detail/matrix_conversion.h"
 #include "tyndall/gpu_constants.h"
 
 #include "froxel_apply_comp.h"
@@ -27,19 +28,9 @@ bool fail(std::string* error, const std::string& text, VkResult r = VK_SUCCESS) 
     return false;
 }
 
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            out[c][r] = double(m.m[c * 4 + r]);
-    return out;
-}
-
-void copy(float (&dst)[16], const glm::dmat4& m) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            dst[c * 4 + r] = float(m[c][r]);
-}
+// The core's conversions, so the peers' matrices are the ones Tyndall's passes get.
+using detail::copy;
+using detail::toGlm;
 
 void set(float (&dst)[4], double x, double y, double z, double w) {
     dst[0] = float(x), dst[1] = float(y), dst[2] = float(z), dst[3] = float(w);

@@ -4,7 +4,7 @@
 
 #include <glm/glm.hpp>
 
-#include "../matrix_conversion.h"
+#include "tyndall/detail/matrix_conversion.h"
 
 namespace tyndall::detail {
 

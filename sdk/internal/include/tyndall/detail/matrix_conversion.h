@@ -1,6 +1,8 @@
 // Conversions between the API's column-major float matrices (types.h), the GPU blocks' float[16]
 // and GLM's double matrices the core plans in (double so large translations cancel before
-// anything is rounded to float). Internal: GLM never appears in a public header.
+// anything is rounded to float). Internal: GLM never appears in a public header, and this one is
+// not installed; in this tree the core, the peer methods and the backend's tests share it
+// (tyndall::glm_conversion).
 #pragma once
 
 #include <glm/glm.hpp>
