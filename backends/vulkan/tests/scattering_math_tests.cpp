@@ -80,20 +80,12 @@ std::vector<float> runPhaseProbes(test::Gpu& gpu, const std::vector<PhaseProbe>&
     layoutInfo.pPushConstantRanges = &range;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     REQUIRE(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout) == VK_SUCCESS);
-    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    moduleInfo.codeSize = sizeof phase_probe_comp;
-    moduleInfo.pCode = phase_probe_comp;
-    VkShaderModule module = VK_NULL_HANDLE;
-    REQUIRE(vkCreateShaderModule(device, &moduleInfo, nullptr, &module) == VK_SUCCESS);
-    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    pipelineInfo.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipelineInfo.stage.module = module;
-    pipelineInfo.stage.pName = "main";
-    pipelineInfo.layout = layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    REQUIRE(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr,
-                                     &pipeline) == VK_SUCCESS);
+    std::string error;
+    INFO(error);
+    REQUIRE(vk::headless::createComputePipeline(gpu.device, phase_probe_comp,
+                                                sizeof phase_probe_comp, layout, &pipeline,
+                                                &error));
     VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
@@ -117,7 +109,6 @@ std::vector<float> runPhaseProbes(test::Gpu& gpu, const std::vector<PhaseProbe>&
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 
     const uint32_t count = uint32_t(probes.size());
-    std::string error;
     const bool submitted = gpu.device.submitAndWait(
         [&](VkCommandBuffer cmd) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
@@ -141,7 +132,6 @@ std::vector<float> runPhaseProbes(test::Gpu& gpu, const std::vector<PhaseProbe>&
 
     vkDestroyDescriptorPool(device, pool, nullptr);
     vkDestroyPipeline(device, pipeline, nullptr);
-    vkDestroyShaderModule(device, module, nullptr);
     vkDestroyPipelineLayout(device, layout, nullptr);
     vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
     vkUnmapMemory(device, bufferMemory);

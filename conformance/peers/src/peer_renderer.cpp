@@ -187,21 +187,7 @@ void PeerRenderer::State::freeBuffer(Buffer& b) {
 
 bool PeerRenderer::State::pipeline(const uint32_t* code, size_t bytes, VkPipeline* out,
                                    std::string* error) {
-    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    moduleInfo.codeSize = bytes;
-    moduleInfo.pCode = code;
-    VkShaderModule module = VK_NULL_HANDLE;
-    VkResult r = vkCreateShaderModule(device->device, &moduleInfo, nullptr, &module);
-    if (r != VK_SUCCESS) return fail(error, "vkCreateShaderModule", r);
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module;
-    info.stage.pName = "main";
-    info.layout = pipelineLayout;
-    r = vkCreateComputePipelines(device->device, VK_NULL_HANDLE, 1, &info, nullptr, out);
-    vkDestroyShaderModule(device->device, module, nullptr);
-    return r == VK_SUCCESS || fail(error, "vkCreateComputePipelines", r);
+    return vk::headless::createComputePipeline(*device, code, bytes, pipelineLayout, out, error);
 }
 
 void PeerRenderer::State::writeDescriptors() {

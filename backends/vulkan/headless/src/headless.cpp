@@ -551,4 +551,23 @@ void destroyImage(Device& device, DeviceImage* image) {
     *image = DeviceImage{};
 }
 
+bool createComputePipeline(Device& device, const uint32_t* code, size_t bytes,
+                           VkPipelineLayout layout, VkPipeline* out, std::string* error) {
+    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    moduleInfo.codeSize = bytes;
+    moduleInfo.pCode = code;
+    VkShaderModule module = VK_NULL_HANDLE;
+    VkResult r = vkCreateShaderModule(device.device, &moduleInfo, nullptr, &module);
+    if (r != VK_SUCCESS) return fail(error, "vkCreateShaderModule", r);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    info.layout = layout;
+    r = vkCreateComputePipelines(device.device, VK_NULL_HANDLE, 1, &info, nullptr, out);
+    vkDestroyShaderModule(device.device, module, nullptr);
+    return r == VK_SUCCESS || fail(error, "vkCreateComputePipelines", r);
+}
+
 } // namespace tyndall::vk::headless

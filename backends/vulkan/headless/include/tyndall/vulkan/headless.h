@@ -12,6 +12,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -106,5 +107,11 @@ bool readback(Device& device, const DeviceImage& source, uint32_t channels, imag
 bool readback(Device& device, const Texture& t, uint32_t channels, image::Image* out,
               std::string* error);
 void destroyImage(Device& device, DeviceImage* image);
+
+// A compute pipeline from SPIR-V (`bytes` long, entry point "main") with `layout`, for shaders
+// beside the backend's (probes in tests, the peer methods); the shader module is destroyed once
+// the pipeline is made. The caller destroys *out.
+bool createComputePipeline(Device& device, const uint32_t* code, size_t bytes,
+                           VkPipelineLayout layout, VkPipeline* out, std::string* error);
 
 } // namespace tyndall::vk::headless
