@@ -4,16 +4,10 @@ find_package(glm REQUIRED)
 
 # The math tests' probe shader: the backend's shader includes evaluated on given inputs.
 set(probe_gen ${CMAKE_CURRENT_BINARY_DIR}/shaders)
-add_custom_command(
-  OUTPUT ${probe_gen}/phase_probe_comp.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${probe_gen}
-  COMMAND ${TYNDALL_GLSLANG} -V --target-env vulkan1.2 --quiet --vn phase_probe_comp
-          -I${CMAKE_CURRENT_SOURCE_DIR}/../shaders -I${shader_include_dir}
-          -o ${probe_gen}/phase_probe_comp.h
-          ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phase_probe.comp
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phase_probe.comp ${shader_includes}
-  COMMENT "Compiling shader phase_probe.comp"
-  VERBATIM)
+tyndall_add_shader(probe_headers SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phase_probe.comp
+                   NAME phase_probe_comp OUTPUT_DIR ${probe_gen}
+                   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/../shaders ${shader_include_dir}
+                   DEPENDS ${shader_includes} COMMENT "Compiling shader phase_probe.comp")
 
 add_executable(tyndall_vulkan_tests
   backend_creation_tests.cpp
@@ -26,11 +20,11 @@ add_executable(tyndall_vulkan_tests
   scattering_math_tests.cpp
   test_support.cpp
   test_support.h
-  ${probe_gen}/phase_probe_comp.h
+  ${probe_headers}
 )
 target_include_directories(tyndall_vulkan_tests PRIVATE ${probe_gen})
 target_link_libraries(tyndall_vulkan_tests PRIVATE tyndall_vulkan_headless Catch2::Catch2WithMain
-                                                   glm::glm)
+                                                   glm::glm tyndall::glm_conversion)
 tyndall_warnings(tyndall_vulkan_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_tests)
 catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
@@ -38,7 +32,8 @@ catch_discover_tests(tyndall_vulkan_tests TEST_PREFIX "vulkan: ")
 # Host memory: its own executable, because it replaces the global operator new to count.
 add_executable(tyndall_vulkan_memory_tests host_memory_tests.cpp test_support.cpp test_support.h)
 target_link_libraries(tyndall_vulkan_memory_tests PRIVATE tyndall_vulkan_headless
-                                                          Catch2::Catch2WithMain glm::glm)
+                                                          Catch2::Catch2WithMain glm::glm
+                                                          tyndall::glm_conversion)
 # It wraps the commands the backend calls: the backend's own list of them (src/functions.h).
 target_include_directories(tyndall_vulkan_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/vulkan/src)
 tyndall_warnings(tyndall_vulkan_memory_tests)
@@ -53,7 +48,8 @@ add_executable(tyndall_vulkan_table_tests point_table_tests.cpp local_light_test
 target_include_directories(tyndall_vulkan_table_tests
   PRIVATE ${PROJECT_SOURCE_DIR}/backends/vulkan/src ${PROJECT_SOURCE_DIR}/sdk/src)
 target_link_libraries(tyndall_vulkan_table_tests PRIVATE tyndall_vulkan_headless
-                                                         Catch2::Catch2WithMain glm::glm)
+                                                         Catch2::Catch2WithMain glm::glm
+                                                         tyndall::glm_conversion)
 tyndall_warnings(tyndall_vulkan_table_tests)
 tyndall_vulkan_idioms(tyndall_vulkan_table_tests)
 catch_discover_tests(tyndall_vulkan_table_tests TEST_PREFIX "vulkan: ")
@@ -65,7 +61,8 @@ if(TARGET tyndall_truth AND TARGET tyndall_scene)
   target_compile_definitions(tyndall_vulkan_accuracy_tests
     PRIVATE TYNDALL_SCENES_DIR="${PROJECT_SOURCE_DIR}/conformance/scenes")
   target_link_libraries(tyndall_vulkan_accuracy_tests
-    PRIVATE tyndall_vulkan_headless tyndall_truth tyndall_scene Catch2::Catch2WithMain glm::glm)
+    PRIVATE tyndall_vulkan_headless tyndall_truth tyndall_scene Catch2::Catch2WithMain glm::glm
+            tyndall::glm_conversion)
   tyndall_warnings(tyndall_vulkan_accuracy_tests)
   tyndall_vulkan_idioms(tyndall_vulkan_accuracy_tests)
   catch_discover_tests(tyndall_vulkan_accuracy_tests TEST_PREFIX "vulkan: ")

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "peer_constants.h"
+#include "tyndall/detail/matrix_conversion.h"
 #include "tyndall/gpu_constants.h"
 
 #include "froxel_apply_comp.h"
@@ -27,19 +28,9 @@ bool fail(std::string* error, const std::string& text, VkResult r = VK_SUCCESS) 
     return false;
 }
 
-glm::dmat4 toGlm(const Float4x4& m) {
-    glm::dmat4 out;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            out[c][r] = double(m.m[c * 4 + r]);
-    return out;
-}
-
-void copy(float (&dst)[16], const glm::dmat4& m) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            dst[c * 4 + r] = float(m[c][r]);
-}
+// The core's conversions, so the peers' matrices are the ones Tyndall's passes get.
+using detail::copy;
+using detail::toGlm;
 
 void set(float (&dst)[4], double x, double y, double z, double w) {
     dst[0] = float(x), dst[1] = float(y), dst[2] = float(z), dst[3] = float(w);
@@ -196,21 +187,7 @@ void PeerRenderer::State::freeBuffer(Buffer& b) {
 
 bool PeerRenderer::State::pipeline(const uint32_t* code, size_t bytes, VkPipeline* out,
                                    std::string* error) {
-    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    moduleInfo.codeSize = bytes;
-    moduleInfo.pCode = code;
-    VkShaderModule module = VK_NULL_HANDLE;
-    VkResult r = vkCreateShaderModule(device->device, &moduleInfo, nullptr, &module);
-    if (r != VK_SUCCESS) return fail(error, "vkCreateShaderModule", r);
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module;
-    info.stage.pName = "main";
-    info.layout = pipelineLayout;
-    r = vkCreateComputePipelines(device->device, VK_NULL_HANDLE, 1, &info, nullptr, out);
-    vkDestroyShaderModule(device->device, module, nullptr);
-    return r == VK_SUCCESS || fail(error, "vkCreateComputePipelines", r);
+    return vk::headless::createComputePipeline(*device, code, bytes, pipelineLayout, out, error);
 }
 
 void PeerRenderer::State::writeDescriptors() {
