@@ -24,6 +24,7 @@ add_library(tyndall_core STATIC
   src/pipeline/low_resolution.cpp
   src/lights/point_light.cpp
   src/lights/falloff_table.cpp
+  src/lights/table_bounds.cpp
   src/lights/spot_cone.cpp
   src/lights/local_light.cpp
   src/lights/solver_choice.cpp

@@ -2,13 +2,13 @@
 #include "tyndall/context.h"
 
 #include <cstdlib>
+#include <initializer_list>
 #include <new>
 
 #include "frame_plan.h"
-#include "lights/falloff_table.h"
 #include "lights/light_bounds.h"
-#include "lights/point_light.h"
 #include "lights/solver_choice.h"
+#include "lights/table_bounds.h"
 #include "pipeline/low_resolution.h"
 #include "shadows/shadow_elements.h"
 #include "validation.h"
@@ -42,20 +42,8 @@ struct Context {
     // The frame's LightReports (maxLightsPerFrame of them, after the Context in its allocation).
     LightReport* reports = nullptr;
     uint32_t reportCount = 0;
-    // pointLightLutErrorBound of recent phase terms (cosOuter 0), and fixedFalloffLutErrorBound
-    // of recent phase terms and cones: each costs about half a second of one core (measured in
-    // release: 0.49-0.52 s, the quadrature of the whole table and its cells' derivatives), so it
-    // is computed when a phase term or a cone first appears, not per frame; a term whose
-    // eccentricity changes every frame pays it every frame (docs/hardening.md, finding 5).
-    struct TableBound {
-        PhaseFunction function;
-        float eccentricity;
-        float cosOuter; // 0: the point table's
-        double bound;
-    };
-    static constexpr uint32_t kTableBounds = 8;
-    TableBound tableBounds[kTableBounds] = {};
-    uint32_t tableBoundCount = 0, nextTableBound = 0;
+    // The tables' bounds of recent phase terms and cones (lights/table_bounds.h).
+    lights::TableBoundCache tableBounds;
 };
 
 namespace {
@@ -300,25 +288,6 @@ LightReport* newReport(Context* context, LightType type) {
     return r;
 }
 
-// `cosOuter` 0: the point table's bound; else the Fixed falloff table's for that cone.
-double tableBound(Context* context, const PhaseTerm& term, float cosOuter) {
-    for (uint32_t i = 0; i < context->tableBoundCount; ++i) {
-        const Context::TableBound& b = context->tableBounds[i];
-        if (b.function == term.function && b.eccentricity == term.eccentricity &&
-            b.cosOuter == cosOuter)
-            return b.bound;
-    }
-    Context::TableBound& b = context->tableBounds[context->nextTableBound];
-    context->nextTableBound = (context->nextTableBound + 1) % Context::kTableBounds;
-    if (context->tableBoundCount < Context::kTableBounds) ++context->tableBoundCount;
-    const double bound =
-        cosOuter == 0.0f
-            ? lights::pointLightLutErrorBound(term.function, term.eccentricity)
-            : lights::fixedFalloffLutErrorBound(
-                  lights::pointLutCells(term.function, term.eccentricity), cosOuter);
-    b = {term.function, term.eccentricity, cosOuter, bound};
-    return b.bound;
-}
 
 // The cheapest solver that meets the volume's budget (lights/solver_choice.h), said at Debug.
 // `toLight`: the light's position in the camera-relative frame.
@@ -332,7 +301,8 @@ LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeD
                                 light.spot.falloff != SpotFalloffMode::Variable);
     if (tableMayApply)
         for (uint32_t i = 0; i < medium.phaseTermCount && i < kMaxPhaseTerms; ++i)
-            bounds[i] = tableBound(context, medium.phaseTerms[i], fixed ? light.spot.cosOuter : 0.0f);
+            bounds[i] = lights::tableBound(context->tableBounds, medium.phaseTerms[i],
+                                           fixed ? light.spot.cosOuter : 0.0f);
     const double amplification =
         lights::viewAmplification(medium, toLight, context->viewAxis, context->viewHalfDiagonal);
     const lights::LocalSolverChoice choice = lights::chooseLocalSolver(

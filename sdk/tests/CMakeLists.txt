@@ -1,6 +1,7 @@
 add_executable(tyndall_core_tests
   medium_model_tests.cpp
   point_light_tests.cpp
+  table_bounds_tests.cpp
   falloff_table_tests.cpp
   spot_cone_tests.cpp
   light_bounds_tests.cpp

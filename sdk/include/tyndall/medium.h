@@ -32,7 +32,9 @@ struct PhaseTerm {
     // Scattering coefficient σs of this term, m⁻¹ per channel, each >= 0 and finite.
     Float3 density;
     // Henyey-Greenstein g, in [-kMaxEccentricity, kMaxEccentricity]; g > 0 scatters forward.
-    // Ignored by the other functions.
+    // Ignored by the other functions. Cost: the first frame that uses a new value with a local
+    // light whose solver may be a table computes that table's error bound on the CPU (~40 ms of
+    // one core; then kept for the process). Animate g in steps, not continuously.
     float eccentricity = 0.0f;
 };
 

@@ -138,13 +138,19 @@ double halfAnglePhase(PhaseFunction function, double g, double beta) {
     }
 }
 
+double halfAngleTangent(double beta) { return std::tan(std::min(beta, kHalfPi)); }
+
+// f = 2 p e^{-τ tan β} from p(cos 2β) and tan β, so a caller holding those for many τ pays one
+// exp per value. τ·tan β is 0 at τ = 0 even where tan β overflows at β = π/2.
+double integrandOf(double phase, double tangent, double tau) {
+    const double optical = tau > 0.0 ? tau * tangent : 0.0;
+    return 2.0 * phase * std::exp(-optical);
+}
+
 } // namespace
 
 double pointLutIntegrand(PhaseFunction function, double g, double beta, double tau) {
-    const double p = halfAnglePhase(function, g, beta);
-    // τ·tan β: 0 at τ = 0 even where tan β overflows at β = π/2.
-    const double optical = tau > 0.0 ? tau * std::tan(std::min(beta, kHalfPi)) : 0.0;
-    return 2.0 * p * std::exp(-optical);
+    return integrandOf(halfAnglePhase(function, g, beta), halfAngleTangent(beta), tau);
 }
 
 double pointLutExact(PhaseFunction function, double g, double beta, double tau) {
@@ -229,29 +235,79 @@ PointLutCells pointLutCells(PhaseFunction function, double g, uint32_t direction
     // ∫ s ∂²f/∂y² has no such cancellation to rely on, so ∫|·| too.
     constexpr int kSamples = 4;
     constexpr int kSub = 16;
+    // The quadrature's β nodes are the same on every row: p(cos 2β) and tan β are computed once
+    // per node (gauss5's order, 5 per piece), so a row costs one exp per node. The values, and so
+    // the sums, are those of evaluating pointLutIntegrand at each node.
+    static constexpr double kGaussX[3] = {0.0, 0.5384693101056831, 0.9061798459386640};
+    static constexpr double kGaussW[3] = {0.5688888888888889, 0.4786286704993665,
+                                          0.2369268850561891};
+    const size_t pieces = size_t(n - 1) * kSub;
+    std::vector<double> phase2(pieces * 5), tangent(pieces * 5), halfWidth(pieces);
+    for (uint32_t i = 0; i + 1 < n; ++i)
+        for (int s = 0; s < kSub; ++s) {
+            const size_t piece = size_t(i) * kSub + s;
+            const double a = (i + double(s) / kSub) * hx * kHalfPi;
+            const double b = (i + double(s + 1) / kSub) * hx * kHalfPi;
+            const double mid = 0.5 * (a + b), r = 0.5 * (b - a);
+            const double betas[5] = {mid, mid - r * kGaussX[1], mid + r * kGaussX[1],
+                                     mid - r * kGaussX[2], mid + r * kGaussX[2]};
+            halfWidth[piece] = r;
+            for (int q = 0; q < 5; ++q) {
+                phase2[piece * 5 + q] = halfAnglePhase(function, g, betas[q]);
+                tangent[piece * 5 + q] = halfAngleTangent(betas[q]);
+            }
+        }
     for (uint32_t j = 0; j + 1 < m; ++j) {
         for (int sy = 0; sy < kSamples; ++sy) {
             const double y = (j + (sy + 0.5) / kSamples) * hy;
             const double tau = tauOf(y), d1 = tauSlope(y), d2 = tauCurvature(y);
-            const auto fyy = [&](double beta) {
-                const double w = std::tan(beta);
-                return pointLutIntegrand(function, g, beta, tau) * (w * w * d1 * d1 - w * d2);
-            };
-            const auto absFyy = [&](double beta) { return std::abs(fyy(beta)); };
             double sum = 0.0, absSum = 0.0;
             for (uint32_t i = 0; i + 1 < n; ++i) {
                 const size_t k = size_t(j) * (n - 1) + i;
                 c.maxGyy[k] = std::max(c.maxGyy[k], std::abs(sum));
                 c.maxAbsGyy[k] = std::max(c.maxAbsGyy[k], absSum);
                 for (int s = 0; s < kSub; ++s) {
-                    const double a = (i + double(s) / kSub) * hx * kHalfPi;
-                    const double b = (i + double(s + 1) / kSub) * hx * kHalfPi;
-                    sum += gauss5(fyy, a, b);
-                    absSum += gauss5(absFyy, a, b);
+                    const size_t piece = size_t(i) * kSub + s;
+                    double fyy[5];
+                    for (int q = 0; q < 5; ++q) {
+                        const double w = tangent[piece * 5 + q];
+                        const double f = integrandOf(phase2[piece * 5 + q], w, tau);
+                        fyy[q] = f * (w * w * d1 * d1 - w * d2);
+                    }
+                    const double r = halfWidth[piece];
+                    double value = kGaussW[0] * fyy[0], absPiece = kGaussW[0] * std::abs(fyy[0]);
+                    for (int q = 1; q < 3; ++q) {
+                        value += kGaussW[q] * (fyy[2 * q - 1] + fyy[2 * q]);
+                        absPiece += kGaussW[q] * (std::abs(fyy[2 * q - 1]) + std::abs(fyy[2 * q]));
+                    }
+                    sum += value * r;
+                    absSum += absPiece * r;
                     c.maxGyy[k] = std::max(c.maxGyy[k], std::abs(sum));
                     c.maxAbsGyy[k] = std::max(c.maxAbsGyy[k], absSum);
                 }
             }
+        }
+    }
+    // ∂f/∂β by central differences at the kSamples² interior points, and f at the kSamples + 1
+    // points along β of the cell's lowest τ: p and tan β once per point, as above.
+    const double d = 1e-4 * hx * kHalfPi;
+    const size_t points = size_t(n - 1) * kSamples, edges = size_t(n - 1) * (kSamples + 1);
+    std::vector<double> phaseBelow(points), phaseAbove(points), tanBelow(points), tanAbove(points);
+    std::vector<double> phaseEdge(edges), tanEdge(edges);
+    for (uint32_t i = 0; i + 1 < n; ++i) {
+        for (int sx = 0; sx < kSamples; ++sx) {
+            const size_t q = size_t(i) * kSamples + sx;
+            const double beta = (i + (sx + 0.5) / kSamples) * hx * kHalfPi;
+            phaseBelow[q] = halfAnglePhase(function, g, beta - d);
+            phaseAbove[q] = halfAnglePhase(function, g, beta + d);
+            tanBelow[q] = halfAngleTangent(beta - d);
+            tanAbove[q] = halfAngleTangent(beta + d);
+        }
+        for (int sx = 0; sx <= kSamples; ++sx) {
+            const size_t q = size_t(i) * (kSamples + 1) + sx;
+            const double beta = (i + double(sx) / kSamples) * hx * kHalfPi;
+            phaseEdge[q] = halfAnglePhase(function, g, beta);
+            tanEdge[q] = halfAngleTangent(beta);
         }
     }
     for (uint32_t j = 0; j + 1 < m; ++j)
@@ -259,21 +315,21 @@ PointLutCells pointLutCells(PhaseFunction function, double g, uint32_t direction
             const size_t k = size_t(j) * (n - 1) + i;
             for (int sx = 0; sx < kSamples; ++sx)
                 for (int sy = 0; sy < kSamples; ++sy) {
-                    const double beta = (i + (sx + 0.5) / kSamples) * hx * kHalfPi;
+                    const size_t q = size_t(i) * kSamples + sx;
                     const double tau = tauOf((j + (sy + 0.5) / kSamples) * hy);
-                    const double d = 1e-4 * hx * kHalfPi;
-                    const double fb = (pointLutIntegrand(function, g, beta + d, tau) -
-                                       pointLutIntegrand(function, g, beta - d, tau)) /
+                    const double fb = (integrandOf(phaseAbove[q], tanAbove[q], tau) -
+                                       integrandOf(phaseBelow[q], tanBelow[q], tau)) /
                                       (2.0 * d);
                     c.maxDerivative[k] = std::max(c.maxDerivative[k], std::abs(fb));
                 }
             // f is largest at the cell's lowest τ (it decreases in τ); along β, at a sample or an
             // edge of that row.
             const double tau = tauOf(j * hy);
-            for (int sx = 0; sx <= kSamples; ++sx)
-                c.maxIntegrand[k] = std::max(
-                    c.maxIntegrand[k],
-                    pointLutIntegrand(function, g, (i + double(sx) / kSamples) * hx * kHalfPi, tau));
+            for (int sx = 0; sx <= kSamples; ++sx) {
+                const size_t q = size_t(i) * (kSamples + 1) + sx;
+                c.maxIntegrand[k] =
+                    std::max(c.maxIntegrand[k], integrandOf(phaseEdge[q], tanEdge[q], tau));
+            }
         }
     return c;
 }
