@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 
 #include <glm/glm.hpp>
 
@@ -185,6 +186,27 @@ bool checkEye(Validator& v, const ViewerDesc& d, const glm::dmat4& m, double zNe
     return false;
 }
 
+// The previous frame's view-projection as the temporal filter uses it: rebased in double to this
+// frame's eye (pipeline/low_resolution.cpp) and stored in float. A matrix that is finite and
+// invertible as given can still overflow float there (entries near the float range times the
+// eye's coordinates), which would hand ±Inf to the shaders' reprojection.
+void checkPreviousRebased(Validator& v, const ViewerDesc& d) {
+    glm::dmat4 translate(1.0);
+    translate[3] = glm::dvec4(d.eyePosition.x, d.eyePosition.y, d.eyePosition.z, 1.0);
+    const glm::dmat4 rebased = toGlm(d.previousViewProjection) * translate;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!(std::abs(rebased[c][r]) <= double(std::numeric_limits<float>::max()))) {
+                v.fail("ViewerDesc.previousViewProjection",
+                       "rebased to eyePosition " TYNDALL_FLOAT3 " (as the temporal filter "
+                       "reprojects) has element [column %d][row %d] = %.9g, beyond float: pass "
+                       "the previous frame's viewProjection in the same world frame as this "
+                       "frame's",
+                       TYNDALL_FLOAT3_ARGS(d.eyePosition), c, r, rebased[c][r]);
+                return;
+            }
+}
+
 // Where a plane lies on the view axis, in words, into out.
 const char* planeText(const AxisPlane& plane, double zNear, char* out, size_t size) {
     if (!plane.found) return "nowhere on the view axis";
@@ -248,6 +270,7 @@ void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
     v.range("ViewerDesc.jitterX", d.jitterX, -1.0f, 1.0f, false, false);
     v.range("ViewerDesc.jitterY", d.jitterY, -1.0f, 1.0f, false, false);
     v.invertible("ViewerDesc.previousViewProjection", d.previousViewProjection);
+    if (usable(d.previousViewProjection) && isFinite(d.eyePosition)) checkPreviousRebased(v, d);
     v.positive("ViewerDesc.zNear", d.zNear);
     v.positive("ViewerDesc.zFar", d.zFar);
     // The planes are compared with the matrices only for a valid convention, zNear and zFar.

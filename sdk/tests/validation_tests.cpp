@@ -103,6 +103,9 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"ViewerDesc.jitterX", [](auto& v, auto&, auto&, auto&, auto&) { v.jitterX = 1.5f; }},
         {"ViewerDesc.jitterY", [](auto& v, auto&, auto&, auto&, auto&) { v.jitterY = kNaN; }},
         {"ViewerDesc.previousViewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v.previousViewProjection = scale(0.0f); }},
+        // Finite and invertible as given, but rebased to the eye (3, 2, -10) its translation column
+        // reaches 1e39, beyond float (docs/hardening.md, finding 4).
+        {"ViewerDesc.previousViewProjection", [](auto& v, auto&, auto&, auto&, auto&) { v.previousViewProjection = scale(1e38f); }},
         {"ViewerDesc.zNear", [](auto& v, auto&, auto&, auto&, auto&) { v.zNear = -1.0f; }},
         {"ViewerDesc.zFar", [](auto& v, auto&, auto&, auto&, auto&) { v.zFar = 0.05f; }},
         // The viewport inside the context's 64 x 32 framebuffer.

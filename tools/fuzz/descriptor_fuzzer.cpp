@@ -84,14 +84,9 @@ bool finiteView(const td::GpuViewConstants& view) {
     return finite(used);
 }
 
-// The composite constants. Known finding, excluded until validation refuses it
-// (docs/hardening.md, "Findings"): the previous view-projection, invertible and finite as given,
-// overflows to ±Inf when rebased to the camera-relative frame.
-bool finiteComposite(const td::GpuCompositeConstants& composite) {
-    td::GpuCompositeConstants used = composite;
-    for (float& m : used.previousViewProjection) m = 0.0f;
-    return finite(used);
-}
+// The composite constants, all of them: the previous view-projection rebased to this frame's eye
+// included (docs/hardening.md, "Findings" 4: validation refuses one that overflows there).
+bool finiteComposite(const td::GpuCompositeConstants& composite) { return finite(composite); }
 
 // The stub backend: checks each pass against backend.h and records nothing. Its per-context
 // resources are a heap object, so a context that forgets destroyResources leaks visibly.

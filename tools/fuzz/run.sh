@@ -39,7 +39,9 @@ exr)
     options+=(-dict="$here/exr.dict" -max_len=4096 -malloc_limit_mb=2048 -rss_limit_mb=2560)
     ;;
 descriptors)
-    seeds=() # the empty input is the valid default frame; the fuzzer grows its own corpus
+    # The empty input is the valid default frame; the fuzzer grows its own corpus. The inputs of
+    # the fixed findings are replayed first (regression inputs).
+    seeds=("$here"/findings/*-descriptors-*)
     options+=(-max_len=1024)
     ;;
 *)
