@@ -6,6 +6,7 @@
 
 #include "lights/falloff_table.h"
 #include "lights/point_light.h"
+#include "lights/quadrature.h"
 #include "lights/table_bounds.h"
 
 using namespace tyndall;
@@ -14,17 +15,6 @@ using namespace tyndall::lights;
 namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
-
-// 5-point Gauss-Legendre, the rule pointLutCells states it uses, here on pointLutIntegrand itself
-// (one full evaluation per node): the reference the cells' shared per-node factors must equal.
-template <class F> double gauss5(const F& f, double a, double b) {
-    static constexpr double x[3] = {0.0, 0.5384693101056831, 0.9061798459386640};
-    static constexpr double w[3] = {0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
-    const double m = 0.5 * (a + b), r = 0.5 * (b - a);
-    double s = w[0] * f(m);
-    for (int k = 1; k < 3; ++k) s += w[k] * (f(m - r * x[k]) + f(m + r * x[k]));
-    return s * r;
-}
 
 PhaseTerm term(PhaseFunction function, float g) {
     PhaseTerm t;
@@ -39,7 +29,8 @@ PhaseTerm term(PhaseFunction function, float g) {
 TEST_CASE("table bounds: the cells' per-node factors give what evaluating the integrand per node "
           "gives") {
     // pointLutCells evaluates p(cos 2β) and tan β once per quadrature node and reuses them on
-    // every row; the maxima must be those of the definition in point_light.h, evaluated directly.
+    // every row; the maxima must be those of the definition in point_light.h, evaluated directly
+    // (pointLutIntegrand at every node of the same rule, gauss5).
     const PhaseFunction function = PhaseFunction::HenyeyGreenstein;
     const double g = 0.7;
     const PointLutCells cells = pointLutCells(function, g);
