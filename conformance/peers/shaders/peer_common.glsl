@@ -5,7 +5,8 @@
 // Bindings (one descriptor set, src/peer_renderer.cpp): 0 the core's ViewConstants, 1
 // PeerConstants, 2 the camera depth (one float per pixel, row-major), 3 every light's shadow
 // image (one float per texel, layers stacked top to bottom), 4 the result (per pixel: in-scatter
-// rgb, then transmittance rgb), 5 the froxel grid.
+// rgb, then transmittance rgb), 5 the froxel grid, 6 a temporal froxel setting's history (the
+// last frame's blended injection, the grid's layout).
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 #include "scattering.glsl"

@@ -66,12 +66,24 @@ TYNDALL_PEER_STRUCT(PeerConstants) {
     // Froxel slices, view depth z(s) = x · (2^(s / y) − 1) for s in [0, grid.z]: x = zFar /
     // (2^(grid.z / y) − 1), y = slices per doubling of z + x, zw = 0
     TYNDALL_PEER_VEC4(froxelDepth);
+    // Froxel temporal reprojection (all zero for a single-frame grid): xyz = this frame's offset
+    // of every cell's sample point from its centre, in cells across, down and in slices, each in
+    // [-0.5, 0.5); w = the history's blend weight, [0, 1) (0: no history, nothing is read)
+    TYNDALL_PEER_VEC4(froxelJitter);
+    // xyz = this frame's eye minus the history's eye (metres: camera-relative p + xyz is relative
+    // to the previous eye), w = 0
+    TYNDALL_PEER_VEC4(historyOffset);
+    // xyz = the history's view axis (unit; its view depth of previous-camera-relative q is
+    // dot(q, xyz)), w = 0
+    TYNDALL_PEER_VEC4(historyAxis);
+    // this frame's camera-relative position → the history's clip space (its view-projection)
+    TYNDALL_PEER_MAT4(historyViewProjection);
     PeerLight lights[TYNDALL_PEER_MAX_LIGHTS];
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(PeerLight) == 19 * 16 + 6 * 64, "PeerLight: std140 vec4 / mat4 members only");
-static_assert(sizeof(PeerConstants) == 80 + TYNDALL_PEER_MAX_LIGHTS * sizeof(PeerLight),
+static_assert(sizeof(PeerConstants) == 128 + 64 + TYNDALL_PEER_MAX_LIGHTS * sizeof(PeerLight),
               "PeerConstants: std140 vec4 / mat4 members only");
 } // namespace tyndall::peers
 #endif

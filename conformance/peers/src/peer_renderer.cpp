@@ -18,8 +18,16 @@
 namespace tyndall::peers {
 namespace {
 
-constexpr uint32_t kBindings = 6;
-enum Binding : uint32_t { View = 0, Peer = 1, Depth = 2, Shadow = 3, Result = 4, Froxels = 5 };
+constexpr uint32_t kBindings = 7;
+enum Binding : uint32_t {
+    View = 0,
+    Peer = 1,
+    Depth = 2,
+    Shadow = 3,
+    Result = 4,
+    Froxels = 5,
+    History = 6, // a 16-byte placeholder; a temporal setting binds its own history's buffer
+};
 
 bool fail(std::string* error, const std::string& text, VkResult r = VK_SUCCESS) {
     if (error)
@@ -91,6 +99,41 @@ struct Buffer {
     VkDeviceSize size = 0;
 };
 
+// The i-th point (i >= 0) of the radical-inverse sequence in `base`, wrapped to [-0.5, 0.5):
+// point 0 is 0 (the cell's centre, so a reset history's first frame is the single-frame grid's),
+// and the first b^k points of each axis cover it evenly.
+double haltonOffset(uint32_t index, uint32_t base) {
+    double value = 0.0, scale = 1.0;
+    for (uint32_t i = index; i > 0; i /= base) {
+        scale /= base;
+        value += scale * double(i % base);
+    }
+    return value < 0.5 ? value : value - 1.0;
+}
+
+// The camera a frame was rendered from, as the next frame's reprojection needs it.
+struct Camera {
+    glm::dmat4 viewProjection{1.0}; // world → clip
+    glm::dvec3 eye{0.0};
+    glm::dvec3 axis{0.0, 0.0, 1.0}; // unit view axis
+};
+
+// One temporal setting's history: the blended injection of its last frame, kept per setting so
+// that interleaved settings (the benchmark's rounds) each carry their own.
+struct TemporalHistory {
+    PeerSetting setting;
+    Buffer buffer;
+    uint32_t frames = 0; // frames blended into the buffer since the last reset (0: empty)
+    uint32_t width = 0, height = 0;
+    double zFar = 0.0;
+    Camera camera;
+};
+
+bool sameGrid(const PeerSetting& a, const PeerSetting& b) {
+    return a.tilePixels == b.tilePixels && a.slices == b.slices &&
+           a.temporalFrames == b.temporalFrames;
+}
+
 } // namespace
 
 std::string unsupportedReason(const std::vector<vk::headless::FrameLight>& lights) {
@@ -115,16 +158,20 @@ struct PeerRenderer::State {
     VkPipeline march = VK_NULL_HANDLE, inject = VK_NULL_HANDLE, integrate = VK_NULL_HANDLE,
                apply = VK_NULL_HANDLE;
     Buffer buffers[kBindings];
+    std::vector<TemporalHistory> histories;
     bool descriptorsWritten = false;
+    VkBuffer boundHistory = VK_NULL_HANDLE; // binding 6 as last written
     bool hasFrame = false;
     PeerConstants constants{};
     uint32_t width = 0, height = 0;
     double zFar = 0.0;
+    Camera camera;
 
+    bool allocate(Buffer& b, VkDeviceSize size, VkBufferUsageFlags usage, std::string* error);
     bool makeBuffer(Binding binding, VkDeviceSize size, std::string* error);
     void freeBuffer(Buffer& b);
     bool pipeline(const uint32_t* code, size_t bytes, VkPipeline* out, std::string* error);
-    void writeDescriptors();
+    void writeDescriptors(const Buffer& history);
 };
 
 PeerRenderer::PeerRenderer() : state_(std::make_unique<State>()) {}
@@ -136,11 +183,20 @@ bool PeerRenderer::State::makeBuffer(Binding binding, VkDeviceSize size, std::st
     if (b.buffer != VK_NULL_HANDLE && b.size >= size) return true;
     freeBuffer(b);
     descriptorsWritten = false;
+    // The grid is also the source of a temporal history's copy.
+    const VkBufferUsageFlags usage =
+        binding <= Peer ? VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT
+                        : VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                              (binding == Froxels ? VK_BUFFER_USAGE_TRANSFER_SRC_BIT : 0);
+    return allocate(b, size, usage, error);
+}
+
+bool PeerRenderer::State::allocate(Buffer& b, VkDeviceSize size, VkBufferUsageFlags usage,
+                                   std::string* error) {
     const VkDevice d = device->device;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
-    info.usage = binding <= Peer ? VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT
-                                 : VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     VkResult r = vkCreateBuffer(d, &info, nullptr, &b.buffer);
     if (r != VK_SUCCESS) return fail(error, "vkCreateBuffer", r);
@@ -190,12 +246,12 @@ bool PeerRenderer::State::pipeline(const uint32_t* code, size_t bytes, VkPipelin
     return vk::headless::createComputePipeline(*device, code, bytes, pipelineLayout, out, error);
 }
 
-void PeerRenderer::State::writeDescriptors() {
-    if (descriptorsWritten) return;
+void PeerRenderer::State::writeDescriptors(const Buffer& history) {
+    if (descriptorsWritten && boundHistory == history.buffer) return;
     VkDescriptorBufferInfo infos[kBindings];
     VkWriteDescriptorSet writes[kBindings];
     for (uint32_t i = 0; i < kBindings; ++i) {
-        infos[i] = {buffers[i].buffer, 0, VK_WHOLE_SIZE};
+        infos[i] = {i == History ? history.buffer : buffers[i].buffer, 0, VK_WHOLE_SIZE};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = set;
         writes[i].dstBinding = i;
@@ -206,6 +262,7 @@ void PeerRenderer::State::writeDescriptors() {
     }
     vkUpdateDescriptorSets(device->device, kBindings, writes, 0, nullptr);
     descriptorsWritten = true;
+    boundHistory = history.buffer;
 }
 
 bool PeerRenderer::create(vk::headless::Device& device, std::string* error) {
@@ -237,7 +294,7 @@ bool PeerRenderer::create(vk::headless::Device& device, std::string* error) {
                                " bytes) is below the peers' constant block (" +
                                std::to_string(sizeof(PeerConstants)) + " bytes)");
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4}};
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 2;
@@ -256,7 +313,8 @@ bool PeerRenderer::create(vk::headless::Device& device, std::string* error) {
         !s.pipeline(froxel_apply_comp, sizeof froxel_apply_comp, &s.apply, error))
         return false;
     return s.makeBuffer(View, sizeof(GpuViewConstants), error) &&
-           s.makeBuffer(Peer, sizeof(PeerConstants), error);
+           s.makeBuffer(Peer, sizeof(PeerConstants), error) &&
+           s.makeBuffer(History, 16, error);
 }
 
 void PeerRenderer::destroy() {
@@ -266,6 +324,8 @@ void PeerRenderer::destroy() {
     vkDeviceWaitIdle(d);
     for (Buffer& b : s.buffers)
         s.freeBuffer(b);
+    for (TemporalHistory& h : s.histories)
+        s.freeBuffer(h.buffer);
     for (VkPipeline* p : {&s.march, &s.inject, &s.integrate, &s.apply}) {
         if (*p) vkDestroyPipeline(d, *p, nullptr);
         *p = VK_NULL_HANDLE;
@@ -291,6 +351,8 @@ bool PeerRenderer::setFrame(const vk::headless::FrameInputs& in, std::string* er
     const glm::dmat4 vp = toGlm(in.viewer.viewProjection);
     const glm::dvec3 axis = glm::normalize(glm::dvec3(vp[0][3], vp[1][3], vp[2][3]));
     set(c.viewAxis, axis.x, axis.y, axis.z, 0.0);
+    const Float3& viewerEye = in.viewer.eyePosition;
+    const Camera camera{vp, glm::dvec3(viewerEye.x, viewerEye.y, viewerEye.z), axis};
     size_t shadowTexels = 0;
     for (const vk::headless::FrameLight& l : in.lights)
         if (l.shadowMap && l.shadowDesc.elementCount > 0) shadowTexels += l.shadowMap->data.size();
@@ -355,8 +417,14 @@ bool PeerRenderer::setFrame(const vk::headless::FrameInputs& in, std::string* er
     s.constants = c;
     s.width = w, s.height = h;
     s.zFar = in.viewer.zFar;
+    s.camera = camera;
     s.hasFrame = true;
     return true;
+}
+
+void PeerRenderer::resetHistory() {
+    for (TemporalHistory& h : state_->histories)
+        h.frames = 0;
 }
 
 bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::string* error) {
@@ -378,19 +446,62 @@ bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::str
             0.0, 0.0);
     }
     const VkDeviceSize cells = VkDeviceSize(grid[0]) * grid[1] * grid[2];
+    const VkDeviceSize gridBytes = cells * 4 * sizeof(float);
     if (!s.makeBuffer(Result, VkDeviceSize(s.width) * s.height * 2 * 4 * sizeof(float), error) ||
-        !s.makeBuffer(Froxels, froxel ? cells * 4 * sizeof(float) : 16, error))
+        !s.makeBuffer(Froxels, froxel ? gridBytes : 16, error))
         return false;
+
+    // Temporal: this setting's history, emptied when the frame's grid no longer matches it (a
+    // new size or far plane moves every cell).
+    TemporalHistory* history = nullptr;
+    const bool temporal = froxel && setting.temporalFrames > 0;
+    if (temporal) {
+        for (TemporalHistory& h : s.histories)
+            if (sameGrid(h.setting, setting)) history = &h;
+        if (!history) {
+            s.histories.push_back({});
+            history = &s.histories.back();
+            history->setting = setting;
+        }
+        if (history->buffer.buffer == VK_NULL_HANDLE || history->buffer.size < gridBytes) {
+            s.freeBuffer(history->buffer);
+            history->frames = 0;
+            if (!s.allocate(history->buffer, gridBytes,
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            error))
+                return false;
+        }
+        if (history->width != s.width || history->height != s.height ||
+            history->zFar != s.zFar)
+            history->frames = 0;
+        const uint32_t n = history->frames;
+        set(c.froxelJitter, haltonOffset(n, 2), haltonOffset(n, 3), haltonOffset(n, 5),
+            std::min(kHistoryWeight, double(n) / double(n + 1)));
+        const glm::dvec3 offset = s.camera.eye - history->camera.eye;
+        set(c.historyOffset, offset.x, offset.y, offset.z, 0.0);
+        const glm::dvec3& axis = history->camera.axis;
+        set(c.historyAxis, axis.x, axis.y, axis.z, 0.0);
+        // Previous clip of a point given relative to this frame's eye: the previous world →
+        // clip rebased to this eye, in double (the translation cancels before rounding).
+        glm::dmat4 translate(1.0);
+        translate[3] = glm::dvec4(s.camera.eye, 1.0);
+        copy(c.historyViewProjection, history->camera.viewProjection * translate);
+    }
     std::memcpy(s.buffers[Peer].mapped, &c, sizeof c);
-    s.writeDescriptors();
+    s.writeDescriptors(history ? history->buffer : s.buffers[History]);
 
     const auto groups = [](uint32_t n, uint32_t size) { return (n + size - 1) / size; };
-    const auto barrier = [](VkCommandBuffer cmd, VkPipelineStageFlags to, VkAccessFlags access) {
+    const auto barrierFrom = [](VkCommandBuffer cmd, VkPipelineStageFlags from,
+                                VkAccessFlags written, VkPipelineStageFlags to,
+                                VkAccessFlags access) {
         VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-        b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        b.srcAccessMask = written;
         b.dstAccessMask = access;
-        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, to, 0, 1, &b, 0, nullptr,
-                             0, nullptr);
+        vkCmdPipelineBarrier(cmd, from, to, 0, 1, &b, 0, nullptr, 0, nullptr);
+    };
+    const auto barrier = [&](VkCommandBuffer cmd, VkPipelineStageFlags to, VkAccessFlags access) {
+        barrierFrom(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, to,
+                    access);
     };
     const auto record = [&](VkCommandBuffer cmd) {
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.pipelineLayout, 0, 1, &s.set,
@@ -402,6 +513,17 @@ bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::str
             const VkAccessFlags readWrite = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.inject);
             vkCmdDispatch(cmd, groups(grid[0], 4), groups(grid[1], 4), groups(grid[2], 4));
+            if (temporal) {
+                // The blended injection is the next frame's history: copied out before the
+                // integration overwrites the grid in place, and visible to the next frame's
+                // injection (a later submission) before it reads it.
+                barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+                const VkBufferCopy region{0, 0, gridBytes};
+                vkCmdCopyBuffer(cmd, s.buffers[Froxels].buffer, history->buffer.buffer, 1,
+                                &region);
+                barrierFrom(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+            }
             barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, readWrite);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.integrate);
             vkCmdDispatch(cmd, groups(grid[0], 8), groups(grid[1], 8), 1);
@@ -413,6 +535,15 @@ bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::str
     };
     double hostMs = 0.0;
     if (!s.device->submitAndWait(record, error, &hostMs)) return false;
+    if (temporal) {
+        out->historyFrames = history->frames;
+        history->frames = std::min<uint32_t>(history->frames + 1, UINT32_MAX - 1);
+        history->width = s.width, history->height = s.height;
+        history->zFar = s.zFar;
+        history->camera = s.camera;
+    } else {
+        out->historyFrames = 0;
+    }
 
     const float* result = static_cast<const float*>(s.buffers[Result].mapped);
     out->inScatter = image::Image(s.width, s.height, 3, 0.0f);
@@ -424,6 +555,25 @@ bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::str
             out->transmittance.data[3 * p + ch] = result[8 * p + 4 + ch];
         }
     out->hostMs = hostMs;
+    return true;
+}
+
+} // namespace tyndall::peers
+
+namespace tyndall::peers {
+
+bool renderMeasured(PeerRenderer& renderer, const PeerSetting& setting, PeerOutputs* out,
+                    std::string* error) {
+    if (setting.method != PeerMethod::Froxel || setting.temporalFrames == 0)
+        return renderer.render(setting, out, error);
+    renderer.resetHistory();
+    std::vector<double> times;
+    for (uint32_t i = 0; i < setting.temporalFrames; ++i) {
+        if (!renderer.render(setting, out, error)) return false;
+        times.push_back(out->hostMs);
+    }
+    std::sort(times.begin(), times.end());
+    out->hostMs = times[times.size() / 2];
     return true;
 }
 

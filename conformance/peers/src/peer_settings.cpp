@@ -20,7 +20,10 @@ bool parseMethodName(const std::string& name, PeerMethod* method) {
 
 std::string settingLabel(const PeerSetting& s) {
     if (s.method == PeerMethod::RayMarch) return "march " + std::to_string(s.steps);
-    return "froxel " + std::to_string(s.tilePixels) + "px x" + std::to_string(s.slices);
+    std::string label =
+        "froxel " + std::to_string(s.tilePixels) + "px x" + std::to_string(s.slices);
+    if (s.temporalFrames > 0) label += " t" + std::to_string(s.temporalFrames);
+    return label;
 }
 
 void froxelGrid(const PeerSetting& s, uint32_t width, uint32_t height, uint32_t grid[3]) {
@@ -39,6 +42,8 @@ std::string settingError(const PeerSetting& s) {
     if (s.tilePixels < 1 || s.tilePixels > 256)
         return "PeerSetting::tilePixels must be in [1, 256]";
     if (s.slices < 2 || s.slices > 1024) return "PeerSetting::slices must be in [2, 1024]";
+    if (s.temporalFrames == 1 || s.temporalFrames > 256)
+        return "PeerSetting::temporalFrames must be 0 (off) or in [2, 256]";
     return "";
 }
 
@@ -47,14 +52,19 @@ std::vector<PeerSetting> settingLadder(PeerMethod method, bool full) {
     if (method == PeerMethod::RayMarch) {
         const uint32_t steps[] = {8, 16, 32, 64, 128, 256, 512, 1024};
         for (uint32_t n : steps)
-            if (full || n == 64) ladder.push_back({PeerMethod::RayMarch, n, 12, 64});
+            if (full || n == 64) ladder.push_back({PeerMethod::RayMarch, n, 12, 64, 0});
         return ladder;
     }
     // Cell side and slices together, coarse to fine; 12 px x 64 is Unreal's and Frostbite's
     // usual 160 x 90 x 64 at 1080p. The finest (4 px x 192) is 480 x 270 x 192 cells, 400 MB.
     const uint32_t grids[][2] = {{24, 32}, {16, 48}, {12, 64}, {8, 96}, {6, 128}, {4, 192}};
-    for (const auto& g : grids)
-        if (full || g[0] == 12) ladder.push_back({PeerMethod::Froxel, 64, g[0], g[1]});
+    // The temporal grid follows its single-frame one: the same cells and one more pass's worth
+    // of work (the history's read and copy).
+    for (const auto& g : grids) {
+        if (!full && g[0] != 12) continue;
+        ladder.push_back({PeerMethod::Froxel, 64, g[0], g[1], 0});
+        if (full && g[0] == 12) ladder.push_back({PeerMethod::Froxel, 64, g[0], g[1], kTemporalFrames});
+    }
     return ladder;
 }
 

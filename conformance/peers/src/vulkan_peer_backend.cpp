@@ -35,7 +35,7 @@ bool VulkanPeerBackend::render(const suite::SuiteFrame& frame, const std::string
     }
     const vk::headless::FrameInputs inputs = suite::headlessInputs(frame);
     PeerOutputs result;
-    if (!renderer_.setFrame(inputs, error) || !renderer_.render(*chosen, &result, error))
+    if (!renderer_.setFrame(inputs, error) || !renderMeasured(renderer_, *chosen, &result, error))
         return false;
     out->composite = result.inScatter;
     if (frame.colour && frame.colour->data.size() == result.inScatter.data.size())

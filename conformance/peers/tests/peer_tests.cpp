@@ -56,13 +56,14 @@ vk::headless::FrameInputs inputsOf(const suite::CaseData& c) {
     return in;
 }
 
+// The frame the suite measures (peers::renderMeasured: a temporal setting's last of its frames).
 image::Metrics render(Fixture& f, const suite::CaseData& c, const peers::PeerSetting& setting,
                       double* maxRelative = nullptr) {
     std::string error;
     peers::PeerOutputs out;
     INFO(error);
     REQUIRE(f.renderer.setFrame(inputsOf(c), &error));
-    REQUIRE(f.renderer.render(setting, &out, &error));
+    REQUIRE(peers::renderMeasured(f.renderer, setting, &out, &error));
     image::Metrics m;
     REQUIRE(image::computeMetrics(out.inScatter, c.inScatter, c.manifest.eps, &m, &error));
     if (maxRelative) {
@@ -81,9 +82,28 @@ image::Metrics render(Fixture& f, const suite::CaseData& c, const peers::PeerSet
     return m;
 }
 
-peers::PeerSetting march(uint32_t steps) { return {peers::PeerMethod::RayMarch, steps, 12, 64}; }
-peers::PeerSetting froxel(uint32_t tile, uint32_t slices) {
-    return {peers::PeerMethod::Froxel, 64, tile, slices};
+peers::PeerSetting march(uint32_t steps) {
+    return {peers::PeerMethod::RayMarch, steps, 12, 64, 0};
+}
+peers::PeerSetting froxel(uint32_t tile, uint32_t slices, uint32_t temporalFrames = 0) {
+    return {peers::PeerMethod::Froxel, 64, tile, slices, temporalFrames};
+}
+
+// One frame of `setting` on the frame last set, as render() gives it.
+peers::PeerOutputs frame(Fixture& f, const peers::PeerSetting& setting) {
+    std::string error;
+    peers::PeerOutputs out;
+    INFO(error);
+    REQUIRE(f.renderer.render(setting, &out, &error));
+    return out;
+}
+
+double maxAbsDifference(const image::Image& a, const image::Image& b) {
+    REQUIRE(a.data.size() == b.data.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < a.data.size(); ++i)
+        worst = std::max(worst, std::fabs(double(a.data[i]) - double(b.data[i])));
+    return worst;
 }
 
 } // namespace
@@ -138,6 +158,85 @@ TEST_CASE("the froxel grid's error shrinks with its cells") {
     CHECK(render(f, infinite, march(64)).nonFiniteCount == 0);
 }
 
+TEST_CASE("the temporal froxel grid averages its jittered samples: lower error on shafts") {
+    // A single-frame cell takes one visibility sample at its centre: a cell a shadow edge
+    // crosses is lit or dark as a whole, and the light leaks across the edge by up to a cell.
+    // With a static camera the reprojected history is the same cell (its centre maps onto
+    // itself), so after K frames the cell holds a weighted average of K samples jittered over
+    // the cell (Halton points in x, y and the slice): the fraction of the cell the light
+    // reaches, the average the reference's integral along each pixel's ray approaches, instead
+    // of one point of it. Shafts' edges are where the grid's error is; the average lowers it.
+    // Required: after kTemporalFrames frames, a lower SMAPE than the single-frame grid at the
+    // same cells, on the town's shafts (a single map) and the street's (cascades).
+    Fixture f;
+    for (const char* name : {"sunset_town", "cascaded_street"}) {
+        INFO(name);
+        const suite::CaseData c = loadCase(name);
+        const image::Metrics single = render(f, c, froxel(12, 64));
+        const image::Metrics temporal = render(f, c, froxel(12, 64, peers::kTemporalFrames));
+        CHECK(temporal.nonFiniteCount == 0);
+        CHECK(temporal.smape < single.smape);
+    }
+}
+
+TEST_CASE("a temporal froxel's first frame after a reset is the single-frame grid's") {
+    // Frame 0 of the jitter is the cell's centre and an empty history weighs 0: the same
+    // samples and no blend, so the same result (the same shader code; only rounding could
+    // differ, and here nothing is computed differently).
+    Fixture f;
+    const suite::CaseData c = loadCase("sunset_town");
+    std::string error;
+    INFO(error);
+    REQUIRE(f.renderer.setFrame(inputsOf(c), &error));
+    const peers::PeerSetting temporal = froxel(12, 64, 8);
+    const peers::PeerOutputs single = frame(f, froxel(12, 64));
+    const peers::PeerOutputs first = frame(f, temporal);
+    CHECK(first.historyFrames == 0);
+    CHECK(maxAbsDifference(first.inScatter, single.inScatter) <= 1e-6 * 50.0);
+    // The history carries on: frame 1 blends (and differs), until a reset.
+    const peers::PeerOutputs second = frame(f, temporal);
+    CHECK(second.historyFrames == 1);
+    CHECK(maxAbsDifference(second.inScatter, single.inScatter) > 0.0);
+    f.renderer.resetHistory();
+    const peers::PeerOutputs reset = frame(f, temporal);
+    CHECK(reset.historyFrames == 0);
+    CHECK(maxAbsDifference(reset.inScatter, single.inScatter) <= 1e-6 * 50.0);
+}
+
+TEST_CASE("temporal histories are kept per setting, so interleaved settings keep theirs") {
+    // The benchmark renders its settings in rotation: a single-frame grid and a second temporal
+    // grid between two temporal frames must not touch the first one's history.
+    Fixture f;
+    const suite::CaseData c = loadCase("sunset_town");
+    std::string error;
+    INFO(error);
+    REQUIRE(f.renderer.setFrame(inputsOf(c), &error));
+    const peers::PeerSetting a = froxel(12, 64, 16), b = froxel(24, 32, 16);
+    std::vector<peers::PeerOutputs> alone;
+    for (int i = 0; i < 3; ++i)
+        alone.push_back(frame(f, a));
+    f.renderer.resetHistory();
+    for (int i = 0; i < 3; ++i) {
+        const peers::PeerOutputs mixed = frame(f, a);
+        CHECK(mixed.historyFrames == uint32_t(i));
+        CHECK(maxAbsDifference(mixed.inScatter, alone[size_t(i)].inScatter) == 0.0);
+        frame(f, froxel(12, 64));
+        frame(f, b);
+    }
+    // A moved camera is reprojected, not reset: the history stays and the result is finite.
+    suite::CaseData moved = loadCase("sunset_town");
+    moved.scene.camera.eye.x += 0.25f;
+    moved.scene.camera.target.x += 0.25f;
+    vk::headless::FrameInputs in = inputsOf(moved);
+    REQUIRE(f.renderer.setFrame(in, &error));
+    const peers::PeerOutputs next = frame(f, a);
+    CHECK(next.historyFrames == 3);
+    size_t nonFinite = 0;
+    for (float v : next.inScatter.data)
+        nonFinite += std::isfinite(v) ? 0 : 1;
+    CHECK(nonFinite == 0);
+}
+
 TEST_CASE("local lights: the march's error falls with the step for every local layout") {
     // Spot (perspective map, variable falloff), omni with a cube map, omni with a dual
     // paraboloid: the emission, phase and light-to-sample transmittance are smooth along a ray
@@ -176,6 +275,16 @@ TEST_CASE("settings are validated naming the field, and the ladders") {
     CHECK(peers::settingError(froxel(0, 64)).find("PeerSetting::tilePixels") != std::string::npos);
     CHECK(peers::settingError(froxel(12, 1)).find("PeerSetting::slices") != std::string::npos);
     CHECK(peers::settingError(froxel(12, 64)).empty());
+    CHECK(peers::settingError(froxel(12, 64, 1)).find("PeerSetting::temporalFrames") !=
+          std::string::npos);
+    CHECK(peers::settingError(froxel(12, 64, 257)).find("PeerSetting::temporalFrames") !=
+          std::string::npos);
+    CHECK(peers::settingError(froxel(12, 64, 16)).empty());
+    CHECK(peers::settingLabel(froxel(12, 64, 16)) == "froxel 12px x64 t16");
+    const auto froxels = peers::settingLadder(peers::PeerMethod::Froxel, true);
+    CHECK(std::count_if(froxels.begin(), froxels.end(), [](const peers::PeerSetting& s) {
+              return s.temporalFrames == peers::kTemporalFrames && s.tilePixels == 12;
+          }) == 1);
     uint32_t grid[3];
     peers::froxelGrid(froxel(12, 64), 1920, 1080, grid);
     CHECK((grid[0] == 160 && grid[1] == 90 && grid[2] == 64));

@@ -27,6 +27,9 @@ struct PeerOutputs {
     // Host time from vkQueueSubmit of the method's passes (one command buffer) to its fence,
     // milliseconds: the cost to compare with (on a CPU device, the rendering itself).
     double hostMs = 0.0;
+    // A temporal froxel setting: the frames its history held before this one (0: the first
+    // after a reset, rendered from its own samples alone); 0 for every other setting.
+    uint32_t historyFrames = 0;
 };
 
 // Empty when the peer methods can render a frame with these lights, else the reason, one line
@@ -49,11 +52,29 @@ class PeerRenderer {
     // maps into the renderer's buffers. Fails with unsupportedReason for lights it cannot render.
     bool setFrame(const vk::headless::FrameInputs& inputs, std::string* error);
     // Renders the frame last set with `setting` and reads the result back.
+    //
+    // A temporal froxel setting (temporalFrames > 0) renders one frame of a sequence: its cells
+    // are sampled at the frame's jitter (point n of the Halton 2, 3, 5 sequences, in cells;
+    // point 0 is the centre), blended with the setting's history as PeerSetting says (weight
+    // min(kHistoryWeight, n / (n + 1)) after n frames), and the blend becomes the history. The
+    // history is the renderer's, one per setting (interleaved settings keep theirs), carried
+    // across setFrame calls: a moved camera is reprojected through the previous frame's
+    // view-projection; a new frame size or far plane empties it. The sequence's camera is the
+    // caller's to move; nothing here knows a frame's time.
     bool render(const PeerSetting& setting, PeerOutputs* out, std::string* error);
+    // Empties every temporal history: the next temporal frame of each setting is its first.
+    void resetHistory();
 
   private:
     struct State;
     std::unique_ptr<State> state_;
 };
+
+// The frame the suite and the benchmark measure for one setting of the frame last set: one
+// frame; for a temporal froxel setting the last of temporalFrames frames of the static frame from
+// an empty history (the jitter advancing, the history carried), with hostMs the median of those
+// frames' host times, one frame's cost in steady state.
+bool renderMeasured(PeerRenderer& renderer, const PeerSetting& setting, PeerOutputs* out,
+                    std::string* error);
 
 } // namespace tyndall::peers

@@ -25,14 +25,29 @@ struct PeerSetting {
     // across (12 px: 160 x 90 at 1920 x 1080).
     uint32_t tilePixels = 12;
     uint32_t slices = 64; // Froxel: depth slices, [2, 1024], exponential in view depth
+    // Froxel: temporal reprojection, 0 = off (one frame's samples), else [2, 256]: each frame
+    // jitters the cells' sample points (Halton 2, 3, 5 over frames) and blends the injected grid
+    // with the last frame's reprojected through the previous view-projection
+    // (PeerRenderer::render). The value is the frames the suite and the benchmark render from a
+    // reset history before measuring the last one's error (kTemporalFrames by default).
+    uint32_t temporalFrames = 0;
 };
+
+// The frames a temporal froxel setting is measured after: 16, a full cycle of the blend's ramp
+// (kHistoryWeight is reached at the 10th frame) and of the jitter's first 16 Halton points.
+constexpr uint32_t kTemporalFrames = 16;
+// The weight of the reprojected history in a temporal frame's blend, once the history holds
+// enough frames: 0.9, Unreal's and Frostbite's usual (about 19 frames' effective average, so a
+// change in the scene fades in over ~20 frames). A history of n frames weighs min(0.9, n/(n+1)):
+// the plain average of the first frames, weight 0 on the first (the frame's own samples alone).
+constexpr double kHistoryWeight = 0.9;
 
 // "march", "froxel".
 const char* methodName(PeerMethod method);
 // "march" or "froxel" -> the method; false for anything else.
 bool parseMethodName(const std::string& name, PeerMethod* method);
 
-// A short label for reports: "march 64", "froxel 12px x64".
+// A short label for reports: "march 64", "froxel 12px x64", "froxel 12px x64 t16" (temporal).
 std::string settingLabel(const PeerSetting& setting);
 // The grid of a froxel setting at a frame size: cells across, down, in depth.
 void froxelGrid(const PeerSetting& setting, uint32_t width, uint32_t height, uint32_t grid[3]);
@@ -41,8 +56,9 @@ void froxelGrid(const PeerSetting& setting, uint32_t width, uint32_t height, uin
 std::string settingError(const PeerSetting& setting);
 
 // The settings a run measures, cheapest first. full: the ladder (march 8 ... 1024 steps; froxel
-// cells of 24 px x 32 slices ... 4 px x 192 slices); otherwise the method's usual default
-// (march 64; froxel 12 px x 64 slices, i.e. 160 x 90 x 64 at 1080p).
+// cells of 24 px x 32 slices ... 4 px x 192 slices, and 12 px x 64 with temporal reprojection
+// over kTemporalFrames frames); otherwise the method's usual default (march 64; froxel 12 px x
+// 64 slices, i.e. 160 x 90 x 64 at 1080p, single-frame).
 std::vector<PeerSetting> settingLadder(PeerMethod method, bool full);
 
 } // namespace tyndall::peers
