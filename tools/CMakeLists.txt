@@ -28,6 +28,7 @@ foreach(source reference_pass.vert reference_pass.frag)
 endforeach()
 add_executable(tyndall-bench bench/main.cpp bench/preset_frames.cpp bench/reference_pass.cpp
                              bench/bench_results.cpp bench/peer_comparison.cpp
+                             bench/scaling_sweep.cpp
                              ${bench_shader_headers})
 # json.h is conformance/report's own JSON writer (private to tyndall_report, linked here): the
 # benchmark's file reuses it rather than carrying a second writer.
@@ -48,6 +49,12 @@ if(TYNDALL_BUILD_TESTS)
             -DCASES=${PROJECT_SOURCE_DIR}/conformance/cases
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_smoke
             -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/smoke_test.cmake)
+  # The scaling sweeps at two tiny points each: the tables and their exponent rows are printed.
+  add_test(NAME "bench: sweep smoke run at 160x90"
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:tyndall-bench>
+            -DCASES=${PROJECT_SOURCE_DIR}/conformance/cases
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_sweep_smoke
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/sweep_smoke_test.cmake)
 endif()
 
 # Sanitizer builds (the `debug` preset) only: the leak check of LeakSanitizer's suppressions.

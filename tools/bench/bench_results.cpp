@@ -231,6 +231,7 @@ bool writeJson(const std::string& path, const BenchRun& run,
         sums.array.push_back(sv);
     }
     doc.add("summary", sums);
+    if (!run.sweeps.empty()) doc.add("sweeps", sweepsJson(run.sweeps));
 
     std::ofstream file(path, std::ios::binary | std::ios::trunc);
     file << report::json::write(doc) << '\n';

@@ -10,6 +10,7 @@
 
 #include "peer_comparison.h"
 #include "preset_frames.h"
+#include "scaling_sweep.h"
 #include "tyndall/image/metrics.h"
 #include "tyndall/presets.h"
 
@@ -56,6 +57,7 @@ struct BenchRun {
     // other work on the machine slows a CPU rasterizer's frames unevenly.
     double loadBefore = NAN, loadAfter = NAN;
     std::vector<CaseResult> cases;
+    std::vector<SweepResult> sweeps; // --sweep: the sweeps, instead of cases
 };
 
 // One figure of the per-preset summary: the case it comes from and its value.

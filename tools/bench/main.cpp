@@ -15,6 +15,7 @@
 #include "bench_results.h"
 #include "preset_frames.h"
 #include "reference_pass.h"
+#include "scaling_sweep.h"
 #include "tyndall/image/image.h"
 #include "tyndall/image/metrics.h"
 #include "tyndall/peers/peer_renderer.h"
@@ -49,8 +50,21 @@ const char* kUsage = R"(usage: tyndall-bench [options]
   --peers M,M         also measure peer methods, march and/or froxel, at each setting of their
                       ladders, interleaved with the presets, and compare at equal error
   --march-steps N,N   the ray march's ladder (default 8,16,32,64,128,256,512,1024)
-  --froxel-grids TxS  the froxel ladder, cells of T pixels x S slices (default
-                      24x32,16x48,12x64,8x96,6x128,4x192)
+  --froxel-grids TxS  the froxel ladder, cells of T pixels x S slices, TxStK with temporal
+                      reprojection measured after K frames (default
+                      24x32,16x48,12x64,12x64t16,8x96,6x128,4x192)
+  --sweep A,A         scaling sweeps instead of the cases: resolution, shadow and/or lights.
+                      Host time only (no truth, no error), per method: the --quality presets
+                      (default high) and the --peers settings (default march 64, froxel 12x64
+                      and 12x64t16); --repeat defaults to 3. Prints each sweep's times and the
+                      exponent of a power law fitted to them
+  --sweep-case NAME   the case the sweeps' scenes come from (default sunset_town)
+  --sweep-sizes WxH,WxH      resolution points (default 320x180,640x360,960x540,1280x720,
+                             1920x1080)
+  --sweep-shadows N,N        shadow-map resolutions, texels per side, at --size (default
+                             256,512,1024,2048,4096 at 640x360)
+  --sweep-lights N,N         directional light counts, [1, 64], at --size (default 1,2,4,8,16 at
+                             320x180): the case's first light repeated, turned about the vertical
 Prints one row per case and preset, and the reference pass's row per case; with --peers one row
 per peer setting and the comparison; docs/benchmark.md says what each column means.
 )";
@@ -67,6 +81,14 @@ struct Options {
     std::string json;
     bool validation = false;
     std::vector<peers::PeerSetting> peerSettings; // --peers: every setting, ladder order
+    bool qualityGiven = false, peersGiven = false, repeatGiven = false;
+    // --sweep: the axes in the order given, their case and points.
+    std::vector<SweepAxis> sweeps;
+    std::string sweepCase = "sunset_town";
+    std::vector<std::pair<uint32_t, uint32_t>> sweepSizes = {
+        {320, 180}, {640, 360}, {960, 540}, {1280, 720}, {1920, 1080}};
+    std::vector<uint32_t> sweepShadows = {256, 512, 1024, 2048, 4096};
+    std::vector<uint32_t> sweepLights = {1, 2, 4, 8, 16};
 };
 
 int usageError(const std::string& text) {
@@ -91,6 +113,29 @@ bool parseCount(const std::string& s, uint32_t lo, uint32_t hi, uint32_t* out) {
     if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
     *out = uint32_t(v);
     return true;
+}
+
+bool parseSize(const std::string& s, uint32_t* w, uint32_t* h) {
+    unsigned a = 0, b = 0;
+    char tail = 0;
+    if (std::sscanf(s.c_str(), "%ux%u%c", &a, &b, &tail) != 2 || a == 0 || b == 0 ||
+        a > 16384 || b > 16384)
+        return false;
+    *w = a, *h = b;
+    return true;
+}
+
+// A comma list of counts in [lo, hi], each at most once, in the order given; false on any other.
+bool parseCounts(const std::string& s, uint32_t lo, uint32_t hi, std::vector<uint32_t>* out) {
+    out->clear();
+    for (const std::string& item : splitList(s)) {
+        uint32_t v = 0;
+        if (!parseCount(item, lo, hi, &v) ||
+            std::find(out->begin(), out->end(), v) != out->end())
+            return false;
+        out->push_back(v);
+    }
+    return !out->empty();
 }
 
 // Returns 0 to go on, -1 to exit 0 (help), else the exit code.
@@ -125,6 +170,7 @@ int parseArgs(int argc, char** argv, Options* o) {
             if (!value())
                 return usageError("--quality needs low, medium, high, ultra, all or a list");
             o->qualities.clear();
+            o->qualityGiven = true;
             if (v == "all") {
                 o->qualities = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
             } else {
@@ -141,17 +187,15 @@ int parseArgs(int argc, char** argv, Options* o) {
                 std::sort(o->qualities.begin(), o->qualities.end());
             }
         } else if (arg == "--size") {
-            unsigned w = 0, h = 0;
-            char tail = 0;
-            if (!value() || std::sscanf(v.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 ||
-                h == 0 || w > 16384 || h > 16384)
+            if (!value() || !parseSize(v, &o->width, &o->height))
                 return usageError("--size takes WxH, each in [1, 16384], e.g. 1920x1080");
-            o->width = w, o->height = h, o->sizeGiven = true;
+            o->sizeGiven = true;
         } else if (arg == "--stored-size") {
             o->storedSize = true;
         } else if (arg == "--repeat") {
             if (!value() || !parseCount(v, 1, 1000, &o->repeat))
                 return usageError("--repeat takes a count in [1, 1000]");
+            o->repeatGiven = true;
         } else if (arg == "--warmup") {
             if (!value() || !parseCount(v, 0, 100, &o->warmup))
                 return usageError("--warmup takes a count in [0, 100]");
@@ -165,6 +209,7 @@ int parseArgs(int argc, char** argv, Options* o) {
             o->validation = true;
         } else if (arg == "--peers") {
             if (!value() || v.empty()) return usageError("--peers needs march, froxel or both");
+            o->peersGiven = true;
             for (const std::string& name : splitList(v)) {
                 peers::PeerMethod m;
                 if (!peers::parseMethodName(name, &m))
@@ -185,25 +230,81 @@ int parseArgs(int argc, char** argv, Options* o) {
             if (!value()) return usageError("--froxel-grids needs a comma list like 12x64");
             froxelGrids.clear();
             for (const std::string& g : splitList(v)) {
-                unsigned tile = 0, slices = 0;
+                unsigned tile = 0, slices = 0, frames = 0;
                 char tail = 0;
                 peers::PeerSetting setting;
                 setting.method = peers::PeerMethod::Froxel;
-                if (std::sscanf(g.c_str(), "%ux%u%c", &tile, &slices, &tail) == 2) {
+                const bool plain =
+                    std::sscanf(g.c_str(), "%ux%u%c", &tile, &slices, &tail) == 2;
+                const bool temporal =
+                    !plain &&
+                    std::sscanf(g.c_str(), "%ux%ut%u%c", &tile, &slices, &frames, &tail) == 3;
+                if (plain || temporal) {
                     setting.tilePixels = tile;
                     setting.slices = slices;
+                    setting.temporalFrames = temporal ? frames : 0;
                 }
-                if (!peers::settingError(setting).empty() || tile == 0)
+                if (!(plain || temporal) || !peers::settingError(setting).empty() ||
+                    tile == 0 || (temporal && frames == 0))
                     return usageError("--froxel-grids: '" + g +
-                                      "' is not TxS with T in [1, 256] pixels, S in [2, 1024]");
+                                      "' is not TxS or TxStK with T in [1, 256] pixels, S in "
+                                      "[2, 1024], K in [2, 256] frames");
                 froxelGrids.push_back(setting);
             }
+        } else if (arg == "--sweep") {
+            if (!value() || v.empty())
+                return usageError("--sweep needs resolution, shadow and/or lights");
+            for (const std::string& name : splitList(v)) {
+                SweepAxis axis;
+                if (!parseSweepAxis(name, &axis))
+                    return usageError("--sweep: unknown sweep '" + name +
+                                      "' (resolution, shadow, lights)");
+                if (std::find(o->sweeps.begin(), o->sweeps.end(), axis) == o->sweeps.end())
+                    o->sweeps.push_back(axis);
+            }
+        } else if (arg == "--sweep-case") {
+            if (!value() || v.empty()) return usageError("--sweep-case needs a case name");
+            o->sweepCase = v;
+        } else if (arg == "--sweep-sizes") {
+            if (!value() || v.empty()) return usageError("--sweep-sizes needs a list of WxH");
+            o->sweepSizes.clear();
+            for (const std::string& item : splitList(v)) {
+                uint32_t w = 0, h = 0;
+                if (!parseSize(item, &w, &h))
+                    return usageError("--sweep-sizes: '" + item +
+                                      "' is not WxH, each in [1, 16384]");
+                o->sweepSizes.push_back({w, h});
+            }
+        } else if (arg == "--sweep-shadows") {
+            if (!value() || !parseCounts(v, 2, 8192, &o->sweepShadows))
+                return usageError("--sweep-shadows takes distinct resolutions in [2, 8192], "
+                                  "e.g. 256,1024,4096");
+        } else if (arg == "--sweep-lights") {
+            if (!value() || !parseCounts(v, 1, 64, &o->sweepLights))
+                return usageError("--sweep-lights takes distinct light counts in [1, 64], "
+                                  "e.g. 1,4,16");
         } else {
             return usageError("unknown option '" + arg + "'");
         }
     }
     if (o->storedSize && o->sizeGiven)
         return usageError("--size and --stored-size exclude each other");
+    if (!o->sweeps.empty()) {
+        if (o->storedSize)
+            return usageError("--sweep and --stored-size exclude each other (a sweep bakes its "
+                              "scenes at its own sizes)");
+        if (!o->cases.empty())
+            return usageError("--sweep and --cases exclude each other (--sweep-case names the "
+                              "sweeps' case)");
+        if (!o->qualityGiven) o->qualities = {Quality::High};
+        if (!o->repeatGiven) o->repeat = 3;
+        if (!o->peersGiven) {
+            o->peerSettings = {{peers::PeerMethod::RayMarch, 64, 12, 64, 0},
+                               {peers::PeerMethod::Froxel, 64, 12, 64, 0},
+                               {peers::PeerMethod::Froxel, 64, 12, 64, peers::kTemporalFrames}};
+            return 0;
+        }
+    }
     for (peers::PeerMethod m : peerMethods) {
         if (m == peers::PeerMethod::RayMarch)
             for (uint32_t steps : marchSteps)
@@ -238,7 +339,7 @@ struct CaseInputs {
     image::Image depth;
     std::vector<image::Image> shadowMaps;   // parallel to scene.lights (empty: unshadowed)
     std::vector<ShadowMapDesc> shadowDescs; // parallel to scene.lights
-    image::Image truthInScatter;
+    image::Image truthInScatter; // empty for a sweep's point: times only, no error
     std::string truthSource;
     double truthSeconds = 0.0;
     double eps = 0.0;
@@ -372,6 +473,13 @@ struct CaseImages {
 // the next; the presets' order rotates by one per round so that none always comes first. The
 // targets are cleared to black before the last round, so its composite is L alone (the
 // composite's blend is scene · T + L).
+//
+// A temporal froxel setting renders one frame of its sequence per round, its history carried
+// from round to round; its error is measured on the last round's frame, which is its K-th
+// (temporalFrames) from an empty history: with fewer rounds than K the first K − rounds frames
+// are rendered, untimed, before the first round; with more, its history is emptied at round
+// rounds − K. Without a truth (a sweep) it is only emptied before the first round: every
+// measured frame after the first then blends a history, as in steady state.
 bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c,
              CaseResult* result, std::string* error) {
     const uint32_t w = c.depth.width, h = c.depth.height;
@@ -456,6 +564,22 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     }
     std::vector<std::vector<double>> peerHost(peerSettings.size());
     std::vector<image::Metrics> peerError(peerSettings.size());
+    const bool withError = !c.truthInScatter.data.empty();
+    const uint32_t rounds = o.warmup + o.repeat;
+    std::vector<uint32_t> resetRound(peerSettings.size(), UINT32_MAX);
+    for (size_t i = 0; i < peerSettings.size(); ++i) {
+        const uint32_t k = peerSettings[i].temporalFrames;
+        if (peerSettings[i].method != peers::PeerMethod::Froxel || k == 0 || !withError) continue;
+        if (rounds > k) {
+            resetRound[i] = rounds - k;
+            continue;
+        }
+        peerRenderer.resetHistory(peerSettings[i]);
+        for (uint32_t f = 0; f + rounds < k; ++f) {
+            peers::PeerOutputs primed;
+            if (!peerRenderer.render(peerSettings[i], &primed, error)) return false;
+        }
+    }
 
     struct Samples {
         std::vector<double> begin, volume, composite, total, host;
@@ -465,7 +589,6 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
     std::vector<Samples> samples(presets.size());
     std::vector<double> refGpu, refHost;
     const size_t n = presets.size() + peerSettings.size();
-    const uint32_t rounds = o.warmup + o.repeat;
     for (uint32_t round = 0; round < rounds; ++round) {
         const bool measured = round >= o.warmup;
         if (round + 1 == rounds)
@@ -487,10 +610,11 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
             const size_t slot = (k + round) % n;
             if (slot >= presets.size()) {
                 const size_t peer = slot - presets.size();
+                if (round == resetRound[peer]) peerRenderer.resetHistory(peerSettings[peer]);
                 peers::PeerOutputs peerOut;
                 if (!peerRenderer.render(peerSettings[peer], &peerOut, error)) return false;
                 if (measured) peerHost[peer].push_back(peerOut.hostMs);
-                if (round + 1 == rounds &&
+                if (round + 1 == rounds && withError &&
                     !image::computeMetrics(peerOut.inScatter, c.truthInScatter, c.eps,
                                            &peerError[peer], error))
                     return false;
@@ -542,8 +666,9 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
         p.hostRatio = result->referenceHostMs > 0.0 ? p.hostMs / result->referenceHostMs : NAN;
         p.counts = s.counts;
         image::Image inScatter;
-        if (!vk::headless::readback(device, images.targets[i], 3, &inScatter, error) ||
-            !image::computeMetrics(inScatter, c.truthInScatter, c.eps, &p.error, error))
+        if (withError &&
+            (!vk::headless::readback(device, images.targets[i], 3, &inScatter, error) ||
+             !image::computeMetrics(inScatter, c.truthInScatter, c.eps, &p.error, error)))
             return false;
         result->presets.push_back(p);
     }
@@ -562,6 +687,159 @@ double loadAverage() {
     return load;
 }
 
+// A sweep point's inputs: the scene baked at its own size, no truth (a sweep measures time).
+bool prepareSweepPoint(const scene::Scene& scene, const std::string& name, CaseInputs* c,
+                       std::string* error) {
+    c->name = name;
+    c->scene = scene;
+    if (!scene::checkSceneLimits(c->scene, error)) return false;
+    scene::BakedScene baked = scene::bake(c->scene);
+    c->viewer = baked.viewer;
+    c->depth = std::move(baked.depth);
+    for (scene::BakedLight& light : baked.lights) {
+        c->shadowMaps.push_back(std::move(light.shadowMap));
+        c->shadowDescs.push_back(light.shadowDesc);
+    }
+    c->truthSource = "none (time only)";
+    return true;
+}
+
+// The scene at point `i` of `axis`, from the case's scene, with its label and abscissa:
+// resolution: the camera's size (x: pixels); shadow: every light's shadow resolution at the
+// --size frame (x: the shadow maps' texels, every element); lights: the first light, which must
+// be directional, repeated N times at the --size frame, copy k turned about the vertical by
+// (k − (N − 1)/2) · 3 degrees and carrying 1/N of its irradiance (the same elevation, each its own
+// shadow map at the case's resolution; x: N).
+bool sweepPoint(const Options& o, SweepAxis axis, size_t i, const scene::Scene& base,
+                scene::Scene* out, std::string* label, double* x, std::string* error) {
+    *out = base;
+    const uint32_t w = o.sizeGiven ? o.width : (axis == SweepAxis::Lights ? 320 : 640);
+    const uint32_t h = o.sizeGiven ? o.height : (axis == SweepAxis::Lights ? 180 : 360);
+    out->camera.width = w, out->camera.height = h;
+    if (axis == SweepAxis::Resolution) {
+        out->camera.width = o.sweepSizes[i].first, out->camera.height = o.sweepSizes[i].second;
+        *label = std::to_string(out->camera.width) + "x" + std::to_string(out->camera.height);
+        *x = double(out->camera.width) * double(out->camera.height);
+        return true;
+    }
+    if (axis == SweepAxis::Shadow) {
+        const uint32_t r = o.sweepShadows[i];
+        for (scene::SceneLight& l : out->lights)
+            l.shadow.resolution = r;
+        *label = std::to_string(r) + "^2";
+        *x = 0.0;
+        for (const scene::SceneLight& l : out->lights)
+            *x += double(scene::shadowTexels(l));
+        if (!(*x > 0.0)) {
+            *error = "--sweep shadow: the case has no shadowed light";
+            return false;
+        }
+        return true;
+    }
+    if (base.lights.empty() || base.lights[0].light.type != LightType::Directional) {
+        *error = "--sweep lights: the case's first light must be directional";
+        return false;
+    }
+    const uint32_t n = o.sweepLights[i];
+    const scene::SceneLight first = base.lights[0];
+    out->lights.clear();
+    const double pi = 3.14159265358979323846;
+    for (uint32_t k = 0; k < n; ++k) {
+        scene::SceneLight l = first;
+        const double angle = (double(k) - 0.5 * double(n - 1)) * 3.0 * pi / 180.0;
+        const Float3 d = first.light.directional.direction;
+        const double cs = std::cos(angle), sn = std::sin(angle);
+        l.light.directional.direction = {float(cs * d.x + sn * d.z), d.y,
+                                         float(-sn * d.x + cs * d.z)};
+        l.light.intensity = {first.light.intensity.x / float(n),
+                             first.light.intensity.y / float(n),
+                             first.light.intensity.z / float(n)};
+        out->lights.push_back(l);
+    }
+    *label = std::to_string(n);
+    *x = double(n);
+    return true;
+}
+
+// Every --sweep axis: per point, one case run (runCase's interleaved rounds, no truth) and each
+// method's host median; then the fits.
+bool runSweeps(const Options& o, vk::headless::Device& device, std::vector<SweepResult>* sweeps,
+               std::string* error) {
+    const std::filesystem::path dir = std::filesystem::path(o.casesDir) / o.sweepCase;
+    std::string sceneText;
+    scene::Scene base;
+    if (!suite::readTextFile((dir / suite::kSceneFile).string(), &sceneText, error) ||
+        !scene::parseScene(sceneText, (dir / suite::kSceneFile).string(), &base, error))
+        return false;
+    for (SweepAxis axis : o.sweeps) {
+        SweepResult sweep;
+        sweep.axis = axis;
+        sweep.caseName = o.sweepCase;
+        const size_t points = axis == SweepAxis::Resolution ? o.sweepSizes.size()
+                              : axis == SweepAxis::Shadow   ? o.sweepShadows.size()
+                                                            : o.sweepLights.size();
+        for (Quality q : o.qualities)
+            sweep.series.push_back({"Tyndall " + std::string(toString(q)), {}, {}});
+        for (const peers::PeerSetting& p : o.peerSettings)
+            sweep.series.push_back({peers::settingLabel(p), {}, {}});
+        for (size_t i = 0; i < points; ++i) {
+            scene::Scene sc;
+            std::string label;
+            double x = 0.0;
+            if (!sweepPoint(o, axis, i, base, &sc, &label, &x, error)) return false;
+            if (i == 0) {
+                const std::string frame =
+                    std::to_string(sc.camera.width) + "x" + std::to_string(sc.camera.height);
+                const std::string shadow = std::to_string(base.lights.empty()
+                                                              ? 0u
+                                                              : base.lights[0].shadow.resolution);
+                sweep.xName = axis == SweepAxis::Resolution ? "pixels"
+                              : axis == SweepAxis::Shadow   ? "shadow texels"
+                                                            : "lights";
+                sweep.scene =
+                    axis == SweepAxis::Resolution
+                        ? "the output's size; the case's lights and shadow maps"
+                    : axis == SweepAxis::Shadow
+                        ? "every light's shadow-map resolution, at " + frame
+                        : "N copies of its first light turned 3 degrees apart about the "
+                          "vertical, 1/N of its irradiance each, shadow maps " +
+                              shadow + "^2, at " + frame;
+            }
+            std::fprintf(stderr, "sweep %s %s: baking ...\n", sweepAxisName(axis), label.c_str());
+            CaseInputs inputs;
+            if (!prepareSweepPoint(sc, o.sweepCase, &inputs, error)) {
+                *error = "--sweep " + std::string(sweepAxisName(axis)) + " " + label + ": " +
+                         *error;
+                return false;
+            }
+            const auto start = std::chrono::steady_clock::now();
+            CaseResult result;
+            if (!runCase(o, device, inputs, &result, error)) {
+                *error = "--sweep " + std::string(sweepAxisName(axis)) + " " + label + ": " +
+                         *error;
+                return false;
+            }
+            std::fprintf(stderr, "sweep %s %s: frames rendered in %.1f s\n", sweepAxisName(axis),
+                         label.c_str(),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                             .count());
+            sweep.points.push_back(label);
+            sweep.x.push_back(x);
+            sweep.referenceHostMs.push_back(result.referenceHostMs);
+            size_t k = 0;
+            for (size_t q = 0; q < o.qualities.size(); ++q, ++k)
+                sweep.series[k].hostMs.push_back(result.presets[q].hostMs);
+            // A point the peers cannot render (more lights than they take) is NaN for them.
+            for (size_t p = 0; p < o.peerSettings.size(); ++p, ++k)
+                sweep.series[k].hostMs.push_back(p < result.peers.size() ? result.peers[p].hostMs
+                                                                         : NAN);
+        }
+        fitSweep(&sweep);
+        sweeps->push_back(std::move(sweep));
+    }
+    return true;
+}
+
 std::string commandLine(int argc, char** argv) {
     std::string text = "tyndall-bench";
     for (int i = 1; i < argc; ++i)
@@ -578,13 +856,17 @@ int main(int argc, char** argv) {
     std::string error;
     std::vector<std::string> names;
     if (!suite::listCases(o.casesDir, &names, &error)) return fail("--cases-dir: " + error);
-    if (!o.cases.empty()) {
+    if (!o.sweeps.empty()) {
+        if (std::find(names.begin(), names.end(), o.sweepCase) == names.end())
+            return usageError("--sweep-case: no case '" + o.sweepCase + "' in " + o.casesDir);
+        names.clear();
+    } else if (!o.cases.empty()) {
         for (const std::string& name : o.cases)
             if (std::find(names.begin(), names.end(), name) == names.end())
                 return usageError("--cases: no case '" + name + "' in " + o.casesDir);
         names = o.cases;
     }
-    if (names.empty()) return fail("no cases under " + o.casesDir);
+    if (names.empty() && o.sweeps.empty()) return fail("no cases under " + o.casesDir);
 
     vk::headless::Device device;
     vk::headless::DeviceOptions deviceOptions;
@@ -594,7 +876,9 @@ int main(int argc, char** argv) {
     BenchRun run;
     run.device = deviceLine(device, o.validation);
     run.command = commandLine(argc, argv);
-    run.size = o.storedSize ? "stored" : std::to_string(o.width) + "x" + std::to_string(o.height);
+    run.size = !o.sweeps.empty() ? "sweep"
+               : o.storedSize    ? "stored"
+                                 : std::to_string(o.width) + "x" + std::to_string(o.height);
     run.repeat = o.repeat;
     run.warmup = o.warmup;
     const VkPhysicalDeviceFeatures2* enabled = device.initInfo().enabledFeatures;
@@ -604,6 +888,21 @@ int main(int argc, char** argv) {
     std::printf("size: %s, %zu case(s), %zu preset(s), pipeline statistics %s\n", run.size.c_str(),
                 names.size(), o.qualities.size(), run.statistics ? "on" : "unavailable");
     std::fflush(stdout);
+
+    if (!o.sweeps.empty()) {
+        if (!runSweeps(o, device, &run.sweeps, &error)) return fail(error);
+        if (o.validation && device.validationMessages > 0)
+            return fail("the validation layer reported " +
+                        std::to_string(device.validationMessages) + " message(s)");
+        run.loadAfter = loadAverage();
+        std::printf("load average %.1f before, %.1f after\n", run.loadBefore, run.loadAfter);
+        printSweeps(stdout, run.sweeps, o.repeat);
+        if (!o.json.empty()) {
+            if (!writeJson(o.json, run, {}, &error)) return fail("--json: " + error);
+            std::printf("\nwrote %s\n", o.json.c_str());
+        }
+        return 0;
+    }
 
     for (const std::string& name : names) {
         CaseInputs inputs;

@@ -63,12 +63,13 @@ run_tool(--peers tyndall)
 expect_exit(2 "--peers tyndall")
 expect_text("unknown method 'tyndall'")
 run_tool(--cases-dir ${CASES} --cases sunset_town --size 64x36 --repeat 1 --cache ${WORK}/cache
-         --quality high --peers march,froxel --march-steps 8 --froxel-grids 12x8
+         --quality high --peers march,froxel --march-steps 8 --froxel-grids 12x8,12x8t4
          --json ${WORK}/peers.json)
 expect_exit(0 "peer run")
 expect_text("Peer methods")
 expect_text("march 8")
 expect_text("froxel 12px x8")
+expect_text("froxel 12px x8 t4")
 expect_text("at equal or lower error")
 expect_text("High >= 30x faster than the ray march")
 file(READ ${WORK}/peers.json json)

@@ -427,6 +427,11 @@ void PeerRenderer::resetHistory() {
         h.frames = 0;
 }
 
+void PeerRenderer::resetHistory(const PeerSetting& setting) {
+    for (TemporalHistory& h : state_->histories)
+        if (sameGrid(h.setting, setting)) h.frames = 0;
+}
+
 bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::string* error) {
     State& s = *state_;
     if (!s.hasFrame) return fail(error, "PeerRenderer::render without a frame (setFrame)");

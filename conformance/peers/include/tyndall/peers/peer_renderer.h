@@ -64,6 +64,8 @@ class PeerRenderer {
     bool render(const PeerSetting& setting, PeerOutputs* out, std::string* error);
     // Empties every temporal history: the next temporal frame of each setting is its first.
     void resetHistory();
+    // Empties the history of `setting` alone (others keep theirs).
+    void resetHistory(const PeerSetting& setting);
 
   private:
     struct State;
