@@ -471,6 +471,7 @@ bool PeerRenderer::render(const PeerSetting& setting, PeerOutputs* out, std::str
         if (history->buffer.buffer == VK_NULL_HANDLE || history->buffer.size < gridBytes) {
             s.freeBuffer(history->buffer);
             history->frames = 0;
+            s.descriptorsWritten = false; // a new buffer may reuse the old handle's value
             if (!s.allocate(history->buffer, gridBytes,
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             error))

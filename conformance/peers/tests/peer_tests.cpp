@@ -164,10 +164,12 @@ TEST_CASE("the temporal froxel grid averages its jittered samples: lower error o
     // With a static camera the reprojected history is the same cell (its centre maps onto
     // itself), so after K frames the cell holds a weighted average of K samples jittered over
     // the cell (Halton points in x, y and the slice): the fraction of the cell the light
-    // reaches, the average the reference's integral along each pixel's ray approaches, instead
-    // of one point of it. Shafts' edges are where the grid's error is; the average lowers it.
-    // Required: after kTemporalFrames frames, a lower SMAPE than the single-frame grid at the
-    // same cells, on the town's shafts (a single map) and the street's (cascades).
+    // reaches instead of all or nothing. Where the grid's error is the shafts' edges, as on
+    // these two cases, the average lowers it. (Not everywhere: where the light is smooth, or a
+    // dark medium borders a lit one, interpolating cell averages blurs by a cell and can raise
+    // the error; docs/benchmark.md measures both.) Required: after kTemporalFrames frames, a
+    // lower SMAPE than the single-frame grid at the same cells, on the town's shafts (a single
+    // map) and the street's (cascades).
     Fixture f;
     for (const char* name : {"sunset_town", "cascaded_street"}) {
         INFO(name);
