@@ -63,7 +63,8 @@ std::vector<PeerSetting> settingLadder(PeerMethod method, bool full) {
     for (const auto& g : grids) {
         if (!full && g[0] != 12) continue;
         ladder.push_back({PeerMethod::Froxel, 64, g[0], g[1], 0});
-        if (full && g[0] == 12) ladder.push_back({PeerMethod::Froxel, 64, g[0], g[1], kTemporalFrames});
+        if (full && g[0] == 12)
+            ladder.push_back({PeerMethod::Froxel, 64, g[0], g[1], kTemporalFrames});
     }
     return ladder;
 }
