@@ -334,6 +334,8 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
     Validator v(context->diagnostics);
     // A null shadow map means an unshadowed light; its descriptor is then ignored.
     detail::validate(v, light, shadowMap ? &shadowMapDesc : nullptr);
+    if (v.ok())
+        detail::validateCameraRelative(v, shadowMap ? &shadowMapDesc : nullptr, context->eye);
     detail::validate(v, volume);
     if (!checkHandle(context, cmd, "renderVolume.cmd") || !v.ok()) return Status::InvalidArgument;
 

@@ -186,25 +186,40 @@ bool checkEye(Validator& v, const ViewerDesc& d, const glm::dmat4& m, double zNe
     return false;
 }
 
-// The previous frame's view-projection as the temporal filter uses it: rebased in double to this
-// frame's eye (pipeline/low_resolution.cpp) and stored in float. A matrix that is finite and
-// invertible as given can still overflow float there (entries near the float range times the
-// eye's coordinates), which would hand ±Inf to the shaders' reprojection.
-void checkPreviousRebased(Validator& v, const ViewerDesc& d) {
-    glm::dmat4 translate(1.0);
-    translate[3] = glm::dvec4(d.eyePosition.x, d.eyePosition.y, d.eyePosition.z, 1.0);
-    const glm::dmat4 rebased = toGlm(d.previousViewProjection) * translate;
+// A world → clip matrix as the shaders get it: rebased in double to the viewer's eye (frame_plan.cpp,
+// pipeline/low_resolution.cpp: M · translate(eye)) and stored in float, with its inverse where a
+// shader takes that too. Finite and invertible as given is not enough: entries near the float
+// range times the eye's coordinates overflow in the rebase, and a matrix of tiny entries passes
+// the (scale-free) invertibility test with an inverse beyond float. Either would hand ±Inf to
+// the shaders. `use` says which shader input it is, for the message.
+bool fitsCameraRelative(const glm::dmat4& m, int* column, int* row, double* value) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
-            if (!(std::abs(rebased[c][r]) <= double(std::numeric_limits<float>::max()))) {
-                v.fail("ViewerDesc.previousViewProjection",
-                       "rebased to eyePosition " TYNDALL_FLOAT3 " (as the temporal filter "
-                       "reprojects) has element [column %d][row %d] = %.9g, beyond float: pass "
-                       "the previous frame's viewProjection in the same world frame as this "
-                       "frame's",
-                       TYNDALL_FLOAT3_ARGS(d.eyePosition), c, r, rebased[c][r]);
-                return;
+            if (!(std::abs(m[c][r]) <= double(std::numeric_limits<float>::max()))) {
+                *column = c, *row = r, *value = m[c][r];
+                return false;
             }
+    return true;
+}
+
+void checkCameraRelative(Validator& v, const Field& field, const Float4x4& matrix,
+                         const Float3& eye, bool inverse, const char* use) {
+    glm::dmat4 translate(1.0);
+    translate[3] = glm::dvec4(eye.x, eye.y, eye.z, 1.0);
+    const glm::dmat4 rebased = toGlm(matrix) * translate;
+    int column = 0, row = 0;
+    double value = 0.0;
+    const char* which = nullptr;
+    if (!fitsCameraRelative(rebased, &column, &row, &value))
+        which = "its";
+    else if (inverse && !fitsCameraRelative(glm::inverse(rebased), &column, &row, &value))
+        which = "its inverse's";
+    if (!which) return;
+    v.fail(field,
+           "rebased to the eye " TYNDALL_FLOAT3 " for %s: %s element [column %d][row %d] = %.9g "
+           "is beyond float (pass matrices in the viewer's world frame, at a scale float clip "
+           "space can hold)",
+           TYNDALL_FLOAT3_ARGS(eye), use, which, column, row, value);
 }
 
 // Where a plane lies on the view axis, in words, into out.
@@ -270,7 +285,9 @@ void validate(Validator& v, const ViewerDesc& d, uint32_t framebufferWidth,
     v.range("ViewerDesc.jitterX", d.jitterX, -1.0f, 1.0f, false, false);
     v.range("ViewerDesc.jitterY", d.jitterY, -1.0f, 1.0f, false, false);
     v.invertible("ViewerDesc.previousViewProjection", d.previousViewProjection);
-    if (usable(d.previousViewProjection) && isFinite(d.eyePosition)) checkPreviousRebased(v, d);
+    if (usable(d.previousViewProjection) && isFinite(d.eyePosition))
+        checkCameraRelative(v, "ViewerDesc.previousViewProjection", d.previousViewProjection,
+                            d.eyePosition, false, "the temporal filter's reprojection");
     v.positive("ViewerDesc.zNear", d.zNear);
     v.positive("ViewerDesc.zFar", d.zFar);
     // The planes are compared with the matrices only for a valid convention, zNear and zFar.
@@ -439,6 +456,17 @@ void validate(Validator& v, const LightDesc& light, const ShadowMapDesc* shadowM
     if (!shadowMap) return;
     validate(v, *shadowMap);
     if (v.ok()) validateLightLayout(v, light, *shadowMap);
+}
+
+void validateCameraRelative(Validator& v, const ShadowMapDesc* shadowMap, const Float3& eye) {
+    // GpuLightConstants::position, a local light relative to the eye, needs no check: the
+    // viewer's invertibility test already bounds the eye (a translation column past ~1e12 m makes
+    // viewProjection singular by the scale-free ratio), so position − eye stays within float.
+    if (!shadowMap) return;
+    for (uint32_t i = 0; i < shadowMap->elementCount && i < kMaxShadowElements; ++i)
+        checkCameraRelative(v, {"ShadowMapDesc.elements", i, ".viewProjection"},
+                            shadowMap->elements[i].viewProjection, eye, true,
+                            "the light constants' shadowViewProjection");
 }
 
 void validate(Validator& v, const VolumeDesc& d) {

@@ -59,6 +59,10 @@ void validate(Validator& v, const VolumeDesc& desc);
 // A light with the descriptor of its shadow map (null: unshadowed): each alone, then the pair.
 // renderVolume and tyndall::validateLight share it.
 void validate(Validator& v, const LightDesc& light, const ShadowMapDesc* shadowMap);
+// What renderVolume adds once the frame's eye is known (a valid light and shadow map): each shadow
+// element's view-projection (and inverse) in the camera-relative frame the shaders take, within
+// float.
+void validateCameraRelative(Validator& v, const ShadowMapDesc* shadowMap, const Float3& eye);
 void validate(Validator& v, const PostprocessDesc& desc);
 
 // Largest |det| / Π|column| below which a matrix counts as singular (Hadamard's bound makes the

@@ -36,4 +36,13 @@ Status validateLight(const LightDesc& light, const ShadowMapDesc* shadowMap,
     return statusOf(v);
 }
 
+Status validateLightForViewer(const LightDesc& light, const ShadowMapDesc* shadowMap,
+                              const ViewerDesc& viewer, MessageCallback callback, void* userData) {
+    const detail::Diagnostics diagnostics{callback, userData};
+    detail::Validator v(diagnostics);
+    detail::validate(v, light, shadowMap);
+    if (v.ok()) detail::validateCameraRelative(v, shadowMap, viewer.eyePosition);
+    return statusOf(v);
+}
+
 } // namespace tyndall

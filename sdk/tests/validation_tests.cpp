@@ -228,6 +228,53 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
     }
 }
 
+TEST_CASE("renderVolume refuses a light or shadow map beyond float in the camera-relative frame, "
+          "as validateLightForViewer does") {
+    // Each descriptor is valid alone (validateLight accepts it): only rebased to the eye, as the
+    // shaders take it, does it leave float (docs/hardening.md, finding 7).
+    struct Case {
+        const char* name;
+        const char* field;
+        std::function<void(ViewerDesc&, LightDesc&, ShadowMapDesc&)> spoil;
+    };
+    const Case cases[] = {
+        // The eye (3, 2, -10) times 1e38: the translation column reaches 1e39.
+        {"rebased", "ShadowMapDesc.elements[0].viewProjection",
+         [](auto&, auto&, auto& s) { s.elements[0].viewProjection = scale(1e38f); }},
+        // Invertible by the scale-free test, but the inverse's entries are 5e38.
+        {"inverse", "ShadowMapDesc.elements[0].viewProjection",
+         [](auto&, auto&, auto& s) { s.elements[0].viewProjection = scale(2e-39f); }},
+    };
+    for (const Case& c : cases) {
+        INFO("case " << c.name);
+        RecordedContext recorded;
+        REQUIRE(recorded.status == Status::Ok);
+        ViewerDesc viewer = goodViewer();
+        LightDesc light;
+        ShadowMapDesc shadow = goodShadow();
+        c.spoil(viewer, light, shadow);
+        const bool unshadowed = light.type != LightType::Directional;
+        const ShadowMapDesc* shadowDesc = unshadowed ? nullptr : &shadow;
+        REQUIRE(validateLight(light, shadowDesc, nullptr, nullptr) == Status::Ok);
+
+        int depth = 0, shadowTexture = 0, cmdStorage = 0;
+        CommandList cmd = &cmdStorage;
+        REQUIRE(beginAccumulation(recorded.context, cmd, &depth, viewer, goodMedium()) ==
+                Status::Ok);
+        CHECK(renderVolume(recorded.context, cmd, unshadowed ? nullptr : &shadowTexture, shadow,
+                           light, presetVolume(Quality::High)) == Status::InvalidArgument);
+        REQUIRE(endAccumulation(recorded.context, cmd) == Status::Ok);
+        CHECK(recorded.log.mentions(c.field));
+        CHECK(recorded.log.mentions("beyond float"));
+
+        MessageLog direct;
+        CHECK(validateLightForViewer(light, shadowDesc, viewer, &MessageLog::callback, &direct) ==
+              Status::InvalidArgument);
+        CHECK(direct.errors == recorded.log.errors);
+        CHECK(direct.mentions(c.field));
+    }
+}
+
 TEST_CASE("the checks without a context take a null callback and an unshadowed light") {
     LightDesc light;
     light.directional.direction = {0, 0, 0};

@@ -217,7 +217,8 @@ bool viewerAccepted(const Camera& camera, std::string* message) {
 
 bool shadowAccepted(const SceneLight& light, const Camera& camera, std::string* message) {
     const ShadowMapDesc desc = shadowMapDesc(light, camera);
-    return validateLight(light.light, &desc, collectFirstError, message) == Status::Ok;
+    return validateLightForViewer(light.light, &desc, viewerDesc(camera), collectFirstError,
+                                  message) == Status::Ok;
 }
 
 // The blamed field's words, or `together` when none is to blame.

@@ -29,5 +29,11 @@ Status validateMedium(const MediumDesc& medium, MessageCallback callback, void* 
 // null: renderVolume ignores the descriptor of a null shadow map.
 Status validateLight(const LightDesc& light, const ShadowMapDesc* shadowMap,
                      MessageCallback callback, void* userData);
+// validateLight's checks and what renderVolume adds once the frame's viewer is known: each shadow
+// element's view-projection and its inverse, rebased to viewer.eyePosition as the shaders take
+// them (camera-relative), within float. `viewer` is taken
+// as validateViewer accepts it; only its eye is used.
+Status validateLightForViewer(const LightDesc& light, const ShadowMapDesc* shadowMap,
+                              const ViewerDesc& viewer, MessageCallback callback, void* userData);
 
 } // namespace tyndall
