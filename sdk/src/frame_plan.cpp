@@ -46,7 +46,9 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
         const PhaseTerm& t = medium.phaseTerms[i];
         sigmaT.x += t.density.x, sigmaT.y += t.density.y, sigmaT.z += t.density.z;
         set(c.phaseScattering[i], t.density.x, t.density.y, t.density.z, float(t.function));
-        set(c.phaseParams[i], t.eccentricity, 0.0f, 0.0f, 0.0f);
+        // g is ignored (and unvalidated) for the functions other than Henyey-Greenstein: 0 then.
+        const float g = t.function == PhaseFunction::HenyeyGreenstein ? t.eccentricity : 0.0f;
+        set(c.phaseParams[i], g, 0.0f, 0.0f, 0.0f);
     }
     set(c.extinction, sigmaT.x, sigmaT.y, sigmaT.z, 0.0f);
     set(c.mediumParams, float(medium.phaseTermCount), 0.0f, 0.0f, 0.0f);
@@ -73,13 +75,25 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
                                      LightSolver solver) {
     GpuLightConstants c{};
     set(c.intensity, light.intensity.x, light.intensity.y, light.intensity.z, float(light.type));
-    const Float3& axis =
-        light.type == LightType::Directional ? light.directional.direction : light.spot.direction;
-    const glm::dvec3 dir = normalized(axis);
-    set(c.direction, float(dir.x), float(dir.y), float(dir.z), 0.0f);
-    const Float3& p = light.local.position;
-    set(c.position, float(double(p.x) - eye.x), float(double(p.y) - eye.y),
-        float(double(p.z) - eye.z), light.type == LightType::Directional ? 0.0f : light.local.zFar);
+    // An omni light has no axis: LightDesc::spot is ignored for it (unvalidated, any value), so
+    // its direction is 0 rather than a normalized copy of an ignored field (finding 8).
+    if (light.type == LightType::Omni) {
+        set(c.direction, 0.0f, 0.0f, 0.0f, 0.0f);
+    } else {
+        const Float3& axis = light.type == LightType::Directional ? light.directional.direction
+                                                                  : light.spot.direction;
+        const glm::dvec3 dir = normalized(axis);
+        set(c.direction, float(dir.x), float(dir.y), float(dir.z), 0.0f);
+    }
+    // A directional light's LightDesc::local is ignored (unvalidated, any value): its position
+    // is 0 rather than an ignored field rebased.
+    if (light.type == LightType::Directional) {
+        set(c.position, 0.0f, 0.0f, 0.0f, 0.0f);
+    } else {
+        const Float3& p = light.local.position;
+        set(c.position, float(double(p.x) - eye.x), float(double(p.y) - eye.y),
+            float(double(p.z) - eye.z), light.local.zFar);
+    }
     if (shadowDesc) {
         const ShadowMapElement& e = shadowDesc->elements[element];
         const glm::dmat4 viewProjection = cameraRelative(e.viewProjection, eye);
@@ -103,9 +117,11 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
     set(c.localParams, light.local.zNear, light.local.zFar,
         !shadowDesc ? 2.0f : paraboloid ? 1.0f : 0.0f, float(solver));
     const bool spot = light.type == LightType::Spot;
+    // falloffPower only where it is used (and validated): a Variable falloff's.
+    const bool variable = spot && light.spot.falloff == SpotFalloffMode::Variable;
     set(c.spotParams, spot ? light.spot.cosOuter : -2.0f,
         spot ? float(light.spot.falloff) : float(SpotFalloffMode::None),
-        spot ? light.spot.falloffPower : 1.0f, float(light.local.attenuation));
+        variable ? light.spot.falloffPower : 1.0f, float(light.local.attenuation));
     const float* a = light.local.attenuationFactors;
     set(c.attenuation, a[0], a[1], a[2], float(volume.integrationPanels));
     if (paraboloid) {

@@ -68,21 +68,11 @@ template <class Block> bool finite(const Block& block) {
     return true;
 }
 
-// The view constants, but for the fields the medium ignores: the phase terms past
-// phaseTermCount, and g of a term that is not Henyey-Greenstein (MediumDesc leaves both
-// unvalidated, and the core passes them through). The extinction σa + Σ σs is checked too: its
-// overflow from finite coefficients (docs/hardening.md, "Findings" 3) is refused by validation.
-bool finiteView(const td::GpuViewConstants& view) {
-    td::GpuViewConstants used = view;
-    const float count = view.mediumParams[0];
-    for (uint32_t k = 0; k < td::kMaxPhaseTerms; ++k) {
-        if (float(k) >= count)
-            for (int c = 0; c < 4; ++c) used.phaseScattering[k][c] = used.phaseParams[k][c] = 0.0f;
-        else if (view.phaseScattering[k][3] != float(td::PhaseFunction::HenyeyGreenstein))
-            used.phaseParams[k][0] = 0.0f;
-    }
-    return finite(used);
-}
+// The view constants, all of them: the fields the medium ignores (g of a term that is not
+// Henyey-Greenstein, the terms past phaseTermCount) reach them as 0 (docs/hardening.md,
+// "Findings" 6), and the extinction σa + Σ σs, which finite coefficients can overflow, is refused
+// by validation ("Findings" 3).
+bool finiteView(const td::GpuViewConstants& view) { return finite(view); }
 
 // The composite constants, all of them: the previous view-projection rebased to this frame's eye
 // included (docs/hardening.md, "Findings" 4: validation refuses one that overflows there).
@@ -202,6 +192,19 @@ td::ViewerDesc mutateViewer(Mutator& m, td::ViewerDesc v) {
     return v;
 }
 
+// The starting eccentricities and cones come from short lists, not a continuum: each new
+// (phase term, cone) of a local light costs the solver choice a table bound (~40 ms in release,
+// far more in this build; sdk/src/lights/table_bounds.h), which a continuum made the cost of
+// nearly every input (99 % of the target's time, 345 inputs/s). With the lists the process's
+// bound cache serves them, and the mutator's edge cases (neighbours, scaled values, raw bits)
+// still reach other values now and then. The bounds themselves, at any g and cone, are the core
+// tests' subject (point_light_tests.cpp, falloff_table_tests.cpp, table_bounds_tests.cpp).
+constexpr float kEccentricities[] = {-td::kMaxEccentricity, -0.5f, 0.0f, 0.5f, 0.8f,
+                                     td::kMaxEccentricity};
+constexpr uint32_t kEccentricityCount = sizeof kEccentricities / sizeof kEccentricities[0];
+constexpr float kCosOuters[] = {0.05f, 0.5f, 0.8f, 0.95f, 0.99f};
+constexpr uint32_t kCosOuterCount = sizeof kCosOuters / sizeof kCosOuters[0];
+
 td::MediumDesc pickMedium(Mutator& m) {
     td::MediumDesc medium;
     medium.absorption = m.real3(m.pick3(0.0f, 0.1f));
@@ -209,7 +212,7 @@ td::MediumDesc pickMedium(Mutator& m) {
     for (td::PhaseTerm& term : medium.phaseTerms) {
         term.function = m.enumeration(static_cast<td::PhaseFunction>(m.pick(0u, 4u)));
         term.density = m.real3(m.pick3(0.0f, 0.1f));
-        term.eccentricity = m.real(m.pick(-td::kMaxEccentricity, td::kMaxEccentricity));
+        term.eccentricity = m.real(kEccentricities[m.pick(0u, kEccentricityCount - 1)]);
     }
     return medium;
 }
@@ -228,7 +231,7 @@ td::scene::SceneLight pickLight(Mutator& m) {
     for (float& a : l.local.attenuationFactors) a = m.pick(0.0f, 2.0f);
     l.spot.direction = m.pick3(-1.0f, 1.0f);
     if (l.spot.direction.y == 0.0f) l.spot.direction.y = -1.0f;
-    l.spot.cosOuter = m.pick(0.05f, 0.99f);
+    l.spot.cosOuter = kCosOuters[m.pick(0u, kCosOuterCount - 1)];
     l.spot.falloff = static_cast<td::SpotFalloffMode>(m.pick(0u, 2u));
     l.spot.falloffPower = m.pick(0.1f, 8.0f);
 

@@ -61,8 +61,9 @@ TYNDALL_GPU_STRUCT(GpuViewConstants, ViewConstants) {
 TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     TYNDALL_VEC4(intensity);                   // rgb (see LightDesc::intensity), w = LightType
     TYNDALL_VEC4(direction);                   // normalized propagation direction, w = 0
-                                               // (spot lights: the spot axis)
+                                               // (spot lights: the spot axis; omni: 0)
     TYNDALL_VEC4(position);                    // local lights: xyz camera-relative metres, w = zFar
+                                               // (directional: 0)
     TYNDALL_MAT4(shadowViewProjection);        // camera-relative world → clip of the shadow element
     TYNDALL_MAT4(shadowInverseViewProjection); // clip → camera-relative world of the shadow element
     // x = depth bias, y = orientation (+1 or -1: sign that makes the generated mesh's
@@ -97,8 +98,8 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // LightSolver as float (1 point table, 2 numerical, 3 falloff table; 0 analytic, the
     // directional light's).
     TYNDALL_VEC4(localParams);
-    // x = SpotLight::cosOuter (omni lights: -2, no cone), y = SpotFalloffMode, z = falloffPower,
-    // w = AttenuationMode, each as float.
+    // x = SpotLight::cosOuter (omni lights: -2, no cone), y = SpotFalloffMode, z = falloffPower
+    // (1 unless the falloff is Variable), w = AttenuationMode, each as float.
     TYNDALL_VEC4(spotParams);
     // xyz = LocalLight::attenuationFactors a0, a1, a2; w = the numerical solver's Simpson panels
     // over a ray's lit interval (even, VolumeDesc::integrationPanels).

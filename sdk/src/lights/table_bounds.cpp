@@ -9,10 +9,11 @@
 namespace tyndall::lights {
 namespace {
 
-// The process's bounds: a ring of 64 (more distinct terms and cones than a scene uses, few
-// enough that a linear search under the lock costs nothing beside one computation).
+// The process's bounds: a ring of 256 (more distinct terms and cones than the scenes of a process
+// use, few enough that a linear search under the lock costs microseconds beside a computation's
+// ~40 ms).
 struct ProcessBounds {
-    static constexpr uint32_t kEntries = 64;
+    static constexpr uint32_t kEntries = 256;
     std::mutex mutex;
     TableBoundKey keys[kEntries] = {};
     double bounds[kEntries] = {};
