@@ -45,6 +45,7 @@ if(NOT TYNDALL_CORE_ONLY)
   add_subdirectory(conformance)
   add_subdirectory(backends)
   add_subdirectory(tools)
+  add_subdirectory(sample_engine)
 endif()
 
 # `cmake --install` installs the libraries, their headers and the CMake package

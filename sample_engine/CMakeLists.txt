@@ -1,0 +1,61 @@
+# The sample engine: an integration of Tyndall as an engine team would write it. It links the
+# exported target Tyndall::vulkan and includes only public headers; the conformance libraries
+# serve it for loading the analytic scene (tyndall::scene), writing images (tyndall::image) and,
+# in src/truth_check.cpp alone, the ground-truth check (tyndall::truth).
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+
+set(engine_shader_dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(engine_shader_headers)
+foreach(shader scene.vert depth.frag forward.frag sky.vert sky.frag exposure.comp tonemap.frag
+               fullscreen.vert)
+  string(REPLACE "." "_" name "engine_${shader}")
+  tyndall_add_shader(engine_shader_headers
+    SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader}
+    NAME ${name}
+    OUTPUT_DIR ${engine_shader_dir}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
+    COMMENT "Compiling sample engine shader ${shader}")
+endforeach()
+
+add_executable(tyndall-sample-engine
+  src/main.cpp src/device.cpp src/swapchain.cpp src/offscreen.cpp src/scene_meshes.cpp
+  src/shadows.cpp src/renderer.cpp src/camera_path.cpp src/time_of_day.cpp src/truth_check.cpp
+  ${engine_shader_headers})
+target_include_directories(tyndall-sample-engine PRIVATE ${engine_shader_dir})
+target_link_libraries(tyndall-sample-engine PRIVATE
+  Tyndall::vulkan Vulkan::Vulkan glfw glm::glm tyndall::scene tyndall::image tyndall::truth
+  Threads::Threads)
+target_compile_definitions(tyndall-sample-engine PRIVATE
+  TYNDALL_SAMPLE_SCENE="${PROJECT_SOURCE_DIR}/conformance/scenes/default.scene")
+tyndall_warnings(tyndall-sample-engine)
+# Vulkan structures are initialized as `VkX x{VK_STRUCTURE_TYPE_X}`: the rest zero, on purpose.
+target_compile_options(tyndall-sample-engine PRIVATE -Wno-missing-field-initializers)
+
+if(TYNDALL_BUILD_TESTS)
+  set(engine_out ${CMAKE_CURRENT_BINARY_DIR}/test_output)
+  # (a) Headless: 8 frames at sunset, 320 x 180, EXR and PNG written, under the validation layer
+  # with synchronization validation; the script checks the files and the engine the rest.
+  add_test(NAME "sample_engine: headless frames"
+    COMMAND ${CMAKE_COMMAND} -DENGINE=$<TARGET_FILE:tyndall-sample-engine>
+            -DOUT=${engine_out}/headless -DFRAMES=8
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/headless_test.cmake)
+  set_tests_properties("sample_engine: headless frames" PROPERTIES TIMEOUT 120)
+  # (b) The ground-truth check at Ultra, see tests/README.md for the bound.
+  add_test(NAME "sample_engine: ground truth"
+    COMMAND tyndall-sample-engine --check-truth 2 --frames 3 --size 160x90 --time 8
+            --validation --out ${engine_out} --truth-bound 0.01)
+  set_tests_properties("sample_engine: ground truth" PROPERTIES TIMEOUT 180)
+  # (c) The windowed engine under a virtual X server: >= 120 frames along the path, a resize and
+  # back, every preset, lamps off and on, another medium, zero validation messages.
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME "sample_engine: windowed"
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24"
+              $<TARGET_FILE:tyndall-sample-engine> --frames 130 --size 320x180 --time 4
+              --validation --script resize,presets)
+    set_tests_properties("sample_engine: windowed" PROPERTIES TIMEOUT 180)
+  else()
+    message(STATUS "xvfb-run not found: the test 'sample_engine: windowed' is skipped")
+  endif()
+endif()
