@@ -44,7 +44,8 @@ if(TYNDALL_BUILD_TESTS)
   # (b) The ground-truth check at Ultra, see tests/README.md for the bound.
   add_test(NAME "sample_engine: ground truth"
     COMMAND tyndall-sample-engine --check-truth 2 --frames 3 --size 160x90 --time 8
-            --validation --out ${engine_out} --truth-bound 0.01)
+            --validation --out ${engine_out}/truth --truth-bound 0.0027 --truth-bound-p99 0.053
+            --min-shadowed 0.25)
   set_tests_properties("sample_engine: ground truth" PROPERTIES TIMEOUT 180)
   # (c) The windowed engine under a virtual X server: >= 120 frames along the path, a resize and
   # back, every preset, lamps off and on, another medium, zero validation messages.
@@ -53,7 +54,7 @@ if(TYNDALL_BUILD_TESTS)
     add_test(NAME "sample_engine: windowed"
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24"
               $<TARGET_FILE:tyndall-sample-engine> --frames 130 --size 320x180 --time 4
-              --validation --script resize,presets)
+              --quality low --sun-shadow 512 --validation --script resize,presets)
     set_tests_properties("sample_engine: windowed" PROPERTIES TIMEOUT 180)
   else()
     message(STATUS "xvfb-run not found: the test 'sample_engine: windowed' is skipped")

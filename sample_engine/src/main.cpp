@@ -5,7 +5,9 @@
 //   tyndall-sample-engine [--headless] [--frames N] [--out DIR] [--size WxH]
 //                         [--quality low|medium|high|ultra] [--validation]
 //                         [--check-truth FRAME] [--scene FILE] [--time SECONDS]
-//                         [--script resize,presets] [--min-mean V] [--truth-bound B]
+//                         [--script resize,presets] [--min-mean V]
+//                         [--truth-bound SMAPE] [--truth-bound-p99 P] [--min-shadowed F]
+//                         [--sun-shadow N] [--no-lamps]
 //
 // Exit status: 0 when every frame rendered, no validation message was reported and each
 // requested check passed; 1 otherwise; 2 for bad arguments.
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -48,7 +51,11 @@ struct Args {
     float time = 0.0f;
     bool scriptResize = false, scriptPresets = false;
     double minMean = -1.0;
-    double truthBound = -1.0;
+    double truthBound = -1.0;    // SMAPE
+    double truthBoundP99 = -1.0; // 99th percentile of the relative error
+    double minShadowed = -1.0;   // least share of pixels in shadow shafts
+    uint32_t sunShadowSize = 1024; // texels per side of each sun cascade
+    bool lampsOn = true;
 };
 
 bool parseQuality(const char* s, tyndall::Quality* q) {
@@ -76,6 +83,10 @@ bool parseArgs(int argc, char** argv, Args* a) {
         else if (k == "--check-truth" && more) a->checkTruth = std::atoi(argv[++i]);
         else if (k == "--min-mean" && more) a->minMean = std::atof(argv[++i]);
         else if (k == "--truth-bound" && more) a->truthBound = std::atof(argv[++i]);
+        else if (k == "--truth-bound-p99" && more) a->truthBoundP99 = std::atof(argv[++i]);
+        else if (k == "--min-shadowed" && more) a->minShadowed = std::atof(argv[++i]);
+        else if (k == "--sun-shadow" && more) a->sunShadowSize = uint32_t(std::atoi(argv[++i]));
+        else if (k == "--no-lamps") a->lampsOn = false;
         else if (k == "--size" && more) {
             unsigned w = 0, h = 0;
             if (std::sscanf(argv[++i], "%ux%u", &w, &h) != 2 || !w || !h) return false;
@@ -164,6 +175,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
     settings.width = args.width;
     settings.height = args.height;
     settings.quality = check ? tyndall::Quality::Ultra : args.quality;
+    settings.sunShadowSize = args.sunShadowSize;
     settings.displayFormat = VK_FORMAT_R8G8B8A8_SRGB;
     // The truth is integrated at pixel centres for one frame: no jitter, no temporal history.
     settings.temporalFilter = !check;
@@ -194,6 +206,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         FrameInput input;
         input.dt = 1.0f / 30.0f; // fixed: headless frames are deterministic
         input.time = args.time + float(f) * input.dt;
+        input.lampsOn = args.lampsOn;
         DisplayTarget target{display.image, display.view, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
         const bool ok = recordFrame(&renderer, cmd, slot, input, target, &error);
         const bool write = !args.out.empty();
@@ -246,12 +259,24 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
             } else {
                 truthRan = true;
                 std::printf("truth check, frame %d at %ux%u, Ultra: SMAPE %.4f %%, p50 %.4f %%, "
-                            "p99 %.3f %% (truth %.1f s, its error bound %.2e relative)\n",
+                            "p99 %.3f %% (truth %.1f s, its error bound %.2e relative); "
+                            "%.1f %% of the pixels in shafts' shadow\n",
                             f, args.width, args.height, result.smape * 100.0, result.p50 * 100.0,
-                            result.p99 * 100.0, result.truthSeconds, result.maxRelativeErrorBound);
+                            result.p99 * 100.0, result.truthSeconds, result.maxRelativeErrorBound,
+                            result.shadowedFraction * 100.0);
+                if (args.minShadowed >= 0.0 && !(result.shadowedFraction >= args.minShadowed)) {
+                    std::fprintf(stderr, "error: no shafts: %.1f %% of the pixels shadowed < %.1f %%\n",
+                                 result.shadowedFraction * 100.0, args.minShadowed * 100.0);
+                    status = 1;
+                }
                 if (args.truthBound >= 0.0 && !(result.smape <= args.truthBound)) {
                     std::fprintf(stderr, "error: SMAPE %.4f %% is above the bound %.4f %%\n",
                                  result.smape * 100.0, args.truthBound * 100.0);
+                    status = 1;
+                }
+                if (args.truthBoundP99 >= 0.0 && !(result.p99 <= args.truthBoundP99)) {
+                    std::fprintf(stderr, "error: p99 %.3f %% is above the bound %.3f %%\n",
+                                 result.p99 * 100.0, args.truthBoundP99 * 100.0);
                     status = 1;
                 }
             }
@@ -344,6 +369,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
     }
     RendererSettings settings;
     settings.quality = args.quality;
+    settings.sunShadowSize = args.sunShadowSize;
     if (status == 0) {
         swapchain.format = chooseSurfaceFormat(gpu, swapchain.surface);
         settings.displayFormat = swapchain.format;
@@ -363,6 +389,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
 
     FrameInput input;
     input.time = args.time;
+    input.lampsOn = args.lampsOn;
     bool paused = false;
     auto last = std::chrono::steady_clock::now();
     double fpsTime = 0.0;
@@ -389,13 +416,15 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
         // The test script: a resize and back, the presets, the lamps and the medium.
         if (args.scriptResize && frame == 30) glfwSetWindowSize(window, int(args.width * 3 / 4), int(args.height * 3 / 4));
         if (args.scriptResize && frame == 75) glfwSetWindowSize(window, int(args.width), int(args.height));
-        if (args.scriptPresets) {
-            if (frame == 45) state.presetKey = 0;
-            if (frame == 60) state.presetKey = 2;
-            if (frame == 90) state.presetKey = 1;
-            if (frame == 95) state.toggleLamps = true;
-            if (frame == 105) state.toggleLamps = true;
-            if (frame == 100) state.cycleMedium = true;
+        if (args.scriptPresets) { // each preset for a few frames, then back to the first
+            const int startKey = int(args.quality);
+            if (frame == 40) state.presetKey = 1;
+            if (frame == 48) state.presetKey = 2;
+            if (frame == 52) state.presetKey = 3;
+            if (frame == 54) state.presetKey = 0;
+            if (frame == 62) state.presetKey = startKey;
+            if (frame == 95 || frame == 105) state.toggleLamps = true;
+            if (frame == 100 || frame == 110 || frame == 115) state.cycleMedium = true;
         }
         if (state.presetKey >= 0) {
             const auto q = tyndall::Quality(uint32_t(state.presetKey));
@@ -507,7 +536,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "usage: tyndall-sample-engine [--headless] [--frames N] [--out DIR] "
                      "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
-                     "[--check-truth FRAME] [--truth-bound SMAPE] [--scene FILE] [--time S] "
+                     "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
+                     "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] "
                      "[--script resize,presets] [--min-mean V]\n");
         return 2;
     }
@@ -518,5 +548,14 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (args.checkTruth >= 0) args.headless = true;
+    if (!args.out.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(args.out, ec);
+        if (ec) {
+            std::fprintf(stderr, "error: cannot create %s: %s\n", args.out.c_str(),
+                         ec.message().c_str());
+            return 1;
+        }
+    }
     return args.headless ? runHeadless(args, scene) : runWindowed(args, scene);
 }

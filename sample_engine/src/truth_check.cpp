@@ -95,6 +95,22 @@ bool runTruthCheck(const Renderer& r, const TruthReadbacks& rb, const std::strin
     tyndall::image::Metrics m;
     if (!tyndall::image::computeMetrics(tyndallInScatter, truth.inScatter, 1e-4, &m, error))
         return false;
+    // Shafts: the share of pixels whose in-scattering the shadows cut by a fifth or more, against
+    // the same lights unshadowed (a frame without shafts has none).
+    for (tyndall::truth::LightInput& l : lights) l.visibility = tyndall::truth::Visibility::None;
+    tyndall::truth::Result open;
+    if (!tyndall::truth::integrate(inputs, options, &open, error)) return false;
+    uint64_t shadowed = 0;
+    const size_t pixels = size_t(truth.inScatter.width) * truth.inScatter.height;
+    for (size_t i = 0; i < pixels; ++i) {
+        double lit = 0.0, unshadowed = 0.0;
+        for (uint32_t c = 0; c < 3; ++c) {
+            lit += truth.inScatter.data[i * 3 + c];
+            unshadowed += open.inScatter.data[i * 3 + c];
+        }
+        if (lit < 0.8 * unshadowed) ++shadowed;
+    }
+    result->shadowedFraction = pixels ? double(shadowed) / double(pixels) : 0.0;
     result->smape = m.smape;
     result->p99 = m.relErrorP99;
     result->p50 = m.relErrorP50;

@@ -25,6 +25,8 @@ struct TruthResult {
     double smape = 0.0, p99 = 0.0, p50 = 0.0;
     double truthSeconds = 0.0;
     double maxRelativeErrorBound = 0.0;
+    // Pixels whose true in-scattering the shadows lower by 20 % or more: the shafts' share.
+    double shadowedFraction = 0.0;
 };
 // After the frame's fence: integrates the truth and compares. Writes truth.exr, tyndall.exr and
 // their PNG previews into outDir when it is not empty.
