@@ -179,7 +179,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
     settings.displayFormat = VK_FORMAT_R8G8B8A8_SRGB;
     // The truth is integrated at pixel centres for one frame: no jitter, no temporal history.
     settings.temporalFilter = !check;
-    settings.jitter = !check;
+    settings.taa = !check;
     settings.separateOutputs = check;
     Renderer renderer;
     Image display;
@@ -410,6 +410,8 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
             status = 1;
         }
         state.resized = false;
+        std::printf("frame %d: swapchain %ux%u\n", frame, swapchain.extent.width,
+                    swapchain.extent.height);
     };
     while (status == 0 && !glfwWindowShouldClose(window) && (args.frames < 0 || frame < args.frames)) {
         glfwPollEvents();

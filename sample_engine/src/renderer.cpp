@@ -15,6 +15,7 @@
 #include "engine_scene_vert.h"
 #include "engine_sky_frag.h"
 #include "engine_sky_vert.h"
+#include "engine_taa_frag.h"
 #include "engine_tonemap_frag.h"
 
 namespace engine {
@@ -226,6 +227,12 @@ VkPipelineLayout createLayout(Gpu& gpu, VkDescriptorSetLayout set, VkShaderStage
 
 bool createTargets(Renderer* r, std::string* error) {
     Gpu& gpu = *r->gpu;
+    r->historyValid = false;
+    for (Image& h : r->history)
+        if (!createImage(gpu, r->settings.width, r->settings.height, 1, kHdrFormat,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, &h,
+                         error))
+            return false;
     return createImage(gpu, r->settings.width, r->settings.height, 1, VK_FORMAT_D32_SFLOAT,
                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
@@ -303,6 +310,8 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     samplerInfo.maxLod = 0.0f;
     vkCreateSampler(gpu.device, &samplerInfo, nullptr, &r->sampler);
+    samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_LINEAR;
+    vkCreateSampler(gpu.device, &samplerInfo, nullptr, &r->linearSampler);
 
     const VkShaderStageFlags frag = VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -318,6 +327,10 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}});
     r->tonemapSet = createSetLayout(gpu, {{0, sampled, 1, frag, nullptr},
                                           {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, frag, nullptr}});
+    r->taaSet = createSetLayout(gpu, {{0, sampled, 1, frag, nullptr},
+                                      {1, sampled, 1, frag, nullptr},
+                                      {2, sampled, 1, frag, nullptr}});
+    r->taaLayout = createLayout(gpu, r->taaSet, frag, 80);
     r->depthLayout = createLayout(gpu, r->depthSet, VK_SHADER_STAGE_VERTEX_BIT, 64);
     r->forwardLayout = createLayout(gpu, r->forwardSet, VK_SHADER_STAGE_VERTEX_BIT, 64);
     r->exposureLayout = createLayout(gpu, r->exposureSet, VK_SHADER_STAGE_COMPUTE_BIT, 16);
@@ -331,6 +344,7 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     VkShaderModule fullVert = createShader(gpu, engine_fullscreen_vert, sizeof(engine_fullscreen_vert));
     VkShaderModule toneFrag = createShader(gpu, engine_tonemap_frag, sizeof(engine_tonemap_frag));
     VkShaderModule exposureComp = createShader(gpu, engine_exposure_comp, sizeof(engine_exposure_comp));
+    VkShaderModule taaFrag = createShader(gpu, engine_taa_frag, sizeof(engine_taa_frag));
 
     PipelineSpec spec;
     spec.vertex = sceneVert;
@@ -359,6 +373,10 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     spec.depth = VK_FORMAT_UNDEFINED;
     spec.color = settings.displayFormat;
     r->tonemapPipeline = createGraphics(gpu, spec);
+    spec.fragment = taaFrag;
+    spec.layout = r->taaLayout;
+    spec.color = kHdrFormat;
+    r->taaPipeline = createGraphics(gpu, spec);
     VkComputePipelineCreateInfo compute{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     compute.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     compute.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -367,10 +385,10 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     compute.layout = r->exposureLayout;
     vkCreateComputePipelines(gpu.device, VK_NULL_HANDLE, 1, &compute, nullptr, &r->exposurePipeline);
     for (VkShaderModule m : {sceneVert, depthFrag, forwardFrag, skyVert, skyFrag, fullVert,
-                             toneFrag, exposureComp})
+                             toneFrag, exposureComp, taaFrag})
         vkDestroyShaderModule(gpu.device, m, nullptr);
     if (!r->prepassPipeline || !r->shadowPipeline || !r->forwardPipeline || !r->skyPipeline ||
-        !r->tonemapPipeline || !r->exposurePipeline)
+        !r->tonemapPipeline || !r->exposurePipeline || !r->taaPipeline)
         return fail(error, "creating the engine's pipelines failed");
 
     // Tyndall's backend adopts the engine's device, queue and HDR format.
@@ -400,13 +418,16 @@ void destroyRenderer(Renderer* r) {
     r->context = nullptr;
     tyndall::vk::destroyBackend(&r->backend);
     for (VkPipeline p : {r->prepassPipeline, r->shadowPipeline, r->forwardPipeline,
-                         r->skyPipeline, r->exposurePipeline, r->tonemapPipeline})
+                         r->skyPipeline, r->exposurePipeline, r->tonemapPipeline, r->taaPipeline})
         if (p) vkDestroyPipeline(gpu.device, p, nullptr);
-    for (VkPipelineLayout l : {r->depthLayout, r->forwardLayout, r->exposureLayout, r->tonemapLayout})
+    for (VkPipelineLayout l :
+         {r->depthLayout, r->forwardLayout, r->exposureLayout, r->tonemapLayout, r->taaLayout})
         if (l) vkDestroyPipelineLayout(gpu.device, l, nullptr);
-    for (VkDescriptorSetLayout l : {r->depthSet, r->forwardSet, r->exposureSet, r->tonemapSet})
+    for (VkDescriptorSetLayout l : {r->depthSet, r->forwardSet, r->exposureSet, r->tonemapSet, r->taaSet})
         if (l) vkDestroyDescriptorSetLayout(gpu.device, l, nullptr);
     if (r->sampler) vkDestroySampler(gpu.device, r->sampler, nullptr);
+    if (r->linearSampler) vkDestroySampler(gpu.device, r->linearSampler, nullptr);
+    for (Image& h : r->history) destroyImage(gpu, &h);
     destroyBuffer(gpu, &r->constants);
     destroyBuffer(gpu, &r->exposure);
     destroyImage(gpu, &r->depth);
@@ -424,6 +445,7 @@ bool resizeRenderer(Renderer* r, uint32_t width, uint32_t height, std::string* e
     r->context = nullptr;
     destroyImage(*r->gpu, &r->depth);
     destroyImage(*r->gpu, &r->hdr);
+    for (Image& h : r->history) destroyImage(*r->gpu, &h);
     r->settings.width = width;
     r->settings.height = height;
     r->exposureReset = true;
@@ -448,7 +470,7 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     camera.width = width;
     camera.height = height;
     const tyndall::ViewerDesc unjittered = tyndall::scene::viewerDesc(camera);
-    if (r->settings.jitter) {
+    if (r->settings.taa) {
         // The engine's TAA sequence; Tyndall is told, so it removes it from its accumulation.
         camera.jitterX = halton(uint32_t(r->frameNumber % 8) + 1, 2) - 0.5f;
         camera.jitterY = halton(uint32_t(r->frameNumber % 8) + 1, 3) - 0.5f;
@@ -682,19 +704,84 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     ok = ok && call(tyndall::applyLighting(r->context, cmd, &hdrTexture, &depthTexture, post),
                     "tyndall::applyLighting");
 
-    // ---- 5. Eye adaptation on the final HDR, then tone mapping into the display ----
+    // ---- 5. Post: TAA, eye adaptation on the final HDR, tone mapping into the display ----
     imageBarrier(cmd, r->hdr, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    // ---- 5a. TAA resolve into this frame's history image ----
+    const Image* resolved = &r->hdr;
+    if (r->settings.taa) {
+        const Image& out = r->history[r->frameNumber % 2];
+        const Image& in = r->history[(r->frameNumber + 1) % 2];
+        if (!r->historyValid) // never written (or a new size): a defined layout, not read
+            imageBarrier(cmd, in, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        // Last read two frames ago by the exposure (compute) and tone mapping (fragment).
+        imageBarrier(cmd, out,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        c.imageView = out.view;
+        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        c.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        info.renderArea = scissor;
+        info.layerCount = 1;
+        info.colorAttachmentCount = 1;
+        info.pColorAttachments = &c;
+        vkCmdBeginRendering(cmd, &info);
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->taaPipeline);
+        VkDescriptorImageInfo images[3] = {
+            {r->sampler, r->hdr.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+            {r->sampler, r->depth.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
+            {r->linearSampler, in.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
+        VkWriteDescriptorSet tw[3];
+        for (uint32_t i = 0; i < 3; ++i) {
+            tw[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            tw[i].dstBinding = i;
+            tw[i].descriptorCount = 1;
+            tw[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            tw[i].pImageInfo = &images[i];
+        }
+        gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->taaLayout, 0, 3, tw);
+        struct {
+            float reprojection[16];
+            float params[4];
+        } taa{};
+        const glm::mat4 reprojection = toGlm(viewer.previousViewProjection) * glm::inverse(vp);
+        std::memcpy(taa.reprojection, glm::value_ptr(reprojection), 64);
+        const bool valid = r->historyValid && !viewer.resetHistory;
+        taa.params[0] = 0.85f;
+        taa.params[1] = valid ? 1.0f : 0.0f;
+        vkCmdPushConstants(cmd, r->taaLayout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 80, &taa);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+        vkCmdEndRendering(cmd);
+        imageBarrier(cmd, out, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        r->historyValid = true;
+        resolved = &out;
+    }
+
+    // ---- 5b. Eye adaptation and tone mapping of the resolved frame ----
     memoryBarrier(cmd,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    VkDescriptorImageInfo hdrInfo{r->sampler, r->hdr.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo hdrInfo{r->sampler, resolved->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorBufferInfo exposureInfo{r->exposure.buffer, 0, 16};
     VkWriteDescriptorSet w[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
                                  {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};

@@ -30,7 +30,8 @@ struct RendererSettings {
     VkFormat displayFormat = VK_FORMAT_R8G8B8A8_SRGB;
     // The temporal filter of Tyndall's low-resolution buffer, fed with the engine's TAA jitter.
     bool temporalFilter = true;
-    bool jitter = true;           // the engine's sub-pixel jitter sequence (Halton 2, 3)
+    // The engine's TAA: a sub-pixel jitter sequence (Halton 2, 3) and its resolve after Tyndall.
+    bool taa = true;
     bool separateOutputs = false; // Tyndall's in-scattering as a texture (the truth check)
     uint32_t sunShadowSize = 1024, lampShadowSize = 256, spotShadowSize = 512;
 };
@@ -60,16 +61,22 @@ struct Renderer {
     ShadowMap sun, lamps[kLampCount], spot;
     tyndall::scene::SceneLight sunLight, lampLights[kLampCount], spotLight;
     Image depth, hdr;
+    Image history[2];       // TAA history, ping-pong: frame N writes history[N % 2]
+    bool historyValid = false;
     Buffer constants;  // kFramesInFlight slots of FrameConstants, host-visible
     Buffer exposure;   // the adapted exposure, kept on the GPU from frame to frame
     VkSampler sampler = VK_NULL_HANDLE;
+    VkSampler linearSampler = VK_NULL_HANDLE;
     VkDescriptorSetLayout depthSet = VK_NULL_HANDLE, forwardSet = VK_NULL_HANDLE,
-                          exposureSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE;
+                          exposureSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE,
+                          taaSet = VK_NULL_HANDLE;
     VkPipelineLayout depthLayout = VK_NULL_HANDLE, forwardLayout = VK_NULL_HANDLE,
-                     exposureLayout = VK_NULL_HANDLE, tonemapLayout = VK_NULL_HANDLE;
+                     exposureLayout = VK_NULL_HANDLE, tonemapLayout = VK_NULL_HANDLE,
+                     taaLayout = VK_NULL_HANDLE;
     VkPipeline prepassPipeline = VK_NULL_HANDLE, shadowPipeline = VK_NULL_HANDLE,
                forwardPipeline = VK_NULL_HANDLE, skyPipeline = VK_NULL_HANDLE,
-               exposurePipeline = VK_NULL_HANDLE, tonemapPipeline = VK_NULL_HANDLE;
+               exposurePipeline = VK_NULL_HANDLE, tonemapPipeline = VK_NULL_HANDLE,
+               taaPipeline = VK_NULL_HANDLE;
     tyndall::BackendInterface backend;
     tyndall::Context* context = nullptr;
     uint64_t frameNumber = 0;
