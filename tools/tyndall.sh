@@ -7,6 +7,11 @@
 #                                                       the CPU and Vulkan unit tests under ASan +
 #                                                       UBSan and the fuzz targets' short runs
 #                                                       (docs/hardening.md)
+#   tools/tyndall.sh engine [args for the sample engine] the sample engine (sample_engine/):
+#                                                       windowed when $DISPLAY is set (keys 1-4
+#                                                       presets, L lamps, M medium, T pause),
+#                                                       otherwise 240 frames headless into
+#                                                       out/engine/ (*.exr, *.png)
 #   tools/tyndall.sh build                              set-up and build only
 set -euo pipefail
 
@@ -90,11 +95,24 @@ test)
     cmake --build --preset fuzz -j"$(nproc)"
     ctest --preset fuzz
     ;;
+engine)
+    shift
+    install_missing
+    cmake --preset release >/dev/null
+    cmake --build --preset release -j"$(nproc)" --target tyndall-sample-engine
+    if [ -n "${DISPLAY:-}" ]; then
+        ./build/release/sample_engine/tyndall-sample-engine "$@"
+    else
+        mkdir -p out/engine
+        ./build/release/sample_engine/tyndall-sample-engine --headless --frames 240 \
+            --out out/engine "$@"
+    fi
+    ;;
 build)
     build
     ;;
 *)
-    echo "usage: tools/tyndall.sh render|test|build" >&2
+    echo "usage: tools/tyndall.sh render|test|engine|build" >&2
     exit 2
     ;;
 esac
