@@ -48,13 +48,17 @@ if(TYNDALL_BUILD_TESTS)
             --min-shadowed 0.25)
   set_tests_properties("sample_engine: ground truth" PROPERTIES TIMEOUT 180)
   # (c) The windowed engine under a virtual X server: >= 120 frames along the path, a resize and
-  # back, every preset, lamps off and on, another medium, zero validation messages.
+  # back, every preset, lamps off and on, every medium, zero validation messages, and a last frame
+  # that is not black: its average HDR luminance at least what the ambient light alone gives the
+  # street (the scene's ambient 0.1 times its albedo 0.45 = 0.045 W m^-2 sr^-1; the sunset frame
+  # measures about 0.6).
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     add_test(NAME "sample_engine: windowed"
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24"
               $<TARGET_FILE:tyndall-sample-engine> --frames 130 --size 320x180 --time 4
-              --quality low --sun-shadow 512 --validation --script resize,presets)
+              --quality low --sun-shadow 512 --validation --script resize,presets
+              --min-luminance 0.045)
     set_tests_properties("sample_engine: windowed" PROPERTIES TIMEOUT 180)
   else()
     message(STATUS "xvfb-run not found: the test 'sample_engine: windowed' is skipped")

@@ -7,7 +7,7 @@
 //                         [--check-truth FRAME] [--scene FILE] [--time SECONDS]
 //                         [--script resize,presets] [--min-mean V]
 //                         [--truth-bound SMAPE] [--truth-bound-p99 P] [--min-shadowed F]
-//                         [--sun-shadow N] [--no-lamps]
+//                         [--sun-shadow N] [--no-lamps] [--min-luminance L]
 //
 // Exit status: 0 when every frame rendered, no validation message was reported and each
 // requested check passed; 1 otherwise; 2 for bad arguments.
@@ -56,6 +56,7 @@ struct Args {
     double minShadowed = -1.0;   // least share of pixels in shadow shafts
     uint32_t sunShadowSize = 1024; // texels per side of each sun cascade
     bool lampsOn = true;
+    double minLuminance = -1.0; // least average luminance of the last frame's final HDR
 };
 
 bool parseQuality(const char* s, tyndall::Quality* q) {
@@ -87,6 +88,7 @@ bool parseArgs(int argc, char** argv, Args* a) {
         else if (k == "--min-shadowed" && more) a->minShadowed = std::atof(argv[++i]);
         else if (k == "--sun-shadow" && more) a->sunShadowSize = uint32_t(std::atoi(argv[++i]));
         else if (k == "--no-lamps") a->lampsOn = false;
+        else if (k == "--min-luminance" && more) a->minLuminance = std::atof(argv[++i]);
         else if (k == "--size" && more) {
             unsigned w = 0, h = 0;
             if (std::sscanf(argv[++i], "%ux%u", &w, &h) != 2 || !w || !h) return false;
@@ -158,6 +160,17 @@ std::string timingText(Renderer& r) {
     std::snprintf(text, sizeof text, "begin %.2f ms, volumes %.2f ms, filter+composite %.2f ms, "
                   "total %.2f ms", t.beginMs, t.renderVolumeMs, t.filterCompositeMs, t.totalMs);
     return text;
+}
+
+// "Not black": the last frame's average HDR luminance against --min-luminance.
+bool checkLuminance(const Args& args, float luminance) {
+    std::printf("average luminance of the last frame %.4f W/(m^2 sr)\n", double(luminance));
+    if (args.minLuminance >= 0.0 && !(double(luminance) >= args.minLuminance)) {
+        std::fprintf(stderr, "error: the frame is too dark (%.4f < %.4f)\n", double(luminance),
+                     args.minLuminance);
+        return false;
+    }
+    return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -287,6 +300,9 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         }
     }
     vkDeviceWaitIdle(gpu.device);
+    if (status == 0 && frames > 0 &&
+        !checkLuminance(args, frameLuminance(renderer, uint32_t(frames - 1) % kFramesInFlight)))
+        status = 1;
     if (check && !truthRan && status == 0) {
         std::fprintf(stderr, "error: the truth check's frame %d was never rendered\n", args.checkTruth);
         status = 1;
@@ -516,6 +532,9 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
         }
     }
     if (gpu.device) vkDeviceWaitIdle(gpu.device);
+    if (status == 0 && frame > 0 &&
+        !checkLuminance(args, frameLuminance(renderer, uint32_t(frame - 1) % kFramesInFlight)))
+        status = 1;
     destroyPacing(gpu, &pacing);
     destroyRenderer(&renderer);
     if (gpu.device) destroySwapchain(gpu, &swapchain);
@@ -540,6 +559,7 @@ int main(int argc, char** argv) {
                      "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
                      "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
                      "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] "
+                     "[--min-luminance L] "
                      "[--script resize,presets] [--min-mean V]\n");
         return 2;
     }

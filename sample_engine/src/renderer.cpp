@@ -300,8 +300,12 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     if (!createTargets(r, error)) return false;
     if (!createBuffer(gpu, kConstantsStride * kFramesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                       true, &r->constants, error) ||
-        !createBuffer(gpu, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      false, &r->exposure, error))
+        !createBuffer(gpu, 16,
+                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                          VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                      false, &r->exposure, error) ||
+        !createBuffer(gpu, 16 * kFramesInFlight, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                      &r->exposureReadback, error))
         return false;
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -430,6 +434,7 @@ void destroyRenderer(Renderer* r) {
     for (Image& h : r->history) destroyImage(gpu, &h);
     destroyBuffer(gpu, &r->constants);
     destroyBuffer(gpu, &r->exposure);
+    destroyBuffer(gpu, &r->exposureReadback);
     destroyImage(gpu, &r->depth);
     destroyImage(gpu, &r->hdr);
     destroyShadowMap(gpu, &r->sun);
@@ -437,6 +442,12 @@ void destroyRenderer(Renderer* r) {
     for (ShadowMap& m : r->lamps) destroyShadowMap(gpu, &m);
     destroySceneMeshes(gpu, &r->meshes);
     r->gpu = nullptr;
+}
+
+float frameLuminance(const Renderer& r, uint32_t slot) {
+    float state[2];
+    std::memcpy(state, static_cast<const char*>(r.exposureReadback.mapped) + slot * 16, 8);
+    return std::exp(state[1]);
 }
 
 bool resizeRenderer(Renderer* r, uint32_t width, uint32_t height, std::string* error) {
@@ -803,7 +814,12 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     vkCmdDispatch(cmd, 1, 1, 1);
     r->exposureReset = false;
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    const VkBufferCopy stateCopy{0, slot * 16u, 16};
+    vkCmdCopyBuffer(cmd, r->exposure.buffer, r->exposureReadback.buffer, 1, &stateCopy);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 
     // The display image: discarded (after the acquire semaphore's COLOR_ATTACHMENT_OUTPUT wait,
     // or after last frame's readback copy).

@@ -65,6 +65,9 @@ struct Renderer {
     bool historyValid = false;
     Buffer constants;  // kFramesInFlight slots of FrameConstants, host-visible
     Buffer exposure;   // the adapted exposure, kept on the GPU from frame to frame
+    // Each frame's exposure state copied to the host, one slot per frame in flight: {exposure,
+    // log-average luminance of the final HDR frame}, readable once the slot's fence signalled.
+    Buffer exposureReadback;
     VkSampler sampler = VK_NULL_HANDLE;
     VkSampler linearSampler = VK_NULL_HANDLE;
     VkDescriptorSetLayout depthSet = VK_NULL_HANDLE, forwardSet = VK_NULL_HANDLE,
@@ -96,12 +99,16 @@ struct Renderer {
 bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const RendererSettings& settings,
                     Renderer* renderer, std::string* error);
 void destroyRenderer(Renderer* renderer);
+// The average luminance (exp of the log-average) of the final HDR frame recorded in `slot`, after
+// its fence: W·m⁻²·sr⁻¹, what the eye adaptation exposes for.
+float frameLuminance(const Renderer& renderer, uint32_t slot);
 // New render size: waits for the GPU, recreates the targets and the Tyndall context.
 bool resizeRenderer(Renderer* renderer, uint32_t width, uint32_t height, std::string* error);
 // New preset: waits for the GPU and recreates the Tyndall context (the backend stays).
 bool setQuality(Renderer* renderer, tyndall::Quality quality, std::string* error);
-// Records the whole frame into `cmd` (slot = frame % kFramesInFlight, whose previous use the
-// caller has waited for). False when a Tyndall call failed (the message callback said why).
+// Begins `cmd` and records the whole frame into it (slot = frame % kFramesInFlight, whose
+// previous use the caller has waited for); the caller may record readbacks, then ends and
+// submits it. False when a Tyndall call failed (the message callback said why).
 bool recordFrame(Renderer* renderer, VkCommandBuffer cmd, uint32_t slot, const FrameInput& input,
                  const DisplayTarget& display, std::string* error);
 
