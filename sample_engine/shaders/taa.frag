@@ -7,10 +7,36 @@ layout(set = 0, binding = 0) uniform sampler2D current;
 layout(set = 0, binding = 1) uniform sampler2D depth;
 layout(set = 0, binding = 2) uniform sampler2D history; // linear filtering
 layout(push_constant) uniform Push {
-    mat4 reprojection; // this frame's clip (jittered) -> the previous frame's clip (unjittered)
+    mat4 reprojection; // this frame's clip -> the previous frame's clip, both unjittered
     vec4 params;       // x: history weight, y: 1 when the history is valid
 } push;
 layout(location = 0) out vec4 outColor;
+
+// Catmull-Rom history sampling in 9 bilinear taps: a bilinear fetch alone blurs the history a
+// little more every frame the camera moves.
+vec3 catmullRom(vec2 uv) {
+    vec2 size = vec2(textureSize(history, 0));
+    vec2 p = uv * size;
+    vec2 t1 = floor(p - 0.5) + 0.5;
+    vec2 f = p - t1;
+    vec2 w0 = f * (-0.5 + f * (1.0 - 0.5 * f));
+    vec2 w1 = 1.0 + f * f * (-2.5 + 1.5 * f);
+    vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
+    vec2 w3 = f * f * (-0.5 + 0.5 * f);
+    vec2 w12 = w1 + w2;
+    vec2 t0 = (t1 - 1.0) / size, t3 = (t1 + 2.0) / size, t12 = (t1 + w2 / w12) / size;
+    vec3 r = texture(history, vec2(t0.x, t0.y)).rgb * w0.x * w0.y
+           + texture(history, vec2(t12.x, t0.y)).rgb * w12.x * w0.y
+           + texture(history, vec2(t3.x, t0.y)).rgb * w3.x * w0.y
+           + texture(history, vec2(t0.x, t12.y)).rgb * w0.x * w12.y
+           + texture(history, vec2(t12.x, t12.y)).rgb * w12.x * w12.y
+           + texture(history, vec2(t3.x, t12.y)).rgb * w3.x * w12.y
+           + texture(history, vec2(t0.x, t3.y)).rgb * w0.x * w3.y
+           + texture(history, vec2(t12.x, t3.y)).rgb * w12.x * w3.y
+           + texture(history, vec2(t3.x, t3.y)).rgb * w3.x * w3.y;
+    return max(r, vec3(0.0));
+}
+
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     ivec2 size = textureSize(current, 0);
@@ -33,6 +59,6 @@ void main() {
         outColor = vec4(c, 1.0);
         return;
     }
-    vec3 h = clamp(texture(history, uv).rgb, lo, hi);
+    vec3 h = clamp(catmullRom(uv), lo, hi);
     outColor = vec4(mix(c, h, push.params.x), 1.0);
 }

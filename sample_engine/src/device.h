@@ -1,6 +1,6 @@
 // The engine's own Vulkan objects: instance (with the validation layer and its synchronization
 // validation when asked), physical device, logical device with the features Tyndall's backend
-// needs, one graphics queue, and the small helpers every other file uses (images, buffers,
+// needs, one graphics queue, and the small utilities every other file uses (images, buffers,
 // barriers, one-time submits). Nothing here comes from Tyndall: an engine already has this.
 #pragma once
 

@@ -7,7 +7,7 @@
 //                         [--check-truth FRAME] [--scene FILE] [--time SECONDS]
 //                         [--script resize,presets] [--min-mean V]
 //                         [--truth-bound SMAPE] [--truth-bound-p99 P] [--min-shadowed F]
-//                         [--sun-shadow N] [--no-lamps] [--min-luminance L]
+//                         [--sun-shadow N] [--no-lamps] [--no-taa] [--min-luminance L]
 //
 // Exit status: 0 when every frame rendered, no validation message was reported and each
 // requested check passed; 1 otherwise; 2 for bad arguments.
@@ -57,6 +57,7 @@ struct Args {
     uint32_t sunShadowSize = 1024; // texels per side of each sun cascade
     bool lampsOn = true;
     double minLuminance = -1.0; // least average luminance of the last frame's final HDR
+    bool taa = true;
 };
 
 bool parseQuality(const char* s, tyndall::Quality* q) {
@@ -88,6 +89,7 @@ bool parseArgs(int argc, char** argv, Args* a) {
         else if (k == "--min-shadowed" && more) a->minShadowed = std::atof(argv[++i]);
         else if (k == "--sun-shadow" && more) a->sunShadowSize = uint32_t(std::atoi(argv[++i]));
         else if (k == "--no-lamps") a->lampsOn = false;
+        else if (k == "--no-taa") a->taa = false;
         else if (k == "--min-luminance" && more) a->minLuminance = std::atof(argv[++i]);
         else if (k == "--size" && more) {
             unsigned w = 0, h = 0;
@@ -192,7 +194,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
     settings.displayFormat = VK_FORMAT_R8G8B8A8_SRGB;
     // The truth is integrated at pixel centres for one frame: no jitter, no temporal history.
     settings.temporalFilter = !check;
-    settings.taa = !check;
+    settings.taa = args.taa && !check;
     settings.separateOutputs = check;
     Renderer renderer;
     Image display;
@@ -386,6 +388,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
     RendererSettings settings;
     settings.quality = args.quality;
     settings.sunShadowSize = args.sunShadowSize;
+    settings.taa = args.taa;
     if (status == 0) {
         swapchain.format = chooseSurfaceFormat(gpu, swapchain.surface);
         settings.displayFormat = swapchain.format;
@@ -558,7 +561,7 @@ int main(int argc, char** argv) {
                      "usage: tyndall-sample-engine [--headless] [--frames N] [--out DIR] "
                      "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
                      "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
-                     "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] "
+                     "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] [--no-taa] "
                      "[--min-luminance L] "
                      "[--script resize,presets] [--min-mean V]\n");
         return 2;

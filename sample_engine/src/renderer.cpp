@@ -75,7 +75,7 @@ void addLamps(Renderer* r, std::vector<Prop>* props) {
     for (uint32_t i = 0; i < kLampCount; ++i) {
         tyndall::scene::SceneLight& l = r->lampLights[i];
         l.light.type = tyndall::LightType::Omni;
-        l.light.intensity = {40.0f, 28.0f, 14.0f};
+        l.light.intensity = {90.0f, 62.0f, 30.0f};
         l.light.local.position = {posts[i][0], 3.6f, posts[i][2]};
         l.light.local.zNear = 0.05f;
         l.light.local.zFar = 25.0f;
@@ -83,17 +83,20 @@ void addLamps(Renderer* r, std::vector<Prop>* props) {
         l.shadow.resolution = r->settings.lampShadowSize;
         props->push_back({{posts[i][0], 0.0f, posts[i][2]}, 3.6f, {40.0f, 30.0f, 16.0f}});
     }
+    // The spot hangs from the wire's height over the street (its head glows, its post is the
+    // only one without a lamp) and lights a cone onto the road in front of the tree.
     tyndall::scene::SceneLight& s = r->spotLight;
     s.light.type = tyndall::LightType::Spot;
-    s.light.intensity = {50.0f, 55.0f, 70.0f};
-    s.light.local.position = {-7.6f, 4.6f, 0.5f};
+    s.light.intensity = {220.0f, 240.0f, 300.0f};
+    s.light.local.position = {-3.5f, 5.5f, -6.0f};
     s.light.local.zNear = 0.1f;
     s.light.local.zFar = 20.0f;
-    s.light.spot.direction = {0.35f, -1.0f, -0.25f};
+    s.light.spot.direction = {0.25f, -1.0f, -0.55f};
     s.light.spot.cosOuter = 0.85f;
     s.light.spot.falloff = tyndall::SpotFalloffMode::Fixed;
     s.shadow.layout = tyndall::ShadowMapLayout::Single;
     s.shadow.resolution = r->settings.spotShadowSize;
+    props->push_back({{-3.5f, 0.0f, -6.0f}, 5.5f, {50.0f, 55.0f, 70.0f}});
 }
 
 tyndall::MediumDesc mediumFor(const tyndall::scene::Scene& scene, MediumKind kind) {
@@ -291,7 +294,18 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     r->sunLight.shadow.resolution = settings.sunShadowSize;
     std::vector<Prop> props;
     addLamps(r, &props);
-    if (!buildSceneMeshes(gpu, scene, props, &r->meshes, error)) return false;
+    // The engine's dressing: a trunk under each alpha-tested crown (the scene file has the crown
+    // alone), casting its shadow like any box.
+    for (const tyndall::scene::AlphaQuad& q : scene.quads) {
+        const float x = q.origin.x + 0.5f * (q.edgeU.x + q.edgeV.x);
+        const float z = q.origin.z + 0.5f * (q.edgeU.z + q.edgeV.z);
+        tyndall::scene::Box trunk;
+        trunk.min = {x - 0.18f, 0.0f, z - 0.18f};
+        trunk.max = {x + 0.18f, q.origin.y + 0.45f * (q.edgeV.y + q.edgeU.y), z + 0.18f};
+        trunk.albedo = {0.22f, 0.16f, 0.1f};
+        r->scene.boxes.push_back(trunk);
+    }
+    if (!buildSceneMeshes(gpu, r->scene, props, &r->meshes, error)) return false;
     if (!createShadowMap(gpu, r->sunLight, &r->sun, error) ||
         !createShadowMap(gpu, r->spotLight, &r->spot, error))
         return false;
@@ -768,7 +782,10 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
             float reprojection[16];
             float params[4];
         } taa{};
-        const glm::mat4 reprojection = toGlm(viewer.previousViewProjection) * glm::inverse(vp);
+        // Unjittered both ways (the motion of the camera alone): the history lives on the pixel
+        // grid, and the jitter must not shift it by up to half a pixel each frame (a blur).
+        const glm::mat4 reprojection = toGlm(viewer.previousViewProjection) *
+                                       glm::inverse(toGlm(unjittered.viewProjection));
         std::memcpy(taa.reprojection, glm::value_ptr(reprojection), 64);
         const bool valid = r->historyValid && !viewer.resetHistory;
         taa.params[0] = 0.85f;

@@ -92,8 +92,8 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
     for (const auto& plane : scene.planes) {
         // A finite square of the infinite plane, 1 km across around the origin's foot point.
         const Float3 n = normalize(plane.normal);
-        const Float3 helper = std::fabs(n.y) < 0.9f ? Float3{0, 1, 0} : Float3{1, 0, 0};
-        const Float3 u = normalize(cross(helper, n)), v = cross(n, u);
+        const Float3 reference = std::fabs(n.y) < 0.9f ? Float3{0, 1, 0} : Float3{1, 0, 0};
+        const Float3 u = normalize(cross(reference, n)), v = cross(n, u);
         constexpr float kHalf = 500.0f;
         const Float3 o = {n.x * plane.offset - (u.x + v.x) * kHalf,
                           n.y * plane.offset - (u.y + v.y) * kHalf,
