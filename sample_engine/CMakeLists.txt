@@ -56,7 +56,7 @@ if(TYNDALL_BUILD_TESTS)
   if(XVFB_RUN)
     add_test(NAME "sample_engine: windowed"
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24"
-              $<TARGET_FILE:tyndall-sample-engine> --frames 130 --size 320x180 --time 4
+              $<TARGET_FILE:tyndall-sample-engine> --frames 130 --size 256x144 --time 4
               --quality low --sun-shadow 512 --validation --script resize,presets
               --min-luminance 0.045)
     set_tests_properties("sample_engine: windowed" PROPERTIES TIMEOUT 180)

@@ -25,6 +25,7 @@
 
 #include "device.h"
 #include "offscreen.h"
+#include "camera_path.h"
 #include "renderer.h"
 #include "swapchain.h"
 #include "truth_check.h"
@@ -331,7 +332,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
 struct WindowState {
     bool resized = false;
     int presetKey = -1;
-    bool toggleLamps = false, cycleMedium = false, togglePause = false;
+    bool toggleLamps = false, cycleMedium = false, togglePause = false, cut = false;
 };
 
 void onKey(GLFWwindow* window, int key, int, int action, int) {
@@ -341,6 +342,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
     if (key == GLFW_KEY_L) s->toggleLamps = true;
     if (key == GLFW_KEY_M) s->cycleMedium = true;
     if (key == GLFW_KEY_T) s->togglePause = true;
+    if (key == GLFW_KEY_C) s->cut = true;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
 }
 
@@ -446,6 +448,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
             if (frame == 62) state.presetKey = startKey;
             if (frame == 95 || frame == 105) state.toggleLamps = true;
             if (frame == 100 || frame == 110 || frame == 115) state.cycleMedium = true;
+            if (frame == 120) state.cut = true;
         }
         if (state.presetKey >= 0) {
             const auto q = tyndall::Quality(uint32_t(state.presetKey));
@@ -459,7 +462,11 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
         if (state.toggleLamps) input.lampsOn = !input.lampsOn;
         if (state.cycleMedium) input.medium = MediumKind((uint32_t(input.medium) + 1) % 3);
         if (state.togglePause) paused = !paused;
-        state.toggleLamps = state.cycleMedium = state.togglePause = false;
+        if (state.cut) { // a camera cut: half a path away, and every history dropped
+            input.time += 0.5f * kPathPeriod;
+            input.resetHistory = true;
+        }
+        state.toggleLamps = state.cycleMedium = state.togglePause = state.cut = false;
         if (state.resized) recreate();
         if (status) break;
 
