@@ -227,7 +227,8 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         const bool ok = recordFrame(&renderer, cmd, slot, input, target, &error);
         const bool write = !args.out.empty();
         const bool checkNow = check && f == args.checkTruth;
-        if (write || f == frames - 1) {
+        const bool readDisplay = write || f == frames - 1;
+        if (readDisplay) {
             recordReadback(gpu, cmd, display.image, VK_IMAGE_ASPECT_COLOR_BIT, display.format,
                            args.width, args.height, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, 0, 0,
                            0, 0, &ldr, &error);
@@ -252,8 +253,9 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
             status = 1;
             break;
         }
-        if (write || f == frames - 1 || checkNow) {
+        if (readDisplay || checkNow)
             vkWaitForFences(gpu.device, 1, &pacing.fences[slot], VK_TRUE, UINT64_MAX);
+        if (readDisplay) {
             const tyndall::image::Image png = toImage(ldr);
             lastMean = meanDisplay(png);
             if (write) {
