@@ -116,6 +116,7 @@ bool createGpu(const GpuOptions& options, Gpu* gpu, std::string* error) {
                 (families[f].queueFlags & VK_QUEUE_COMPUTE_BIT)) {
                 gpu->physicalDevice = d;
                 gpu->queueFamily = f;
+                gpu->timestampBits = families[f].timestampValidBits;
                 gpu->properties = p;
                 break;
             }

@@ -27,6 +27,7 @@ struct Gpu {
     VkDevice device = VK_NULL_HANDLE;
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;
+    uint32_t timestampBits = 0; // the queue family's timestampValidBits (0: no timestamps)
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
     bool debugUtils = false;

@@ -156,12 +156,23 @@ void destroyPacing(Gpu& gpu, Pacing* p) {
     if (p->pool) vkDestroyCommandPool(gpu.device, p->pool, nullptr);
 }
 
-std::string timingText(Renderer& r) {
+// Per-stage GPU times: the engine's own (its timestamps) and Tyndall's (getFrameTimings), of
+// the newest frame whose results are in.
+std::string timingText(Renderer& r, const EngineTimings& e) {
+    std::string text;
+    char part[200];
+    if (e.valid) {
+        std::snprintf(part, sizeof part, "shadows %.1f ms, scene %.1f ms, Tyndall %.1f ms, post %.1f ms",
+                      e.shadowsMs, e.sceneMs, e.tyndallMs, e.postMs);
+        text = part;
+    }
     tyndall::FrameTimings t;
-    if (tyndall::getFrameTimings(r.context, &t) != tyndall::Status::Ok || !t.valid) return "";
-    char text[160];
-    std::snprintf(text, sizeof text, "begin %.2f ms, volumes %.2f ms, filter+composite %.2f ms, "
-                  "total %.2f ms", t.beginMs, t.renderVolumeMs, t.filterCompositeMs, t.totalMs);
+    if (tyndall::getFrameTimings(r.context, &t) == tyndall::Status::Ok && t.valid) {
+        std::snprintf(part, sizeof part, "%s[Tyndall: begin %.2f ms, volumes %.2f ms, "
+                      "filter+composite %.2f ms, total %.2f ms]", text.empty() ? "" : " ",
+                      t.beginMs, t.renderVolumeMs, t.filterCompositeMs, t.totalMs);
+        text += part;
+    }
     return text;
 }
 
@@ -301,7 +312,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         }
         if (f % 30 == 0 || f == frames - 1) {
             vkWaitForFences(gpu.device, 1, &pacing.fences[slot], VK_TRUE, UINT64_MAX);
-            std::printf("frame %d: %s\n", f, timingText(renderer).c_str());
+            std::printf("frame %d: %s\n", f, timingText(renderer, engineTimings(renderer, slot)).c_str());
         }
     }
     vkDeviceWaitIdle(gpu.device);
@@ -419,6 +430,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
     int fpsFrames = 0;
     double fps = 0.0;
     int frame = 0;
+    EngineTimings lastTimings;
     const bool fixedStep = args.frames >= 0;
     auto recreate = [&]() {
         int w = 0, h = 0;
@@ -480,6 +492,8 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
 
         const uint32_t slot = uint32_t(frame) % kFramesInFlight;
         vkWaitForFences(gpu.device, 1, &pacing.fences[slot], VK_TRUE, UINT64_MAX);
+        // The slot's last frame is complete: its timestamps are in (until this frame resets them).
+        if (frame >= int(kFramesInFlight)) lastTimings = engineTimings(renderer, slot);
         uint32_t imageIndex = 0;
         VkResult r = vkAcquireNextImageKHR(gpu.device, swapchain.swapchain, UINT64_MAX,
                                            pacing.acquired[slot], VK_NULL_HANDLE, &imageIndex);
@@ -535,10 +549,11 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
             fps = fpsFrames / fpsTime;
             fpsTime = 0.0;
             fpsFrames = 0;
-            char title[320];
+            char title[512];
             std::snprintf(title, sizeof title, "Tyndall sample engine | %.1f fps | %s, %s, lamps %s | %s",
                           fps, tyndall::toString(renderer.settings.quality), toString(input.medium),
-                          input.lampsOn ? "on" : "off", timingText(renderer).c_str());
+                          input.lampsOn ? "on" : "off",
+                          timingText(renderer, lastTimings).c_str());
             glfwSetWindowTitle(window, title);
             if (fixedStep) std::printf("frame %d: %s\n", frame, title);
         }

@@ -425,6 +425,13 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     info.messageCallback = onTyndallMessage;
     if (tyndall::vk::createBackend(info, &r->backend) != tyndall::Status::Ok)
         return fail(error, "tyndall::vk::createBackend failed (see the message above)");
+    if (gpu.timestampBits > 0) {
+        VkQueryPoolCreateInfo pool{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        pool.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        pool.queryCount = kTimestamps * kFramesInFlight;
+        if (vkCreateQueryPool(gpu.device, &pool, nullptr, &r->timestamps) != VK_SUCCESS)
+            r->timestamps = VK_NULL_HANDLE; // no engine timings then, nothing else changes
+    }
     return createTyndallContext(r, error);
 }
 
@@ -443,6 +450,7 @@ void destroyRenderer(Renderer* r) {
         if (l) vkDestroyPipelineLayout(gpu.device, l, nullptr);
     for (VkDescriptorSetLayout l : {r->depthSet, r->forwardSet, r->exposureSet, r->tonemapSet, r->taaSet})
         if (l) vkDestroyDescriptorSetLayout(gpu.device, l, nullptr);
+    if (r->timestamps) vkDestroyQueryPool(gpu.device, r->timestamps, nullptr);
     if (r->sampler) vkDestroySampler(gpu.device, r->sampler, nullptr);
     if (r->linearSampler) vkDestroySampler(gpu.device, r->linearSampler, nullptr);
     for (Image& h : r->history) destroyImage(gpu, &h);
@@ -456,6 +464,23 @@ void destroyRenderer(Renderer* r) {
     for (ShadowMap& m : r->lamps) destroyShadowMap(gpu, &m);
     destroySceneMeshes(gpu, &r->meshes);
     r->gpu = nullptr;
+}
+
+EngineTimings engineTimings(const Renderer& r, uint32_t slot) {
+    EngineTimings t;
+    uint64_t stamps[kTimestamps];
+    if (!r.timestamps ||
+        vkGetQueryPoolResults(r.gpu->device, r.timestamps, slot * kTimestamps, kTimestamps,
+                              sizeof stamps, stamps, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+        return t;
+    const double ms = double(r.gpu->properties.limits.timestampPeriod) * 1e-6;
+    t.valid = true;
+    t.shadowsMs = double(stamps[1] - stamps[0]) * ms;
+    t.sceneMs = double(stamps[2] - stamps[1]) * ms;
+    t.tyndallMs = double(stamps[3] - stamps[2]) * ms;
+    t.postMs = double(stamps[4] - stamps[3]) * ms;
+    return t;
 }
 
 float frameLuminance(const Renderer& r, uint32_t slot) {
@@ -564,6 +589,15 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vkBeginCommandBuffer(cmd, &begin);
     if (r->frameNumber == 0) vkCmdFillBuffer(cmd, r->exposure.buffer, 0, 16, 0);
+    // Stamps at ALL_COMMANDS: each is taken once all earlier work has finished, so consecutive
+    // stamps bracket exactly the stage between them.
+    auto stamp = [&](uint32_t k) {
+        if (r->timestamps)
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, r->timestamps,
+                                 slot * kTimestamps + k);
+    };
+    if (r->timestamps) vkCmdResetQueryPool(cmd, r->timestamps, slot * kTimestamps, kTimestamps);
+    stamp(0);
 
     // ---- 1. Shadow maps (the engine's own depth-only passes) ----
     recordShadowMap(gpu, cmd, r->sun, r->shadowPipeline, r->depthLayout, r->meshes, r->sampler);
@@ -580,6 +614,7 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                         r->sampler);
     }
 
+    stamp(1);
     const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {width, height}};
     const VkDeviceSize zero = 0;
@@ -692,6 +727,7 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
 
+    stamp(2);
     // ---- 4. Tyndall: after the opaque lighting, before transparents and post ----
     const tyndall::vk::Texture depthTexture{r->depth.image, r->depth.view, r->depth.format,
                                             VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, width, height};
@@ -729,6 +765,7 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     ok = ok && call(tyndall::applyLighting(r->context, cmd, &hdrTexture, &depthTexture, post),
                     "tyndall::applyLighting");
 
+    stamp(3);
     // ---- 5. Post: TAA, eye adaptation on the final HDR, tone mapping into the display ----
     imageBarrier(cmd, r->hdr, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -872,6 +909,7 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                  present ? 0 : VK_ACCESS_2_TRANSFER_READ_BIT,
                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, display.finalLayout);
 
+    stamp(4);
     r->previousViewProjection = unjittered.viewProjection;
     r->havePrevious = true;
     ++r->frameNumber;

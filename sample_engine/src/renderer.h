@@ -80,6 +80,8 @@ struct Renderer {
                forwardPipeline = VK_NULL_HANDLE, skyPipeline = VK_NULL_HANDLE,
                exposurePipeline = VK_NULL_HANDLE, tonemapPipeline = VK_NULL_HANDLE,
                taaPipeline = VK_NULL_HANDLE;
+    // The engine's own GPU timestamps, kTimestamps per frame slot (see EngineTimings).
+    VkQueryPool timestamps = VK_NULL_HANDLE;
     tyndall::BackendInterface backend;
     tyndall::Context* context = nullptr;
     uint64_t frameNumber = 0;
@@ -99,6 +101,16 @@ struct Renderer {
 bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const RendererSettings& settings,
                     Renderer* renderer, std::string* error);
 void destroyRenderer(Renderer* renderer);
+// GPU time of the engine's own stages in the frame last recorded in `slot`, once its fence
+// signalled (valid false before, or where the queue has no timestamps): the shadow maps, the
+// scene (pre-pass, forward pass, sky), Tyndall's calls, and the post (TAA, exposure, tone map).
+struct EngineTimings {
+    bool valid = false;
+    double shadowsMs = 0.0, sceneMs = 0.0, tyndallMs = 0.0, postMs = 0.0;
+};
+constexpr uint32_t kTimestamps = 5;
+EngineTimings engineTimings(const Renderer& renderer, uint32_t slot);
+
 // The average luminance (exp of the log-average) of the final HDR frame recorded in `slot`, after
 // its fence: W·m⁻²·sr⁻¹, what the eye adaptation exposes for.
 float frameLuminance(const Renderer& renderer, uint32_t slot);
