@@ -8,6 +8,7 @@
 //                         [--script resize,presets] [--min-mean V]
 //                         [--truth-bound SMAPE] [--truth-bound-p99 P] [--min-shadowed F]
 //                         [--sun-shadow N] [--no-lamps] [--no-taa] [--min-luminance L]
+//                         [--medium clear|dusty|foggy]
 //
 // Exit status: 0 when every frame rendered, no validation message was reported and each
 // requested check passed; 1 otherwise; 2 for bad arguments.
@@ -59,6 +60,7 @@ struct Args {
     bool lampsOn = true;
     double minLuminance = -1.0; // least average luminance of the last frame's final HDR
     bool taa = true;
+    MediumKind medium = MediumKind::Dusty;
 };
 
 bool parseQuality(const char* s, tyndall::Quality* q) {
@@ -91,6 +93,13 @@ bool parseArgs(int argc, char** argv, Args* a) {
         else if (k == "--sun-shadow" && more) a->sunShadowSize = uint32_t(std::atoi(argv[++i]));
         else if (k == "--no-lamps") a->lampsOn = false;
         else if (k == "--no-taa") a->taa = false;
+        else if (k == "--medium" && more) {
+            const std::string m = argv[++i];
+            if (m == "clear") a->medium = MediumKind::Clear;
+            else if (m == "dusty") a->medium = MediumKind::Dusty;
+            else if (m == "foggy") a->medium = MediumKind::Foggy;
+            else return false;
+        }
         else if (k == "--min-luminance" && more) a->minLuminance = std::atof(argv[++i]);
         else if (k == "--size" && more) {
             unsigned w = 0, h = 0;
@@ -234,6 +243,7 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         input.dt = 1.0f / 30.0f; // fixed: headless frames are deterministic
         input.time = args.time + float(f) * input.dt;
         input.lampsOn = args.lampsOn;
+        input.medium = args.medium;
         DisplayTarget target{display.image, display.view, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
         const bool ok = recordFrame(&renderer, cmd, slot, input, target, &error);
         const bool write = !args.out.empty();
@@ -424,6 +434,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
     FrameInput input;
     input.time = args.time;
     input.lampsOn = args.lampsOn;
+    input.medium = args.medium;
     bool paused = false;
     auto last = std::chrono::steady_clock::now();
     double fpsTime = 0.0;
@@ -586,6 +597,7 @@ int main(int argc, char** argv) {
                      "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
                      "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
                      "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] [--no-taa] "
+                     "[--medium clear|dusty|foggy] "
                      "[--min-luminance L] "
                      "[--script resize,presets] [--min-mean V]\n");
         return 2;
