@@ -45,7 +45,9 @@ struct Args {
     bool headless = false;
     int frames = -1; // -1: until the window closes (headless: 240)
     std::string out;
-    uint32_t width = 960, height = 540;
+    // --size; unset: 960 x 540 windowed, 480 x 270 headless (a CPU rasterizer renders the
+    // headless command's 240 frames in minutes, not tens of minutes).
+    uint32_t width = 0, height = 0;
     tyndall::Quality quality = tyndall::Quality::Medium;
     bool validation = false;
     int checkTruth = -1;
@@ -609,6 +611,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (args.checkTruth >= 0) args.headless = true;
+    if (args.width == 0) {
+        args.width = args.headless ? 480 : 960;
+        args.height = args.headless ? 270 : 540;
+    }
     if (!args.out.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(args.out, ec);
