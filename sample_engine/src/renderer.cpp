@@ -520,6 +520,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     camera.width = width;
     camera.height = height;
     const tyndall::ViewerDesc unjittered = tyndall::scene::viewerDesc(camera);
+    // The cascades are fitted to the unjittered frustum: the jitter must not move the sun's maps.
+    const tyndall::scene::Camera steady = camera;
     if (r->settings.taa) {
         // The engine's TAA sequence; Tyndall is told, so it removes it from its accumulation.
         camera.jitterX = halton(uint32_t(r->frameNumber % 8) + 1, 2) - 0.5f;
@@ -539,12 +541,12 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     r->sunLight.light.directional.direction = sun.direction;
     r->sunLight.light.intensity = sun.irradiance;
     r->sunDesc = r->sunLight.light;
-    r->sun.desc = tyndall::scene::shadowMapDesc(r->sunLight, camera);
+    r->sun.desc = tyndall::scene::shadowMapDesc(r->sunLight, steady);
     for (uint32_t i = 0; i < kLampCount; ++i) {
-        r->lamps[i].desc = tyndall::scene::shadowMapDesc(r->lampLights[i], camera);
+        r->lamps[i].desc = tyndall::scene::shadowMapDesc(r->lampLights[i], steady);
         r->lampDescs[i] = r->lampLights[i].light;
     }
-    r->spot.desc = tyndall::scene::shadowMapDesc(r->spotLight, camera);
+    r->spot.desc = tyndall::scene::shadowMapDesc(r->spotLight, steady);
     r->spotDesc = r->spotLight.light;
     r->lampsOn = input.lampsOn;
     r->medium = mediumFor(r->scene, input.medium);
