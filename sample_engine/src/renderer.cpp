@@ -541,12 +541,14 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     r->sunLight.light.directional.direction = sun.direction;
     r->sunLight.light.intensity = sun.irradiance;
     r->sunDesc = r->sunLight.light;
-    r->sun.desc = tyndall::scene::shadowMapDesc(r->sunLight, steady);
+    r->sun.desc = sunCascades(steady, sun.direction, r->sunLight.shadow.resolution,
+                              r->sunLight.shadow.cascades, r->sunLight.shadow.splitLambda,
+                              r->sunLight.shadow.depthRange);
     for (uint32_t i = 0; i < kLampCount; ++i) {
-        r->lamps[i].desc = tyndall::scene::shadowMapDesc(r->lampLights[i], steady);
+        r->lamps[i].desc = cubeFaces(r->lampLights[i].light.local, r->lampLights[i].shadow.resolution);
         r->lampDescs[i] = r->lampLights[i].light;
     }
-    r->spot.desc = tyndall::scene::shadowMapDesc(r->spotLight, steady);
+    r->spot.desc = spotFrustum(r->spotLight.light, r->spotLight.shadow.resolution);
     r->spotDesc = r->spotLight.light;
     r->lampsOn = input.lampsOn;
     r->medium = mediumFor(r->scene, input.medium);

@@ -1,6 +1,127 @@
 #include "shadows.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
 namespace engine {
+namespace {
+
+glm::vec3 toGlm(const tyndall::Float3& v) { return {v.x, v.y, v.z}; }
+
+// World -> clip of rows (x, y, z, w) = (a·p + ka, b·p + kb, c·p + kc, d·p + kd).
+tyndall::Float4x4 fromRows(const glm::vec4& x, const glm::vec4& y, const glm::vec4& z,
+                           const glm::vec4& w) {
+    tyndall::Float4x4 m;
+    const glm::vec4 rows[4] = {x, y, z, w};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m.m[c * 4 + r] = rows[r][c];
+    return m;
+}
+
+// Rows of a perspective element looking down `forward` from `eye`, right/down screen axes
+// `right`, `down` scaled by 1/tan(half-angle), standard depth over [n, f].
+tyndall::Float4x4 perspective(const glm::vec3& eye, const glm::vec3& right, const glm::vec3& down,
+                              const glm::vec3& forward, float n, float f) {
+    const float a = f / (f - n), b = -f * n / (f - n);
+    auto row = [&](const glm::vec3& axis, float scale, float offset) {
+        return glm::vec4(axis * scale, -glm::dot(axis, eye) * scale + offset);
+    };
+    const glm::vec4 w = row(forward, 1.0f, 0.0f);
+    return fromRows(row(right, 1.0f, 0.0f), row(down, 1.0f, 0.0f),
+                    glm::vec4(glm::vec3(w) * a, w.w * a + b), w);
+}
+
+} // namespace
+
+tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
+                                   const tyndall::Float3& direction, uint32_t resolution,
+                                   uint32_t cascades, float lambda, float depthRange) {
+    tyndall::ShadowMapDesc desc;
+    desc.layout = tyndall::ShadowMapLayout::CascadedArray;
+    desc.width = desc.height = resolution;
+    desc.elementCount = cascades;
+    const glm::vec3 eye = toGlm(camera.eye);
+    const glm::vec3 forward = glm::normalize(toGlm(camera.target) - eye);
+    const float tanY = std::tan(camera.fovYDegrees * 3.14159265f / 360.0f);
+    const float tanX = tanY * float(camera.width) / float(camera.height);
+    const glm::vec3 l = glm::normalize(toGlm(direction));
+    const glm::vec3 reference = std::fabs(l.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    const glm::vec3 lx = glm::normalize(glm::cross(reference, l)), ly = glm::cross(l, lx);
+    const float n = camera.zNear, f = camera.zFar;
+    auto split = [&](uint32_t k) {
+        const float t = float(k) / float(cascades);
+        return lambda * n * std::pow(f / n, t) + (1.0f - lambda) * (n + (f - n) * t);
+    };
+    for (uint32_t k = 0; k < cascades; ++k) {
+        const float d0 = split(k), d1 = split(k + 1);
+        // The slice's bounding sphere: centred on the axis where it is smallest.
+        const float e0 = d0 * d0 * (tanX * tanX + tanY * tanY);
+        const float e1 = d1 * d1 * (tanX * tanX + tanY * tanY);
+        float z = 0.5f * (d0 + d1) + (e1 - e0) / (2.0f * (d1 - d0));
+        z = std::min(std::max(z, d0), d1);
+        const float radius = std::ceil(std::sqrt(std::max((d1 - z) * (d1 - z) + e1,
+                                                          (z - d0) * (z - d0) + e0)));
+        glm::vec3 centre = eye + forward * z;
+        // Snap across the light to whole texels.
+        const float texel = 2.0f * radius / float(resolution);
+        const float cx = std::floor(glm::dot(centre, lx) / texel) * texel;
+        const float cy = std::floor(glm::dot(centre, ly) / texel) * texel;
+        const float cz = glm::dot(centre, l);
+        const float reach = std::max(0.5f * depthRange, radius);
+        tyndall::ShadowMapElement& e = desc.elements[k];
+        e.viewProjection = fromRows(glm::vec4(lx / radius, -cx / radius),
+                                    glm::vec4(ly / radius, -cy / radius),
+                                    glm::vec4(l / (2.0f * reach), (reach - cz) / (2.0f * reach)),
+                                    glm::vec4(0, 0, 0, 1));
+        e.width = e.height = resolution;
+        e.arrayLayer = k;
+        e.splitNear = k == 0 ? 0.0f : d0;
+        e.splitFar = k + 1 == cascades ? 3.0e38f : d1;
+    }
+    return desc;
+}
+
+tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t resolution) {
+    tyndall::ShadowMapDesc desc;
+    desc.layout = tyndall::ShadowMapLayout::Cube;
+    desc.width = desc.height = resolution;
+    desc.elementCount = 6;
+    // (major axis, sc axis, tc axis) per face, docs/conventions.md.
+    const glm::vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
+    const glm::vec3 faces[6][3] = {{X, -Z, -Y}, {-X, Z, -Y}, {Y, X, Z},
+                                   {-Y, X, -Z}, {Z, X, -Y}, {-Z, -X, -Y}};
+    for (uint32_t k = 0; k < 6; ++k) {
+        tyndall::ShadowMapElement& e = desc.elements[k];
+        e.viewProjection = perspective(toGlm(light.position), faces[k][1], faces[k][2],
+                                       faces[k][0], light.zNear, light.zFar);
+        e.width = e.height = resolution;
+        e.arrayLayer = k;
+    }
+    return desc;
+}
+
+tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t resolution) {
+    tyndall::ShadowMapDesc desc;
+    desc.layout = tyndall::ShadowMapLayout::Single;
+    desc.width = desc.height = resolution;
+    desc.elementCount = 1;
+    const glm::vec3 forward = glm::normalize(toGlm(light.spot.direction));
+    const glm::vec3 reference =
+        std::fabs(forward.y) > std::cos(8.0f * 3.14159265f / 180.0f) ? glm::vec3(0, 0, 1)
+                                                                      : glm::vec3(0, 1, 0);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, reference));
+    const glm::vec3 down = glm::cross(forward, right);
+    const float halfAngle = std::atan(std::tan(std::acos(light.spot.cosOuter)) *
+                                      (1.0f + 4.0f / float(resolution)));
+    const float scale = 1.0f / std::tan(halfAngle);
+    desc.elements[0].viewProjection =
+        perspective(toGlm(light.local.position), right * scale, down * scale, forward,
+                    light.local.zNear, light.local.zFar);
+    desc.elements[0].width = desc.elements[0].height = resolution;
+    return desc;
+}
 
 tyndall::vk::Texture ShadowMap::texture() const {
     tyndall::vk::Texture t;

@@ -3,6 +3,7 @@
 // are (docs/conventions.md "Shadow-map layouts"): the sun in 4 cascades of a 2D-array texture
 // (CascadedArray), each omni lamp in a cube map's six layers (Cube, a 2D-array view), the spot in
 // one perspective map (Single). Standard depth: 0 at each element's near plane, cleared to 1.
+// The matrices are the engine's (below); Tyndall reads whatever frames the descriptor states.
 #pragma once
 
 #include <string>
@@ -22,6 +23,25 @@ struct ShadowMap {
     tyndall::ShadowMapDesc desc;
     tyndall::vk::Texture texture() const; // as handed to renderVolume (DEPTH_READ_ONLY_OPTIMAL)
 };
+
+// The engine's own shadow frames (what it renders with and hands to Tyndall as ShadowMapDesc).
+// Sun: `cascades` orthographic elements of `resolution`² texels, one per layer (CascadedArray),
+// element k shadowing the view depths [split_k, split_k+1) of the practical split scheme
+// (weight `lambda` on the logarithmic split) over [zNear, zFar], the first from 0, the last
+// unbounded. Each element bounds its frustum slice by a sphere (so its size does not change as
+// the camera turns) and snaps its centre to whole texels across the light (so its texels do not
+// crawl as the camera moves): stable cascades. Along the light it reaches `depthRange`/2 either
+// side of the slice's centre, or the sphere's radius if larger (casters outside the slice).
+tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
+                                   const tyndall::Float3& direction, uint32_t resolution,
+                                   uint32_t cascades, float lambda, float depthRange);
+// Omni: the six 90° faces +x, -x, +y, -y, +z, -z (layers 0-5), oriented as docs/conventions.md
+// states (as Vulkan samples cube maps), planes zNear, zFar of the light.
+tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t resolution);
+// Spot: one square perspective element from the light along its axis (up world +y, or +z when
+// the axis is within 8° of vertical), half-angle atan(tan(acos(cosOuter)) · (1 + 4/resolution))
+// (the cone and two texels), planes zNear, zFar.
+tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t resolution);
 
 // Creates the map for `light` at its ShadowSetup's resolution (cascades: layers = cascades).
 bool createShadowMap(Gpu& gpu, const tyndall::scene::SceneLight& light, ShadowMap* map,
