@@ -16,8 +16,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT 
     if (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
                     VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) {
         ++gpu->validationMessages;
-        if (gpu->printMessages)
-            std::fprintf(stderr, "[validation] %s\n", data->pMessage);
+        if (gpu->printMessages) std::fprintf(stderr, "[validation] %s\n", data->pMessage);
     }
     return VK_FALSE;
 }
@@ -199,7 +198,8 @@ bool createImage(Gpu& gpu, uint32_t width, uint32_t height, uint32_t layers, VkF
     vkGetImageMemoryRequirements(gpu.device, image->image, &req);
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = findMemory(gpu, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    alloc.memoryTypeIndex =
+        findMemory(gpu, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, "no device-local memory type");
     r = vkAllocateMemory(gpu.device, &alloc, nullptr, &image->memory);
     if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
@@ -242,10 +242,10 @@ bool createBuffer(Gpu& gpu, VkDeviceSize size, VkBufferUsageFlags usage, bool ho
     vkGetBufferMemoryRequirements(gpu.device, buffer->buffer, &req);
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = findMemory(
-        gpu, req.memoryTypeBits,
-        hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                    : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    alloc.memoryTypeIndex = findMemory(gpu, req.memoryTypeBits,
+                                       hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                                         VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                                   : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, "no suitable memory type");
     r = vkAllocateMemory(gpu.device, &alloc, nullptr, &buffer->memory);
     if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
@@ -265,8 +265,8 @@ void destroyBuffer(Gpu& gpu, Buffer* buffer) {
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t layers,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
-                  VkImageLayout oldLayout, VkImageLayout newLayout) {
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout oldLayout,
+                  VkImageLayout newLayout) {
     VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     b.srcStageMask = srcStage;
     b.srcAccessMask = srcAccess;

@@ -14,10 +14,10 @@
 namespace engine {
 
 struct GpuOptions {
-    bool validation = false;          // VK_LAYER_KHRONOS_validation with sync validation
-    bool printMessages = true;        // print each validation message to stderr
+    bool validation = false;                     // VK_LAYER_KHRONOS_validation with sync validation
+    bool printMessages = true;                   // print each validation message to stderr
     std::vector<const char*> instanceExtensions; // e.g. what GLFW needs for a surface
-    bool swapchain = false;           // enable VK_KHR_swapchain on the device
+    bool swapchain = false;                      // enable VK_KHR_swapchain on the device
 };
 
 struct Gpu {
@@ -37,7 +37,8 @@ struct Gpu {
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
     // The feature chain passed to vkCreateDevice, kept for tyndall::vk::InitInfo::enabledFeatures.
     VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan13Features features13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkCommandPool transientPool = VK_NULL_HANDLE;
 };
 
@@ -77,8 +78,8 @@ void imageBarrier(VkCommandBuffer cmd, const Image& image, VkPipelineStageFlags2
                   VkAccessFlags2 dstAccess, VkImageLayout oldLayout, VkImageLayout newLayout);
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t layers,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
-                  VkImageLayout oldLayout, VkImageLayout newLayout);
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout oldLayout,
+                  VkImageLayout newLayout);
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 

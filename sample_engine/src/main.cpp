@@ -24,9 +24,9 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "camera_path.h"
 #include "device.h"
 #include "offscreen.h"
-#include "camera_path.h"
 #include "renderer.h"
 #include "swapchain.h"
 #include "truth_check.h"
@@ -55,9 +55,9 @@ struct Args {
     float time = 0.0f;
     bool scriptResize = false, scriptPresets = false;
     double minMean = -1.0;
-    double truthBound = -1.0;    // SMAPE
-    double truthBoundP99 = -1.0; // 99th percentile of the relative error
-    double minShadowed = -1.0;   // least share of pixels in shadow shafts
+    double truthBound = -1.0;      // SMAPE
+    double truthBoundP99 = -1.0;   // 99th percentile of the relative error
+    double minShadowed = -1.0;     // least share of pixels in shadow shafts
     uint32_t sunShadowSize = 1024; // texels per side of each sun cascade
     bool lampsOn = true;
     double minLuminance = -1.0; // least average luminance of the last frame's final HDR
@@ -66,9 +66,13 @@ struct Args {
 };
 
 bool parseQuality(const char* s, tyndall::Quality* q) {
-    const struct { const char* name; tyndall::Quality q; } table[] = {
-        {"low", tyndall::Quality::Low}, {"medium", tyndall::Quality::Medium},
-        {"high", tyndall::Quality::High}, {"ultra", tyndall::Quality::Ultra}};
+    const struct {
+        const char* name;
+        tyndall::Quality q;
+    } table[] = {{"low", tyndall::Quality::Low},
+                 {"medium", tyndall::Quality::Medium},
+                 {"high", tyndall::Quality::High},
+                 {"ultra", tyndall::Quality::Ultra}};
     for (const auto& t : table)
         if (std::strcmp(s, t.name) == 0) {
             *q = t.q;
@@ -81,28 +85,46 @@ bool parseArgs(int argc, char** argv, Args* a) {
     for (int i = 1; i < argc; ++i) {
         const std::string k = argv[i];
         const bool more = i + 1 < argc;
-        if (k == "--headless") a->headless = true;
-        else if (k == "--validation") a->validation = true;
-        else if (k == "--frames" && more) a->frames = std::atoi(argv[++i]);
-        else if (k == "--out" && more) a->out = argv[++i];
-        else if (k == "--scene" && more) a->scene = argv[++i];
-        else if (k == "--time" && more) a->time = float(std::atof(argv[++i]));
-        else if (k == "--check-truth" && more) a->checkTruth = std::atoi(argv[++i]);
-        else if (k == "--min-mean" && more) a->minMean = std::atof(argv[++i]);
-        else if (k == "--truth-bound" && more) a->truthBound = std::atof(argv[++i]);
-        else if (k == "--truth-bound-p99" && more) a->truthBoundP99 = std::atof(argv[++i]);
-        else if (k == "--min-shadowed" && more) a->minShadowed = std::atof(argv[++i]);
-        else if (k == "--sun-shadow" && more) a->sunShadowSize = uint32_t(std::atoi(argv[++i]));
-        else if (k == "--no-lamps") a->lampsOn = false;
-        else if (k == "--no-taa") a->taa = false;
+        if (k == "--headless")
+            a->headless = true;
+        else if (k == "--validation")
+            a->validation = true;
+        else if (k == "--frames" && more)
+            a->frames = std::atoi(argv[++i]);
+        else if (k == "--out" && more)
+            a->out = argv[++i];
+        else if (k == "--scene" && more)
+            a->scene = argv[++i];
+        else if (k == "--time" && more)
+            a->time = float(std::atof(argv[++i]));
+        else if (k == "--check-truth" && more)
+            a->checkTruth = std::atoi(argv[++i]);
+        else if (k == "--min-mean" && more)
+            a->minMean = std::atof(argv[++i]);
+        else if (k == "--truth-bound" && more)
+            a->truthBound = std::atof(argv[++i]);
+        else if (k == "--truth-bound-p99" && more)
+            a->truthBoundP99 = std::atof(argv[++i]);
+        else if (k == "--min-shadowed" && more)
+            a->minShadowed = std::atof(argv[++i]);
+        else if (k == "--sun-shadow" && more)
+            a->sunShadowSize = uint32_t(std::atoi(argv[++i]));
+        else if (k == "--no-lamps")
+            a->lampsOn = false;
+        else if (k == "--no-taa")
+            a->taa = false;
         else if (k == "--medium" && more) {
             const std::string m = argv[++i];
-            if (m == "clear") a->medium = MediumKind::Clear;
-            else if (m == "dusty") a->medium = MediumKind::Dusty;
-            else if (m == "foggy") a->medium = MediumKind::Foggy;
-            else return false;
-        }
-        else if (k == "--min-luminance" && more) a->minLuminance = std::atof(argv[++i]);
+            if (m == "clear")
+                a->medium = MediumKind::Clear;
+            else if (m == "dusty")
+                a->medium = MediumKind::Dusty;
+            else if (m == "foggy")
+                a->medium = MediumKind::Foggy;
+            else
+                return false;
+        } else if (k == "--min-luminance" && more)
+            a->minLuminance = std::atof(argv[++i]);
         else if (k == "--size" && more) {
             unsigned w = 0, h = 0;
             if (std::sscanf(argv[++i], "%ux%u", &w, &h) != 2 || !w || !h) return false;
@@ -124,7 +146,8 @@ bool parseArgs(int argc, char** argv, Args* a) {
 // Mean of the displayed (tone-mapped, sRGB-encoded) values: "not black".
 double meanDisplay(const tyndall::image::Image& image) {
     double sum = 0.0;
-    for (float v : image.data) sum += v;
+    for (float v : image.data)
+        sum += v;
     return image.data.empty() ? 0.0 : sum / double(image.data.size());
 }
 
@@ -145,7 +168,8 @@ bool createPacing(Gpu& gpu, Pacing* p) {
     alloc.commandPool = p->pool;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     alloc.commandBufferCount = kFramesInFlight;
-    if (vkAllocateCommandBuffers(gpu.device, &alloc, p->commands.data()) != VK_SUCCESS) return false;
+    if (vkAllocateCommandBuffers(gpu.device, &alloc, p->commands.data()) != VK_SUCCESS)
+        return false;
     for (uint32_t i = 0; i < kFramesInFlight; ++i) {
         VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
         fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;
@@ -162,8 +186,10 @@ bool createPacing(Gpu& gpu, Pacing* p) {
 
 void destroyPacing(Gpu& gpu, Pacing* p) {
     vkDeviceWaitIdle(gpu.device);
-    for (VkFence f : p->fences) vkDestroyFence(gpu.device, f, nullptr);
-    for (VkSemaphore s : p->acquired) vkDestroySemaphore(gpu.device, s, nullptr);
+    for (VkFence f : p->fences)
+        vkDestroyFence(gpu.device, f, nullptr);
+    for (VkSemaphore s : p->acquired)
+        vkDestroySemaphore(gpu.device, s, nullptr);
     if (p->pool) vkDestroyCommandPool(gpu.device, p->pool, nullptr);
 }
 
@@ -173,15 +199,18 @@ std::string timingText(Renderer& r, const EngineTimings& e) {
     std::string text;
     char part[200];
     if (e.valid) {
-        std::snprintf(part, sizeof part, "shadows %.1f ms, scene %.1f ms, Tyndall %.1f ms, post %.1f ms",
-                      e.shadowsMs, e.sceneMs, e.tyndallMs, e.postMs);
+        std::snprintf(part, sizeof part,
+                      "shadows %.1f ms, scene %.1f ms, Tyndall %.1f ms, post %.1f ms", e.shadowsMs,
+                      e.sceneMs, e.tyndallMs, e.postMs);
         text = part;
     }
     tyndall::FrameTimings t;
     if (tyndall::getFrameTimings(r.context, &t) == tyndall::Status::Ok && t.valid) {
-        std::snprintf(part, sizeof part, "%s[Tyndall: begin %.2f ms, volumes %.2f ms, "
-                      "filter+composite %.2f ms, total %.2f ms]", text.empty() ? "" : " ",
-                      t.beginMs, t.renderVolumeMs, t.filterCompositeMs, t.totalMs);
+        std::snprintf(part, sizeof part,
+                      "%s[Tyndall: begin %.2f ms, volumes %.2f ms, "
+                      "filter+composite %.2f ms, total %.2f ms]",
+                      text.empty() ? "" : " ", t.beginMs, t.renderVolumeMs, t.filterCompositeMs,
+                      t.totalMs);
         text += part;
     }
     return text;
@@ -306,7 +335,8 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
                             result.p99 * 100.0, result.truthSeconds, result.maxRelativeErrorBound,
                             result.shadowedFraction * 100.0);
                 if (args.minShadowed >= 0.0 && !(result.shadowedFraction >= args.minShadowed)) {
-                    std::fprintf(stderr, "error: no shafts: %.1f %% of the pixels shadowed < %.1f %%\n",
+                    std::fprintf(stderr,
+                                 "error: no shafts: %.1f %% of the pixels shadowed < %.1f %%\n",
                                  result.shadowedFraction * 100.0, args.minShadowed * 100.0);
                     status = 1;
                 }
@@ -324,7 +354,8 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         }
         if (f % 30 == 0 || f == frames - 1) {
             vkWaitForFences(gpu.device, 1, &pacing.fences[slot], VK_TRUE, UINT64_MAX);
-            std::printf("frame %d: %s\n", f, timingText(renderer, engineTimings(renderer, slot)).c_str());
+            std::printf("frame %d: %s\n", f,
+                        timingText(renderer, engineTimings(renderer, slot)).c_str());
         }
     }
     vkDeviceWaitIdle(gpu.device);
@@ -332,7 +363,8 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
         !checkLuminance(args, frameLuminance(renderer, uint32_t(frames - 1) % kFramesInFlight)))
         status = 1;
     if (check && !truthRan && status == 0) {
-        std::fprintf(stderr, "error: the truth check's frame %d was never rendered\n", args.checkTruth);
+        std::fprintf(stderr, "error: the truth check's frame %d was never rendered\n",
+                     args.checkTruth);
         status = 1;
     }
     std::printf("mean display value %.4f\n", lastMean);
@@ -427,7 +459,8 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
     if (status == 0) {
         settings.width = swapchain.extent.width;
         settings.height = swapchain.extent.height;
-        if (!createRenderer(gpu, scene, settings, &renderer, &error) || !createPacing(gpu, &pacing)) {
+        if (!createRenderer(gpu, scene, settings, &renderer, &error) ||
+            !createPacing(gpu, &pacing)) {
             std::fprintf(stderr, "error: %s\n", error.c_str());
             status = 1;
         }
@@ -461,11 +494,14 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
         std::printf("frame %d: swapchain %ux%u\n", frame, swapchain.extent.width,
                     swapchain.extent.height);
     };
-    while (status == 0 && !glfwWindowShouldClose(window) && (args.frames < 0 || frame < args.frames)) {
+    while (status == 0 && !glfwWindowShouldClose(window) &&
+           (args.frames < 0 || frame < args.frames)) {
         glfwPollEvents();
         // The test script: a resize and back, the presets, the lamps and the medium.
-        if (args.scriptResize && frame == 30) glfwSetWindowSize(window, int(args.width * 3 / 4), int(args.height * 3 / 4));
-        if (args.scriptResize && frame == 75) glfwSetWindowSize(window, int(args.width), int(args.height));
+        if (args.scriptResize && frame == 30)
+            glfwSetWindowSize(window, int(args.width * 3 / 4), int(args.height * 3 / 4));
+        if (args.scriptResize && frame == 75)
+            glfwSetWindowSize(window, int(args.width), int(args.height));
         if (args.scriptPresets) { // each preset for a few frames, then back to the first
             const int startKey = int(args.quality);
             if (frame == 40) state.presetKey = 1;
@@ -550,7 +586,8 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
         present.pSwapchains = &swapchain.swapchain;
         present.pImageIndices = &imageIndex;
         r = vkQueuePresentKHR(gpu.queue, &present);
-        if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) state.resized = true;
+        if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+            state.resized = true;
         else if (r != VK_SUCCESS) {
             std::fprintf(stderr, "error: %s\n", vkError("vkQueuePresentKHR", r).c_str());
             status = 1;
@@ -563,10 +600,10 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
             fpsTime = 0.0;
             fpsFrames = 0;
             char title[512];
-            std::snprintf(title, sizeof title, "Tyndall sample engine | %.1f fps | %s, %s, lamps %s | %s",
-                          fps, tyndall::toString(renderer.settings.quality), toString(input.medium),
-                          input.lampsOn ? "on" : "off",
-                          timingText(renderer, lastTimings).c_str());
+            std::snprintf(title, sizeof title,
+                          "Tyndall sample engine | %.1f fps | %s, %s, lamps %s | %s", fps,
+                          tyndall::toString(renderer.settings.quality), toString(input.medium),
+                          input.lampsOn ? "on" : "off", timingText(renderer, lastTimings).c_str());
             glfwSetWindowTitle(window, title);
             if (fixedStep) std::printf("frame %d: %s\n", frame, title);
         }
@@ -594,14 +631,15 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
 int main(int argc, char** argv) {
     Args args;
     if (!parseArgs(argc, argv, &args)) {
-        std::fprintf(stderr,
-                     "usage: tyndall-sample-engine [--headless] [--frames N] [--out DIR] "
-                     "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
-                     "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
-                     "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] [--no-taa] "
-                     "[--medium clear|dusty|foggy] "
-                     "[--min-luminance L] "
-                     "[--script resize,presets] [--min-mean V]\n");
+        std::fprintf(
+            stderr,
+            "usage: tyndall-sample-engine [--headless] [--frames N] [--out DIR] "
+            "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
+            "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
+            "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] [--no-taa] "
+            "[--medium clear|dusty|foggy] "
+            "[--min-luminance L] "
+            "[--script resize,presets] [--min-mean V]\n");
         return 2;
     }
     tyndall::scene::Scene scene;

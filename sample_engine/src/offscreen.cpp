@@ -10,16 +10,21 @@ float halfToFloat(uint16_t h) {
     const uint32_t sign = uint32_t(h >> 15) & 1u, exponent = uint32_t(h >> 10) & 0x1Fu,
                    mantissa = h & 0x3FFu;
     float value;
-    if (exponent == 0) value = std::ldexp(float(mantissa), -24);
-    else if (exponent == 31) value = mantissa ? NAN : INFINITY;
-    else value = std::ldexp(float(mantissa | 0x400u), int(exponent) - 25);
+    if (exponent == 0)
+        value = std::ldexp(float(mantissa), -24);
+    else if (exponent == 31)
+        value = mantissa ? NAN : INFINITY;
+    else
+        value = std::ldexp(float(mantissa | 0x400u), int(exponent) - 25);
     return sign ? -value : value;
 }
 
 uint32_t texelBytes(VkFormat format) {
     switch (format) {
-    case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
-    default: return 4; // D32_SFLOAT, R8G8B8A8
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return 8;
+    default:
+        return 4; // D32_SFLOAT, R8G8B8A8
     }
 }
 
@@ -27,9 +32,9 @@ uint32_t texelBytes(VkFormat format) {
 
 bool recordReadback(Gpu& gpu, VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                     VkFormat format, uint32_t width, uint32_t height, uint32_t layers,
-                    VkImageLayout layout, VkPipelineStageFlags2 srcStages,
-                    VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStages,
-                    VkAccessFlags2 dstAccess, Readback* readback, std::string* error) {
+                    VkImageLayout layout, VkPipelineStageFlags2 srcStages, VkAccessFlags2 srcAccess,
+                    VkPipelineStageFlags2 dstStages, VkAccessFlags2 dstAccess, Readback* readback,
+                    std::string* error) {
     const VkDeviceSize size = VkDeviceSize(width) * height * layers * texelBytes(format);
     if (!readback->buffer.buffer &&
         !createBuffer(gpu, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, &readback->buffer, error))
@@ -56,7 +61,9 @@ bool recordReadback(Gpu& gpu, VkCommandBuffer cmd, VkImage image, VkImageAspectF
     return true;
 }
 
-void destroyReadback(Gpu& gpu, Readback* readback) { destroyBuffer(gpu, &readback->buffer); }
+void destroyReadback(Gpu& gpu, Readback* readback) {
+    destroyBuffer(gpu, &readback->buffer);
+}
 
 tyndall::image::Image toImage(const Readback& rb) {
     const uint32_t h = rb.height * rb.layers;

@@ -26,9 +26,9 @@ struct Readback {
 // `dstStages`, so the frame's next users see the image as before.
 bool recordReadback(Gpu& gpu, VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                     VkFormat format, uint32_t width, uint32_t height, uint32_t layers,
-                    VkImageLayout layout, VkPipelineStageFlags2 srcStages,
-                    VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStages,
-                    VkAccessFlags2 dstAccess, Readback* readback, std::string* error);
+                    VkImageLayout layout, VkPipelineStageFlags2 srcStages, VkAccessFlags2 srcAccess,
+                    VkPipelineStageFlags2 dstStages, VkAccessFlags2 dstAccess, Readback* readback,
+                    std::string* error);
 void destroyReadback(Gpu& gpu, Readback* readback);
 
 // The copy as floats: D32_SFLOAT → 1 channel, R16G16B16A16_SFLOAT → 3 channels (alpha

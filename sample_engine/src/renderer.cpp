@@ -62,7 +62,9 @@ void set4(float* out, const Float3& v, float w) {
     out[3] = w;
 }
 
-glm::mat4 toGlm(const Float4x4& m) { return glm::make_mat4(m.m); }
+glm::mat4 toGlm(const Float4x4& m) {
+    return glm::make_mat4(m.m);
+}
 
 void onTyndallMessage(tyndall::Severity severity, const char* message, void*) {
     if (severity == tyndall::Severity::Warning || severity == tyndall::Severity::Error)
@@ -113,7 +115,8 @@ tyndall::MediumDesc mediumFor(const tyndall::scene::Scene& scene, MediumKind kin
     } else if (kind == MediumKind::Foggy) {
         m.absorption = {0.004f, 0.004f, 0.005f};
         m.phaseTermCount = 1;
-        m.phaseTerms[0] = {tyndall::PhaseFunction::HenyeyGreenstein, {0.045f, 0.045f, 0.046f}, 0.5f};
+        m.phaseTerms[0] = {
+            tyndall::PhaseFunction::HenyeyGreenstein, {0.045f, 0.045f, 0.046f}, 0.5f};
     }
     return m;
 }
@@ -157,7 +160,8 @@ VkPipeline createGraphics(Gpu& gpu, const PipelineSpec& s) {
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    VkPipelineViewportStateCreateInfo viewport{
+        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
     VkPipelineRasterizationStateCreateInfo raster{
@@ -176,11 +180,13 @@ VkPipeline createGraphics(Gpu& gpu, const PipelineSpec& s) {
     depth.depthCompareOp = s.compare;
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = 0xF;
-    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    VkPipelineColorBlendStateCreateInfo blend{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = s.color != VK_FORMAT_UNDEFINED ? 1 : 0;
     blend.pAttachments = &blendAttachment;
     const VkDynamicState dynamic[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    VkPipelineDynamicStateCreateInfo dynamicState{
+        VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     dynamicState.dynamicStateCount = 2;
     dynamicState.pDynamicStates = dynamic;
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
@@ -205,7 +211,8 @@ VkPipeline createGraphics(Gpu& gpu, const PipelineSpec& s) {
     return pipeline;
 }
 
-VkDescriptorSetLayout createSetLayout(Gpu& gpu, const std::vector<VkDescriptorSetLayoutBinding>& b) {
+VkDescriptorSetLayout createSetLayout(Gpu& gpu,
+                                      const std::vector<VkDescriptorSetLayoutBinding>& b) {
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(b.size());
@@ -273,9 +280,12 @@ float halton(uint32_t index, uint32_t base) {
 
 const char* toString(MediumKind medium) {
     switch (medium) {
-    case MediumKind::Clear: return "clear";
-    case MediumKind::Dusty: return "dusty";
-    case MediumKind::Foggy: return "foggy";
+    case MediumKind::Clear:
+        return "clear";
+    case MediumKind::Dusty:
+        return "dusty";
+    case MediumKind::Foggy:
+        return "foggy";
     }
     return "?";
 }
@@ -343,8 +353,9 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     r->exposureSet = createSetLayout(
         gpu, {{0, sampled, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}});
-    r->tonemapSet = createSetLayout(gpu, {{0, sampled, 1, frag, nullptr},
-                                          {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, frag, nullptr}});
+    r->tonemapSet =
+        createSetLayout(gpu, {{0, sampled, 1, frag, nullptr},
+                              {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, frag, nullptr}});
     r->taaSet = createSetLayout(gpu, {{0, sampled, 1, frag, nullptr},
                                       {1, sampled, 1, frag, nullptr},
                                       {2, sampled, 1, frag, nullptr}});
@@ -356,12 +367,15 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
 
     VkShaderModule sceneVert = createShader(gpu, engine_scene_vert, sizeof(engine_scene_vert));
     VkShaderModule depthFrag = createShader(gpu, engine_depth_frag, sizeof(engine_depth_frag));
-    VkShaderModule forwardFrag = createShader(gpu, engine_forward_frag, sizeof(engine_forward_frag));
+    VkShaderModule forwardFrag =
+        createShader(gpu, engine_forward_frag, sizeof(engine_forward_frag));
     VkShaderModule skyVert = createShader(gpu, engine_sky_vert, sizeof(engine_sky_vert));
     VkShaderModule skyFrag = createShader(gpu, engine_sky_frag, sizeof(engine_sky_frag));
-    VkShaderModule fullVert = createShader(gpu, engine_fullscreen_vert, sizeof(engine_fullscreen_vert));
+    VkShaderModule fullVert =
+        createShader(gpu, engine_fullscreen_vert, sizeof(engine_fullscreen_vert));
     VkShaderModule toneFrag = createShader(gpu, engine_tonemap_frag, sizeof(engine_tonemap_frag));
-    VkShaderModule exposureComp = createShader(gpu, engine_exposure_comp, sizeof(engine_exposure_comp));
+    VkShaderModule exposureComp =
+        createShader(gpu, engine_exposure_comp, sizeof(engine_exposure_comp));
     VkShaderModule taaFrag = createShader(gpu, engine_taa_frag, sizeof(engine_taa_frag));
 
     PipelineSpec spec;
@@ -401,7 +415,8 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     compute.stage.module = exposureComp;
     compute.stage.pName = "main";
     compute.layout = r->exposureLayout;
-    vkCreateComputePipelines(gpu.device, VK_NULL_HANDLE, 1, &compute, nullptr, &r->exposurePipeline);
+    vkCreateComputePipelines(gpu.device, VK_NULL_HANDLE, 1, &compute, nullptr,
+                             &r->exposurePipeline);
     for (VkShaderModule m : {sceneVert, depthFrag, forwardFrag, skyVert, skyFrag, fullVert,
                              toneFrag, exposureComp, taaFrag})
         vkDestroyShaderModule(gpu.device, m, nullptr);
@@ -442,18 +457,20 @@ void destroyRenderer(Renderer* r) {
     tyndall::destroyContext(r->context);
     r->context = nullptr;
     tyndall::vk::destroyBackend(&r->backend);
-    for (VkPipeline p : {r->prepassPipeline, r->shadowPipeline, r->forwardPipeline,
-                         r->skyPipeline, r->exposurePipeline, r->tonemapPipeline, r->taaPipeline})
+    for (VkPipeline p : {r->prepassPipeline, r->shadowPipeline, r->forwardPipeline, r->skyPipeline,
+                         r->exposurePipeline, r->tonemapPipeline, r->taaPipeline})
         if (p) vkDestroyPipeline(gpu.device, p, nullptr);
     for (VkPipelineLayout l :
          {r->depthLayout, r->forwardLayout, r->exposureLayout, r->tonemapLayout, r->taaLayout})
         if (l) vkDestroyPipelineLayout(gpu.device, l, nullptr);
-    for (VkDescriptorSetLayout l : {r->depthSet, r->forwardSet, r->exposureSet, r->tonemapSet, r->taaSet})
+    for (VkDescriptorSetLayout l :
+         {r->depthSet, r->forwardSet, r->exposureSet, r->tonemapSet, r->taaSet})
         if (l) vkDestroyDescriptorSetLayout(gpu.device, l, nullptr);
     if (r->timestamps) vkDestroyQueryPool(gpu.device, r->timestamps, nullptr);
     if (r->sampler) vkDestroySampler(gpu.device, r->sampler, nullptr);
     if (r->linearSampler) vkDestroySampler(gpu.device, r->linearSampler, nullptr);
-    for (Image& h : r->history) destroyImage(gpu, &h);
+    for (Image& h : r->history)
+        destroyImage(gpu, &h);
     destroyBuffer(gpu, &r->constants);
     destroyBuffer(gpu, &r->exposure);
     destroyBuffer(gpu, &r->exposureReadback);
@@ -461,7 +478,8 @@ void destroyRenderer(Renderer* r) {
     destroyImage(gpu, &r->hdr);
     destroyShadowMap(gpu, &r->sun);
     destroyShadowMap(gpu, &r->spot);
-    for (ShadowMap& m : r->lamps) destroyShadowMap(gpu, &m);
+    for (ShadowMap& m : r->lamps)
+        destroyShadowMap(gpu, &m);
     destroySceneMeshes(gpu, &r->meshes);
     r->gpu = nullptr;
 }
@@ -469,10 +487,9 @@ void destroyRenderer(Renderer* r) {
 EngineTimings engineTimings(const Renderer& r, uint32_t slot) {
     EngineTimings t;
     uint64_t stamps[kTimestamps];
-    if (!r.timestamps ||
-        vkGetQueryPoolResults(r.gpu->device, r.timestamps, slot * kTimestamps, kTimestamps,
-                              sizeof stamps, stamps, sizeof(uint64_t),
-                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+    if (!r.timestamps || vkGetQueryPoolResults(r.gpu->device, r.timestamps, slot * kTimestamps,
+                                               kTimestamps, sizeof stamps, stamps, sizeof(uint64_t),
+                                               VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
         return t;
     const double ms = double(r.gpu->properties.limits.timestampPeriod) * 1e-6;
     t.valid = true;
@@ -495,7 +512,8 @@ bool resizeRenderer(Renderer* r, uint32_t width, uint32_t height, std::string* e
     r->context = nullptr;
     destroyImage(*r->gpu, &r->depth);
     destroyImage(*r->gpu, &r->hdr);
-    for (Image& h : r->history) destroyImage(*r->gpu, &h);
+    for (Image& h : r->history)
+        destroyImage(*r->gpu, &h);
     r->settings.width = width;
     r->settings.height = height;
     r->exposureReset = true;
@@ -545,7 +563,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                               r->sunLight.shadow.cascades, r->sunLight.shadow.splitLambda,
                               r->sunLight.shadow.depthRange);
     for (uint32_t i = 0; i < kLampCount; ++i) {
-        r->lamps[i].desc = cubeFaces(r->lampLights[i].light.local, r->lampLights[i].shadow.resolution);
+        r->lamps[i].desc =
+            cubeFaces(r->lampLights[i].light.local, r->lampLights[i].shadow.resolution);
         r->lampDescs[i] = r->lampLights[i].light;
     }
     r->spot.desc = spotFrustum(r->spotLight.light, r->spotLight.shadow.resolution);
@@ -568,7 +587,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     set4(fc.skyZenith, sun.skyZenith, 0.0f);
     for (uint32_t k = 0; k < 4; ++k) {
         const uint32_t e = std::min(k, r->sun.desc.elementCount - 1);
-        fc.cascadeSplits[k] = k < r->sun.desc.elementCount ? r->sun.desc.elements[k].splitFar : 3e38f;
+        fc.cascadeSplits[k] =
+            k < r->sun.desc.elementCount ? r->sun.desc.elements[k].splitFar : 3e38f;
         std::memcpy(fc.cascades[k], r->sun.desc.elements[e].viewProjection.m, 64);
     }
     for (uint32_t i = 0; i < kLampCount; ++i) {
@@ -582,8 +602,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         const tyndall::LightDesc& s = r->spotLight.light;
         set4(fc.spotPositionRange, s.local.position, s.local.zFar);
         set4(fc.spotIntensity, s.intensity, input.lampsOn ? 1.0f : 0.0f);
-        const glm::vec3 d = glm::normalize(glm::vec3(s.spot.direction.x, s.spot.direction.y,
-                                                     s.spot.direction.z));
+        const glm::vec3 d =
+            glm::normalize(glm::vec3(s.spot.direction.x, s.spot.direction.y, s.spot.direction.z));
         set4(fc.spotDirectionCos, {d.x, d.y, d.z}, s.spot.cosOuter);
         std::memcpy(fc.spotMatrix, r->spot.desc.elements[0].viewProjection.m, 64);
     }
@@ -622,12 +642,13 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {width, height}};
     const VkDeviceSize zero = 0;
-    constexpr VkPipelineStageFlags2 kTests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                                             VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    constexpr VkPipelineStageFlags2 kTests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
 
     // ---- 2. Depth pre-pass (last frame's readers: tests, Tyndall's fragment reads, copies) ----
-    imageBarrier(cmd, r->depth, kTests | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                 0, kTests,
+    imageBarrier(cmd, r->depth,
+                 kTests | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                 kTests,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
@@ -666,7 +687,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     imageBarrier(cmd, r->depth, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                  kTests | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
 
     // ---- 3. Lit forward pass and sky into the HDR target ----
@@ -696,7 +718,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         vkCmdBeginRendering(cmd, &info);
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        VkDescriptorBufferInfo ubo{r->constants.buffer, slot * kConstantsStride, sizeof(FrameConstants)};
+        VkDescriptorBufferInfo ubo{r->constants.buffer, slot * kConstantsStride,
+                                   sizeof(FrameConstants)};
         VkDescriptorImageInfo maps[4] = {
             {r->sampler, r->sun.image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
             {r->sampler, r->lamps[0].image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
@@ -709,8 +732,10 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
             w[i].descriptorCount = 1;
             w[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
                                          : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            if (i == 0) w[i].pBufferInfo = &ubo;
-            else w[i].pImageInfo = &maps[i - 1];
+            if (i == 0)
+                w[i].pBufferInfo = &ubo;
+            else
+                w[i].pImageInfo = &maps[i - 1];
         }
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardPipeline);
         gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardLayout, 0, 5, w);
@@ -725,18 +750,20 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         vkCmdEndRendering(cmd);
     }
     // Tyndall blends onto the lit scene (COLOR_ATTACHMENT_OUTPUT reads and writes).
-    imageBarrier(cmd, r->hdr, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    imageBarrier(
+        cmd, r->hdr, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+        VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
 
     stamp(2);
     // ---- 4. Tyndall: after the opaque lighting, before transparents and post ----
-    const tyndall::vk::Texture depthTexture{r->depth.image, r->depth.view, r->depth.format,
-                                            VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, width, height};
-    const tyndall::vk::Texture hdrTexture{r->hdr.image, r->hdr.view, r->hdr.format,
-                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, width, height};
+    const tyndall::vk::Texture depthTexture{
+        r->depth.image, r->depth.view, r->depth.format, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+        width,          height};
+    const tyndall::vk::Texture hdrTexture{r->hdr.image,  r->hdr.view,
+                                          r->hdr.format, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                          width,         height};
     const tyndall::Quality q = r->settings.quality;
     const tyndall::VolumeDesc volume = tyndall::presetVolume(q);
     tyndall::PostprocessDesc post = tyndall::presetPostprocess(q);
@@ -751,9 +778,9 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     bool ok = call(tyndall::beginAccumulation(r->context, cmd, &depthTexture, viewer, r->medium),
                    "tyndall::beginAccumulation");
     const tyndall::vk::Texture sunTexture = r->sun.texture();
-    ok = ok && call(tyndall::renderVolume(r->context, cmd, &sunTexture, r->sun.desc, r->sunDesc,
-                                          volume),
-                    "tyndall::renderVolume (sun)");
+    ok = ok &&
+         call(tyndall::renderVolume(r->context, cmd, &sunTexture, r->sun.desc, r->sunDesc, volume),
+              "tyndall::renderVolume (sun)");
     if (input.lampsOn) {
         for (uint32_t i = 0; i < kLampCount; ++i) {
             const tyndall::vk::Texture t = r->lamps[i].texture();
@@ -762,8 +789,9 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                             "tyndall::renderVolume (lamp)");
         }
         const tyndall::vk::Texture t = r->spot.texture();
-        ok = ok && call(tyndall::renderVolume(r->context, cmd, &t, r->spot.desc, r->spotDesc, volume),
-                        "tyndall::renderVolume (spot)");
+        ok = ok &&
+             call(tyndall::renderVolume(r->context, cmd, &t, r->spot.desc, r->spotDesc, volume),
+                  "tyndall::renderVolume (spot)");
     }
     ok = ok && call(tyndall::endAccumulation(r->context, cmd), "tyndall::endAccumulation");
     ok = ok && call(tyndall::applyLighting(r->context, cmd, &hdrTexture, &depthTexture, post),
@@ -787,11 +815,11 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         // Last read two frames ago by the exposure (compute) and tone mapping (fragment).
-        imageBarrier(cmd, out,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        imageBarrier(
+            cmd, out,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0,
+            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+            VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
         VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         c.imageView = out.view;
         c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -825,8 +853,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         } taa{};
         // Unjittered both ways (the motion of the camera alone): the history lives on the pixel
         // grid, and the jitter must not shift it by up to half a pixel each frame (a blur).
-        const glm::mat4 reprojection = toGlm(viewer.previousViewProjection) *
-                                       glm::inverse(toGlm(unjittered.viewProjection));
+        const glm::mat4 reprojection =
+            toGlm(viewer.previousViewProjection) * glm::inverse(toGlm(unjittered.viewProjection));
         std::memcpy(taa.reprojection, glm::value_ptr(reprojection), 64);
         const bool valid = r->historyValid && !viewer.resetHistory;
         taa.params[0] = 0.85f;
@@ -836,7 +864,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         vkCmdEndRendering(cmd);
         imageBarrier(cmd, out, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         r->historyValid = true;
@@ -850,7 +879,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    VkDescriptorImageInfo hdrInfo{r->sampler, resolved->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo hdrInfo{r->sampler, resolved->view,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorBufferInfo exposureInfo{r->exposure.buffer, 0, 16};
     VkWriteDescriptorSet w[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
                                  {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};

@@ -38,7 +38,7 @@ struct RendererSettings {
 
 // What changes from frame to frame.
 struct FrameInput {
-    float time = 0.0f;      // seconds along the camera path and the day
+    float time = 0.0f;       // seconds along the camera path and the day
     float dt = 1.0f / 30.0f; // seconds since the previous frame (eye adaptation)
     bool lampsOn = true;
     MediumKind medium = MediumKind::Dusty;
@@ -55,16 +55,16 @@ struct DisplayTarget {
 
 struct Renderer {
     Gpu* gpu = nullptr;
-    tyndall::scene::Scene scene;            // the town, with the engine's lamps added
+    tyndall::scene::Scene scene; // the town, with the engine's lamps added
     RendererSettings settings;
     SceneMeshes meshes;
     ShadowMap sun, lamps[kLampCount], spot;
     tyndall::scene::SceneLight sunLight, lampLights[kLampCount], spotLight;
     Image depth, hdr;
-    Image history[2];       // TAA history, ping-pong: frame N writes history[N % 2]
+    Image history[2]; // TAA history, ping-pong: frame N writes history[N % 2]
     bool historyValid = false;
-    Buffer constants;  // kFramesInFlight slots of FrameConstants, host-visible
-    Buffer exposure;   // the adapted exposure, kept on the GPU from frame to frame
+    Buffer constants; // kFramesInFlight slots of FrameConstants, host-visible
+    Buffer exposure;  // the adapted exposure, kept on the GPU from frame to frame
     // Each frame's exposure state copied to the host, one slot per frame in flight: {exposure,
     // log-average luminance of the final HDR frame}, readable once the slot's fence signalled.
     Buffer exposureReadback;

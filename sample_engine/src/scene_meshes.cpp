@@ -14,8 +14,8 @@ struct Builder {
 
     uint32_t vertex(const Float3& p, const Float3& n, const Float3& albedo, float u, float v,
                     float material) {
-        vertices.push_back({{p.x, p.y, p.z}, {n.x, n.y, n.z}, {albedo.x, albedo.y, albedo.z},
-                            {u, v}, material});
+        vertices.push_back(
+            {{p.x, p.y, p.z}, {n.x, n.y, n.z}, {albedo.x, albedo.y, albedo.z}, {u, v}, material});
         return uint32_t(vertices.size() - 1);
     }
     // A parallelogram origin + a·eu + b·ev, normal n.
@@ -46,8 +46,8 @@ struct Builder {
                 const float phi = 6.2831853f * float(j) / float(kSegments);
                 const Float3 n = {std::sin(theta) * std::cos(phi), std::cos(theta),
                                   std::sin(theta) * std::sin(phi)};
-                vertex({c.x + radius * n.x, c.y + radius * n.y, c.z + radius * n.z}, n, albedo,
-                       0, 0, material);
+                vertex({c.x + radius * n.x, c.y + radius * n.y, c.z + radius * n.z}, n, albedo, 0,
+                       0, material);
             }
         }
         for (uint32_t i = 0; i < kRings; ++i)
@@ -85,8 +85,8 @@ bool upload(Gpu& gpu, const void* data, VkDeviceSize size, VkBufferUsageFlags us
 
 } // namespace
 
-bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
-                      const std::vector<Prop>& props, SceneMeshes* meshes, std::string* error) {
+bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene, const std::vector<Prop>& props,
+                      SceneMeshes* meshes, std::string* error) {
     Builder b;
     // Shared: seen by the camera and casting shadows.
     for (const auto& plane : scene.planes) {
@@ -103,7 +103,8 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
     }
     for (const auto& box : scene.boxes)
         if (!box.shadowOnly) b.box(box.min, box.max, box.albedo);
-    for (const auto& s : scene.spheres) b.sphere(s.centre, s.radius, s.albedo, kOpaque);
+    for (const auto& s : scene.spheres)
+        b.sphere(s.centre, s.radius, s.albedo, kOpaque);
     for (size_t q = 0; q < scene.quads.size(); ++q) {
         const auto& quad = scene.quads[q];
         b.quad(quad.origin, quad.edgeU, quad.edgeV, normalize(cross(quad.edgeU, quad.edgeV)),
@@ -116,8 +117,7 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
     meshes->shared = {0, uint32_t(b.indices.size())};
     for (const auto& box : scene.boxes)
         if (box.shadowOnly) b.box(box.min, box.max, box.albedo);
-    meshes->shadowOnly = {meshes->shared.count,
-                          uint32_t(b.indices.size()) - meshes->shared.count};
+    meshes->shadowOnly = {meshes->shared.count, uint32_t(b.indices.size()) - meshes->shared.count};
     const uint32_t beforeCamera = uint32_t(b.indices.size());
     for (const Prop& p : props)
         b.sphere({p.base[0], p.base[1] + p.height, p.base[2]}, 0.18f,
@@ -143,8 +143,8 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
                         ? 255
                         : 0;
     if (!createImage(gpu, n, n, layers, VK_FORMAT_R8_UNORM,
-                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                     &meshes->leaves, error))
+                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, &meshes->leaves,
+                     error))
         return false;
     // Foliage must read as an array in the shaders even with one layer.
     vkDestroyImageView(gpu.device, meshes->leaves.view, nullptr);
@@ -159,9 +159,9 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
         return false;
     std::memcpy(staging.mapped, texels.data(), texels.size());
     const bool ok = submitNow(gpu, [&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, meshes->leaves, VK_PIPELINE_STAGE_2_NONE, 0,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        imageBarrier(cmd, meshes->leaves, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
         VkBufferImageCopy copy{};
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
         copy.imageExtent = {n, n, 1};

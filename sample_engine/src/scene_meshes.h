@@ -45,8 +45,8 @@ struct Prop {
 
 constexpr uint32_t kLeafTextureSize = 512;
 
-bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene,
-                      const std::vector<Prop>& props, SceneMeshes* meshes, std::string* error);
+bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene, const std::vector<Prop>& props,
+                      SceneMeshes* meshes, std::string* error);
 void destroySceneMeshes(Gpu& gpu, SceneMeshes* meshes);
 
 } // namespace engine

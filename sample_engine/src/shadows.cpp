@@ -8,7 +8,9 @@
 namespace engine {
 namespace {
 
-glm::vec3 toGlm(const tyndall::Float3& v) { return {v.x, v.y, v.z}; }
+glm::vec3 toGlm(const tyndall::Float3& v) {
+    return {v.x, v.y, v.z};
+}
 
 // World -> clip of rows (x, y, z, w) = (a·p + ka, b·p + kb, c·p + kc, d·p + kd).
 tyndall::Float4x4 fromRows(const glm::vec4& x, const glm::vec4& y, const glm::vec4& z,
@@ -16,7 +18,8 @@ tyndall::Float4x4 fromRows(const glm::vec4& x, const glm::vec4& y, const glm::ve
     tyndall::Float4x4 m;
     const glm::vec4 rows[4] = {x, y, z, w};
     for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) m.m[c * 4 + r] = rows[r][c];
+        for (int c = 0; c < 4; ++c)
+            m.m[c * 4 + r] = rows[r][c];
     return m;
 }
 
@@ -61,8 +64,8 @@ tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
         const float e1 = d1 * d1 * (tanX * tanX + tanY * tanY);
         float z = 0.5f * (d0 + d1) + (e1 - e0) / (2.0f * (d1 - d0));
         z = std::min(std::max(z, d0), d1);
-        const float radius = std::ceil(std::sqrt(std::max((d1 - z) * (d1 - z) + e1,
-                                                          (z - d0) * (z - d0) + e0)));
+        const float radius =
+            std::ceil(std::sqrt(std::max((d1 - z) * (d1 - z) + e1, (z - d0) * (z - d0) + e0)));
         glm::vec3 centre = eye + forward * z;
         // Snap across the light to whole texels.
         const float texel = 2.0f * radius / float(resolution);
@@ -71,10 +74,9 @@ tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
         const float cz = glm::dot(centre, l);
         const float reach = std::max(0.5f * depthRange, radius);
         tyndall::ShadowMapElement& e = desc.elements[k];
-        e.viewProjection = fromRows(glm::vec4(lx / radius, -cx / radius),
-                                    glm::vec4(ly / radius, -cy / radius),
-                                    glm::vec4(l / (2.0f * reach), (reach - cz) / (2.0f * reach)),
-                                    glm::vec4(0, 0, 0, 1));
+        e.viewProjection = fromRows(
+            glm::vec4(lx / radius, -cx / radius), glm::vec4(ly / radius, -cy / radius),
+            glm::vec4(l / (2.0f * reach), (reach - cz) / (2.0f * reach)), glm::vec4(0, 0, 0, 1));
         e.width = e.height = resolution;
         e.arrayLayer = k;
         e.splitNear = k == 0 ? 0.0f : d0;
@@ -91,11 +93,11 @@ tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t reso
     // (major axis, sc axis, tc axis) per face, docs/conventions.md.
     const glm::vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
     const glm::vec3 faces[6][3] = {{X, -Z, -Y}, {-X, Z, -Y}, {Y, X, Z},
-                                   {-Y, X, -Z}, {Z, X, -Y}, {-Z, -X, -Y}};
+                                   {-Y, X, -Z}, {Z, X, -Y},  {-Z, -X, -Y}};
     for (uint32_t k = 0; k < 6; ++k) {
         tyndall::ShadowMapElement& e = desc.elements[k];
-        e.viewProjection = perspective(toGlm(light.position), faces[k][1], faces[k][2],
-                                       faces[k][0], light.zNear, light.zFar);
+        e.viewProjection = perspective(toGlm(light.position), faces[k][1], faces[k][2], faces[k][0],
+                                       light.zNear, light.zFar);
         e.width = e.height = resolution;
         e.arrayLayer = k;
     }
@@ -108,13 +110,13 @@ tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t res
     desc.width = desc.height = resolution;
     desc.elementCount = 1;
     const glm::vec3 forward = glm::normalize(toGlm(light.spot.direction));
-    const glm::vec3 reference =
-        std::fabs(forward.y) > std::cos(8.0f * 3.14159265f / 180.0f) ? glm::vec3(0, 0, 1)
-                                                                      : glm::vec3(0, 1, 0);
+    const glm::vec3 reference = std::fabs(forward.y) > std::cos(8.0f * 3.14159265f / 180.0f)
+                                    ? glm::vec3(0, 0, 1)
+                                    : glm::vec3(0, 1, 0);
     const glm::vec3 right = glm::normalize(glm::cross(forward, reference));
     const glm::vec3 down = glm::cross(forward, right);
-    const float halfAngle = std::atan(std::tan(std::acos(light.spot.cosOuter)) *
-                                      (1.0f + 4.0f / float(resolution)));
+    const float halfAngle =
+        std::atan(std::tan(std::acos(light.spot.cosOuter)) * (1.0f + 4.0f / float(resolution)));
     const float scale = 1.0f / std::tan(halfAngle);
     desc.elements[0].viewProjection =
         perspective(toGlm(light.local.position), right * scale, down * scale, forward,
@@ -147,15 +149,17 @@ bool createShadowMap(Gpu& gpu, const tyndall::scene::SceneLight& light, ShadowMa
                        &map->image, error);
 }
 
-void destroyShadowMap(Gpu& gpu, ShadowMap* map) { destroyImage(gpu, &map->image); }
+void destroyShadowMap(Gpu& gpu, ShadowMap* map) {
+    destroyImage(gpu, &map->image);
+}
 
 void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipeline pipeline,
                      VkPipelineLayout layout, const SceneMeshes& meshes, VkSampler sampler) {
     constexpr VkPipelineStageFlags2 kReaders =
         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-    constexpr VkPipelineStageFlags2 kTests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                                             VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    constexpr VkPipelineStageFlags2 kTests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     imageBarrier(cmd, map.image, kReaders, 0, kTests,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
@@ -185,8 +189,8 @@ void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipe
         info.layerCount = 1;
         info.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &info);
-        VkViewport viewport{float(el.offsetX), float(el.offsetY), float(el.width),
-                            float(el.height), 0.0f, 1.0f};
+        VkViewport viewport{
+            float(el.offsetX), float(el.offsetY), float(el.width), float(el.height), 0.0f, 1.0f};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &info.renderArea);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64, el.viewProjection.m);

@@ -19,7 +19,7 @@ namespace engine {
 
 // One light's map: the engine's image and what Tyndall is told about it.
 struct ShadowMap {
-    Image image;          // D32_SFLOAT, `layers` layers; view: 2D (1 layer) or 2D array
+    Image image; // D32_SFLOAT, `layers` layers; view: 2D (1 layer) or 2D array
     tyndall::ShadowMapDesc desc;
     tyndall::vk::Texture texture() const; // as handed to renderVolume (DEPTH_READ_ONLY_OPTIMAL)
 };

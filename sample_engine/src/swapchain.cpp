@@ -17,8 +17,10 @@ VkFormat chooseSurfaceFormat(Gpu& gpu, VkSurfaceKHR surface) {
 }
 
 void destroySwapchain(Gpu& gpu, Swapchain* s) {
-    for (VkImageView v : s->views) vkDestroyImageView(gpu.device, v, nullptr);
-    for (VkSemaphore m : s->renderFinished) vkDestroySemaphore(gpu.device, m, nullptr);
+    for (VkImageView v : s->views)
+        vkDestroyImageView(gpu.device, v, nullptr);
+    for (VkSemaphore m : s->renderFinished)
+        vkDestroySemaphore(gpu.device, m, nullptr);
     s->views.clear();
     s->renderFinished.clear();
     s->images.clear();

@@ -20,7 +20,8 @@ Sun sunAt(const tyndall::Float3& sunsetDirection, const tyndall::Float3& sunsetI
     const float horizontal = std::sqrt(d.x * d.x + d.z * d.z);
     const float sunsetElevation = std::atan2(-d.y, horizontal);
     const float elevation =
-        sunsetElevation + (1.0f - t) * (kAfternoonElevation * 3.14159265f / 180.0f - sunsetElevation);
+        sunsetElevation +
+        (1.0f - t) * (kAfternoonElevation * 3.14159265f / 180.0f - sunsetElevation);
     Sun sun;
     sun.direction = {d.x / horizontal * std::cos(elevation), -std::sin(elevation),
                      d.z / horizontal * std::cos(elevation)};

@@ -42,13 +42,12 @@ bool recordTruthReadbacks(Renderer& r, VkCommandBuffer cmd, TruthReadbacks* rb,
            readShadow(gpu, cmd, r.lamps[0], &rb->lamps[0], error) &&
            readShadow(gpu, cmd, r.lamps[1], &rb->lamps[1], error) &&
            readShadow(gpu, cmd, r.spot, &rb->spot, error) &&
-           recordReadback(gpu, cmd, inScatter->image, VK_IMAGE_ASPECT_COLOR_BIT,
-                          inScatter->format, r.settings.width, r.settings.height, 1,
-                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, &rb->inScatter, error);
+           recordReadback(
+               gpu, cmd, inScatter->image, VK_IMAGE_ASPECT_COLOR_BIT, inScatter->format,
+               r.settings.width, r.settings.height, 1, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, &rb->inScatter, error);
 }
 
 bool runTruthCheck(const Renderer& r, const TruthReadbacks& rb, const std::string& outDir,
@@ -74,7 +73,8 @@ bool runTruthCheck(const Renderer& r, const TruthReadbacks& rb, const std::strin
     };
     add(r.sunDesc, &sunMap, r.sun.desc);
     if (r.lampsOn) {
-        for (uint32_t i = 0; i < kLampCount; ++i) add(r.lampDescs[i], &lampMaps[i], r.lamps[i].desc);
+        for (uint32_t i = 0; i < kLampCount; ++i)
+            add(r.lampDescs[i], &lampMaps[i], r.lamps[i].desc);
         add(r.spotDesc, &spotMap, r.spot.desc);
     }
     tyndall::truth::Inputs inputs;
@@ -97,7 +97,8 @@ bool runTruthCheck(const Renderer& r, const TruthReadbacks& rb, const std::strin
         return false;
     // Shafts: the share of pixels whose in-scattering the shadows cut by a fifth or more, against
     // the same lights unshadowed (a frame without shafts has none).
-    for (tyndall::truth::LightInput& l : lights) l.visibility = tyndall::truth::Visibility::None;
+    for (tyndall::truth::LightInput& l : lights)
+        l.visibility = tyndall::truth::Visibility::None;
     tyndall::truth::Result open;
     if (!tyndall::truth::integrate(inputs, options, &open, error)) return false;
     uint64_t shadowed = 0;
@@ -121,7 +122,8 @@ bool runTruthCheck(const Renderer& r, const TruthReadbacks& rb, const std::strin
                                  tyndall::image::ExrPixel::Float, &e);
         tyndall::image::writeExr(outDir + "/tyndall_inscatter.exr", tyndallInScatter,
                                  tyndall::image::ExrPixel::Float, &e);
-        tyndall::image::writePngPreview(outDir + "/truth_inscatter.png", truth.inScatter, exposure, &e);
+        tyndall::image::writePngPreview(outDir + "/truth_inscatter.png", truth.inScatter, exposure,
+                                        &e);
         tyndall::image::writePngPreview(outDir + "/tyndall_inscatter.png", tyndallInScatter,
                                         exposure, &e);
     }
@@ -131,7 +133,8 @@ bool runTruthCheck(const Renderer& r, const TruthReadbacks& rb, const std::strin
 void destroyTruthReadbacks(Gpu& gpu, TruthReadbacks* rb) {
     destroyReadback(gpu, &rb->depth);
     destroyReadback(gpu, &rb->sun);
-    for (Readback& l : rb->lamps) destroyReadback(gpu, &l);
+    for (Readback& l : rb->lamps)
+        destroyReadback(gpu, &l);
     destroyReadback(gpu, &rb->spot);
     destroyReadback(gpu, &rb->inScatter);
 }
