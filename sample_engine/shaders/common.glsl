@@ -23,4 +23,7 @@ layout(std140, set = 0, binding = 0) uniform Frame {
     vec4 spotIntensity;   // a: 1 on
     vec4 spotDirectionCos; // xyz axis, w cosOuter
     mat4 spotMatrix;
+    vec4 cameraRight;     // xyz: the transparent pass's billboards face the camera
+    vec4 cameraUp;
+    vec4 extinction;      // rgb: the medium's sigma_t, m^-1 (the halos' own attenuation)
 } frame;

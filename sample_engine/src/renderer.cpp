@@ -12,6 +12,8 @@
 #include "engine_exposure_comp.h"
 #include "engine_forward_frag.h"
 #include "engine_fullscreen_vert.h"
+#include "engine_halo_frag.h"
+#include "engine_halo_vert.h"
 #include "engine_scene_vert.h"
 #include "engine_sky_frag.h"
 #include "engine_sky_vert.h"
@@ -47,6 +49,9 @@ struct FrameConstants {
     float spotIntensity[4];
     float spotDirectionCos[4];
     float spotMatrix[16];
+    float cameraRight[4];
+    float cameraUp[4];
+    float extinction[4];
 };
 constexpr VkDeviceSize kConstantsStride = (sizeof(FrameConstants) + 255) & ~VkDeviceSize(255);
 
@@ -130,6 +135,7 @@ struct PipelineSpec {
     VkCompareOp compare = VK_COMPARE_OP_LESS;
     VkFormat color = VK_FORMAT_UNDEFINED; // none: depth-only
     VkFormat depth = VK_FORMAT_D32_SFLOAT;
+    bool additive = false; // colour += source (the transparent pass)
 };
 
 VkPipeline createGraphics(Gpu& gpu, const PipelineSpec& s) {
@@ -180,6 +186,13 @@ VkPipeline createGraphics(Gpu& gpu, const PipelineSpec& s) {
     depth.depthCompareOp = s.compare;
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = 0xF;
+    if (s.additive) {
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = blendAttachment.dstColorBlendFactor =
+            VK_BLEND_FACTOR_ONE;
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    }
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = s.color != VK_FORMAT_UNDEFINED ? 1 : 0;
@@ -377,6 +390,8 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     VkShaderModule exposureComp =
         createShader(gpu, engine_exposure_comp, sizeof(engine_exposure_comp));
     VkShaderModule taaFrag = createShader(gpu, engine_taa_frag, sizeof(engine_taa_frag));
+    VkShaderModule haloVert = createShader(gpu, engine_halo_vert, sizeof(engine_halo_vert));
+    VkShaderModule haloFrag = createShader(gpu, engine_halo_frag, sizeof(engine_halo_frag));
 
     PipelineSpec spec;
     spec.vertex = sceneVert;
@@ -398,6 +413,12 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     spec.fragment = skyFrag;
     spec.vertexInput = false;
     r->skyPipeline = createGraphics(gpu, spec);
+    spec.vertex = haloVert;
+    spec.fragment = haloFrag;
+    spec.compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    spec.additive = true;
+    r->haloPipeline = createGraphics(gpu, spec);
+    spec.additive = false;
     spec.vertex = fullVert;
     spec.fragment = toneFrag;
     spec.layout = r->tonemapLayout;
@@ -418,10 +439,10 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     vkCreateComputePipelines(gpu.device, VK_NULL_HANDLE, 1, &compute, nullptr,
                              &r->exposurePipeline);
     for (VkShaderModule m : {sceneVert, depthFrag, forwardFrag, skyVert, skyFrag, fullVert,
-                             toneFrag, exposureComp, taaFrag})
+                             toneFrag, exposureComp, taaFrag, haloVert, haloFrag})
         vkDestroyShaderModule(gpu.device, m, nullptr);
     if (!r->prepassPipeline || !r->shadowPipeline || !r->forwardPipeline || !r->skyPipeline ||
-        !r->tonemapPipeline || !r->exposurePipeline || !r->taaPipeline)
+        !r->tonemapPipeline || !r->exposurePipeline || !r->taaPipeline || !r->haloPipeline)
         return fail(error, "creating the engine's pipelines failed");
 
     // Tyndall's backend adopts the engine's device, queue and HDR format.
@@ -458,7 +479,7 @@ void destroyRenderer(Renderer* r) {
     r->context = nullptr;
     tyndall::vk::destroyBackend(&r->backend);
     for (VkPipeline p : {r->prepassPipeline, r->shadowPipeline, r->forwardPipeline, r->skyPipeline,
-                         r->exposurePipeline, r->tonemapPipeline, r->taaPipeline})
+                         r->exposurePipeline, r->tonemapPipeline, r->taaPipeline, r->haloPipeline})
         if (p) vkDestroyPipeline(gpu.device, p, nullptr);
     for (VkPipelineLayout l :
          {r->depthLayout, r->forwardLayout, r->exposureLayout, r->tonemapLayout, r->taaLayout})
@@ -606,6 +627,23 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
             glm::normalize(glm::vec3(s.spot.direction.x, s.spot.direction.y, s.spot.direction.z));
         set4(fc.spotDirectionCos, {d.x, d.y, d.z}, s.spot.cosOuter);
         std::memcpy(fc.spotMatrix, r->spot.desc.elements[0].viewProjection.m, 64);
+    }
+    {
+        const glm::vec3 eye(camera.eye.x, camera.eye.y, camera.eye.z);
+        const glm::vec3 forward =
+            glm::normalize(glm::vec3(camera.target.x, camera.target.y, camera.target.z) - eye);
+        const glm::vec3 right =
+            glm::normalize(glm::cross(forward, glm::vec3(camera.up.x, camera.up.y, camera.up.z)));
+        const glm::vec3 up = glm::cross(right, forward);
+        set4(fc.cameraRight, {right.x, right.y, right.z}, 0.0f);
+        set4(fc.cameraUp, {up.x, up.y, up.z}, 0.0f);
+        Float3 sigmaT = r->medium.absorption;
+        for (uint32_t i = 0; i < r->medium.phaseTermCount; ++i) {
+            sigmaT.x += r->medium.phaseTerms[i].density.x;
+            sigmaT.y += r->medium.phaseTerms[i].density.y;
+            sigmaT.z += r->medium.phaseTerms[i].density.z;
+        }
+        set4(fc.extinction, sigmaT, 0.0f);
     }
     std::memcpy(static_cast<char*>(r->constants.mapped) + slot * kConstantsStride, &fc, sizeof fc);
 
@@ -796,6 +834,46 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     ok = ok && call(tyndall::endAccumulation(r->context, cmd), "tyndall::endAccumulation");
     ok = ok && call(tyndall::applyLighting(r->context, cmd, &hdrTexture, &depthTexture, post),
                     "tyndall::applyLighting");
+
+    // ---- 4b. Transparent surfaces: after the scattering, before post (the lamps' halos) ----
+    if (input.lampsOn) {
+        // After Tyndall's composite wrote the target (its blend and ours both read and write it).
+        imageBarrier(
+            cmd, r->hdr, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        c.imageView = r->hdr.view;
+        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        c.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        d.imageView = r->depth.view;
+        d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+        d.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        d.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        info.renderArea = scissor;
+        info.layerCount = 1;
+        info.colorAttachmentCount = 1;
+        info.pColorAttachments = &c;
+        info.pDepthAttachment = &d;
+        vkCmdBeginRendering(cmd, &info);
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->haloPipeline);
+        VkDescriptorBufferInfo ubo{r->constants.buffer, slot * kConstantsStride,
+                                   sizeof(FrameConstants)};
+        VkWriteDescriptorSet hw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        hw.dstBinding = 0;
+        hw.descriptorCount = 1;
+        hw.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        hw.pBufferInfo = &ubo;
+        gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardLayout, 0, 1, &hw);
+        vkCmdDraw(cmd, 6 * (kLampCount + 1), 1, 0, 0);
+        vkCmdEndRendering(cmd);
+    }
 
     stamp(3);
     // ---- 5. Post: TAA, eye adaptation on the final HDR, tone mapping into the display ----

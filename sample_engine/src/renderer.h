@@ -79,7 +79,7 @@ struct Renderer {
     VkPipeline prepassPipeline = VK_NULL_HANDLE, shadowPipeline = VK_NULL_HANDLE,
                forwardPipeline = VK_NULL_HANDLE, skyPipeline = VK_NULL_HANDLE,
                exposurePipeline = VK_NULL_HANDLE, tonemapPipeline = VK_NULL_HANDLE,
-               taaPipeline = VK_NULL_HANDLE;
+               taaPipeline = VK_NULL_HANDLE, haloPipeline = VK_NULL_HANDLE;
     // The engine's own GPU timestamps, kTimestamps per frame slot (see EngineTimings).
     VkQueryPool timestamps = VK_NULL_HANDLE;
     tyndall::BackendInterface backend;
