@@ -529,75 +529,45 @@ TEST_CASE("local lights: the table once per frame, the cheaper solver by the bud
     destroyContext(ctx);
 }
 
+namespace {
+
+// The light constants of each pass renderVolume records for `light` (unshadowed, at High) in a
+// frame of the foggy medium.
+std::vector<GpuLightConstants> lightConstantsOf(const LightDesc& light) {
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    int depth = 0, cmd = 0;
+    REQUIRE(beginAccumulation(recorded.context, &cmd, &depth, viewer(), foggy()) == Status::Ok);
+    REQUIRE(renderVolume(recorded.context, &cmd, nullptr, ShadowMapDesc{}, light,
+                         presetVolume(Quality::High)) == Status::Ok);
+    REQUIRE(endAccumulation(recorded.context, &cmd) == Status::Ok);
+    std::vector<GpuLightConstants> constants;
+    for (const RecordedPass& r : recorded.backend.passes)
+        if (r.hasLight) constants.push_back(r.light);
+    REQUIRE_FALSE(constants.empty());
+    return constants;
+}
+
+} // namespace
+
 TEST_CASE("an omni light's ignored spot fields do not reach the light constants") {
     // LightDesc::spot is ignored for an omni light, so validation leaves it alone; the constants
     // must not carry it either: normalizing a zero or NaN spot axis gave a NaN direction
     // (docs/hardening.md, finding 8).
     for (const Float3 axis : {Float3{0.0f, 0.0f, 0.0f}, Float3{NAN, 1.0f, 0.0f}}) {
-        RecordingBackend backend;
-        ContextDesc desc = presetContext(Quality::High, 64, 32);
-        desc.backend = backend.table();
-        Context* ctx = nullptr;
-        REQUIRE(createContext(desc, &ctx) == Status::Ok);
-        int depth = 0, cmdStorage = 0;
-        REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), foggy()) == Status::Ok);
         LightDesc lamp;
         lamp.type = LightType::Omni;
         lamp.local.position = {0.0f, 2.0f, -6.0f};
         lamp.local.zFar = 5.0f;
         lamp.spot.direction = axis;
-        REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, ShadowMapDesc{}, lamp,
-                             presetVolume(Quality::High)) == Status::Ok);
-        size_t lights = 0;
-        for (const RecordedPass& r : backend.passes) {
-            if (!r.hasLight) continue;
-            ++lights;
-            for (float d : r.light.direction) CHECK(d == 0.0f);
-        }
-        CHECK(lights > 0);
-        REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
-        destroyContext(ctx);
+        for (const GpuLightConstants& c : lightConstantsOf(lamp))
+            for (float d : c.direction) CHECK(d == 0.0f);
     }
-}
-
-TEST_CASE("a phase term's ignored eccentricity does not reach the view constants") {
-    // g is ignored (and unvalidated) for every function but Henyey-Greenstein; the view constants
-    // carry 0 in its place, and nothing for the terms past phaseTermCount (finding 6).
-    RecordingBackend backend;
-    ContextDesc desc = presetContext(Quality::High, 64, 32);
-    desc.backend = backend.table();
-    Context* ctx = nullptr;
-    REQUIRE(createContext(desc, &ctx) == Status::Ok);
-    MediumDesc medium = foggy();
-    medium.phaseTermCount = 2;
-    medium.phaseTerms[0] = {PhaseFunction::Rayleigh, {0.01f, 0.01f, 0.01f}, NAN};
-    medium.phaseTerms[1] = {PhaseFunction::HenyeyGreenstein, {0.01f, 0.01f, 0.01f}, 0.6f};
-    medium.phaseTerms[2] = {PhaseFunction::MieHazy, {NAN, NAN, NAN}, INFINITY};
-    int depth = 0, cmdStorage = 0;
-    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), medium) == Status::Ok);
-    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
-    REQUIRE_FALSE(backend.passes.empty());
-    const GpuViewConstants& view = backend.passes.front().view;
-    CHECK(view.phaseParams[0][0] == 0.0f);
-    CHECK(view.phaseParams[1][0] == 0.6f);
-    for (uint32_t k = 2; k < kMaxPhaseTerms; ++k)
-        for (int c = 0; c < 4; ++c) {
-            CHECK(view.phaseScattering[k][c] == 0.0f);
-            CHECK(view.phaseParams[k][c] == 0.0f);
-        }
-    destroyContext(ctx);
 }
 
 TEST_CASE("a spot's falloff power reaches the light constants only for a Variable falloff") {
     // falloffPower is validated (and used) only for SpotFalloffMode::Variable; another falloff
     // with an infinite power passed it to the constants (docs/hardening.md, finding 9).
-    RecordingBackend backend;
-    ContextDesc desc = presetContext(Quality::High, 64, 32);
-    desc.backend = backend.table();
-    Context* ctx = nullptr;
-    REQUIRE(createContext(desc, &ctx) == Status::Ok);
-    int depth = 0, cmdStorage = 0;
-    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), foggy()) == Status::Ok);
     for (const SpotFalloffMode falloff : {SpotFalloffMode::None, SpotFalloffMode::Fixed}) {
         LightDesc spot;
         spot.type = LightType::Spot;
@@ -606,44 +576,41 @@ TEST_CASE("a spot's falloff power reaches the light constants only for a Variabl
         spot.spot.direction = {0.0f, -1.0f, 0.0f};
         spot.spot.falloff = falloff;
         spot.spot.falloffPower = INFINITY;
-        backend.passes.clear();
-        REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, ShadowMapDesc{}, spot,
-                             presetVolume(Quality::High)) == Status::Ok);
-        size_t lights = 0;
-        for (const RecordedPass& r : backend.passes) {
-            if (!r.hasLight) continue;
-            ++lights;
-            CHECK(r.light.spotParams[2] == 1.0f);
-        }
-        CHECK(lights > 0);
+        for (const GpuLightConstants& c : lightConstantsOf(spot)) CHECK(c.spotParams[2] == 1.0f);
     }
-    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
-    destroyContext(ctx);
 }
 
 TEST_CASE("a directional light's ignored local fields do not reach the light constants") {
     // LightDesc::local is ignored for a directional light; rebasing its position to the eye gave
     // ±Inf for a position near the float range (docs/hardening.md, finding 9).
-    RecordingBackend backend;
-    ContextDesc desc = presetContext(Quality::High, 64, 32);
-    desc.backend = backend.table();
-    Context* ctx = nullptr;
-    REQUIRE(createContext(desc, &ctx) == Status::Ok);
-    int depth = 0, cmdStorage = 0;
-    REQUIRE(beginAccumulation(ctx, &cmdStorage, &depth, viewer(), foggy()) == Status::Ok);
     LightDesc sun;
     sun.local.position = {-3.4e38f, NAN, INFINITY};
-    REQUIRE(renderVolume(ctx, &cmdStorage, nullptr, ShadowMapDesc{}, sun,
-                         presetVolume(Quality::High)) == Status::Ok);
-    size_t lights = 0;
-    for (const RecordedPass& r : backend.passes) {
-        if (!r.hasLight) continue;
-        ++lights;
-        for (float p : r.light.position) CHECK(p == 0.0f);
-    }
-    CHECK(lights > 0);
-    REQUIRE(endAccumulation(ctx, &cmdStorage) == Status::Ok);
-    destroyContext(ctx);
+    for (const GpuLightConstants& c : lightConstantsOf(sun))
+        for (float p : c.position) CHECK(p == 0.0f);
+}
+
+TEST_CASE("a phase term's ignored eccentricity does not reach the view constants") {
+    // g is ignored (and unvalidated) for every function but Henyey-Greenstein; the view constants
+    // carry 0 in its place, and nothing for the terms past phaseTermCount (finding 6).
+    RecordedContext recorded;
+    REQUIRE(recorded.status == Status::Ok);
+    MediumDesc medium = foggy();
+    medium.phaseTermCount = 2;
+    medium.phaseTerms[0] = {PhaseFunction::Rayleigh, {0.01f, 0.01f, 0.01f}, NAN};
+    medium.phaseTerms[1] = {PhaseFunction::HenyeyGreenstein, {0.01f, 0.01f, 0.01f}, 0.6f};
+    medium.phaseTerms[2] = {PhaseFunction::MieHazy, {NAN, NAN, NAN}, INFINITY};
+    int depth = 0, cmd = 0;
+    REQUIRE(beginAccumulation(recorded.context, &cmd, &depth, viewer(), medium) == Status::Ok);
+    REQUIRE(endAccumulation(recorded.context, &cmd) == Status::Ok);
+    REQUIRE_FALSE(recorded.backend.passes.empty());
+    const GpuViewConstants& view = recorded.backend.passes.front().view;
+    CHECK(view.phaseParams[0][0] == 0.0f);
+    CHECK(view.phaseParams[1][0] == 0.6f);
+    for (uint32_t k = 2; k < kMaxPhaseTerms; ++k)
+        for (int c = 0; c < 4; ++c) {
+            CHECK(view.phaseScattering[k][c] == 0.0f);
+            CHECK(view.phaseParams[k][c] == 0.0f);
+        }
 }
 
 TEST_CASE("a cascaded light records one scattering pass and one volume pass per cascade, each "
