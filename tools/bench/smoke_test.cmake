@@ -1,25 +1,7 @@
 # tyndall-bench's smoke test: usage errors, then one case at 64x36 with one frame. Checks the exit
 # code, the table header, the ratio column, a row per preset and the JSON file; never a time.
 # Run with -DTOOL=<the executable> -DCASES=<the cases folder> -DWORK=<a scratch folder>.
-function(run_tool)
-  execute_process(COMMAND ${TOOL} ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err)
-  set(code ${code} PARENT_SCOPE)
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
-# The last run_tool's exit code is `expected`; `what` names the run in the failure.
-function(expect_exit expected what)
-  if(NOT code EQUAL expected)
-    message(FATAL_ERROR "${what}: exit ${code}, expected ${expected}\n${out}${err}")
-  endif()
-endfunction()
-function(expect_text text)
-  string(FIND "${out}${err}" "${text}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "output lacks '${text}':\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/smoke_common.cmake)
 
 run_tool(--size 0x36)
 expect_exit(2 "--size 0x36")

@@ -2,24 +2,7 @@
 # frame each. Checks the exit code, each sweep's table, an exponent row per method and the JSON's
 # sweeps; never a time or an exponent's value (they mean nothing on a shared CI machine).
 # Run with -DTOOL=<the executable> -DCASES=<the cases folder> -DWORK=<a scratch folder>.
-function(run_tool)
-  execute_process(COMMAND ${TOOL} ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err)
-  set(code ${code} PARENT_SCOPE)
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
-function(expect_exit expected what)
-  if(NOT code EQUAL expected)
-    message(FATAL_ERROR "${what}: exit ${code}, expected ${expected}\n${out}${err}")
-  endif()
-endfunction()
-function(expect_text text)
-  string(FIND "${out}${err}" "${text}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "output lacks '${text}':\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/smoke_common.cmake)
 
 run_tool(--sweep size)
 expect_exit(2 "--sweep size")
