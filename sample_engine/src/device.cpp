@@ -43,6 +43,19 @@ uint32_t findMemory(const Gpu& gpu, uint32_t typeBits, VkMemoryPropertyFlags wan
     return UINT32_MAX;
 }
 
+// Allocates memory for `req` from the first type with every flag of `want`. On failure returns
+// false with *error set: `noType` when no type fits, else the vkAllocateMemory result.
+bool allocateMemory(Gpu& gpu, const VkMemoryRequirements& req, VkMemoryPropertyFlags want,
+                    const char* noType, VkDeviceMemory* memory, std::string* error) {
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = findMemory(gpu, req.memoryTypeBits, want);
+    if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, noType);
+    const VkResult r = vkAllocateMemory(gpu.device, &alloc, nullptr, memory);
+    if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
+    return true;
+}
+
 } // namespace
 
 std::string vkError(const char* what, VkResult r) {
@@ -196,13 +209,9 @@ bool createImage(Gpu& gpu, uint32_t width, uint32_t height, uint32_t layers, VkF
     if (r != VK_SUCCESS) return fail(error, vkError("vkCreateImage", r));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(gpu.device, image->image, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        findMemory(gpu, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, "no device-local memory type");
-    r = vkAllocateMemory(gpu.device, &alloc, nullptr, &image->memory);
-    if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
+    if (!allocateMemory(gpu, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                        "no device-local memory type", &image->memory, error))
+        return false;
     vkBindImageMemory(gpu.device, image->image, image->memory, 0);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image->image;
@@ -240,15 +249,12 @@ bool createBuffer(Gpu& gpu, VkDeviceSize size, VkBufferUsageFlags usage, bool ho
     if (r != VK_SUCCESS) return fail(error, vkError("vkCreateBuffer", r));
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(gpu.device, buffer->buffer, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = findMemory(gpu, req.memoryTypeBits,
-                                       hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                         VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                                   : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, "no suitable memory type");
-    r = vkAllocateMemory(gpu.device, &alloc, nullptr, &buffer->memory);
-    if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
+    if (!allocateMemory(gpu, req,
+                        hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                          VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                    : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                        "no suitable memory type", &buffer->memory, error))
+        return false;
     vkBindBufferMemory(gpu.device, buffer->buffer, buffer->memory, 0);
     if (hostVisible) {
         r = vkMapMemory(gpu.device, buffer->memory, 0, VK_WHOLE_SIZE, 0, &buffer->mapped);
