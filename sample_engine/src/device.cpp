@@ -342,4 +342,11 @@ VkShaderModule createShader(Gpu& gpu, const uint32_t* code, size_t bytes) {
     return module;
 }
 
+VkSemaphore createSemaphore(Gpu& gpu) {
+    VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore semaphore = VK_NULL_HANDLE;
+    vkCreateSemaphore(gpu.device, &info, nullptr, &semaphore);
+    return semaphore;
+}
+
 } // namespace engine

@@ -95,6 +95,8 @@ template <typename F> bool submitNow(Gpu& gpu, F&& record) {
 }
 
 VkShaderModule createShader(Gpu& gpu, const uint32_t* code, size_t bytes);
+// A binary semaphore; VK_NULL_HANDLE when creation fails.
+VkSemaphore createSemaphore(Gpu& gpu);
 
 std::string vkError(const char* what, VkResult r);
 

@@ -176,10 +176,7 @@ bool createPacing(Gpu& gpu, Pacing* p) {
         VkFence f = VK_NULL_HANDLE;
         vkCreateFence(gpu.device, &fence, nullptr, &f);
         p->fences.push_back(f);
-        VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore s = VK_NULL_HANDLE;
-        vkCreateSemaphore(gpu.device, &sem, nullptr, &s);
-        p->acquired.push_back(s);
+        p->acquired.push_back(createSemaphore(gpu));
     }
     return true;
 }

@@ -83,10 +83,7 @@ bool createSwapchain(Gpu& gpu, Swapchain* s, uint32_t width, uint32_t height, st
         VkImageView v = VK_NULL_HANDLE;
         vkCreateImageView(gpu.device, &view, nullptr, &v);
         s->views.push_back(v);
-        VkSemaphoreCreateInfo semaphore{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore m = VK_NULL_HANDLE;
-        vkCreateSemaphore(gpu.device, &semaphore, nullptr, &m);
-        s->renderFinished.push_back(m);
+        s->renderFinished.push_back(createSemaphore(gpu));
     }
     return true;
 }
