@@ -36,15 +36,28 @@ tyndall::Float4x4 perspective(const glm::vec3& eye, const glm::vec3& right, cons
                     glm::vec4(glm::vec3(w) * a, w.w * a + b), w);
 }
 
+// A `layout` map of `count` square elements of `resolution`² texels, element k covering the whole
+// of layer k; the caller sets each element's matrix (and a cascade's split range).
+tyndall::ShadowMapDesc layeredDesc(tyndall::ShadowMapLayout layout, uint32_t resolution,
+                                   uint32_t count) {
+    tyndall::ShadowMapDesc desc;
+    desc.layout = layout;
+    desc.width = desc.height = resolution;
+    desc.elementCount = count;
+    for (uint32_t k = 0; k < count; ++k) {
+        desc.elements[k].width = desc.elements[k].height = resolution;
+        desc.elements[k].arrayLayer = k;
+    }
+    return desc;
+}
+
 } // namespace
 
 tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
                                    const tyndall::Float3& direction, uint32_t resolution,
                                    uint32_t cascades, float lambda, float depthRange) {
-    tyndall::ShadowMapDesc desc;
-    desc.layout = tyndall::ShadowMapLayout::CascadedArray;
-    desc.width = desc.height = resolution;
-    desc.elementCount = cascades;
+    tyndall::ShadowMapDesc desc =
+        layeredDesc(tyndall::ShadowMapLayout::CascadedArray, resolution, cascades);
     const glm::vec3 eye = toGlm(camera.eye);
     const glm::vec3 forward = glm::normalize(toGlm(camera.target) - eye);
     const float tanY = std::tan(camera.fovYDegrees * 3.14159265f / 360.0f);
@@ -77,8 +90,6 @@ tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
         e.viewProjection = fromRows(
             glm::vec4(lx / radius, -cx / radius), glm::vec4(ly / radius, -cy / radius),
             glm::vec4(l / (2.0f * reach), (reach - cz) / (2.0f * reach)), glm::vec4(0, 0, 0, 1));
-        e.width = e.height = resolution;
-        e.arrayLayer = k;
         e.splitNear = k == 0 ? 0.0f : d0;
         e.splitFar = k + 1 == cascades ? 3.0e38f : d1;
     }
@@ -86,10 +97,7 @@ tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
 }
 
 tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t resolution) {
-    tyndall::ShadowMapDesc desc;
-    desc.layout = tyndall::ShadowMapLayout::Cube;
-    desc.width = desc.height = resolution;
-    desc.elementCount = 6;
+    tyndall::ShadowMapDesc desc = layeredDesc(tyndall::ShadowMapLayout::Cube, resolution, 6);
     // (major axis, sc axis, tc axis) per face, docs/conventions.md.
     const glm::vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
     const glm::vec3 faces[6][3] = {{X, -Z, -Y}, {-X, Z, -Y}, {Y, X, Z},
@@ -98,17 +106,12 @@ tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t reso
         tyndall::ShadowMapElement& e = desc.elements[k];
         e.viewProjection = perspective(toGlm(light.position), faces[k][1], faces[k][2], faces[k][0],
                                        light.zNear, light.zFar);
-        e.width = e.height = resolution;
-        e.arrayLayer = k;
     }
     return desc;
 }
 
 tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t resolution) {
-    tyndall::ShadowMapDesc desc;
-    desc.layout = tyndall::ShadowMapLayout::Single;
-    desc.width = desc.height = resolution;
-    desc.elementCount = 1;
+    tyndall::ShadowMapDesc desc = layeredDesc(tyndall::ShadowMapLayout::Single, resolution, 1);
     const glm::vec3 forward = glm::normalize(toGlm(light.spot.direction));
     const glm::vec3 reference = std::fabs(forward.y) > std::cos(8.0f * 3.14159265f / 180.0f)
                                     ? glm::vec3(0, 0, 1)
@@ -121,7 +124,6 @@ tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t res
     desc.elements[0].viewProjection =
         perspective(toGlm(light.local.position), right * scale, down * scale, forward,
                     light.local.zNear, light.local.zFar);
-    desc.elements[0].width = desc.elements[0].height = resolution;
     return desc;
 }
 
