@@ -679,7 +679,6 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     stamp(1);
     const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {width, height}};
-    const VkDeviceSize zero = 0;
     constexpr VkPipelineStageFlags2 kTests =
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
 
@@ -705,18 +704,10 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->prepassPipeline);
-        VkDescriptorImageInfo leaves{r->sampler, r->meshes.leaves.view,
-                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = 0;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w.pImageInfo = &leaves;
-        gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->depthLayout, 0, 1, &w);
+        pushLeaves(gpu, cmd, r->depthLayout, r->meshes, r->sampler);
         vkCmdPushConstants(cmd, r->depthLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64,
                            viewer.viewProjection.m);
-        vkCmdBindVertexBuffers(cmd, 0, 1, &r->meshes.vertices.buffer, &zero);
-        vkCmdBindIndexBuffer(cmd, r->meshes.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        bindSceneMeshes(cmd, r->meshes);
         vkCmdDrawIndexed(cmd, r->meshes.shared.count, 1, r->meshes.shared.first, 0, 0);
         vkCmdDrawIndexed(cmd, r->meshes.cameraOnly.count, 1, r->meshes.cameraOnly.first, 0, 0);
         vkCmdEndRendering(cmd);
@@ -779,8 +770,7 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardLayout, 0, 5, w);
         vkCmdPushConstants(cmd, r->forwardLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64,
                            viewer.viewProjection.m);
-        vkCmdBindVertexBuffers(cmd, 0, 1, &r->meshes.vertices.buffer, &zero);
-        vkCmdBindIndexBuffer(cmd, r->meshes.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        bindSceneMeshes(cmd, r->meshes);
         vkCmdDrawIndexed(cmd, r->meshes.shared.count, 1, r->meshes.shared.first, 0, 0);
         vkCmdDrawIndexed(cmd, r->meshes.cameraOnly.count, 1, r->meshes.cameraOnly.first, 0, 0);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->skyPipeline);

@@ -183,4 +183,22 @@ void destroySceneMeshes(Gpu& gpu, SceneMeshes* meshes) {
     destroyImage(gpu, &meshes->leaves);
 }
 
+void bindSceneMeshes(VkCommandBuffer cmd, const SceneMeshes& meshes) {
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &meshes.vertices.buffer, &offset);
+    vkCmdBindIndexBuffer(cmd, meshes.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+}
+
+void pushLeaves(Gpu& gpu, VkCommandBuffer cmd, VkPipelineLayout layout, const SceneMeshes& meshes,
+                VkSampler sampler) {
+    VkDescriptorImageInfo leaves{sampler, meshes.leaves.view,
+                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &leaves;
+    gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &write);
+}
+
 } // namespace engine

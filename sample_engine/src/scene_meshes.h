@@ -49,4 +49,11 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene, const std::v
                       SceneMeshes* meshes, std::string* error);
 void destroySceneMeshes(Gpu& gpu, SceneMeshes* meshes);
 
+// Binds the meshes' vertex buffer (binding 0) and index buffer for DrawRange draws.
+void bindSceneMeshes(VkCommandBuffer cmd, const SceneMeshes& meshes);
+// Pushes the leaves' alpha texture, sampled with `sampler`, as binding 0 of `layout`'s
+// push-descriptor set 0 (graphics): what the depth-only passes alpha-test foliage with.
+void pushLeaves(Gpu& gpu, VkCommandBuffer cmd, VkPipelineLayout layout, const SceneMeshes& meshes,
+                VkSampler sampler);
+
 } // namespace engine
