@@ -342,6 +342,67 @@ VkShaderModule createShader(Gpu& gpu, const uint32_t* code, size_t bytes) {
     return module;
 }
 
+VkRenderingAttachmentInfo colorAttachment(VkImageView view, VkAttachmentLoadOp load) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    a.loadOp = load;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    return a;
+}
+
+VkRenderingAttachmentInfo clearedDepth(VkImageView view) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.clearValue.depthStencil = {1.0f, 0};
+    return a;
+}
+
+VkRenderingAttachmentInfo readOnlyDepth(VkImageView view) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+    return a;
+}
+
+void beginRendering(VkCommandBuffer cmd, const VkRect2D& area, const VkViewport& viewport,
+                    const VkRenderingAttachmentInfo* color,
+                    const VkRenderingAttachmentInfo* depth) {
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = area;
+    info.layerCount = 1;
+    info.colorAttachmentCount = color ? 1 : 0;
+    info.pColorAttachments = color;
+    info.pDepthAttachment = depth;
+    vkCmdBeginRendering(cmd, &info);
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &area);
+}
+
+VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* image) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = image;
+    return w;
+}
+
+VkWriteDescriptorSet bufferWrite(uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo* buffer) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = type;
+    w.pBufferInfo = buffer;
+    return w;
+}
+
 VkSemaphore createSemaphore(Gpu& gpu) {
     VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore semaphore = VK_NULL_HANDLE;

@@ -83,6 +83,22 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
+// Dynamic-rendering attachments. A colour target in COLOR_ATTACHMENT_OPTIMAL, stored (a CLEAR
+// clears to zero); a depth target in DEPTH_ATTACHMENT_OPTIMAL cleared to 1 and stored; a depth
+// target in DEPTH_READ_ONLY_OPTIMAL, loaded and never written back (tests only).
+VkRenderingAttachmentInfo colorAttachment(VkImageView view, VkAttachmentLoadOp load);
+VkRenderingAttachmentInfo clearedDepth(VkImageView view);
+VkRenderingAttachmentInfo readOnlyDepth(VkImageView view);
+// Begins one layer of dynamic rendering over `area` into `color` and/or `depth` (either may be
+// null) and sets the viewport and the scissor (`area`) the pass draws with.
+void beginRendering(VkCommandBuffer cmd, const VkRect2D& area, const VkViewport& viewport,
+                    const VkRenderingAttachmentInfo* color, const VkRenderingAttachmentInfo* depth);
+
+// One descriptor each, for push-descriptor sets: imageWrite a COMBINED_IMAGE_SAMPLER.
+VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* image);
+VkWriteDescriptorSet bufferWrite(uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo* buffer);
+
 // Records `record` into a one-time command buffer, submits it and waits for the queue.
 template <typename F> bool submitNow(Gpu& gpu, F&& record);
 VkCommandBuffer beginOneTime(Gpu& gpu);

@@ -690,19 +690,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     {
-        VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        d.imageView = r->depth.view;
-        d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        d.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        d.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        d.clearValue.depthStencil = {1.0f, 0};
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = scissor;
-        info.layerCount = 1;
-        info.pDepthAttachment = &d;
-        vkCmdBeginRendering(cmd, &info);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        const VkRenderingAttachmentInfo d = clearedDepth(r->depth.view);
+        beginRendering(cmd, scissor, viewport, nullptr, &d);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->prepassPipeline);
         pushLeaves(gpu, cmd, r->depthLayout, r->meshes, r->sampler);
         vkCmdPushConstants(cmd, r->depthLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64,
@@ -728,25 +717,10 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     {
-        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        c.imageView = r->hdr.view;
-        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        d.imageView = r->depth.view;
-        d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
-        d.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-        d.storeOp = VK_ATTACHMENT_STORE_OP_NONE; // read-only: nothing written back
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = scissor;
-        info.layerCount = 1;
-        info.colorAttachmentCount = 1;
-        info.pColorAttachments = &c;
-        info.pDepthAttachment = &d;
-        vkCmdBeginRendering(cmd, &info);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        const VkRenderingAttachmentInfo c =
+            colorAttachment(r->hdr.view, VK_ATTACHMENT_LOAD_OP_CLEAR);
+        const VkRenderingAttachmentInfo d = readOnlyDepth(r->depth.view);
+        beginRendering(cmd, scissor, viewport, &c, &d);
         VkDescriptorBufferInfo ubo{r->constants.buffer, slot * kConstantsStride,
                                    sizeof(FrameConstants)};
         VkDescriptorImageInfo maps[4] = {
@@ -754,18 +728,9 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
             {r->sampler, r->lamps[0].image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
             {r->sampler, r->lamps[1].image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
             {r->sampler, r->spot.image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL}};
-        VkWriteDescriptorSet w[5];
-        for (uint32_t i = 0; i < 5; ++i) {
-            w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            w[i].dstBinding = i;
-            w[i].descriptorCount = 1;
-            w[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                         : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            if (i == 0)
-                w[i].pBufferInfo = &ubo;
-            else
-                w[i].pImageInfo = &maps[i - 1];
-        }
+        const VkWriteDescriptorSet w[5] = {bufferWrite(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &ubo),
+                                           imageWrite(1, &maps[0]), imageWrite(2, &maps[1]),
+                                           imageWrite(3, &maps[2]), imageWrite(4, &maps[3])};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardPipeline);
         gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardLayout, 0, 5, w);
         vkCmdPushConstants(cmd, r->forwardLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64,
@@ -833,33 +798,14 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
             VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        c.imageView = r->hdr.view;
-        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        c.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        d.imageView = r->depth.view;
-        d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
-        d.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-        d.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = scissor;
-        info.layerCount = 1;
-        info.colorAttachmentCount = 1;
-        info.pColorAttachments = &c;
-        info.pDepthAttachment = &d;
-        vkCmdBeginRendering(cmd, &info);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        const VkRenderingAttachmentInfo c =
+            colorAttachment(r->hdr.view, VK_ATTACHMENT_LOAD_OP_LOAD);
+        const VkRenderingAttachmentInfo d = readOnlyDepth(r->depth.view);
+        beginRendering(cmd, scissor, viewport, &c, &d);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->haloPipeline);
         VkDescriptorBufferInfo ubo{r->constants.buffer, slot * kConstantsStride,
                                    sizeof(FrameConstants)};
-        VkWriteDescriptorSet hw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        hw.dstBinding = 0;
-        hw.descriptorCount = 1;
-        hw.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        hw.pBufferInfo = &ubo;
+        const VkWriteDescriptorSet hw = bufferWrite(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &ubo);
         gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->forwardLayout, 0, 1, &hw);
         vkCmdDraw(cmd, 6 * (kLampCount + 1), 1, 0, 0);
         vkCmdEndRendering(cmd);
@@ -888,32 +834,16 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0,
             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
             VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        c.imageView = out.view;
-        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        c.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = scissor;
-        info.layerCount = 1;
-        info.colorAttachmentCount = 1;
-        info.pColorAttachments = &c;
-        vkCmdBeginRendering(cmd, &info);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        const VkRenderingAttachmentInfo c =
+            colorAttachment(out.view, VK_ATTACHMENT_LOAD_OP_DONT_CARE);
+        beginRendering(cmd, scissor, viewport, &c, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->taaPipeline);
         VkDescriptorImageInfo images[3] = {
             {r->sampler, r->hdr.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
             {r->sampler, r->depth.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
             {r->linearSampler, in.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
-        VkWriteDescriptorSet tw[3];
-        for (uint32_t i = 0; i < 3; ++i) {
-            tw[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            tw[i].dstBinding = i;
-            tw[i].descriptorCount = 1;
-            tw[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            tw[i].pImageInfo = &images[i];
-        }
+        const VkWriteDescriptorSet tw[3] = {imageWrite(0, &images[0]), imageWrite(1, &images[1]),
+                                            imageWrite(2, &images[2])};
         gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->taaLayout, 0, 3, tw);
         struct {
             float reprojection[16];
@@ -950,16 +880,8 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     VkDescriptorImageInfo hdrInfo{r->sampler, resolved->view,
                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorBufferInfo exposureInfo{r->exposure.buffer, 0, 16};
-    VkWriteDescriptorSet w[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
-                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
-    w[0].dstBinding = 0;
-    w[0].descriptorCount = 1;
-    w[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    w[0].pImageInfo = &hdrInfo;
-    w[1].dstBinding = 1;
-    w[1].descriptorCount = 1;
-    w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w[1].pBufferInfo = &exposureInfo;
+    const VkWriteDescriptorSet w[2] = {
+        imageWrite(0, &hdrInfo), bufferWrite(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &exposureInfo)};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, r->exposurePipeline);
     gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, r->exposureLayout, 0, 2, w);
     struct {
@@ -985,19 +907,9 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     {
-        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        c.imageView = display.view;
-        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        c.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = scissor;
-        info.layerCount = 1;
-        info.colorAttachmentCount = 1;
-        info.pColorAttachments = &c;
-        vkCmdBeginRendering(cmd, &info);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        const VkRenderingAttachmentInfo c =
+            colorAttachment(display.view, VK_ATTACHMENT_LOAD_OP_DONT_CARE);
+        beginRendering(cmd, scissor, viewport, &c, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->tonemapPipeline);
         gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r->tonemapLayout, 0, 2, w);
         vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -193,11 +193,7 @@ void pushLeaves(Gpu& gpu, VkCommandBuffer cmd, VkPipelineLayout layout, const Sc
                 VkSampler sampler) {
     VkDescriptorImageInfo leaves{sampler, meshes.leaves.view,
                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &leaves;
+    const VkWriteDescriptorSet write = imageWrite(0, &leaves);
     gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &write);
 }
 

@@ -171,21 +171,11 @@ void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipe
     bindSceneMeshes(cmd, meshes);
     for (uint32_t e = 0; e < map.desc.elementCount; ++e) {
         const tyndall::ShadowMapElement& el = map.desc.elements[e];
-        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        depth.imageView = map.image.layerViews[el.arrayLayer];
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        depth.clearValue.depthStencil = {1.0f, 0};
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = {{int32_t(el.offsetX), int32_t(el.offsetY)}, {el.width, el.height}};
-        info.layerCount = 1;
-        info.pDepthAttachment = &depth;
-        vkCmdBeginRendering(cmd, &info);
-        VkViewport viewport{
+        const VkRenderingAttachmentInfo depth = clearedDepth(map.image.layerViews[el.arrayLayer]);
+        const VkRect2D area{{int32_t(el.offsetX), int32_t(el.offsetY)}, {el.width, el.height}};
+        const VkViewport viewport{
             float(el.offsetX), float(el.offsetY), float(el.width), float(el.height), 0.0f, 1.0f};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &info.renderArea);
+        beginRendering(cmd, area, viewport, nullptr, &depth);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64, el.viewProjection.m);
         vkCmdDrawIndexed(cmd, meshes.shared.count, 1, meshes.shared.first, 0, 0);
         if (meshes.shadowOnly.count)
