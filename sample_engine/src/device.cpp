@@ -56,6 +56,25 @@ bool allocateMemory(Gpu& gpu, const VkMemoryRequirements& req, VkMemoryPropertyF
     return true;
 }
 
+VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout,
+                                     VkAttachmentLoadOp load, VkAttachmentStoreOp store) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = layout;
+    a.loadOp = load;
+    a.storeOp = store;
+    return a;
+}
+
+// A write of one descriptor of `type` at `binding`; the caller points it at its resource.
+VkWriteDescriptorSet oneDescriptor(uint32_t binding, VkDescriptorType type) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = type;
+    return w;
+}
+
 } // namespace
 
 std::string vkError(const char* what, VkResult r) {
@@ -343,31 +362,21 @@ VkShaderModule createShader(Gpu& gpu, const uint32_t* code, size_t bytes) {
 }
 
 VkRenderingAttachmentInfo colorAttachment(VkImageView view, VkAttachmentLoadOp load) {
-    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    a.imageView = view;
-    a.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    a.loadOp = load;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    return a;
+    return attachment(view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, load,
+                      VK_ATTACHMENT_STORE_OP_STORE);
 }
 
 VkRenderingAttachmentInfo clearedDepth(VkImageView view) {
-    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    a.imageView = view;
-    a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo a =
+        attachment(view, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                   VK_ATTACHMENT_STORE_OP_STORE);
     a.clearValue.depthStencil = {1.0f, 0};
     return a;
 }
 
 VkRenderingAttachmentInfo readOnlyDepth(VkImageView view) {
-    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    a.imageView = view;
-    a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
-    a.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
-    return a;
+    return attachment(view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD,
+                      VK_ATTACHMENT_STORE_OP_NONE);
 }
 
 void beginRendering(VkCommandBuffer cmd, const VkRect2D& area, const VkViewport& viewport,
@@ -385,20 +394,14 @@ void beginRendering(VkCommandBuffer cmd, const VkRect2D& area, const VkViewport&
 }
 
 VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* image) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    VkWriteDescriptorSet w = oneDescriptor(binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
     w.pImageInfo = image;
     return w;
 }
 
 VkWriteDescriptorSet bufferWrite(uint32_t binding, VkDescriptorType type,
                                  const VkDescriptorBufferInfo* buffer) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = type;
+    VkWriteDescriptorSet w = oneDescriptor(binding, type);
     w.pBufferInfo = buffer;
     return w;
 }
