@@ -345,6 +345,18 @@ struct CaseInputs {
     double eps = 0.0;
 };
 
+// Bakes c->scene (at its camera's size) into c's viewer, depth and shadow maps, appending one map
+// and its description per light.
+void bakeInputs(CaseInputs* c) {
+    scene::BakedScene baked = scene::bake(c->scene);
+    c->viewer = baked.viewer;
+    c->depth = std::move(baked.depth);
+    for (scene::BakedLight& light : baked.lights) {
+        c->shadowMaps.push_back(std::move(light.shadowMap));
+        c->shadowDescs.push_back(light.shadowDesc);
+    }
+}
+
 // The truth at a size other than the stored one: from the cache when a file for exactly these
 // inputs is there, else integrated and stored. The key hashes everything the truth depends on
 // (the integrator's version and tolerance, the scene text, the baked depth and shadow maps), so a
@@ -428,13 +440,7 @@ bool prepareCase(const Options& o, const std::string& name, CaseInputs* c, std::
         return false;
     }
     std::fprintf(stderr, "%s: baking the inputs at %ux%u ...\n", name.c_str(), o.width, o.height);
-    scene::BakedScene baked = scene::bake(c->scene);
-    c->viewer = baked.viewer;
-    c->depth = std::move(baked.depth);
-    for (scene::BakedLight& light : baked.lights) {
-        c->shadowMaps.push_back(std::move(light.shadowMap));
-        c->shadowDescs.push_back(light.shadowDesc);
-    }
+    bakeInputs(c);
     if (!truthAtSize(o, sceneText, c, error)) return false;
     // The case's own radiance floor: it scales with the scene's radiance, not with the frame size.
     c->eps = manifest.eps > 0.0 ? manifest.eps : suite::radianceFloor(c->truthInScatter);
@@ -693,13 +699,7 @@ bool prepareSweepPoint(const scene::Scene& scene, const std::string& name, CaseI
     c->name = name;
     c->scene = scene;
     if (!scene::checkSceneLimits(c->scene, error)) return false;
-    scene::BakedScene baked = scene::bake(c->scene);
-    c->viewer = baked.viewer;
-    c->depth = std::move(baked.depth);
-    for (scene::BakedLight& light : baked.lights) {
-        c->shadowMaps.push_back(std::move(light.shadowMap));
-        c->shadowDescs.push_back(light.shadowDesc);
-    }
+    bakeInputs(c);
     c->truthSource = "none (time only)";
     return true;
 }
