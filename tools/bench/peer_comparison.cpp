@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bench_results.h"
+#include "json_array.h"
 
 namespace tyndall::bench {
 namespace {
@@ -239,8 +240,7 @@ void printPeerTables(FILE* out, const BenchRun& run) {
 
 Value peersJson(const CaseResult& c) {
     Value v = Value::makeObject();
-    Value settings = Value::makeArray();
-    for (const PeerResult& p : c.peers) {
+    const auto setting = [](const PeerResult& p) {
         Value pv = Value::makeObject();
         pv.add("method", Value::fromString(peers::methodName(p.setting.method)));
         pv.add("setting", Value::fromString(p.label));
@@ -254,17 +254,16 @@ Value peersJson(const CaseResult& c) {
         err.add("maxAbsError", Value::fromNumber(p.error.maxAbsError));
         err.add("nonFiniteCount", Value::fromUnsigned(p.error.nonFiniteCount));
         pv.add("inScatterError", err);
-        settings.array.push_back(pv);
-    }
-    v.add("settings", settings);
-    Value skips = Value::makeArray();
-    for (const PeerSkip& s : c.peerSkips) {
+        return pv;
+    };
+    const auto skip = [](const PeerSkip& s) {
         Value sv = Value::makeObject();
         sv.add("method", Value::fromString(s.method));
         sv.add("reason", Value::fromString(s.reason));
-        skips.array.push_back(sv);
-    }
-    v.add("skipped", skips);
+        return sv;
+    };
+    v.add("settings", arrayOf(c.peers, setting));
+    v.add("skipped", arrayOf(c.peerSkips, skip));
     Value matches = Value::makeArray();
     for (size_t i = 0; i < c.presets.size(); ++i)
         for (peers::PeerMethod m : kMethods) {

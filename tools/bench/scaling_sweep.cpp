@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "json_array.h"
+
 namespace tyndall::bench {
 namespace {
 
@@ -137,19 +139,15 @@ Value sweepsJson(const std::vector<SweepResult>& sweeps) {
             points.array.push_back(p);
         }
         v.add("points", points);
-        Value series = Value::makeArray();
-        for (const SweepSeries& s : sweep.series) {
+        const auto series = [](const SweepSeries& s) {
             Value sv = Value::makeObject();
             sv.add("method", Value::fromString(s.method));
-            Value times = Value::makeArray();
-            for (double ms : s.hostMs)
-                times.array.push_back(number(ms));
-            sv.add("hostMs", times);
+            sv.add("hostMs", arrayOf(s.hostMs, number));
             sv.add("exponent", number(s.fit.exponent));
             sv.add("r2", number(s.fit.r2));
-            series.array.push_back(sv);
-        }
-        v.add("series", series);
+            return sv;
+        };
+        v.add("series", arrayOf(sweep.series, series));
         all.array.push_back(v);
     }
     return all;
