@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aligned_table.h"
 #include "bench_results.h"
 #include "json_array.h"
 
@@ -40,22 +41,6 @@ bool hasMethod(const CaseResult& c, peers::PeerMethod m) {
     for (const PeerResult& p : c.peers)
         if (p.setting.method == m) return true;
     return false;
-}
-
-void printRow(FILE* out, const std::vector<std::string>& cells, const std::vector<int>& widths) {
-    for (size_t i = 0; i < cells.size(); ++i)
-        std::fprintf(out, i == 0 ? "%-*s" : " %*s", widths[i], cells[i].c_str());
-    std::fputc('\n', out);
-}
-
-void printAligned(FILE* out, const std::vector<std::vector<std::string>>& rows) {
-    if (rows.empty()) return;
-    std::vector<int> widths(rows[0].size(), 0);
-    for (const auto& r : rows)
-        for (size_t i = 0; i < r.size() && i < widths.size(); ++i)
-            widths[i] = std::max(widths[i], int(r[i].size()));
-    for (const auto& r : rows)
-        printRow(out, r, widths);
 }
 
 const PeerResult* march64(const CaseResult& c) {

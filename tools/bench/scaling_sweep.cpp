@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aligned_table.h"
 #include "json_array.h"
 
 namespace tyndall::bench {
@@ -18,19 +19,6 @@ std::string fixed(double v, int decimals) {
 }
 
 Value number(double v) { return std::isfinite(v) ? Value::fromNumber(v) : Value::null(); }
-
-void printAligned(FILE* out, const std::vector<std::vector<std::string>>& rows) {
-    if (rows.empty()) return;
-    std::vector<int> widths(rows[0].size(), 0);
-    for (const auto& r : rows)
-        for (size_t i = 0; i < r.size() && i < widths.size(); ++i)
-            widths[i] = std::max(widths[i], int(r[i].size()));
-    for (const auto& r : rows) {
-        for (size_t i = 0; i < r.size(); ++i)
-            std::fprintf(out, i == 0 ? "%-*s" : " %*s", widths[i], r[i].c_str());
-        std::fputc('\n', out);
-    }
-}
 
 } // namespace
 
