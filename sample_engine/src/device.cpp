@@ -43,6 +43,38 @@ uint32_t findMemory(const Gpu& gpu, uint32_t typeBits, VkMemoryPropertyFlags wan
     return UINT32_MAX;
 }
 
+// Allocates memory for `req` from the first type with every flag of `want`. On failure returns
+// false with *error set: `noType` when no type fits, else the vkAllocateMemory result.
+bool allocateMemory(Gpu& gpu, const VkMemoryRequirements& req, VkMemoryPropertyFlags want,
+                    const char* noType, VkDeviceMemory* memory, std::string* error) {
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = findMemory(gpu, req.memoryTypeBits, want);
+    if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, noType);
+    const VkResult r = vkAllocateMemory(gpu.device, &alloc, nullptr, memory);
+    if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
+    return true;
+}
+
+VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout,
+                                     VkAttachmentLoadOp load, VkAttachmentStoreOp store) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = layout;
+    a.loadOp = load;
+    a.storeOp = store;
+    return a;
+}
+
+// A write of one descriptor of `type` at `binding`; the caller points it at its resource.
+VkWriteDescriptorSet oneDescriptor(uint32_t binding, VkDescriptorType type) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = type;
+    return w;
+}
+
 } // namespace
 
 std::string vkError(const char* what, VkResult r) {
@@ -196,13 +228,9 @@ bool createImage(Gpu& gpu, uint32_t width, uint32_t height, uint32_t layers, VkF
     if (r != VK_SUCCESS) return fail(error, vkError("vkCreateImage", r));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(gpu.device, image->image, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        findMemory(gpu, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, "no device-local memory type");
-    r = vkAllocateMemory(gpu.device, &alloc, nullptr, &image->memory);
-    if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
+    if (!allocateMemory(gpu, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                        "no device-local memory type", &image->memory, error))
+        return false;
     vkBindImageMemory(gpu.device, image->image, image->memory, 0);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image->image;
@@ -240,15 +268,12 @@ bool createBuffer(Gpu& gpu, VkDeviceSize size, VkBufferUsageFlags usage, bool ho
     if (r != VK_SUCCESS) return fail(error, vkError("vkCreateBuffer", r));
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(gpu.device, buffer->buffer, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = findMemory(gpu, req.memoryTypeBits,
-                                       hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                         VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                                   : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (alloc.memoryTypeIndex == UINT32_MAX) return fail(error, "no suitable memory type");
-    r = vkAllocateMemory(gpu.device, &alloc, nullptr, &buffer->memory);
-    if (r != VK_SUCCESS) return fail(error, vkError("vkAllocateMemory", r));
+    if (!allocateMemory(gpu, req,
+                        hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                          VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                    : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                        "no suitable memory type", &buffer->memory, error))
+        return false;
     vkBindBufferMemory(gpu.device, buffer->buffer, buffer->memory, 0);
     if (hostVisible) {
         r = vkMapMemory(gpu.device, buffer->memory, 0, VK_WHOLE_SIZE, 0, &buffer->mapped);
@@ -334,6 +359,58 @@ VkShaderModule createShader(Gpu& gpu, const uint32_t* code, size_t bytes) {
     VkShaderModule module = VK_NULL_HANDLE;
     vkCreateShaderModule(gpu.device, &info, nullptr, &module);
     return module;
+}
+
+VkRenderingAttachmentInfo colorAttachment(VkImageView view, VkAttachmentLoadOp load) {
+    return attachment(view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, load,
+                      VK_ATTACHMENT_STORE_OP_STORE);
+}
+
+VkRenderingAttachmentInfo clearedDepth(VkImageView view) {
+    VkRenderingAttachmentInfo a =
+        attachment(view, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                   VK_ATTACHMENT_STORE_OP_STORE);
+    a.clearValue.depthStencil = {1.0f, 0};
+    return a;
+}
+
+VkRenderingAttachmentInfo readOnlyDepth(VkImageView view) {
+    return attachment(view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD,
+                      VK_ATTACHMENT_STORE_OP_NONE);
+}
+
+void beginRendering(VkCommandBuffer cmd, const VkRect2D& area, const VkViewport& viewport,
+                    const VkRenderingAttachmentInfo* color,
+                    const VkRenderingAttachmentInfo* depth) {
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = area;
+    info.layerCount = 1;
+    info.colorAttachmentCount = color ? 1 : 0;
+    info.pColorAttachments = color;
+    info.pDepthAttachment = depth;
+    vkCmdBeginRendering(cmd, &info);
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &area);
+}
+
+VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* image) {
+    VkWriteDescriptorSet w = oneDescriptor(binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+    w.pImageInfo = image;
+    return w;
+}
+
+VkWriteDescriptorSet bufferWrite(uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo* buffer) {
+    VkWriteDescriptorSet w = oneDescriptor(binding, type);
+    w.pBufferInfo = buffer;
+    return w;
+}
+
+VkSemaphore createSemaphore(Gpu& gpu) {
+    VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore semaphore = VK_NULL_HANDLE;
+    vkCreateSemaphore(gpu.device, &info, nullptr, &semaphore);
+    return semaphore;
 }
 
 } // namespace engine

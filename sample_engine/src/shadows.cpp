@@ -36,15 +36,28 @@ tyndall::Float4x4 perspective(const glm::vec3& eye, const glm::vec3& right, cons
                     glm::vec4(glm::vec3(w) * a, w.w * a + b), w);
 }
 
+// A `layout` map of `count` square elements of `resolution`² texels, element k covering the whole
+// of layer k; the caller sets each element's matrix (and a cascade's split range).
+tyndall::ShadowMapDesc layeredDesc(tyndall::ShadowMapLayout layout, uint32_t resolution,
+                                   uint32_t count) {
+    tyndall::ShadowMapDesc desc;
+    desc.layout = layout;
+    desc.width = desc.height = resolution;
+    desc.elementCount = count;
+    for (uint32_t k = 0; k < count; ++k) {
+        desc.elements[k].width = desc.elements[k].height = resolution;
+        desc.elements[k].arrayLayer = k;
+    }
+    return desc;
+}
+
 } // namespace
 
 tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
                                    const tyndall::Float3& direction, uint32_t resolution,
                                    uint32_t cascades, float lambda, float depthRange) {
-    tyndall::ShadowMapDesc desc;
-    desc.layout = tyndall::ShadowMapLayout::CascadedArray;
-    desc.width = desc.height = resolution;
-    desc.elementCount = cascades;
+    tyndall::ShadowMapDesc desc =
+        layeredDesc(tyndall::ShadowMapLayout::CascadedArray, resolution, cascades);
     const glm::vec3 eye = toGlm(camera.eye);
     const glm::vec3 forward = glm::normalize(toGlm(camera.target) - eye);
     const float tanY = std::tan(camera.fovYDegrees * 3.14159265f / 360.0f);
@@ -77,8 +90,6 @@ tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
         e.viewProjection = fromRows(
             glm::vec4(lx / radius, -cx / radius), glm::vec4(ly / radius, -cy / radius),
             glm::vec4(l / (2.0f * reach), (reach - cz) / (2.0f * reach)), glm::vec4(0, 0, 0, 1));
-        e.width = e.height = resolution;
-        e.arrayLayer = k;
         e.splitNear = k == 0 ? 0.0f : d0;
         e.splitFar = k + 1 == cascades ? 3.0e38f : d1;
     }
@@ -86,10 +97,7 @@ tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
 }
 
 tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t resolution) {
-    tyndall::ShadowMapDesc desc;
-    desc.layout = tyndall::ShadowMapLayout::Cube;
-    desc.width = desc.height = resolution;
-    desc.elementCount = 6;
+    tyndall::ShadowMapDesc desc = layeredDesc(tyndall::ShadowMapLayout::Cube, resolution, 6);
     // (major axis, sc axis, tc axis) per face, docs/conventions.md.
     const glm::vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
     const glm::vec3 faces[6][3] = {{X, -Z, -Y}, {-X, Z, -Y}, {Y, X, Z},
@@ -98,17 +106,12 @@ tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t reso
         tyndall::ShadowMapElement& e = desc.elements[k];
         e.viewProjection = perspective(toGlm(light.position), faces[k][1], faces[k][2], faces[k][0],
                                        light.zNear, light.zFar);
-        e.width = e.height = resolution;
-        e.arrayLayer = k;
     }
     return desc;
 }
 
 tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t resolution) {
-    tyndall::ShadowMapDesc desc;
-    desc.layout = tyndall::ShadowMapLayout::Single;
-    desc.width = desc.height = resolution;
-    desc.elementCount = 1;
+    tyndall::ShadowMapDesc desc = layeredDesc(tyndall::ShadowMapLayout::Single, resolution, 1);
     const glm::vec3 forward = glm::normalize(toGlm(light.spot.direction));
     const glm::vec3 reference = std::fabs(forward.y) > std::cos(8.0f * 3.14159265f / 180.0f)
                                     ? glm::vec3(0, 0, 1)
@@ -121,7 +124,6 @@ tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t res
     desc.elements[0].viewProjection =
         perspective(toGlm(light.local.position), right * scale, down * scale, forward,
                     light.local.zNear, light.local.zFar);
-    desc.elements[0].width = desc.elements[0].height = resolution;
     return desc;
 }
 
@@ -165,34 +167,15 @@ void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipe
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    VkDescriptorImageInfo leaves{sampler, meshes.leaves.view,
-                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &leaves;
-    gpu.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &write);
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &meshes.vertices.buffer, &offset);
-    vkCmdBindIndexBuffer(cmd, meshes.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    pushLeaves(gpu, cmd, layout, meshes, sampler);
+    bindSceneMeshes(cmd, meshes);
     for (uint32_t e = 0; e < map.desc.elementCount; ++e) {
         const tyndall::ShadowMapElement& el = map.desc.elements[e];
-        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        depth.imageView = map.image.layerViews[el.arrayLayer];
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        depth.clearValue.depthStencil = {1.0f, 0};
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = {{int32_t(el.offsetX), int32_t(el.offsetY)}, {el.width, el.height}};
-        info.layerCount = 1;
-        info.pDepthAttachment = &depth;
-        vkCmdBeginRendering(cmd, &info);
-        VkViewport viewport{
+        const VkRenderingAttachmentInfo depth = clearedDepth(map.image.layerViews[el.arrayLayer]);
+        const VkRect2D area{{int32_t(el.offsetX), int32_t(el.offsetY)}, {el.width, el.height}};
+        const VkViewport viewport{
             float(el.offsetX), float(el.offsetY), float(el.width), float(el.height), 0.0f, 1.0f};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &info.renderArea);
+        beginRendering(cmd, area, viewport, nullptr, &depth);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64, el.viewProjection.m);
         vkCmdDrawIndexed(cmd, meshes.shared.count, 1, meshes.shared.first, 0, 0);
         if (meshes.shadowOnly.count)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aligned_table.h"
 #include "bench_results.h"
+#include "json_array.h"
 
 namespace tyndall::bench {
 namespace {
@@ -39,22 +41,6 @@ bool hasMethod(const CaseResult& c, peers::PeerMethod m) {
     for (const PeerResult& p : c.peers)
         if (p.setting.method == m) return true;
     return false;
-}
-
-void printRow(FILE* out, const std::vector<std::string>& cells, const std::vector<int>& widths) {
-    for (size_t i = 0; i < cells.size(); ++i)
-        std::fprintf(out, i == 0 ? "%-*s" : " %*s", widths[i], cells[i].c_str());
-    std::fputc('\n', out);
-}
-
-void printAligned(FILE* out, const std::vector<std::vector<std::string>>& rows) {
-    if (rows.empty()) return;
-    std::vector<int> widths(rows[0].size(), 0);
-    for (const auto& r : rows)
-        for (size_t i = 0; i < r.size() && i < widths.size(); ++i)
-            widths[i] = std::max(widths[i], int(r[i].size()));
-    for (const auto& r : rows)
-        printRow(out, r, widths);
 }
 
 const PeerResult* march64(const CaseResult& c) {
@@ -239,8 +225,7 @@ void printPeerTables(FILE* out, const BenchRun& run) {
 
 Value peersJson(const CaseResult& c) {
     Value v = Value::makeObject();
-    Value settings = Value::makeArray();
-    for (const PeerResult& p : c.peers) {
+    const auto setting = [](const PeerResult& p) {
         Value pv = Value::makeObject();
         pv.add("method", Value::fromString(peers::methodName(p.setting.method)));
         pv.add("setting", Value::fromString(p.label));
@@ -254,17 +239,16 @@ Value peersJson(const CaseResult& c) {
         err.add("maxAbsError", Value::fromNumber(p.error.maxAbsError));
         err.add("nonFiniteCount", Value::fromUnsigned(p.error.nonFiniteCount));
         pv.add("inScatterError", err);
-        settings.array.push_back(pv);
-    }
-    v.add("settings", settings);
-    Value skips = Value::makeArray();
-    for (const PeerSkip& s : c.peerSkips) {
+        return pv;
+    };
+    const auto skip = [](const PeerSkip& s) {
         Value sv = Value::makeObject();
         sv.add("method", Value::fromString(s.method));
         sv.add("reason", Value::fromString(s.reason));
-        skips.array.push_back(sv);
-    }
-    v.add("skipped", skips);
+        return sv;
+    };
+    v.add("settings", arrayOf(c.peers, setting));
+    v.add("skipped", arrayOf(c.peerSkips, skip));
     Value matches = Value::makeArray();
     for (size_t i = 0; i < c.presets.size(); ++i)
         for (peers::PeerMethod m : kMethods) {

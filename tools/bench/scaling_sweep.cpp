@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aligned_table.h"
+#include "json_array.h"
+
 namespace tyndall::bench {
 namespace {
 
@@ -16,19 +19,6 @@ std::string fixed(double v, int decimals) {
 }
 
 Value number(double v) { return std::isfinite(v) ? Value::fromNumber(v) : Value::null(); }
-
-void printAligned(FILE* out, const std::vector<std::vector<std::string>>& rows) {
-    if (rows.empty()) return;
-    std::vector<int> widths(rows[0].size(), 0);
-    for (const auto& r : rows)
-        for (size_t i = 0; i < r.size() && i < widths.size(); ++i)
-            widths[i] = std::max(widths[i], int(r[i].size()));
-    for (const auto& r : rows) {
-        for (size_t i = 0; i < r.size(); ++i)
-            std::fprintf(out, i == 0 ? "%-*s" : " %*s", widths[i], r[i].c_str());
-        std::fputc('\n', out);
-    }
-}
 
 } // namespace
 
@@ -137,19 +127,15 @@ Value sweepsJson(const std::vector<SweepResult>& sweeps) {
             points.array.push_back(p);
         }
         v.add("points", points);
-        Value series = Value::makeArray();
-        for (const SweepSeries& s : sweep.series) {
+        const auto series = [](const SweepSeries& s) {
             Value sv = Value::makeObject();
             sv.add("method", Value::fromString(s.method));
-            Value times = Value::makeArray();
-            for (double ms : s.hostMs)
-                times.array.push_back(number(ms));
-            sv.add("hostMs", times);
+            sv.add("hostMs", arrayOf(s.hostMs, number));
             sv.add("exponent", number(s.fit.exponent));
             sv.add("r2", number(s.fit.r2));
-            series.array.push_back(sv);
-        }
-        v.add("series", series);
+            return sv;
+        };
+        v.add("series", arrayOf(sweep.series, series));
         all.array.push_back(v);
     }
     return all;
