@@ -73,8 +73,10 @@ target_link_libraries(tyndall-soak PRIVATE tyndall_vulkan_headless tyndall_scene
 tyndall_warnings(tyndall-soak)
 if(TYNDALL_BUILD_TESTS)
   # The short soak: 240 frames at 64x36, a change every 20: 12 contexts, the warm-up (4), the
-  # references (4) and 4 checked against them (docs/hardening.md, "Soak").
+  # references (4) and 4 checked against them (docs/hardening.md, "Soak"); with synchronization
+  # validation, which is short enough for its own growth (~7 KiB a frame) to stay far inside the
+  # memory bound.
   add_test(NAME "soak: 240 frames at 64x36, context and render size changed every 20"
     COMMAND tyndall-soak --scene ${PROJECT_SOURCE_DIR}/conformance/scenes/lamp_fence.scene
-            --size 64x36 --frames 240 --interval 20)
+            --size 64x36 --frames 240 --interval 20 --sync-validation)
 endif()

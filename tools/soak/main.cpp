@@ -29,6 +29,9 @@ const char* kUsage = R"(usage: tyndall-soak [options]
   --rss-bound-mib B     allowed growth of the resident memory after the warm-up (default 8)
   --no-validation       without VK_LAYER_KHRONOS_validation (faster; the default fails on any
                         validation message)
+  --sync-validation     also the layer's synchronization validation (off by default: its own
+                        state grows ~7 KiB a frame in the layer Debian 12 ships, which a long
+                        soak would read as a leak; docs/hardening.md, "Soak")
 Every K frames the context is destroyed and created again with the next quality preset (low,
 medium, high, ultra: each its own targets, MSAA and temporal history) and the frames render the
 next size of the cycle full, 3/4, 1/2, 1/4 of the framebuffer (dynamic resolution: the
@@ -53,6 +56,7 @@ struct Options {
     uint64_t interval = 100;
     double rssBoundMiB = 8.0;
     bool validation = true;
+    bool synchronizationValidation = false;
 };
 
 int usageError(const std::string& text) {
@@ -96,6 +100,8 @@ int parseArgs(int argc, char** argv, Options* o) {
                 return usageError("--rss-bound-mib takes a number >= 0");
         } else if (arg == "--no-validation") {
             o->validation = false;
+        } else if (arg == "--sync-validation") {
+            o->synchronizationValidation = true;
         } else {
             return usageError("unknown option '" + arg + "'");
         }
@@ -196,6 +202,7 @@ int main(int argc, char** argv) {
     vk::headless::Device device;
     vk::headless::DeviceOptions deviceOptions;
     deviceOptions.validation = o.validation;
+    deviceOptions.synchronizationValidation = o.synchronizationValidation;
     if (!device.create(deviceOptions, &error)) return fail("Vulkan: " + error);
 
     EngineImages images(device);
@@ -248,7 +255,9 @@ int main(int argc, char** argv) {
     std::printf("soak: '%s', framebuffer %ux%u, %" PRIu64 " frames, re-creation and size change "
                 "every %" PRIu64 ", validation %s\n",
                 scene.name.c_str(), o.width, o.height, o.frames, o.interval,
-                o.validation ? "on" : "off");
+                !o.validation                  ? "off"
+                : o.synchronizationValidation ? "on (with synchronization validation)"
+                                               : "on");
     std::printf("%8s %7s %9s %9s %11s  %s\n", "frame", "preset", "render", "rss MiB",
                 "host allocs", "backend Vulkan objects");
 
