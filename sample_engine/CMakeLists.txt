@@ -7,7 +7,7 @@ find_package(glm REQUIRED)
 
 set(engine_shader_dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(engine_shader_headers)
-foreach(shader scene.vert depth.frag forward.frag sky.vert sky.frag exposure.comp tonemap.frag
+foreach(shader scene.vert paraboloid.vert depth.frag forward.frag sky.vert sky.frag exposure.comp tonemap.frag
                fullscreen.vert taa.frag halo.vert halo.frag)
   string(REPLACE "." "_" name "engine_${shader}")
   tyndall_add_shader(engine_shader_headers

@@ -4,7 +4,10 @@
 struct Lamp {
     vec4 positionRange;  // xyz world position, w range (LocalLight::zFar)
     vec4 intensity;      // rgb W/sr, a: 1 on, 0 off
-    mat4 faces[6];       // world -> clip of the cube faces +x, -x, +y, -y, +z, -z
+    // Cube: world -> clip of the faces +x, -x, +y, -y, +z, -z. DualParaboloid: faces[0], faces[1]
+    // world -> the hemispheres' view spaces (element 0 left, element 1 right in the texture).
+    mat4 faces[6];
+    vec4 shadow;         // x: 0 Cube, 1 DualParaboloid; y, z: zNear, zFar; w: element texels
 };
 layout(std140, set = 0, binding = 0) uniform Frame {
     mat4 viewProjection;
@@ -18,6 +21,8 @@ layout(std140, set = 0, binding = 0) uniform Frame {
     vec4 skyZenith;       // rgb
     vec4 cascadeSplits;   // splitFar of cascades 0..3
     mat4 cascades[4];     // world -> clip of each cascade
+    vec4 cascadeRects[4]; // texel rectangle (offsetX, offsetY, width, height) of each cascade
+    vec4 cascadeLayers;   // array layer of each cascade (0 for every one of an atlas)
     Lamp lamps[MAX_LAMPS];
     vec4 spotPositionRange;
     vec4 spotIntensity;   // a: 1 on

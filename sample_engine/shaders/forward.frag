@@ -1,6 +1,6 @@
 #version 450
 // The lit forward pass in linear HDR (W m^-2 sr^-1): grey-diffuse surfaces under the sun (4
-// cascades), two omni lamps (cube maps) and a spot, all shadowed by the engine's own maps, plus
+// cascades, array or atlas), two omni lamps (cube maps or dual paraboloids) and a spot, all shadowed by the engine's own maps, plus
 // ambient. Depth test EQUAL against the pre-pass, so foliage needs no discard here.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
@@ -17,14 +17,15 @@ layout(location = 0) out vec4 outColor;
 
 const float PI = 3.14159265;
 
-// 2 x 2 percentage-closer filter of a standard-depth map at clip position `clip`.
-float pcfArray(sampler2DArray map, vec3 clip, float layer, float bias) {
-    vec2 size = vec2(textureSize(map, 0).xy);
+// 2 x 2 percentage-closer filter of a standard-depth element at clip position `clip`: the element
+// is the texel rectangle `rect` (offset xy, size zw) of layer `layer`, clamped to its edge texels.
+float pcfArray(sampler2DArray map, vec3 clip, float layer, vec4 rect, float bias) {
+    vec2 size = rect.zw;
     vec2 st = (clip.xy * 0.5 + 0.5) * size - 0.5;
     vec2 base = floor(st), f = st - base;
     float lit[4];
     for (int i = 0; i < 4; ++i) {
-        vec2 t = clamp(base + vec2(i & 1, i >> 1), vec2(0), size - 1.0);
+        vec2 t = clamp(base + vec2(i & 1, i >> 1), vec2(0), size - 1.0) + rect.xy;
         float d = texelFetch(map, ivec3(t, layer), 0).r;
         lit[i] = clip.z - bias <= d ? 1.0 : 0.0;
     }
@@ -50,12 +51,12 @@ float sunVisibility(vec3 p, vec3 n) {
     int k = 0;
     while (k < 3 && viewDepth >= frame.cascadeSplits[k]) ++k;
     mat4 m = frame.cascades[k];
-    float texel = 2.0 / (length(vec3(m[0][0], m[1][0], m[2][0])) *
-                         float(textureSize(sunShadow, 0).x));
+    vec4 rect = frame.cascadeRects[k];
+    float texel = 2.0 / (length(vec3(m[0][0], m[1][0], m[2][0])) * rect.z);
     vec4 c = m * vec4(p + n * 1.5 * texel, 1.0);
     vec3 clip = c.xyz / c.w;
     if (any(greaterThan(abs(clip.xy), vec2(1.0))) || clip.z > 1.0) return 1.0;
-    return pcfArray(sunShadow, clip, float(k), 1e-5);
+    return pcfArray(sunShadow, clip, frame.cascadeLayers[k], rect, 1e-5);
 }
 
 int cubeFace(vec3 d) {
@@ -71,13 +72,28 @@ vec3 lampLight(int i, vec3 p, vec3 n) {
     vec3 d = p - lamp.positionRange.xyz;
     float r2 = dot(d, d), r = sqrt(r2);
     if (r > lamp.positionRange.w) return vec3(0.0);
-    float texel = 2.0 * r / float(textureSize(lampShadow0, 0).x);
+    float res = lamp.shadow.w;
+    float texel = 2.0 * r / res;
     vec3 q = p + n * 1.5 * texel;
-    int face = cubeFace(q - lamp.positionRange.xyz);
-    vec4 c = lamp.faces[face] * vec4(q, 1.0);
-    vec3 clip = c.xyz / c.w;
-    float v = i == 0 ? pcfArray(lampShadow0, clip, float(face), 1e-4)
-                     : pcfArray(lampShadow1, clip, float(face), 1e-4);
+    vec3 clip;
+    float layer = 0.0;
+    vec4 rect = vec4(0.0, 0.0, res, res);
+    if (lamp.shadow.x == 1.0) { // DualParaboloid: the hemisphere z >= 0 of element 0, else 1
+        vec3 v = (lamp.faces[0] * vec4(q, 1.0)).xyz;
+        if (v.z < 0.0) {
+            v = (lamp.faces[1] * vec4(q, 1.0)).xyz;
+            rect.x = res;
+        }
+        float len = length(v);
+        clip = vec3(v.xy / (len + v.z), (len - lamp.shadow.y) / (lamp.shadow.z - lamp.shadow.y));
+    } else {
+        int face = cubeFace(q - lamp.positionRange.xyz);
+        vec4 c = lamp.faces[face] * vec4(q, 1.0);
+        clip = c.xyz / c.w;
+        layer = float(face);
+    }
+    float v = i == 0 ? pcfArray(lampShadow0, clip, layer, rect, 1e-4)
+                     : pcfArray(lampShadow1, clip, layer, rect, 1e-4);
     float cosine = max(dot(n, -d / r), 0.0);
     return lamp.intensity.rgb / max(r2, 1e-2) * cosine * v;
 }

@@ -162,6 +162,7 @@ bool createGpu(const GpuOptions& options, Gpu* gpu, std::string* error) {
     gpu->features2.pNext = &gpu->features13;
     gpu->features2.features.dualSrcBlend = VK_TRUE;
     gpu->features2.features.depthClamp = VK_TRUE;
+    gpu->features2.features.shaderClipDistance = VK_TRUE; // the paraboloid shadow pass
     std::vector<const char*> deviceExtensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     if (options.swapchain) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     const float priority = 1.0f;

@@ -5,10 +5,11 @@
 //   tyndall-sample-engine [--headless] [--frames N] [--out DIR] [--size WxH]
 //                         [--quality low|medium|high|ultra] [--validation]
 //                         [--check-truth FRAME] [--scene FILE] [--time SECONDS]
-//                         [--script resize,presets] [--min-mean V]
+//                         [--script resize,presets,layouts] [--min-mean V]
 //                         [--truth-bound SMAPE] [--truth-bound-p99 P] [--min-shadowed F]
 //                         [--sun-shadow N] [--no-lamps] [--no-taa] [--min-luminance L]
-//                         [--medium clear|dusty|foggy]
+//                         [--medium clear|dusty|foggy] [--sun-layout array|atlas]
+//                         [--lamp-layout cube|paraboloid|mixed]
 //
 // Exit status: 0 when every frame rendered, no validation message was reported and each
 // requested check passed; 1 otherwise; 2 for bad arguments.
@@ -53,7 +54,7 @@ struct Args {
     int checkTruth = -1;
     std::string scene = TYNDALL_SAMPLE_SCENE;
     float time = 0.0f;
-    bool scriptResize = false, scriptPresets = false;
+    bool scriptResize = false, scriptPresets = false, scriptLayouts = false;
     double minMean = -1.0;
     double truthBound = -1.0;      // SMAPE
     double truthBoundP99 = -1.0;   // 99th percentile of the relative error
@@ -63,6 +64,8 @@ struct Args {
     double minLuminance = -1.0; // least average luminance of the last frame's final HDR
     bool taa = true;
     MediumKind medium = MediumKind::Dusty;
+    tyndall::ShadowMapLayout sunLayout = tyndall::ShadowMapLayout::CascadedArray;
+    LampLayout lampLayout = LampLayout::Mixed;
 };
 
 bool parseQuality(const char* s, tyndall::Quality* q) {
@@ -123,6 +126,24 @@ bool parseArgs(int argc, char** argv, Args* a) {
                 a->medium = MediumKind::Foggy;
             else
                 return false;
+        } else if (k == "--sun-layout" && more) {
+            const std::string m = argv[++i];
+            if (m == "array")
+                a->sunLayout = tyndall::ShadowMapLayout::CascadedArray;
+            else if (m == "atlas")
+                a->sunLayout = tyndall::ShadowMapLayout::CascadedAtlas;
+            else
+                return false;
+        } else if (k == "--lamp-layout" && more) {
+            const std::string m = argv[++i];
+            if (m == "cube")
+                a->lampLayout = LampLayout::Cube;
+            else if (m == "paraboloid")
+                a->lampLayout = LampLayout::Paraboloid;
+            else if (m == "mixed")
+                a->lampLayout = LampLayout::Mixed;
+            else
+                return false;
         } else if (k == "--min-luminance" && more)
             a->minLuminance = std::atof(argv[++i]);
         else if (k == "--size" && more) {
@@ -136,6 +157,7 @@ bool parseArgs(int argc, char** argv, Args* a) {
             const std::string s = argv[++i];
             a->scriptResize = s.find("resize") != std::string::npos;
             a->scriptPresets = s.find("presets") != std::string::npos;
+            a->scriptLayouts = s.find("layouts") != std::string::npos;
         } else {
             return false;
         }
@@ -240,6 +262,8 @@ int runHeadless(const Args& args, const tyndall::scene::Scene& scene) {
     settings.height = args.height;
     settings.quality = check ? tyndall::Quality::Ultra : args.quality;
     settings.sunShadowSize = args.sunShadowSize;
+    settings.sunLayout = args.sunLayout;
+    settings.lampLayout = args.lampLayout;
     settings.displayFormat = VK_FORMAT_R8G8B8A8_SRGB;
     // The truth is integrated at pixel centres for one frame: no jitter, no temporal history.
     settings.temporalFilter = !check;
@@ -387,6 +411,7 @@ struct WindowState {
     bool resized = false;
     int presetKey = -1;
     bool toggleLamps = false, cycleMedium = false, togglePause = false, cut = false;
+    bool toggleSunLayout = false, cycleLampLayout = false;
 };
 
 void onKey(GLFWwindow* window, int key, int, int action, int) {
@@ -397,6 +422,8 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
     if (key == GLFW_KEY_M) s->cycleMedium = true;
     if (key == GLFW_KEY_T) s->togglePause = true;
     if (key == GLFW_KEY_C) s->cut = true;
+    if (key == GLFW_KEY_K) s->toggleSunLayout = true;
+    if (key == GLFW_KEY_P) s->cycleLampLayout = true;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
 }
 
@@ -444,6 +471,8 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
     RendererSettings settings;
     settings.quality = args.quality;
     settings.sunShadowSize = args.sunShadowSize;
+    settings.sunLayout = args.sunLayout;
+    settings.lampLayout = args.lampLayout;
     settings.taa = args.taa;
     if (status == 0) {
         swapchain.format = chooseSurfaceFormat(gpu, swapchain.surface);
@@ -509,6 +538,30 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
             if (frame == 95 || frame == 105) state.toggleLamps = true;
             if (frame == 100 || frame == 110 || frame == 115) state.cycleMedium = true;
             if (frame == 120) state.cut = true;
+        }
+        if (args.scriptLayouts) { // the sun's atlas and back; every lamp layout, lamps on and off
+            if (frame == 15 || frame == 85) state.toggleSunLayout = true;
+            if (frame == 25 || frame == 35 || frame == 45 || frame == 100 || frame == 108)
+                state.cycleLampLayout = true;
+        }
+        if (state.toggleSunLayout || state.cycleLampLayout) {
+            const tyndall::ShadowMapLayout sunLayout =
+                state.toggleSunLayout ^
+                        (renderer.settings.sunLayout == tyndall::ShadowMapLayout::CascadedAtlas)
+                    ? tyndall::ShadowMapLayout::CascadedAtlas
+                    : tyndall::ShadowMapLayout::CascadedArray;
+            const LampLayout lampLayout =
+                state.cycleLampLayout ? LampLayout((uint32_t(renderer.settings.lampLayout) + 1) % 3)
+                                      : renderer.settings.lampLayout;
+            state.toggleSunLayout = state.cycleLampLayout = false;
+            if (!setShadowLayouts(&renderer, sunLayout, lampLayout, &error)) {
+                std::fprintf(stderr, "error: %s\n", error.c_str());
+                status = 1;
+                break;
+            }
+            std::printf("frame %d: sun %s, lamps %s\n", frame,
+                        sunLayout == tyndall::ShadowMapLayout::CascadedAtlas ? "atlas" : "array",
+                        toString(lampLayout));
         }
         if (state.presetKey >= 0) {
             const auto q = tyndall::Quality(uint32_t(state.presetKey));
@@ -634,9 +687,10 @@ int main(int argc, char** argv) {
             "[--size WxH] [--quality low|medium|high|ultra] [--validation] "
             "[--check-truth FRAME] [--truth-bound SMAPE] [--truth-bound-p99 P] [--scene FILE] "
             "[--time S] [--min-shadowed F] [--sun-shadow N] [--no-lamps] [--no-taa] "
-            "[--medium clear|dusty|foggy] "
+            "[--medium clear|dusty|foggy] [--sun-layout array|atlas] "
+            "[--lamp-layout cube|paraboloid|mixed] "
             "[--min-luminance L] "
-            "[--script resize,presets] [--min-mean V]\n");
+            "[--script resize,presets,layouts] [--min-mean V]\n");
         return 2;
     }
     tyndall::scene::Scene scene;

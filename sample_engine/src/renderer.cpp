@@ -14,6 +14,7 @@
 #include "engine_fullscreen_vert.h"
 #include "engine_halo_frag.h"
 #include "engine_halo_vert.h"
+#include "engine_paraboloid_vert.h"
 #include "engine_scene_vert.h"
 #include "engine_sky_frag.h"
 #include "engine_sky_vert.h"
@@ -31,6 +32,7 @@ struct LampConstants {
     float positionRange[4];
     float intensity[4];
     float faces[6][16];
+    float shadow[4];
 };
 struct FrameConstants {
     float viewProjection[16];
@@ -44,6 +46,8 @@ struct FrameConstants {
     float skyZenith[4];
     float cascadeSplits[4];
     float cascades[4][16];
+    float cascadeRects[4][4];
+    float cascadeLayers[4];
     LampConstants lamps[kLampCount];
     float spotPositionRange[4];
     float spotIntensity[4];
@@ -86,7 +90,7 @@ void addLamps(Renderer* r, std::vector<Prop>* props) {
         l.light.local.position = {posts[i][0], 3.6f, posts[i][2]};
         l.light.local.zNear = 0.05f;
         l.light.local.zFar = 25.0f;
-        l.shadow.layout = tyndall::ShadowMapLayout::Cube;
+        l.shadow.layout = lampShadowLayout(r->settings.lampLayout, i);
         l.shadow.resolution = r->settings.lampShadowSize;
         props->push_back({{posts[i][0], 0.0f, posts[i][2]}, 3.6f, {40.0f, 30.0f, 16.0f}});
     }
@@ -303,6 +307,24 @@ const char* toString(MediumKind medium) {
     return "?";
 }
 
+const char* toString(LampLayout layout) {
+    switch (layout) {
+    case LampLayout::Cube:
+        return "cube";
+    case LampLayout::Paraboloid:
+        return "paraboloid";
+    case LampLayout::Mixed:
+        return "mixed";
+    }
+    return "?";
+}
+
+tyndall::ShadowMapLayout lampShadowLayout(LampLayout layout, uint32_t lamp) {
+    const bool paraboloid =
+        layout == LampLayout::Paraboloid || (layout == LampLayout::Mixed && lamp == 1);
+    return paraboloid ? tyndall::ShadowMapLayout::DualParaboloid : tyndall::ShadowMapLayout::Cube;
+}
+
 bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const RendererSettings& settings,
                     Renderer* r, std::string* error) {
     r->gpu = &gpu;
@@ -311,7 +333,7 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     if (scene.lights.empty() || scene.lights[0].light.type != tyndall::LightType::Directional)
         return fail(error, "the scene's first light must be the sun (directional)");
     r->sunLight = scene.lights[0];
-    r->sunLight.shadow.layout = tyndall::ShadowMapLayout::CascadedArray;
+    r->sunLight.shadow.layout = settings.sunLayout;
     r->sunLight.shadow.cascades = 4;
     r->sunLight.shadow.splitLambda = 0.8f;
     r->sunLight.shadow.resolution = settings.sunShadowSize;
@@ -373,7 +395,8 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
                                       {1, sampled, 1, frag, nullptr},
                                       {2, sampled, 1, frag, nullptr}});
     r->taaLayout = createLayout(gpu, r->taaSet, frag, 80);
-    r->depthLayout = createLayout(gpu, r->depthSet, VK_SHADER_STAGE_VERTEX_BIT, 64);
+    // 64 bytes of matrix, then the paraboloid pass's planes (shaders/paraboloid.vert).
+    r->depthLayout = createLayout(gpu, r->depthSet, VK_SHADER_STAGE_VERTEX_BIT, 80);
     r->forwardLayout = createLayout(gpu, r->forwardSet, VK_SHADER_STAGE_VERTEX_BIT, 64);
     r->exposureLayout = createLayout(gpu, r->exposureSet, VK_SHADER_STAGE_COMPUTE_BIT, 16);
     r->tonemapLayout = createLayout(gpu, r->tonemapSet, 0, 0);
@@ -403,6 +426,13 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     spec.depthClamp = true;
     r->shadowPipeline = createGraphics(gpu, spec);
     spec.depthClamp = false;
+    // The paraboloid pass does not: its depth is a distance, and what lies nearer than zNear or
+    // beyond zFar must be clipped, not flattened onto the planes.
+    VkShaderModule paraboloidVert =
+        createShader(gpu, engine_paraboloid_vert, sizeof(engine_paraboloid_vert));
+    spec.vertex = paraboloidVert;
+    r->paraboloidPipeline = createGraphics(gpu, spec);
+    spec.vertex = sceneVert;
     spec.fragment = forwardFrag;
     spec.layout = r->forwardLayout;
     spec.depthWrite = false;
@@ -438,11 +468,12 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
     compute.layout = r->exposureLayout;
     vkCreateComputePipelines(gpu.device, VK_NULL_HANDLE, 1, &compute, nullptr,
                              &r->exposurePipeline);
-    for (VkShaderModule m : {sceneVert, depthFrag, forwardFrag, skyVert, skyFrag, fullVert,
-                             toneFrag, exposureComp, taaFrag, haloVert, haloFrag})
+    for (VkShaderModule m : {sceneVert, paraboloidVert, depthFrag, forwardFrag, skyVert, skyFrag,
+                             fullVert, toneFrag, exposureComp, taaFrag, haloVert, haloFrag})
         vkDestroyShaderModule(gpu.device, m, nullptr);
-    if (!r->prepassPipeline || !r->shadowPipeline || !r->forwardPipeline || !r->skyPipeline ||
-        !r->tonemapPipeline || !r->exposurePipeline || !r->taaPipeline || !r->haloPipeline)
+    if (!r->prepassPipeline || !r->shadowPipeline || !r->paraboloidPipeline ||
+        !r->forwardPipeline || !r->skyPipeline || !r->tonemapPipeline || !r->exposurePipeline ||
+        !r->taaPipeline || !r->haloPipeline)
         return fail(error, "creating the engine's pipelines failed");
 
     // Tyndall's backend adopts the engine's device, queue and HDR format.
@@ -478,8 +509,9 @@ void destroyRenderer(Renderer* r) {
     tyndall::destroyContext(r->context);
     r->context = nullptr;
     tyndall::vk::destroyBackend(&r->backend);
-    for (VkPipeline p : {r->prepassPipeline, r->shadowPipeline, r->forwardPipeline, r->skyPipeline,
-                         r->exposurePipeline, r->tonemapPipeline, r->taaPipeline, r->haloPipeline})
+    for (VkPipeline p :
+         {r->prepassPipeline, r->shadowPipeline, r->paraboloidPipeline, r->forwardPipeline,
+          r->skyPipeline, r->exposurePipeline, r->tonemapPipeline, r->taaPipeline, r->haloPipeline})
         if (p) vkDestroyPipeline(gpu.device, p, nullptr);
     for (VkPipelineLayout l :
          {r->depthLayout, r->forwardLayout, r->exposureLayout, r->tonemapLayout, r->taaLayout})
@@ -541,6 +573,28 @@ bool resizeRenderer(Renderer* r, uint32_t width, uint32_t height, std::string* e
     return createTargets(r, error) && createTyndallContext(r, error);
 }
 
+bool setShadowLayouts(Renderer* r, tyndall::ShadowMapLayout sunLayout, LampLayout lampLayout,
+                      std::string* error) {
+    Gpu& gpu = *r->gpu;
+    vkDeviceWaitIdle(gpu.device);
+    r->settings.sunLayout = sunLayout;
+    r->settings.lampLayout = lampLayout;
+    if (r->sunLight.shadow.layout != sunLayout) {
+        destroyShadowMap(gpu, &r->sun);
+        r->sunLight.shadow.layout = sunLayout;
+        if (!createShadowMap(gpu, r->sunLight, &r->sun, error)) return false;
+    }
+    for (uint32_t i = 0; i < kLampCount; ++i) {
+        const tyndall::ShadowMapLayout layout = lampShadowLayout(lampLayout, i);
+        if (r->lampLights[i].shadow.layout == layout) continue;
+        destroyShadowMap(gpu, &r->lamps[i]);
+        r->lampLights[i].shadow.layout = layout;
+        if (!createShadowMap(gpu, r->lampLights[i], &r->lamps[i], error)) return false;
+        r->freshShadowMaps = true;
+    }
+    return true;
+}
+
 bool setQuality(Renderer* r, tyndall::Quality quality, std::string* error) {
     vkDeviceWaitIdle(r->gpu->device);
     tyndall::destroyContext(r->context);
@@ -582,10 +636,14 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     r->sunDesc = r->sunLight.light;
     r->sun.desc = sunCascades(steady, sun.direction, r->sunLight.shadow.resolution,
                               r->sunLight.shadow.cascades, r->sunLight.shadow.splitLambda,
-                              r->sunLight.shadow.depthRange);
+                              r->sunLight.shadow.depthRange, r->sunLight.shadow.layout);
     for (uint32_t i = 0; i < kLampCount; ++i) {
-        r->lamps[i].desc =
-            cubeFaces(r->lampLights[i].light.local, r->lampLights[i].shadow.resolution);
+        const tyndall::scene::SceneLight& lamp = r->lampLights[i];
+        r->lamps[i].desc = lamp.shadow.layout == tyndall::ShadowMapLayout::DualParaboloid
+                               ? paraboloidHemispheres(lamp.light.local, lamp.shadow.resolution)
+                               : cubeFaces(lamp.light.local, lamp.shadow.resolution);
+        r->lamps[i].zNear = lamp.light.local.zNear;
+        r->lamps[i].zFar = lamp.light.local.zFar;
         r->lampDescs[i] = r->lampLights[i].light;
     }
     r->spot.desc = spotFrustum(r->spotLight.light, r->spotLight.shadow.resolution);
@@ -611,13 +669,23 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         fc.cascadeSplits[k] =
             k < r->sun.desc.elementCount ? r->sun.desc.elements[k].splitFar : 3e38f;
         std::memcpy(fc.cascades[k], r->sun.desc.elements[e].viewProjection.m, 64);
+        const tyndall::ShadowMapElement& el = r->sun.desc.elements[e];
+        const float rect[4] = {float(el.offsetX), float(el.offsetY), float(el.width),
+                               float(el.height)};
+        std::memcpy(fc.cascadeRects[k], rect, sizeof rect);
+        fc.cascadeLayers[k] = float(el.arrayLayer);
     }
     for (uint32_t i = 0; i < kLampCount; ++i) {
         const tyndall::LocalLight& l = r->lampLights[i].light.local;
         set4(fc.lamps[i].positionRange, l.position, l.zFar);
         set4(fc.lamps[i].intensity, r->lampLights[i].light.intensity, input.lampsOn ? 1.0f : 0.0f);
-        for (uint32_t f = 0; f < 6; ++f)
+        for (uint32_t f = 0; f < r->lamps[i].desc.elementCount; ++f)
             std::memcpy(fc.lamps[i].faces[f], r->lamps[i].desc.elements[f].viewProjection.m, 64);
+        fc.lamps[i].shadow[0] =
+            r->lamps[i].desc.layout == tyndall::ShadowMapLayout::DualParaboloid ? 1.0f : 0.0f;
+        fc.lamps[i].shadow[1] = l.zNear;
+        fc.lamps[i].shadow[2] = l.zFar;
+        fc.lamps[i].shadow[3] = float(r->lamps[i].desc.elements[0].width);
     }
     {
         const tyndall::LightDesc& s = r->spotLight.light;
@@ -662,19 +730,19 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
     stamp(0);
 
     // ---- 1. Shadow maps (the engine's own depth-only passes) ----
-    recordShadowMap(gpu, cmd, r->sun, r->shadowPipeline, r->depthLayout, r->meshes, r->sampler);
-    if (input.lampsOn) {
+    auto shadowPass = [&](const ShadowMap& m) {
+        recordShadowMap(gpu, cmd, m, r->shadowPipeline, r->paraboloidPipeline, r->depthLayout,
+                        r->meshes, r->sampler);
+    };
+    shadowPass(r->sun);
+    // Lamps off: the maps are not rendered, unless never rendered yet (the forward pass binds
+    // them, so they need a defined layout).
+    if (input.lampsOn || r->freshShadowMaps) {
         for (ShadowMap& m : r->lamps)
-            recordShadowMap(gpu, cmd, m, r->shadowPipeline, r->depthLayout, r->meshes, r->sampler);
-        recordShadowMap(gpu, cmd, r->spot, r->shadowPipeline, r->depthLayout, r->meshes,
-                        r->sampler);
-    } else if (r->frameNumber == 0) {
-        // Never rendered yet, but the forward pass binds them: give them a defined layout.
-        for (ShadowMap& m : r->lamps)
-            recordShadowMap(gpu, cmd, m, r->shadowPipeline, r->depthLayout, r->meshes, r->sampler);
-        recordShadowMap(gpu, cmd, r->spot, r->shadowPipeline, r->depthLayout, r->meshes,
-                        r->sampler);
+            shadowPass(m);
+        shadowPass(r->spot);
     }
+    r->freshShadowMaps = false;
 
     stamp(1);
     const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
@@ -724,9 +792,9 @@ bool recordFrame(Renderer* r, VkCommandBuffer cmd, uint32_t slot, const FrameInp
         VkDescriptorBufferInfo ubo{r->constants.buffer, slot * kConstantsStride,
                                    sizeof(FrameConstants)};
         VkDescriptorImageInfo maps[4] = {
-            {r->sampler, r->sun.image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
-            {r->sampler, r->lamps[0].image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
-            {r->sampler, r->lamps[1].image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
+            {r->sampler, r->sun.arrayView, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
+            {r->sampler, r->lamps[0].arrayView, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
+            {r->sampler, r->lamps[1].arrayView, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL},
             {r->sampler, r->spot.image.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL}};
         const VkWriteDescriptorSet w[5] = {bufferWrite(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &ubo),
                                            imageWrite(1, &maps[0]), imageWrite(2, &maps[1]),

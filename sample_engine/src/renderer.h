@@ -18,11 +18,16 @@
 namespace engine {
 
 constexpr uint32_t kFramesInFlight = 2;
-constexpr uint32_t kLampCount = 2; // omni lamps (cube maps); plus one spot
+constexpr uint32_t kLampCount = 2; // omni lamps (cube maps or dual paraboloids); plus one spot
 constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 enum class MediumKind : uint32_t { Clear, Dusty, Foggy };
 const char* toString(MediumKind medium);
+// The omni lamps' shadow layouts: every lamp Cube, every lamp DualParaboloid, or mixed (the first
+// lamp Cube, the second DualParaboloid).
+enum class LampLayout : uint32_t { Cube, Paraboloid, Mixed };
+const char* toString(LampLayout layout);
+tyndall::ShadowMapLayout lampShadowLayout(LampLayout layout, uint32_t lamp);
 
 struct RendererSettings {
     uint32_t width = 320, height = 180;
@@ -34,6 +39,9 @@ struct RendererSettings {
     bool taa = true;
     bool separateOutputs = false; // Tyndall's in-scattering as a texture (the truth check)
     uint32_t sunShadowSize = 1024, lampShadowSize = 256, spotShadowSize = 512;
+    // The sun's cascades: CascadedArray or CascadedAtlas.
+    tyndall::ShadowMapLayout sunLayout = tyndall::ShadowMapLayout::CascadedArray;
+    LampLayout lampLayout = LampLayout::Mixed;
 };
 
 // What changes from frame to frame.
@@ -79,7 +87,8 @@ struct Renderer {
     VkPipeline prepassPipeline = VK_NULL_HANDLE, shadowPipeline = VK_NULL_HANDLE,
                forwardPipeline = VK_NULL_HANDLE, skyPipeline = VK_NULL_HANDLE,
                exposurePipeline = VK_NULL_HANDLE, tonemapPipeline = VK_NULL_HANDLE,
-               taaPipeline = VK_NULL_HANDLE, haloPipeline = VK_NULL_HANDLE;
+               taaPipeline = VK_NULL_HANDLE, haloPipeline = VK_NULL_HANDLE,
+               paraboloidPipeline = VK_NULL_HANDLE;
     // The engine's own GPU timestamps, kTimestamps per frame slot (see EngineTimings).
     VkQueryPool timestamps = VK_NULL_HANDLE;
     tyndall::BackendInterface backend;
@@ -88,6 +97,9 @@ struct Renderer {
     bool havePrevious = false;
     tyndall::Float4x4 previousViewProjection; // unjittered
     bool exposureReset = true;
+    // Shadow maps created since the last frame, never rendered: the next frame renders them even
+    // with the lamps off, since the forward pass binds them.
+    bool freshShadowMaps = true;
 
     // What the last recorded frame handed to Tyndall (the truth check reads it back).
     tyndall::ViewerDesc viewer;
@@ -116,6 +128,11 @@ EngineTimings engineTimings(const Renderer& renderer, uint32_t slot);
 float frameLuminance(const Renderer& renderer, uint32_t slot);
 // New render size: waits for the GPU, recreates the targets and the Tyndall context.
 bool resizeRenderer(Renderer* renderer, uint32_t width, uint32_t height, std::string* error);
+// New shadow layouts (settings.sunLayout, settings.lampLayout): waits for the GPU and recreates
+// the maps whose layout changed (the Tyndall context stays: each renderVolume call states its
+// map's layout).
+bool setShadowLayouts(Renderer* renderer, tyndall::ShadowMapLayout sunLayout, LampLayout lampLayout,
+                      std::string* error);
 // New preset: waits for the GPU and recreates the Tyndall context (the backend stays).
 bool setQuality(Renderer* renderer, tyndall::Quality quality, std::string* error);
 // Begins `cmd` and records the whole frame into it (slot = frame % kFramesInFlight, whose

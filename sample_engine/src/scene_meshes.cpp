@@ -1,5 +1,6 @@
 #include "scene_meshes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -28,14 +29,45 @@ struct Builder {
         const uint32_t i3 = vertex({o.x + ev.x, o.y + ev.y, o.z + ev.z}, n, albedo, 0, 1, material);
         indices.insert(indices.end(), {i0, i1, i2, i0, i2, i3});
     }
-    void box(const Float3& lo, const Float3& hi, const Float3& albedo) {
+    // The same parallelogram as a grid of cells no longer than `cell` along either edge (at most
+    // 256 a side), uv interpolated: the paraboloid pass's tessellation.
+    void grid(const Float3& o, const Float3& eu, const Float3& ev, const Float3& n,
+              const Float3& albedo, float material, float cell) {
+        auto cells = [&](const Float3& e) {
+            const float l = std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+            return uint32_t(std::min(256.0f, std::max(1.0f, std::ceil(l / cell))));
+        };
+        const uint32_t nu = cells(eu), nv = cells(ev);
+        const uint32_t first = uint32_t(vertices.size());
+        for (uint32_t j = 0; j <= nv; ++j)
+            for (uint32_t i = 0; i <= nu; ++i) {
+                const float a = float(i) / float(nu), b = float(j) / float(nv);
+                vertex({o.x + a * eu.x + b * ev.x, o.y + a * eu.y + b * ev.y,
+                        o.z + a * eu.z + b * ev.z},
+                       n, albedo, a, b, material);
+            }
+        for (uint32_t j = 0; j < nv; ++j)
+            for (uint32_t i = 0; i < nu; ++i) {
+                const uint32_t i0 = first + j * (nu + 1) + i, i1 = i0 + 1, i3 = i0 + nu + 1,
+                               i2 = i3 + 1;
+                indices.insert(indices.end(), {i0, i1, i2, i0, i2, i3});
+            }
+    }
+    // A box's six faces; `cell` > 0: as grids of that cell size.
+    void box(const Float3& lo, const Float3& hi, const Float3& albedo, float cell = 0.0f) {
         const float dx = hi.x - lo.x, dy = hi.y - lo.y, dz = hi.z - lo.z;
-        quad(lo, {0, dy, 0}, {0, 0, dz}, {-1, 0, 0}, albedo, kOpaque);
-        quad({hi.x, lo.y, lo.z}, {0, 0, dz}, {0, dy, 0}, {1, 0, 0}, albedo, kOpaque);
-        quad(lo, {0, 0, dz}, {dx, 0, 0}, {0, -1, 0}, albedo, kOpaque);
-        quad({lo.x, hi.y, lo.z}, {dx, 0, 0}, {0, 0, dz}, {0, 1, 0}, albedo, kOpaque);
-        quad(lo, {dx, 0, 0}, {0, dy, 0}, {0, 0, -1}, albedo, kOpaque);
-        quad({lo.x, lo.y, hi.z}, {0, dy, 0}, {dx, 0, 0}, {0, 0, 1}, albedo, kOpaque);
+        auto face = [&](const Float3& o, const Float3& eu, const Float3& ev, const Float3& n) {
+            if (cell > 0.0f)
+                grid(o, eu, ev, n, albedo, kOpaque, cell);
+            else
+                quad(o, eu, ev, n, albedo, kOpaque);
+        };
+        face(lo, {0, dy, 0}, {0, 0, dz}, {-1, 0, 0});
+        face({hi.x, lo.y, lo.z}, {0, 0, dz}, {0, dy, 0}, {1, 0, 0});
+        face(lo, {0, 0, dz}, {dx, 0, 0}, {0, -1, 0});
+        face({lo.x, hi.y, lo.z}, {dx, 0, 0}, {0, 0, dz}, {0, 1, 0});
+        face(lo, {dx, 0, 0}, {0, dy, 0}, {0, 0, -1});
+        face({lo.x, lo.y, hi.z}, {0, dy, 0}, {dx, 0, 0}, {0, 0, 1});
     }
     void sphere(const Float3& c, float radius, const Float3& albedo, float material) {
         constexpr uint32_t kRings = 16, kSegments = 32;
@@ -123,6 +155,42 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene, const std::v
         b.sphere({p.base[0], p.base[1] + p.height, p.base[2]}, 0.18f,
                  {p.glow[0], p.glow[1], p.glow[2]}, kEmissive);
     meshes->cameraOnly = {beforeCamera, uint32_t(b.indices.size()) - beforeCamera};
+
+    // The paraboloid pass's copy of every caster (shared and shadowOnly), finely tessellated: the
+    // paraboloid mapping is applied per vertex, and the rasterizer joins the mapped vertices by
+    // straight lines, so a straight edge, whose true image is an arc, is drawn as the chain of
+    // chords between its vertices. A chord of a cell of length s seen at distance d spans about
+    // s/d radians and departs from its arc by about (s/d)^2/8 radians: with kCell = 0.5 m, about
+    // 0.008 rad (a texel of a 256² hemisphere) at 2 m, under a tenth of that beyond 6 m; the
+    // lamps stand 3.6 m above the ground. The plane is a kGroundHalf square around the origin's
+    // foot point (every lamp's range lies inside it), beyond which no lamp reaches.
+    constexpr float kCell = 0.5f, kGroundHalf = 40.0f;
+    const uint32_t beforeParaboloid = uint32_t(b.indices.size());
+    for (const auto& plane : scene.planes) {
+        const Float3 n = normalize(plane.normal);
+        const Float3 reference = std::fabs(n.y) < 0.9f ? Float3{0, 1, 0} : Float3{1, 0, 0};
+        const Float3 u = normalize(cross(reference, n)), v = cross(n, u);
+        const Float3 o = {n.x * plane.offset - (u.x + v.x) * kGroundHalf,
+                          n.y * plane.offset - (u.y + v.y) * kGroundHalf,
+                          n.z * plane.offset - (u.z + v.z) * kGroundHalf};
+        b.grid(o, {u.x * 2 * kGroundHalf, u.y * 2 * kGroundHalf, u.z * 2 * kGroundHalf},
+               {v.x * 2 * kGroundHalf, v.y * 2 * kGroundHalf, v.z * 2 * kGroundHalf}, n,
+               plane.albedo, kOpaque, kCell);
+    }
+    for (const auto& box : scene.boxes)
+        b.box(box.min, box.max, box.albedo, kCell);
+    for (const auto& s : scene.spheres)
+        b.sphere(s.centre, s.radius, s.albedo, kOpaque);
+    for (size_t q = 0; q < scene.quads.size(); ++q) {
+        const auto& quad = scene.quads[q];
+        b.grid(quad.origin, quad.edgeU, quad.edgeV, normalize(cross(quad.edgeU, quad.edgeV)),
+               quad.albedo, float(q), kCell);
+    }
+    for (const Prop& p : props)
+        b.box({p.base[0] - 0.08f, p.base[1], p.base[2] - 0.08f},
+              {p.base[0] + 0.08f, p.base[1] + p.height - 0.35f, p.base[2] + 0.08f},
+              {0.15f, 0.15f, 0.15f}, kCell);
+    meshes->paraboloid = {beforeParaboloid, uint32_t(b.indices.size()) - beforeParaboloid};
 
     if (!upload(gpu, b.vertices.data(), b.vertices.size() * sizeof(Vertex),
                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, &meshes->vertices, error) ||

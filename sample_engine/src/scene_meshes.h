@@ -33,6 +33,9 @@ struct DrawRange {
 struct SceneMeshes {
     Buffer vertices, indices;
     DrawRange shared, shadowOnly, cameraOnly;
+    // Every caster of `shared` and `shadowOnly` again, finely tessellated, for the paraboloid
+    // shadow pass alone (its mapping is per vertex; see buildSceneMeshes).
+    DrawRange paraboloid;
     Image leaves; // R8_UNORM 2D array, one layer per alpha quad (1 when there is none)
 };
 

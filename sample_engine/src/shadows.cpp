@@ -55,9 +55,19 @@ tyndall::ShadowMapDesc layeredDesc(tyndall::ShadowMapLayout layout, uint32_t res
 
 tyndall::ShadowMapDesc sunCascades(const tyndall::scene::Camera& camera,
                                    const tyndall::Float3& direction, uint32_t resolution,
-                                   uint32_t cascades, float lambda, float depthRange) {
+                                   uint32_t cascades, float lambda, float depthRange,
+                                   tyndall::ShadowMapLayout layout) {
     tyndall::ShadowMapDesc desc =
         layeredDesc(tyndall::ShadowMapLayout::CascadedArray, resolution, cascades);
+    if (layout == tyndall::ShadowMapLayout::CascadedAtlas) {
+        // The same elements side by side in one 2D texture: element k at column k·resolution.
+        desc.layout = layout;
+        desc.width = resolution * cascades;
+        for (uint32_t k = 0; k < cascades; ++k) {
+            desc.elements[k].arrayLayer = 0;
+            desc.elements[k].offsetX = k * resolution;
+        }
+    }
     const glm::vec3 eye = toGlm(camera.eye);
     const glm::vec3 forward = glm::normalize(toGlm(camera.target) - eye);
     const float tanY = std::tan(camera.fovYDegrees * 3.14159265f / 360.0f);
@@ -110,6 +120,25 @@ tyndall::ShadowMapDesc cubeFaces(const tyndall::LocalLight& light, uint32_t reso
     return desc;
 }
 
+tyndall::ShadowMapDesc paraboloidHemispheres(const tyndall::LocalLight& light,
+                                             uint32_t resolution) {
+    tyndall::ShadowMapDesc desc;
+    desc.layout = tyndall::ShadowMapLayout::DualParaboloid;
+    desc.width = 2 * resolution;
+    desc.height = resolution;
+    desc.elementCount = 2;
+    const glm::vec3 c = toGlm(light.position);
+    for (uint32_t k = 0; k < 2; ++k) {
+        const float s = k == 0 ? 1.0f : -1.0f; // element 1: x -> -x, z -> -z
+        tyndall::ShadowMapElement& e = desc.elements[k];
+        e.offsetX = k * resolution;
+        e.width = e.height = resolution;
+        e.viewProjection = fromRows(glm::vec4(s, 0, 0, -s * c.x), glm::vec4(0, 1, 0, -c.y),
+                                    glm::vec4(0, 0, s, -s * c.z), glm::vec4(0, 0, 0, 1));
+    }
+    return desc;
+}
+
 tyndall::ShadowMapDesc spotFrustum(const tyndall::LightDesc& light, uint32_t resolution) {
     tyndall::ShadowMapDesc desc = layeredDesc(tyndall::ShadowMapLayout::Single, resolution, 1);
     const glm::vec3 forward = glm::normalize(toGlm(light.spot.direction));
@@ -142,21 +171,39 @@ tyndall::vk::Texture ShadowMap::texture() const {
 bool createShadowMap(Gpu& gpu, const tyndall::scene::SceneLight& light, ShadowMap* map,
                      std::string* error) {
     const tyndall::scene::ShadowSetup& s = light.shadow;
-    uint32_t layers = 1;
+    uint32_t layers = 1, width = s.resolution;
     if (s.layout == tyndall::ShadowMapLayout::CascadedArray) layers = s.cascades;
     if (s.layout == tyndall::ShadowMapLayout::Cube) layers = 6;
-    return createImage(gpu, s.resolution, s.resolution, layers, VK_FORMAT_D32_SFLOAT,
-                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                       &map->image, error);
+    if (s.layout == tyndall::ShadowMapLayout::CascadedAtlas) width = s.resolution * s.cascades;
+    if (s.layout == tyndall::ShadowMapLayout::DualParaboloid) width = s.resolution * 2;
+    if (!createImage(gpu, width, s.resolution, layers, VK_FORMAT_D32_SFLOAT,
+                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                     &map->image, error))
+        return false;
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = map->image.image;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    view.format = map->image.format;
+    view.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, layers};
+    const VkResult r = vkCreateImageView(gpu.device, &view, nullptr, &map->arrayView);
+    if (r != VK_SUCCESS) {
+        if (error) *error = "vkCreateImageView failed for a shadow map's array view";
+        return false;
+    }
+    return true;
 }
 
 void destroyShadowMap(Gpu& gpu, ShadowMap* map) {
+    if (map->arrayView) vkDestroyImageView(gpu.device, map->arrayView, nullptr);
+    map->arrayView = VK_NULL_HANDLE;
     destroyImage(gpu, &map->image);
 }
 
 void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipeline pipeline,
-                     VkPipelineLayout layout, const SceneMeshes& meshes, VkSampler sampler) {
+                     VkPipeline paraboloidPipeline, VkPipelineLayout layout,
+                     const SceneMeshes& meshes, VkSampler sampler) {
+    const bool paraboloid = map.desc.layout == tyndall::ShadowMapLayout::DualParaboloid;
     constexpr VkPipelineStageFlags2 kReaders =
         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
@@ -166,7 +213,8 @@ void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipe
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      paraboloid ? paraboloidPipeline : pipeline);
     pushLeaves(gpu, cmd, layout, meshes, sampler);
     bindSceneMeshes(cmd, meshes);
     for (uint32_t e = 0; e < map.desc.elementCount; ++e) {
@@ -177,6 +225,13 @@ void recordShadowMap(Gpu& gpu, VkCommandBuffer cmd, const ShadowMap& map, VkPipe
             float(el.offsetX), float(el.offsetY), float(el.width), float(el.height), 0.0f, 1.0f};
         beginRendering(cmd, area, viewport, nullptr, &depth);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, 64, el.viewProjection.m);
+        if (paraboloid) {
+            const float planes[4] = {map.zNear, map.zFar, 0.0f, 0.0f};
+            vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 64, 16, planes);
+            vkCmdDrawIndexed(cmd, meshes.paraboloid.count, 1, meshes.paraboloid.first, 0, 0);
+            vkCmdEndRendering(cmd);
+            continue;
+        }
         vkCmdDrawIndexed(cmd, meshes.shared.count, 1, meshes.shared.first, 0, 0);
         if (meshes.shadowOnly.count)
             vkCmdDrawIndexed(cmd, meshes.shadowOnly.count, 1, meshes.shadowOnly.first, 0, 0);
