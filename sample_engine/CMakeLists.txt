@@ -47,8 +47,17 @@ if(TYNDALL_BUILD_TESTS)
             --validation --out ${engine_out}/truth --truth-bound 0.0027 --truth-bound-p99 0.053
             --min-shadowed 0.25)
   set_tests_properties("sample_engine: ground truth" PROPERTIES TIMEOUT 180)
+  # (b') The same check, the same bounds, with the other layouts: the sun's cascades in an atlas,
+  # both lamps as dual paraboloids (what Tyndall and the truth read is the engine's own map).
+  add_test(NAME "sample_engine: ground truth, atlas and paraboloids"
+    COMMAND tyndall-sample-engine --check-truth 2 --frames 3 --size 160x90 --time 8
+            --validation --out ${engine_out}/truth_layouts --truth-bound 0.0027
+            --truth-bound-p99 0.053 --min-shadowed 0.25 --sun-layout atlas
+            --lamp-layout paraboloid)
+  set_tests_properties("sample_engine: ground truth, atlas and paraboloids" PROPERTIES TIMEOUT 180)
   # (c) The windowed engine under a virtual X server: >= 120 frames along the path, a resize and
-  # back, every preset, lamps off and on, every medium, zero validation messages, and a last frame
+  # back, every preset, lamps off and on, every medium, the sun's atlas and back, every lamp
+  # layout (one change with the lamps off), zero validation messages, and a last frame
   # that is not black: its average HDR luminance at least what the ambient light alone gives the
   # street (the scene's ambient 0.1 times its albedo 0.45 = 0.045 W m^-2 sr^-1; the sunset frame
   # measures about 0.6).
@@ -57,7 +66,7 @@ if(TYNDALL_BUILD_TESTS)
     add_test(NAME "sample_engine: windowed"
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24"
               $<TARGET_FILE:tyndall-sample-engine> --frames 130 --size 256x144 --time 4
-              --quality low --sun-shadow 512 --validation --script resize,presets
+              --quality low --sun-shadow 512 --validation --script resize,presets,layouts
               --min-luminance 0.045)
     set_tests_properties("sample_engine: windowed" PROPERTIES TIMEOUT 180)
   else()

@@ -541,7 +541,7 @@ int runWindowed(const Args& args, const tyndall::scene::Scene& scene) {
         }
         if (args.scriptLayouts) { // the sun's atlas and back; every lamp layout, lamps on and off
             if (frame == 15 || frame == 85) state.toggleSunLayout = true;
-            if (frame == 25 || frame == 35 || frame == 45 || frame == 100 || frame == 108)
+            if (frame == 25 || frame == 35 || frame == 45 || frame == 100 || frame == 124)
                 state.cycleLampLayout = true;
         }
         if (state.toggleSunLayout || state.cycleLampLayout) {
