@@ -161,9 +161,10 @@ bool buildSceneMeshes(Gpu& gpu, const tyndall::scene::Scene& scene, const std::v
     // straight lines, so a straight edge, whose true image is an arc, is drawn as the chain of
     // chords between its vertices. A chord of a cell of length s seen at distance d spans about
     // s/d radians and departs from its arc by about (s/d)^2/8 radians: with kCell = 0.5 m, about
-    // 0.008 rad (a texel of a 256² hemisphere) at 2 m, under a tenth of that beyond 6 m; the
-    // lamps stand 3.6 m above the ground. The plane is a kGroundHalf square around the origin's
-    // foot point (every lamp's range lies inside it), beyond which no lamp reaches.
+    // 0.008 rad (half a texel of a 256² hemisphere at its centre, one at its rim) at 2 m, a ninth
+    // of that at 6 m; the lamps stand 3.6 m above the ground. The plane is a kGroundHalf square
+    // around the origin's foot point (every lamp's range lies inside it), beyond which no lamp
+    // reaches.
     constexpr float kCell = 0.5f, kGroundHalf = 40.0f;
     const uint32_t beforeParaboloid = uint32_t(b.indices.size());
     for (const auto& plane : scene.planes) {
