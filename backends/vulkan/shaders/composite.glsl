@@ -52,7 +52,8 @@ vec3 upsample(ivec2 pixel, float d) {
         }
     // Bilinear weights sum to 1; 1e-4 of that means every sample was on another surface. Then the
     // nearest in distance among the 3 x 3 blocks around the pixel's own stands in: next to a
-    // silhouette the 2 x 2 footprint may hold only blocks whose minimum took the foreground.
+    // silhouette the 2 x 2 footprint may hold only blocks that took the other surface (the depth
+    // copy's checkerboard of nearest and farthest texels, distance_downsample.frag).
     if (quality != 2 || weights > 1e-4) return sum / weights;
     // Written as a loop of at most one pass: a SIMD CPU rasterizer (lavapipe) runs an if-block
     // for every lane under a mask, but leaves a loop as soon as no lane needs it, so pixels away

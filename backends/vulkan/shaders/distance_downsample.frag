@@ -1,18 +1,21 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // BeginAccumulation's depth copy at accumulation resolution (factor f > 1), the one pass that
-// reads the engine's depth: the scene distance of accumulation pixel (i, j) is the distance of the
-// NEAREST texel of its f x f block (clamped to the view): the smallest depth, or the largest with
-// reversed depth, un-projected once (depth grows with distance along every ray and the block's
-// rays are a pixel apart, so that is the block's nearest surface; one un-projection instead of
-// f², the bulk of the pass's work on a CPU rasterizer). One invocation per
-// accumulation pixel, so the frame's fixed cost at 1/2 or 1/4 resolution is a fraction of a
-// full-screen pass; the composite un-projects its own pixel's depth.
-// Why the minimum: a block straddling a silhouette then takes the foreground, so no low-resolution
-// sample integrates the long ray behind a thin or near occluder into pixels of that occluder
-// (which would glow). Background pixels next to the silhouette lose their block but find
-// neighbours at their own distance, which the bilateral upsampling picks; foreground pixels always
-// find their own. (An average would invent a distance belonging to neither surface.)
+// reads the engine's depth: the scene distance of accumulation pixel (i, j) is the distance of one
+// texel of its f x f block (clamped to the view), un-projected once (one un-projection instead of
+// f², the bulk of the pass's work on a CPU rasterizer): the NEAREST texel (smallest depth, or the
+// largest with reversed depth) where i + j is even, the FARTHEST where it is odd, a checkerboard.
+// Depth grows with distance along every ray and the block's rays are a pixel apart, so these are
+// the block's nearest and farthest surfaces. One invocation per accumulation pixel, so the frame's
+// fixed cost at 1/2 or 1/4 resolution is a fraction of a full-screen pass; the composite
+// un-projects its own pixel's depth.
+// Why both: at a silhouette every full-resolution pixel, foreground or background, then finds a
+// sample of its own surface in the 2 x 2 footprint of the bilateral upsampling or one block away:
+// the nearest blocks hold the occluder (so a thin or near occluder keeps samples of its own and
+// does not glow with the long ray behind it), the farthest blocks the background next to it
+// (which with nearest-only blocks had to reach up to two blocks away, across the shafts the
+// silhouette casts). A sample of the other surface drops out of the bilateral weights. (An
+// average would invent a distance belonging to neither surface.)
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D engineDepth;
@@ -26,14 +29,17 @@ void main() {
     ivec2 lo = ivec2(view.viewport.xy);
     ivec2 hi = ivec2(view.viewport.xy + view.viewport.zw) - 1;
     bool reversed = view.depthParams.z > 0.5;
-    ivec2 nearest = clamp(first, lo, hi);
-    float nearestDepth = texelFetch(engineDepth, nearest, 0).r;
+    // Farthest blocks compare the other way round.
+    bool farthest = ((int(gl_FragCoord.x) + int(gl_FragCoord.y)) & 1) != 0;
+    bool larger = reversed != farthest;
+    ivec2 chosen = clamp(first, lo, hi);
+    float chosenDepth = texelFetch(engineDepth, chosen, 0).r;
     for (int y = 0; y < f; ++y)
         for (int x = 0; x < f; ++x) {
             ivec2 texel = clamp(first + ivec2(x, y), lo, hi);
             float depth = texelFetch(engineDepth, texel, 0).r;
-            if (reversed ? depth > nearestDepth : depth < nearestDepth)
-                nearestDepth = depth, nearest = texel;
+            if (larger ? depth > chosenDepth : depth < chosenDepth)
+                chosenDepth = depth, chosen = texel;
         }
-    outDistance = engineDepthDistance(nearest, nearestDepth);
+    outDistance = engineDepthDistance(chosen, chosenDepth);
 }

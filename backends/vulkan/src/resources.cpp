@@ -464,7 +464,7 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                     return s;
         }
     }
-    // The depth copy: the plain copy at factor 1, the block's nearest texel otherwise.
+    // The depth copy: the plain copy at factor 1, the block's nearest or farthest texel otherwise.
     const bool blocks = factor > 1;
     if (!d.depthCopyPipelines[blocks])
         if (Status s = createPipeline(d,

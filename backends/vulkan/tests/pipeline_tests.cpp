@@ -1,9 +1,10 @@
 // The low-resolution pipeline (accumulation at Half / Quarter resolution, upsampling, MSAA and its
 // resolve, the temporal filter) on small synthetic scenes whose in-scattering has a closed form.
 // The bounds follow from what each stage computes: the accumulation is exact at its own samples
-// (the ray through f (i + 0.5 + jitter), the block's minimum distance), and every upsampling or
-// filtering step is a convex combination of such samples, so its error against the full-resolution
-// value is at most the largest difference between that value and the samples it combines.
+// (the ray through f (i + 0.5 + jitter), the block's nearest or farthest distance in a
+// checkerboard), and every upsampling or filtering step is a convex combination of such samples,
+// so its error against the full-resolution value is at most the largest difference between that
+// value and the samples it combines.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -96,7 +97,7 @@ glm::dvec3 inScatter(const test::Frame& f, glm::dvec3 dir, double d, const Plane
 }
 
 // What accumulation pixel (i, j) holds: the closed form for its sample's ray and its block's
-// minimum distance.
+// nearest (i + j even) or farthest (odd) distance.
 struct Accumulation {
     uint32_t f = 1, width = 0, height = 0;
     std::vector<glm::dvec3> value;
@@ -118,15 +119,17 @@ Accumulation expectedAccumulation(const test::Frame& frame, uint32_t f, const Pl
     for (uint32_t j = 0; j < a.height; ++j)
         for (uint32_t i = 0; i < a.width; ++i) {
             // The depth copy's rule (distance_downsample.frag): the distance of the block's
-            // nearest texel by depth (the first of equals, in row order).
+            // nearest texel by depth where i + j is even, its farthest where it is odd (the
+            // first of equals, in row order).
             const bool reversed =
                 frame.viewer.depthConvention == DepthConvention::Reversed ||
                 frame.viewer.depthConvention == DepthConvention::ReversedInfinite;
+            const bool larger = reversed != (((i + j) & 1u) != 0);
             uint32_t nx = i * f, ny = j * f;
             for (uint32_t y = j * f; y < std::min(kHeight, j * f + f); ++y)
                 for (uint32_t x = i * f; x < std::min(kWidth, i * f + f); ++x) {
                     const float depth = frame.depth.at(x, y), best = frame.depth.at(nx, ny);
-                    if (reversed ? depth > best : depth < best) nx = x, ny = y;
+                    if (larger ? depth > best : depth < best) nx = x, ny = y;
                 }
             const double d = test::pixelRay(frame.viewer, frame.depth, nx, ny).distance;
             const glm::dvec3 dir = rayThrough(frame, (i + 0.5 + jitterX) * f, (j + 0.5 + jitterY) * f);
