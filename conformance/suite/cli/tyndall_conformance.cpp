@@ -151,13 +151,21 @@ int deriveCommand(RunOptions options, bool validation) {
                         name.c_str());
             continue;
         }
+        // A case with a spot or an omni light is held at High to the local lights' target.
+        CaseData data;
+        if (!loadCase(options.casesDir, name, &data, &error)) return fatal(error);
+        const bool localLights =
+            std::any_of(data.scene.lights.begin(), data.scene.lights.end(),
+                        [](const scene::SceneLight& l) { return l.light.type != LightType::Directional; });
         std::vector<DerivedTolerances> derived;
         for (const report::CaseResult& r : run.cases) {
             if (r.caseName != name) continue;
             Quality q;
             if (!parsePresetName(r.preset, &q)) return fatal(name + ": preset " + r.preset);
+            const AccuracyTarget* target =
+                localLights && q == Quality::High ? &kLocalLightHighTarget : nullptr;
             DerivedTolerances d;
-            if (!deriveTolerances(r, q, tolerancesFor(manifest, q), &d, &error))
+            if (!deriveTolerances(r, q, tolerancesFor(manifest, q), target, &d, &error))
                 return fatal(error);
             derived.push_back(d);
         }

@@ -42,7 +42,7 @@ TEST_CASE("derived bounds: a preset with few boundary samples gets every bound")
     DerivedTolerances d;
     std::string error;
     REQUIRE(deriveTolerances(measuredCase(0.00105, 0.019, 0.0, 0.0), Quality::Medium, nullptr,
-                             &d, &error));
+                             nullptr, &d, &error));
     const report::Tolerances& b = d.tolerances.bounds;
     CHECK(b.smape == roundUp2(0.005 + 2.0 * 0.00105)); // 0.0071
     CHECK(b.smape == 0.0071);
@@ -62,8 +62,8 @@ TEST_CASE("derived bounds: what a preset cannot reach is not checked, and says s
     DerivedTolerances d;
     std::string error;
     // sunset_woods at low: 85 % off, SMAPE 30 %, visible flicker of 1.6 steps beyond the truth.
-    REQUIRE(deriveTolerances(measuredCase(0.301, 0.852, 1.58, 40.0), Quality::Low, nullptr, &d,
-                             &error));
+    REQUIRE(deriveTolerances(measuredCase(0.301, 0.852, 1.58, 40.0), Quality::Low, nullptr, nullptr,
+                             &d, &error));
     const report::Tolerances& b = d.tolerances.bounds;
     CHECK(b.p50RelativeError < 0.0);
     CHECK(b.p99RelativeError < 0.0);
@@ -73,19 +73,63 @@ TEST_CASE("derived bounds: what a preset cannot reach is not checked, and says s
     CHECK(d.rationale.find("median off") != std::string::npos);
     CHECK(d.rationale.find("SMAPE off") != std::string::npos);
     // Just within the gross bound with the margin: checked.
-    REQUIRE(deriveTolerances(measuredCase(0.16, 0.9, 0.0, 0.0), Quality::Low, nullptr, &d, &error));
+    REQUIRE(deriveTolerances(measuredCase(0.16, 0.9, 0.0, 0.0), Quality::Low, nullptr, nullptr, &d,
+                             &error));
     CHECK(d.tolerances.bounds.smape == 0.33);
 
     report::CaseResult unmeasured = measuredCase(0.01, 0.01, 0.0, 0.0);
     unmeasured.temporal.measured = false;
-    CHECK_FALSE(deriveTolerances(unmeasured, Quality::Low, nullptr, &d, &error));
+    CHECK_FALSE(deriveTolerances(unmeasured, Quality::Low, nullptr, nullptr, &d, &error));
     CHECK(error.find("c low: temporal stability was not measured") != std::string::npos);
+}
+
+TEST_CASE("derived bounds: a target tightens what it is met on and leaves the rule elsewhere") {
+    DerivedTolerances d;
+    std::string error;
+    // lamp_fence_cube at high, as measured: 4.86 % off, SMAPE 0.0861 %, p99 2.32 %. The rule
+    // alone: SMAPE 0.005 + 2 · 0.000861 -> 0.0068, p99 off (2 · 4.86 % >= 1 %).
+    report::CaseResult r = measuredCase(0.000861, 0.0486, 0.0, 0.0);
+    r.p99RelativeError = 0.0232;
+    REQUIRE(deriveTolerances(r, Quality::High, nullptr, nullptr, &d, &error));
+    CHECK(d.tolerances.bounds.smape == 0.0068);
+    CHECK(d.tolerances.bounds.p99RelativeError < 0.0);
+    REQUIRE(deriveTolerances(r, Quality::High, nullptr, &kLocalLightHighTarget, &d, &error));
+    CHECK(d.tolerances.bounds.smape == 0.005);            // met: the target is tighter
+    CHECK(d.tolerances.bounds.p99RelativeError == 0.03);  // met: checked at the target
+    CHECK(d.tolerances.bounds.p50RelativeError == 0.01);  // untouched by the target
+    CHECK(d.rationale.find("target SMAPE 0.5 % met; target p99 3 % met") != std::string::npos);
+    // spot_window at high: p99 3.09 % misses the target, so p99 keeps the rule's "off".
+    r.p99RelativeError = 0.0309;
+    REQUIRE(deriveTolerances(r, Quality::High, nullptr, &kLocalLightHighTarget, &d, &error));
+    CHECK(d.tolerances.bounds.smape == 0.005);
+    CHECK(d.tolerances.bounds.p99RelativeError < 0.0);
+    CHECK(d.rationale.find("target p99 3 % missed (3.09 %)") != std::string::npos);
+    // Where the rule checks p99 too: light_near_camera at high (0 % off, SMAPE 0.0117 %): the
+    // rule's p99 0.05 and SMAPE 0.0053 against the target's 0.03 and 0.005.
+    r = measuredCase(0.000117, 0.0, 0.0, 0.0);
+    r.p99RelativeError = 0.00064;
+    REQUIRE(deriveTolerances(r, Quality::High, nullptr, &kLocalLightHighTarget, &d, &error));
+    CHECK(d.tolerances.bounds.p99RelativeError == 0.03);
+    CHECK(d.tolerances.bounds.smape == 0.005);
+    // A rule bound tighter than a met target stays.
+    const AccuracyTarget loose{0.5, 0.5};
+    REQUIRE(deriveTolerances(r, Quality::High, nullptr, &loose, &d, &error));
+    CHECK(d.tolerances.bounds.p99RelativeError == 0.05);
+    CHECK(d.tolerances.bounds.smape == 0.0053);
+    // A SMAPE bound the rule turned off (beyond the gross bound) is not turned on by a target
+    // the measurement misses.
+    r = measuredCase(0.2, 0.9, 0.0, 0.0);
+    r.p99RelativeError = 2.0;
+    REQUIRE(deriveTolerances(r, Quality::Low, nullptr, &kLocalLightHighTarget, &d, &error));
+    CHECK(d.tolerances.bounds.smape < 0.0);
+    CHECK(d.tolerances.bounds.p99RelativeError < 0.0);
 }
 
 TEST_CASE("replaceDerivedLines replaces the derived presets' lines and keeps the rest") {
     const std::string text = "# comment\n"
                              "note n\n"
-                             "rationale by hand\n"
+                             "rationale by hand, a sentence whose next line happens to begin\n"
+                             "rationale derived from a measurement (a hand-written line)\n"
                              "rationale derived low: old\n"
                              "tolerance low smape 0.3333\n"
                              "tolerance ultra smape 0.01\n"
@@ -97,7 +141,8 @@ TEST_CASE("replaceDerivedLines replaces the derived presets' lines and keeps the
     const std::string out = replaceDerivedLines(text, {d});
     CHECK(out == "# comment\n"
                  "note n\n"
-                 "rationale by hand\n"
+                 "rationale by hand, a sentence whose next line happens to begin\n"
+                 "rationale derived from a measurement (a hand-written line)\n"
                  "rationale derived low: new\n" +
                      formatTolerance(d.tolerances) +
                      "tolerance ultra smape 0.01\n"

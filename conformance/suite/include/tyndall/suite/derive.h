@@ -34,17 +34,29 @@ constexpr double kGrossSmape = 0.3333;
 // over 8).
 constexpr double kMeanFlickerSteps = 0.25;
 
+// An accuracy target a preset is held to where it reaches it: the derived bound is then the
+// tighter of the rule's and the target's (a target the measurement misses leaves the rule's bound,
+// and the rationale says it was missed). Negative: no target for that metric.
+struct AccuracyTarget {
+    double smape = -1.0;
+    double p99RelativeError = -1.0;
+};
+// The local lights' target at High (SMAPE <= 0.5 %, p99 <= 3 %): the cases with a spot or an omni
+// light are held to it at High wherever the GPU path meets it.
+constexpr AccuracyTarget kLocalLightHighTarget{0.005, 0.03};
+
 struct DerivedTolerances {
     PresetTolerances tolerances;
     std::string rationale; // one `rationale derived <preset>: ...` line's text after `rationale `
 };
 
 // The bounds of `measured` (a run of the case at `preset` with temporal frames measured) by the
-// rule. transmittanceMaxAbs is taken from `current` (the manifest's entry, or 1e-3 when null).
+// rule, each tightened to `target` (may be null) where the measurement meets it.
+// transmittanceMaxAbs is taken from `current` (the manifest's entry, or 1e-3 when null).
 // Returns false and sets *error when the run did not measure temporal stability. Never throws.
 bool deriveTolerances(const report::CaseResult& measured, Quality preset,
-                      const PresetTolerances* current, DerivedTolerances* derived,
-                      std::string* error);
+                      const PresetTolerances* current, const AccuracyTarget* target,
+                      DerivedTolerances* derived, std::string* error);
 
 // `text` (a manifest) with the `tolerance` lines of the derived presets and every earlier
 // `rationale derived ...` line replaced by `derived` (rationale lines first), written where the
