@@ -12,13 +12,6 @@
 namespace tyndall::detail {
 namespace {
 
-// world → clip matrices rebased to take camera-relative positions: M · translate(eye), in double
-// so the large translations cancel before anything is rounded to float.
-glm::dmat4 cameraRelative(const Float4x4& worldToClip, const Float3& eye) {
-    glm::dmat4 translate(1.0);
-    translate[3] = glm::dvec4(double(eye.x), double(eye.y), double(eye.z), 1.0);
-    return toGlm(worldToClip) * translate;
-}
 void set(float (&dst)[4], float x, float y, float z, float w) {
     dst[0] = x, dst[1] = y, dst[2] = z, dst[3] = w;
 }

@@ -186,8 +186,8 @@ bool checkEye(Validator& v, const ViewerDesc& d, const glm::dmat4& m, double zNe
     return false;
 }
 
-// A world → clip matrix as the shaders get it: rebased in double to the viewer's eye (frame_plan.cpp,
-// pipeline/low_resolution.cpp: M · translate(eye)) and stored in float, with its inverse where a
+// A world → clip matrix as the shaders get it: rebased in double to the viewer's eye
+// (cameraRelative, view_geometry.h) and stored in float, with its inverse where a
 // shader takes that too. Finite and invertible as given is not enough: entries near the float
 // range times the eye's coordinates overflow in the rebase, and a matrix of tiny entries passes
 // the (scale-free) invertibility test with an inverse beyond float. Either would hand ±Inf to
@@ -204,9 +204,7 @@ bool fitsCameraRelative(const glm::dmat4& m, int* column, int* row, double* valu
 
 void checkCameraRelative(Validator& v, const Field& field, const Float4x4& matrix,
                          const Float3& eye, bool inverse, const char* use) {
-    glm::dmat4 translate(1.0);
-    translate[3] = glm::dvec4(eye.x, eye.y, eye.z, 1.0);
-    const glm::dmat4 rebased = toGlm(matrix) * translate;
+    const glm::dmat4 rebased = cameraRelative(matrix, eye);
     int column = 0, row = 0;
     double value = 0.0;
     const char* which = nullptr;

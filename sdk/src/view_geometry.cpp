@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tyndall/detail/matrix_conversion.h"
+
 namespace tyndall::detail {
 namespace {
 
@@ -61,6 +63,12 @@ AxisPlane axisPlane(const glm::dmat4& m, const double (&rowScale)[4], double zNe
                       (numeratorTerms + std::abs(plane.s) * denominatorTerms) /
                       std::abs(denominator);
     return plane;
+}
+
+glm::dmat4 cameraRelative(const Float4x4& worldToClip, const Float3& eye) {
+    glm::dmat4 translate(1.0);
+    translate[3] = glm::dvec4(double(eye.x), double(eye.y), double(eye.z), 1.0);
+    return toGlm(worldToClip) * translate;
 }
 
 bool matrixEye(const glm::dmat4& m, glm::dvec3* eye) {

@@ -55,6 +55,11 @@ struct AxisPlane {
 AxisPlane axisPlane(const glm::dmat4& clipFromEye, const double (&rowScale)[4], double zNear,
                     double z0);
 
+// A world → clip matrix rebased to take camera-relative positions, M · translate(eye), in double
+// so the large translations cancel before anything is rounded to float: what every shader input
+// matrix is (frame_plan.cpp, pipeline/low_resolution.cpp) and what validation checks fits float.
+glm::dmat4 cameraRelative(const Float4x4& worldToClip, const Float3& eye);
+
 // The world point where clip x, y and w of a perspective matrix vanish (its eye); false when
 // those three rows are dependent (an orthographic matrix has w constant).
 bool matrixEye(const glm::dmat4& clipFromWorld, glm::dvec3* eye);

@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "tyndall/detail/matrix_conversion.h"
+#include "view_geometry.h"
 
 namespace tyndall::detail {
 
@@ -71,11 +72,10 @@ void beginTemporalFrame(TemporalState* s, bool temporalFilter, const ViewerDesc&
     if (viewer.resetHistory) s->historyValid = false, s->frame = 0;
     s->useHistory = s->historyValid;
     accumulationJitter(s->frame, jitterX, jitterY);
-    // Rebased in double like every other matrix (frame_plan.cpp): previous clip of a position
-    // relative to this frame's eye.
-    glm::dmat4 translate(1.0);
-    translate[3] = glm::dvec4(s->eye[0], s->eye[1], s->eye[2], 1.0);
-    copy(s->previousViewProjection.m, toGlm(viewer.previousViewProjection) * translate);
+    // Rebased in double like every other matrix: previous clip of a position relative to this
+    // frame's eye.
+    copy(s->previousViewProjection.m,
+         cameraRelative(viewer.previousViewProjection, viewer.eyePosition));
 }
 
 void endTemporalFrame(TemporalState* s) {
