@@ -288,7 +288,6 @@ LightReport* newReport(Context* context, LightType type) {
     return r;
 }
 
-
 // The cheapest solver that meets the volume's budget (lights/solver_choice.h), said at Debug.
 // `toLight`: the light's position in the camera-relative frame.
 LightSolver chooseSolver(Context* context, const LightDesc& light, const VolumeDesc& volume,

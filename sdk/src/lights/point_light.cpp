@@ -229,9 +229,6 @@ PointLutCells pointLutCells(PhaseFunction function, double g, uint32_t direction
     // The quadrature's β nodes are the same on every row: p(cos 2β) and tan β are computed once
     // per node (gauss5's order, 5 per piece), so a row costs one exp per node. The values, and so
     // the sums, are those of evaluating pointLutIntegrand at each node.
-    static constexpr double kGaussX[3] = {0.0, 0.5384693101056831, 0.9061798459386640};
-    static constexpr double kGaussW[3] = {0.5688888888888889, 0.4786286704993665,
-                                          0.2369268850561891};
     const size_t pieces = size_t(n - 1) * kSub;
     std::vector<double> phase2(pieces * 5), tangent(pieces * 5), halfWidth(pieces);
     for (uint32_t i = 0; i + 1 < n; ++i)
@@ -240,8 +237,8 @@ PointLutCells pointLutCells(PhaseFunction function, double g, uint32_t direction
             const double a = (i + double(s) / kSub) * hx * kHalfPi;
             const double b = (i + double(s + 1) / kSub) * hx * kHalfPi;
             const double mid = 0.5 * (a + b), r = 0.5 * (b - a);
-            const double betas[5] = {mid, mid - r * kGaussX[1], mid + r * kGaussX[1],
-                                     mid - r * kGaussX[2], mid + r * kGaussX[2]};
+            const double betas[5] = {mid, mid - r * kGauss5Nodes[1], mid + r * kGauss5Nodes[1],
+                                     mid - r * kGauss5Nodes[2], mid + r * kGauss5Nodes[2]};
             halfWidth[piece] = r;
             for (int q = 0; q < 5; ++q) {
                 phase2[piece * 5 + q] = halfAnglePhase(function, g, betas[q]);
@@ -266,10 +263,11 @@ PointLutCells pointLutCells(PhaseFunction function, double g, uint32_t direction
                         fyy[q] = f * (w * w * d1 * d1 - w * d2);
                     }
                     const double r = halfWidth[piece];
-                    double value = kGaussW[0] * fyy[0], absPiece = kGaussW[0] * std::abs(fyy[0]);
+                    const double* weight = kGauss5Weights;
+                    double value = weight[0] * fyy[0], absPiece = weight[0] * std::abs(fyy[0]);
                     for (int q = 1; q < 3; ++q) {
-                        value += kGaussW[q] * (fyy[2 * q - 1] + fyy[2 * q]);
-                        absPiece += kGaussW[q] * (std::abs(fyy[2 * q - 1]) + std::abs(fyy[2 * q]));
+                        value += weight[q] * (fyy[2 * q - 1] + fyy[2 * q]);
+                        absPiece += weight[q] * (std::abs(fyy[2 * q - 1]) + std::abs(fyy[2 * q]));
                     }
                     sum += value * r;
                     absSum += absPiece * r;
