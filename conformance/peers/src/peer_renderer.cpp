@@ -9,6 +9,7 @@
 #include "peer_constants.h"
 #include "tyndall/detail/matrix_conversion.h"
 #include "tyndall/gpu_constants.h"
+#include "tyndall/suite/runner.h"
 
 #include "froxel_apply_comp.h"
 #include "froxel_inject_comp.h"
@@ -103,11 +104,7 @@ struct Buffer {
 // point 0 is 0 (the cell's centre, so a reset history's first frame is the single-frame grid's),
 // and the first b^k points of each axis cover it evenly.
 double haltonOffset(uint32_t index, uint32_t base) {
-    double value = 0.0, scale = 1.0;
-    for (uint32_t i = index; i > 0; i /= base) {
-        scale /= base;
-        value += scale * double(i % base);
-    }
+    const double value = suite::halton(index, base);
     return value < 0.5 ? value : value - 1.0;
 }
 
