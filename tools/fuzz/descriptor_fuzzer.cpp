@@ -56,7 +56,12 @@ struct Allocations {
     }
 };
 
-// Whether every float of a constant block is finite; names the first that is not.
+// Whether every float of a constant block is finite; names the first that is not. Every block is
+// checked whole: the fields a descriptor leaves ignored (g of a term that is not
+// Henyey-Greenstein, the terms past phaseTermCount, a light's unused direction or position) reach
+// the constants as fixed values (docs/hardening.md, "Findings" 6, 8, 9), the extinction's overflow
+// from finite coefficients ("Findings" 3) and the previous view-projection's or a shadow
+// element's overflow when rebased to this frame's eye ("Findings" 4, 7) are refused by validation.
 template <class Block> bool finite(const Block& block) {
     const float* values = reinterpret_cast<const float*>(&block);
     for (size_t i = 0; i < sizeof(Block) / sizeof(float); ++i)
@@ -67,16 +72,6 @@ template <class Block> bool finite(const Block& block) {
         }
     return true;
 }
-
-// The view constants, all of them: the fields the medium ignores (g of a term that is not
-// Henyey-Greenstein, the terms past phaseTermCount) reach them as 0 (docs/hardening.md,
-// "Findings" 6), and the extinction σa + Σ σs, which finite coefficients can overflow, is refused
-// by validation ("Findings" 3).
-bool finiteView(const td::GpuViewConstants& view) { return finite(view); }
-
-// The composite constants, all of them: the previous view-projection rebased to this frame's eye
-// included (docs/hardening.md, "Findings" 4: validation refuses one that overflows there).
-bool finiteComposite(const td::GpuCompositeConstants& composite) { return finite(composite); }
 
 // The stub backend: checks each pass against backend.h and records nothing. Its per-context
 // resources are a heap object, so a context that forgets destroyResources leaks visibly.
@@ -114,7 +109,7 @@ struct StubBackend {
             const auto* r = static_cast<Resources*>(resources);
             check(pass.kind == td::PassKind::BeginAccumulation || pass.view != nullptr,
                   "every pass but BeginAccumulation has view constants");
-            if (pass.view) check(finiteView(*pass.view), "view constants are finite");
+            if (pass.view) check(finite(*pass.view), "view constants are finite");
             const bool lightPass = pass.kind == td::PassKind::ScatteringToSceneDepth ||
                                    pass.kind == td::PassKind::ShadowVolumeMesh;
             if (lightPass) {
@@ -144,7 +139,7 @@ struct StubBackend {
             }
             if (pass.kind == td::PassKind::TemporalFilter || pass.kind == td::PassKind::Composite ||
                 pass.kind == td::PassKind::WriteOutputs)
-                check(pass.composite != nullptr && finiteComposite(*pass.composite),
+                check(pass.composite != nullptr && finite(*pass.composite),
                       "filter and composite passes have finite composite constants");
             return td::Status::Ok;
         };
