@@ -473,8 +473,8 @@ bool createRenderer(Gpu& gpu, const tyndall::scene::Scene& scene, const Renderer
         vkDestroyShaderModule(gpu.device, m, nullptr);
     if (!r->prepassPipeline || !r->shadowPipeline || !r->paraboloidPipeline ||
         !r->forwardPipeline || !r->skyPipeline || !r->tonemapPipeline || !r->exposurePipeline ||
-        !r->taaPipeline || !r->haloPipeline)
-        return fail(error, "creating the engine's pipelines failed");
+        !r->taaPipeline || !r->haloPipeline || !r->sampler || !r->linearSampler)
+        return fail(error, "creating the engine's pipelines or samplers failed");
 
     // Tyndall's backend adopts the engine's device, queue and HDR format.
     tyndall::vk::InitInfo info;
