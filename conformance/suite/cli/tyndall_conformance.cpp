@@ -152,11 +152,13 @@ int deriveCommand(RunOptions options, bool validation) {
             continue;
         }
         // A case with a spot or an omni light is held at High to the local lights' target.
-        CaseData data;
-        if (!loadCase(options.casesDir, name, &data, &error)) return fatal(error);
-        const bool localLights =
-            std::any_of(data.scene.lights.begin(), data.scene.lights.end(),
-                        [](const scene::SceneLight& l) { return l.light.type != LightType::Directional; });
+        scene::Scene scene;
+        const std::string scenePath =
+            (std::filesystem::path(options.casesDir) / name / kSceneFile).string();
+        if (!scene::loadScene(scenePath, &scene, &error)) return fatal(error);
+        const bool localLights = std::any_of(
+            scene.lights.begin(), scene.lights.end(),
+            [](const scene::SceneLight& l) { return l.light.type != LightType::Directional; });
         std::vector<DerivedTolerances> derived;
         for (const report::CaseResult& r : run.cases) {
             if (r.caseName != name) continue;
