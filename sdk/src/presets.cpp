@@ -48,13 +48,15 @@ VolumeDesc presetVolume(Quality quality) {
     // local-light cases, the table at High (2.5e-2: every term up to HG 0.5) is as accurate as
     // 12 Simpson panels or better and up to 2.4 times faster; at Ultra 24 panels are more accurate
     // on a spot through a window (p99 0.26 % against 0.8 %), so Ultra keeps the numerical rule
-    // (docs/accuracy.md "Local lights on the GPU").
+    // (docs/accuracy.md "Local lights on the GPU"). Low's 6 panels: with 4, the rule's own error on
+    // the lights the table cannot take (attenuation, Variable and narrow Fixed spots) was Low's
+    // largest on night_lamps (1080p: p99 23.5 %, against 10.2 % with 6 and 5.8 % with 8).
     VolumeDesc desc;
     desc.maxMeshResolution = kMaxVolumeMeshCells;
     switch (quality) {
     case Quality::Low:
         desc.solverErrorBudget = 5e-2f;
-        desc.integrationPanels = 4;
+        desc.integrationPanels = 6;
         desc.tessellationQuality = TessellationQuality::Medium;
         desc.targetRayResolution = 8.0f;
         desc.flatTolerance = 1e-5f;

@@ -695,7 +695,7 @@ TEST_CASE("a cascaded light records one scattering pass and one volume pass per 
     }
 }
 
-TEST_CASE("presets trade mesh density and view-dependent coarsening monotonically") {
+TEST_CASE("presets trade mesh density, view-dependent coarsening and the local solvers monotonically") {
     const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
     ShadowMapElement element;
     element.width = element.height = 512;
@@ -710,6 +710,9 @@ TEST_CASE("presets trade mesh density and view-dependent coarsening monotonicall
         // A longer target cell coarsens more; 0 turns the coarsening off.
         CHECK(finer.targetRayResolution <= coarser.targetRayResolution);
         CHECK(finer.flatTolerance <= coarser.flatTolerance);
+        // Local lights: a budget no looser and a numerical rule no coarser one preset up.
+        CHECK(finer.solverErrorBudget <= coarser.solverErrorBudget);
+        CHECK(finer.integrationPanels >= coarser.integrationPanels);
         // Accumulation resolution never drops from one preset to the next one up.
         CHECK(uint32_t(presetContext(order[i], 1920, 1080).downsample) <=
               uint32_t(presetContext(order[i - 1], 1920, 1080).downsample));
