@@ -101,6 +101,12 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
             float(plan.strideDenominator));
         set(c.meshLod, volume.targetRayResolution, volume.flatTolerance,
             volume.prefilterShadowMap ? 1.0f : 0.0f, 0.0f);
+        // Only a half-texel grid has midpoints to leave out (backend.h).
+        const bool halfTexel = plan.strideNumerator == 1 && plan.strideDenominator == 2 &&
+                               shadowDesc->layout != ShadowMapLayout::DualParaboloid;
+        set(c.meshRefine, halfTexel ? volume.twistTolerance : 0.0f,
+            volume.twistFillBudget > 0.0f ? volume.twistFillBudget : kUnlimitedFillBudget, 0.0f,
+            0.0f);
     }
     set(c.shadowSplit, 0.0f, ShadowElement::kUnboundedSplit, 0.0f, 0.0f);
     set(c.elementPlane, 0.0f, 0.0f, 0.0f, 1.0f);

@@ -3,7 +3,8 @@
 // accumulation resolution divides the first (the talk: the library runs at 1/2 to 1/4
 // resolution, bilateral upsampling keeping silhouettes); the tiled mesh's view-dependent levels
 // (targetRayResolution) and flat tiles cut the second, the grid density (tessellationQuality) sets
-// the detail it can keep. Ultra is the reference the others trade against: full resolution, a grid
+// the detail it can keep, and High's twist rule keeps the finer grid only where it is seen and
+// the frame can afford it. Ultra is the reference the others trade against: full resolution, a grid
 // line on every texel centre and midway, nothing coarsened. The temporal filter stays off in the
 // presets: it needs the engine's previous view-projection every frame (ViewerDesc), so turning
 // it on is the engine's decision; presetPostprocess sets the factor it then uses.
@@ -41,7 +42,15 @@ VolumeDesc presetVolume(Quality quality) {
     // TessellationQuality::Low, loses occluders thinner than two texels; on a 1080p view that
     // cost Low up to 5x the error of Medium's grid for 15 % of its time, docs/benchmark.md); targetRayResolution sets how far the view may coarsen it where cells look small;
     // flatTolerance how far from a plane a tile may be and still be drawn as one quad. Ultra never
-    // coarsens a tile that is not flat: it is the preset that keeps the method exact. Local
+    // coarsens a tile that is not flat: it is the preset that keeps the method exact. High draws
+    // Ultra's half-texel grid but keeps the midpoints only in the tiles whose cells' twist a view
+    // ray sees (twistTolerance: a sliver run above 0.1 of the tile's view depth), and only while
+    // the light volume's estimated fill is within 8 views (twistFillBudget): on the conformance
+    // cases at their stored size the estimate is 0.4 to 2.6 views everywhere but the foliage
+    // (35 on sunset_woods, 84 on cascaded_woods), so High refines the box and building
+    // silhouettes a low sun stretches across the map (sun_at_horizon's p99 at 1080p 4.6 % ->
+    // 0.88 %) and leaves the foliage, where refining every leaf cost what Ultra does, on the
+    // texel centres (docs/benchmark.md "Midpoints within a fill budget"). Local
     // lights: the solver budget picks the point table where its derived bound allows (isotropic
     // 6.2e-3, Rayleigh 8.6e-3, Henyey-Greenstein g = 0.5 2.1e-2 of a whole ray: worst cases at
     // the table's corners), the panels set the numerical rule's cost elsewhere. Measured on the
@@ -71,9 +80,11 @@ VolumeDesc presetVolume(Quality quality) {
     case Quality::High:
         desc.solverErrorBudget = 2.5e-2f;
         desc.integrationPanels = 12;
-        desc.tessellationQuality = TessellationQuality::Medium;
+        desc.tessellationQuality = TessellationQuality::High;
         desc.targetRayResolution = 1.0f;
         desc.flatTolerance = 1e-6f;
+        desc.twistTolerance = 0.1f;
+        desc.twistFillBudget = 8.0f;
         break;
     case Quality::Ultra:
         desc.solverErrorBudget = 2e-3f;

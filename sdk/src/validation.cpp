@@ -474,6 +474,8 @@ void validate(Validator& v, const VolumeDesc& d) {
                kMaxVolumeMeshCells);
     v.range("VolumeDesc.depthBias", d.depthBias, 0.0f, 1.0f, false, true);
     v.range("VolumeDesc.flatTolerance", d.flatTolerance, 0.0f, 0.01f, false, false);
+    v.range("VolumeDesc.twistTolerance", d.twistTolerance, 0.0f, 1.0f, false, false);
+    v.range("VolumeDesc.twistFillBudget", d.twistFillBudget, 0.0f, 1e6f, false, false);
     if (uint32_t(d.tessellationQuality) > uint32_t(TessellationQuality::High))
         v.fail("VolumeDesc.tessellationQuality", "is not a TessellationQuality");
     v.range("VolumeDesc.solverErrorBudget", d.solverErrorBudget, 0.0f, 1.0f, true, false);

@@ -90,7 +90,8 @@ TEST_CASE("a frame records the talk's workflow as passes with the timestamp slot
     CHECK(backend.passes[5].pass.timestampAfter == 3);
     CHECK(backend.passes[5].pass.stage == TimingStage::FilterComposite);
     CHECK(backend.passes[2].pass.shadowMap == &shadowTexture);
-    CHECK(backend.passes[2].pass.mesh.cellsU == 2 * 15 + 2); // Ultra: 2 cells per texel + borders
+    // Ultra: 2 cells per texel, the border bands and the doubled border line (backend.h).
+    CHECK(backend.passes[2].pass.mesh.cellsU == 2 * 15 + 3);
     CHECK(backend.passes[5].pass.sceneTarget == &target);
 
     destroyContext(ctx);
@@ -699,8 +700,9 @@ TEST_CASE("presets trade mesh density, view-dependent coarsening and the local s
     const Quality order[] = {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra};
     ShadowMapElement element;
     element.width = element.height = 512;
-    // Low, Medium and High: a line on every texel centre; Ultra midway too.
-    const uint32_t expectedCells[] = {511 + 2, 511 + 2, 511 + 2, 2 * 511 + 2};
+    // Low and Medium: a line on every texel centre; High and Ultra midway too (and the half-texel
+    // grid's doubled border line), High keeping the midpoints only where the twist is seen.
+    const uint32_t expectedCells[] = {511 + 2, 511 + 2, 2 * 511 + 3, 2 * 511 + 3};
     for (size_t i = 0; i < std::size(order); ++i)
         CHECK(tyndall::detail::planLightVolume(element, presetVolume(order[i])).cellsU ==
               expectedCells[i]);
@@ -719,4 +721,8 @@ TEST_CASE("presets trade mesh density, view-dependent coarsening and the local s
     }
     CHECK(presetContext(Quality::Ultra, 1920, 1080).downsample == DownsampleMode::Full);
     CHECK(presetVolume(Quality::Ultra).targetRayResolution == 0.0f); // exact: never coarsened
+    CHECK(presetVolume(Quality::Ultra).twistTolerance == 0.0f);      // every midpoint drawn
+    // High leaves midpoints out, within a fill budget; the presets below it have none.
+    CHECK(presetVolume(Quality::High).twistTolerance > 0.0f);
+    CHECK(presetVolume(Quality::High).twistFillBudget > 0.0f);
 }

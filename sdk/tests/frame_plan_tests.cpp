@@ -106,9 +106,11 @@ TEST_CASE("the light-volume grid follows the tessellation quality unless capped"
     ShadowMapElement e;
     e.width = 512, e.height = 256;
     VolumeDesc volume;
-    volume.tessellationQuality = TessellationQuality::High; // two cells per texel interval
-    CHECK(planLightVolume(e, volume).cellsU == 2 * 511 + 2);
-    CHECK(planLightVolume(e, volume).cellsV == 2 * 255 + 2);
+    // Two cells per texel interval, and the doubled border line that puts the even lines on
+    // the centres.
+    volume.tessellationQuality = TessellationQuality::High;
+    CHECK(planLightVolume(e, volume).cellsU == 2 * 511 + 3);
+    CHECK(planLightVolume(e, volume).cellsV == 2 * 255 + 3);
     volume.tessellationQuality = TessellationQuality::Low; // a line on every other centre
     CHECK(planLightVolume(e, volume).cellsU == 256 + 2);   // 255.5 intervals of 2, rounded up
     volume.tessellationQuality = TessellationQuality::Medium; // a line on every texel centre
@@ -132,9 +134,11 @@ TEST_CASE("the light-volume grid follows the tessellation quality unless capped"
 
 TEST_CASE("every preset puts the grid lines it promises on texel centres, 256² to 4096²") {
     // Where a preset's stride is whole, every interior line must be a texel centre; with a half
-    // stride (Ultra) every other one is and the rest lie midway. The last interior line is the
-    // last centre, so the border band is exactly the edge-clamped half texel. This is the
-    // property the old caps broke for power-of-two maps (2048² at High resampled off-centre).
+    // stride (High, Ultra) every even one is, so that the tiles drawn at level 1 (every other
+    // line, twistTolerance) keep to the centres, and the odd ones lie midway. The last interior
+    // line is the last centre, so the border band is exactly the edge-clamped half texel. This
+    // is the property the old caps broke for power-of-two maps (2048² at High resampled
+    // off-centre).
     for (uint32_t texels = 256; texels <= 4096; texels *= 2) {
         for (Quality q : {Quality::Low, Quality::Medium, Quality::High, Quality::Ultra}) {
             ShadowMapElement e;
@@ -150,12 +154,13 @@ TEST_CASE("every preset puts the grid lines it promises on texel centres, 256² 
             CHECK(plan.strideDenominator == promisedDenominator);
             CHECK(plan.strideNumerator == promisedNumerator);
             uint32_t centres = 0;
-            for (uint32_t line = 1; line < plan.cellsU; ++line) {
+            for (uint32_t line = plan.strideDenominator; line < plan.cellsU; ++line) {
                 uint32_t n = 0, d = 1;
                 gridLinePosition(plan, line, texels, &n, &d);
                 const bool centre = n % d == 0;
                 centres += centre ? 1 : 0;
                 if (plan.strideDenominator == 1) CHECK(centre);
+                if (plan.strideDenominator == 2) CHECK(centre == (line % 2 == 0));
                 CHECK(n <= (texels - 1) * d);
             }
             uint32_t n = 0, d = 1;
@@ -188,4 +193,33 @@ TEST_CASE("singular and scale-free matrices are told apart") {
     CHECK(determinantRatio(rankDeficient) <= kSingularRatio);
     const glm::mat4 far = glm::translate(glm::mat4(1.0f), glm::vec3(1e4f, 0, 1e4f)); // 10 km away
     CHECK(determinantRatio(fromGlm(far)) > kSingularRatio);
+}
+
+TEST_CASE("the twist rule and its fill budget reach the light constants where the grid has midpoints") {
+    // backend.h (GpuLightConstants::meshRefine): x = twistTolerance on a half-texel grid of a
+    // projective element, else 0; y = twistFillBudget in views, kUnlimitedFillBudget for 0.
+    ShadowMapDesc shadow;
+    shadow.width = shadow.height = 512;
+    shadow.elements[0].width = shadow.elements[0].height = 512;
+    shadow.elements[0].viewProjection = fromGlm(glm::orthoRH_ZO(-50.0f, 50.0f, -50.0f, 50.0f,
+                                                                0.0f, 200.0f));
+    LightDesc light;
+    VolumeDesc volume;
+    volume.tessellationQuality = TessellationQuality::High;
+    volume.twistTolerance = 0.1f;
+    GpuLightConstants l = makeLightConstants(light, &shadow, 0, volume, Float3{});
+    CHECK(l.meshRefine[0] == 0.1f);
+    CHECK(l.meshRefine[1] == kUnlimitedFillBudget);
+    volume.twistFillBudget = 8.0f;
+    l = makeLightConstants(light, &shadow, 0, volume, Float3{});
+    CHECK(l.meshRefine[1] == 8.0f);
+    // A texel-centre grid has no midpoints to leave out: the rule is off.
+    volume.tessellationQuality = TessellationQuality::Medium;
+    l = makeLightConstants(light, &shadow, 0, volume, Float3{});
+    CHECK(l.meshRefine[0] == 0.0f);
+    // Nor does a cap that doubles High's stride to whole texels.
+    volume.tessellationQuality = TessellationQuality::High;
+    volume.maxMeshResolution = 600;
+    l = makeLightConstants(light, &shadow, 0, volume, Float3{});
+    CHECK(l.meshRefine[0] == 0.0f);
 }

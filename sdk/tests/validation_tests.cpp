@@ -178,6 +178,8 @@ TEST_CASE("every bad descriptor field is rejected with its name in the message")
         {"ShadowMapDesc.elementCount", [](auto&, auto&, auto&, auto& s, auto&) { cascades(s, ShadowMapLayout::CascadedAtlas); s.elementCount = 0; }},
         {"VolumeDesc.targetRayResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.targetRayResolution = 65.0f; }},
         {"VolumeDesc.flatTolerance", [](auto&, auto&, auto&, auto&, auto& vol) { vol.flatTolerance = -1e-6f; }},
+        {"VolumeDesc.twistTolerance", [](auto&, auto&, auto&, auto&, auto& vol) { vol.twistTolerance = 1.5f; }},
+        {"VolumeDesc.twistFillBudget", [](auto&, auto&, auto&, auto&, auto& vol) { vol.twistFillBudget = -1.0f; }},
         {"VolumeDesc.maxMeshResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.maxMeshResolution = 0; }},
         {"VolumeDesc.maxMeshResolution", [](auto&, auto&, auto&, auto&, auto& vol) { vol.maxMeshResolution = kMaxVolumeMeshCells + 1; }},
         {"VolumeDesc.depthBias", [](auto&, auto&, auto&, auto&, auto& vol) { vol.depthBias = kNaN; }},

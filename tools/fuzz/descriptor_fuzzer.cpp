@@ -292,6 +292,8 @@ td::VolumeDesc mutateVolume(Mutator& m, td::VolumeDesc v) {
     v.maxMeshResolution = m.integer(v.maxMeshResolution);
     v.depthBias = m.real(v.depthBias);
     v.flatTolerance = m.real(v.flatTolerance);
+    v.twistTolerance = m.real(v.twistTolerance);
+    v.twistFillBudget = m.real(v.twistFillBudget);
     v.tessellationQuality = m.enumeration(v.tessellationQuality);
     v.prefilterShadowMap = m.flag(v.prefilterShadowMap);
     v.solverErrorBudget = m.real(v.solverErrorBudget);

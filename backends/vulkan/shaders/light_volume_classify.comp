@@ -4,6 +4,12 @@
 // tile decides its level or culls it, and appends it to its level's draw. The draws' instance
 // counts start at 0 (the backend resets them before the dispatch); a tile of level l adds the
 // kTileCells >> l rows it is drawn with, so draws[l] draws one triangle-strip instance per row.
+// With light.meshRefine.x > 0 (VolumeDesc::twistTolerance) a half-texel grid's tiles keep their
+// midpoints (level 0) only where their cells' twist is seen, and only while the light volume's
+// estimated fill stays within light.meshRefine.y (VolumeDesc::twistFillBudget); elsewhere they
+// are drawn at level 1 or coarser, on the texel centres alone. The fill is known only once every
+// tile is classified, so such a tile is left as a candidate (kCandidate, not yet appended) and a
+// second dispatch of this shader compiled with TYNDALL_REFINE_PASS decides it.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
@@ -12,6 +18,42 @@ TYNDALL_DECLARE_VOLUME_TILES
 #include "light_volume_tiles.glsl"
 
 layout(local_size_x = 64) in;
+// The twist rule and its fill budget (light.meshRefine): compiled in only for the pipeline that
+// uses it (volume/light_volume.cpp), since a CPU rasterizer runs even a branch no lane takes.
+layout(constant_id = 0) const bool kTwistRule = false;
+
+// A tile waiting for the refine pass (tiles.data[index] between the two dispatches).
+const uint kCandidate = 0xfffffffeu;
+// The fill counter: the light's estimated fill in units of 1 / kFillUnits of the view, and a flag
+// set when the sum wrapped (the host's reset zeroes both).
+const float kFillUnits = 1024.0;
+#define FILL_SUM tiles.draws[7].vertexCount
+#define FILL_WRAPPED tiles.draws[7].instanceCount
+
+// Appends a drawn tile to its level's draw (kTileCells >> level rows) and an inner one to the far
+// quads'.
+void appendRows(int index, uint level) {
+    uint rows = uint(kTileCells) >> level;
+    uint slot = atomicAdd(tiles.draws[level].instanceCount, rows) / rows;
+    tiles.data[tileTotal() * (1 + int(level)) + int(slot)] = uint(index);
+}
+void appendFarQuad(int index) {
+    uint farSlot = atomicAdd(tiles.draws[kFarQuadDraw].instanceCount, 1u);
+    tiles.data[tileTotal() * (1 + kTileLevels) + int(farSlot)] = uint(index);
+}
+
+#ifdef TYNDALL_REFINE_PASS
+// The refine pass: every candidate keeps its midpoints (level 0) when the whole light's estimated
+// fill is within the budget, else goes to level 1. Its far quad was appended by the first pass.
+void main() {
+    int index = int(gl_GlobalInvocationID.x);
+    if (index >= tileTotal() || tiles.data[index] != kCandidate) return;
+    bool within = FILL_WRAPPED == 0u && float(FILL_SUM) <= light.meshRefine.y * kFillUnits;
+    uint level = within ? 0u : 1u;
+    tiles.data[index] = level;
+    appendRows(index, level);
+}
+#else
 
 // True when all 8 corners lie strictly outside one side plane of the view (through the eye): no
 // view ray meets the box. The corners' convex hull contains the box's image (a projective map
@@ -31,6 +73,93 @@ bool outsideView(vec4 clip[8]) {
         above = above && c.y < -c.w;
     }
     return right || left || below || above;
+}
+
+// The area, in NDC units, a triangle of clip-space corners covers on the view: clipped to
+// w >= 1e-6 (the part ahead of the eye), projected, its vertices clamped to the view's rectangle
+// (a coarse stand-in for the side planes' clip, enough for an estimate).
+float viewArea(vec4 a, vec4 b, vec4 c) {
+    const float kNear = 1e-6;
+    if (min(a.w, min(b.w, c.w)) >= kNear) { // wholly ahead: no clip (the common case)
+        vec2 pa = clamp(a.xy / a.w, -1.0, 1.0), pb = clamp(b.xy / b.w, -1.0, 1.0),
+             pc = clamp(c.xy / c.w, -1.0, 1.0);
+        vec2 e = pb - pa, g = pc - pa;
+        return 0.5 * abs(e.x * g.y - e.y * g.x);
+    }
+    vec4 corners[3] = vec4[3](a, b, c);
+    vec2 polygon[4];
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+        vec4 p = corners[i], q = corners[(i + 1) % 3];
+        bool pIn = p.w >= kNear, qIn = q.w >= kNear;
+        if (pIn) polygon[n++] = clamp(p.xy / p.w, -1.0, 1.0);
+        if (pIn != qIn) {
+            vec4 r = mix(p, q, (kNear - p.w) / (q.w - p.w));
+            polygon[n++] = clamp(r.xy / max(r.w, kNear), -1.0, 1.0);
+        }
+    }
+    float twice = 0.0;
+    for (int i = 0; i < n; ++i) {
+        vec2 p = polygon[i], q = polygon[(i + 1) % n];
+        twice += p.x * q.y - p.y * q.x;
+    }
+    return 0.5 * abs(twice);
+}
+
+// The twist and the fill of the texel cells of [u0, u1] × [v0, v1] (reach is 0 on a half-texel
+// grid), for a tile that is drawn and not flat.
+// Twist (VolumeDesc::twistTolerance): the largest |r00 + r11 - r10 - r01| over the cells, each
+// texel's depth measured as a distance along the light: from the point at depth 0 on the tile's
+// centre column to the point at the texel's depth on it (exact for orthographic elements; for
+// perspective ones the centre column stands for its texels').
+// Fill (VolumeDesc::twistFillBudget): the projected area of the cells, each as two triangles on
+// its texel centres (what the texel-centre grid draws), in NDC units: the fragments the tile's
+// surface makes, over the view's NDC area of 4.
+void twistAndFill(int u0, int u1, int v0, int v1, vec2 centre, out float twist, out float fill) {
+    ivec2 texels = elementTexels();
+    vec4 columnOrigin = light.shadowInverseViewProjection * vec4(centre, 0.0, 1.0);
+    vec4 columnStep = light.shadowInverseViewProjection[2];
+    vec3 columnStart = columnOrigin.xyz / columnOrigin.w;
+    // A texel's clip position, affine in (u, v, depth).
+    mat4 texelToClip = view.viewProjection * light.shadowInverseViewProjection;
+    vec2 texelStep = 2.0 / vec2(texels);
+    vec4 rowStart = texelToClip * vec4((vec2(u0, v0) + 0.5) * texelStep - 1.0, 0.0, 1.0);
+    vec4 stepU = texelToClip[0] * texelStep.x, stepV = texelToClip[1] * texelStep.y;
+    vec4 stepDepth = texelToClip[2];
+    // The previous row's values; the current row's left and the previous row's up-left ones.
+    float previousRow[kTileCells + 2];
+    vec4 previousClip[kTileCells + 2];
+    for (int k = 0; k < kTileCells + 2; ++k) {
+        previousRow[k] = 0.0;
+        previousClip[k] = vec4(0.0);
+    }
+    float left = 0.0, upLeft = 0.0;
+    vec4 leftClip = vec4(0.0), upLeftClip = vec4(0.0);
+    twist = 0.0;
+    fill = 0.0;
+    for (int v = v0; v <= v1; ++v) {
+        for (int u = u0; u <= u1; ++u) {
+            float d = biasedTexel(ivec2(u, v));
+            vec4 w = columnOrigin + d * columnStep;
+            float r = distance(w.xyz / w.w, columnStart);
+            vec4 c = rowStart + float(u - u0) * stepU + d * stepDepth;
+            int k = min(u - u0, kTileCells + 1);
+            float up = previousRow[k];
+            vec4 upClip = previousClip[k];
+            // The cell from (u - 1, v - 1) to (u, v).
+            if (u > u0 && v > v0) {
+                twist = max(twist, abs(upLeft + r - up - left));
+                fill += viewArea(upLeftClip, upClip, c) + viewArea(upLeftClip, c, leftClip);
+            }
+            upLeft = up;
+            left = r;
+            previousRow[k] = r;
+            upLeftClip = upClip;
+            leftClip = c;
+            previousClip[k] = c;
+        }
+        rowStart += stepV;
+    }
 }
 
 void main() {
@@ -133,13 +262,75 @@ void main() {
             }
         }
     }
+    // The twist and the fill, for the tiles drawn.
+    bool twistWanted = kTwistRule && light.meshRefine.x > 0.0;
+    vec2 centre = 0.5 * (clipMin + clipMax);
+    float twist = 0.0, fill = 0.0;
+    bool budgeted = light.meshRefine.y < 3.0e38;
+    if (twistWanted && level != kCulled && (budgeted || level == 0u)) {
+        if (planar) {
+            // One quad: its two triangles on the corner texels.
+            mat4 texelToClip = view.viewProjection * light.shadowInverseViewProjection;
+            vec4 corner[4];
+            for (int i = 0; i < 4; ++i) {
+                ivec2 t = ivec2((i & 1) != 0 ? u1 : u0, (i & 2) != 0 ? v1 : v0);
+                corner[i] = texelToClip * vec4((vec2(t) + 0.5) / vec2(texels) * 2.0 - 1.0,
+                                               biasedTexel(t), 1.0);
+            }
+            fill = viewArea(corner[0], corner[1], corner[3]) + viewArea(corner[0], corner[3], corner[2]);
+        } else {
+            twistAndFill(u0, u1, v0, v1, centre, twist, fill);
+        }
+    }
+    // Midpoints where the twist is seen. A twisted cell drawn on its four texel centres departs
+    // from the bilinear surface by up to a quarter of its twist along the light; across a steep
+    // face (a silhouette a low sun stretches along the map) that moves the face sideways by about
+    // a quarter texel, a sliver a view ray at angle a to the light runs inside for
+    // min(twist / 4, texel / (4 sin a)): the ray's in-scattering is off by that length's share.
+    // The tile keeps its midpoints (a sixteenth of the twist) when that run exceeds
+    // twistTolerance times its nearest view depth (the least over its surface box's corners, a
+    // lower bound over the box, view depth being linear in it; a corner at or behind the eye keeps
+    // them for any twist), a at the least over the box's corners and centre.
+    if (level == 0u && twistWanted) {
+        bool seen = false;
+        if (twist > 0.0 && hi > lo) {
+            vec4 nearW = elementToWorld(vec3(centre, lo), false);
+            vec4 farW = elementToWorld(vec3(centre, hi), false);
+            vec3 along = normalize(farW.xyz - nearW.xyz); // the light's direction here
+            // A texel's side, the larger along u and v and at the surface's two depths.
+            vec2 texelClip = 2.0 / vec2(texels);
+            float texel = 0.0;
+            for (int z = 0; z < 2; ++z) {
+                float depth = z == 0 ? lo : hi;
+                vec3 base = (z == 0 ? nearW : farW).xyz;
+                texel = max(texel, distance(elementToWorld(vec3(centre + vec2(texelClip.x, 0.0), depth), false).xyz, base));
+                texel = max(texel, distance(elementToWorld(vec3(centre + vec2(0.0, texelClip.y), depth), false).xyz, base));
+            }
+            float nearest = 3.0e38, sinAngle = 1.0;
+            for (int i = 0; i < 9; ++i) {
+                vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x, (i & 2) != 0 ? clipMax.y : clipMin.y);
+                vec4 world = i == 8 ? 0.5 * (nearW + farW)
+                                    : elementToWorld(vec3(uv, (i & 4) != 0 ? hi : lo), false);
+                vec3 toPoint = world.xyz - view.eyePosition.xyz;
+                if (i < 8) nearest = min(nearest, dot(toPoint, light.viewAxis.xyz));
+                float l = length(toPoint);
+                if (l > 0.0) sinAngle = min(sinAngle, length(cross(toPoint / l, along)));
+            }
+            float run = min(0.25 * twist, 0.25 * texel / max(sinAngle, 1e-6));
+            seen = run > light.meshRefine.x * max(nearest, 0.0) && light.meshRefine.x < 0.99;
+        }
+        if (!seen) level = 1u;
+        else if (budgeted) level = kCandidate; // the refine pass decides
+    }
+    if (twistWanted && budgeted && level != kCulled) {
+        // Up to 2^20 units (1024 views) a tile; a sum that wraps is flagged (over any budget).
+        uint units = uint(min(0.25 * fill * kFillUnits, 1048576.0) + 0.5);
+        uint before = atomicAdd(FILL_SUM, units);
+        if (before + units < before) atomicOr(FILL_WRAPPED, 1u);
+    }
     tiles.data[index] = level;
     if (level == kCulled) return;
-    uint rows = uint(kTileCells) >> level;
-    uint slot = atomicAdd(tiles.draws[level].instanceCount, rows) / rows;
-    tiles.data[tileTotal() * (1 + int(level)) + int(slot)] = uint(index);
-    if (!border) {
-        uint farSlot = atomicAdd(tiles.draws[kFarQuadDraw].instanceCount, 1u);
-        tiles.data[tileTotal() * (1 + kTileLevels) + int(farSlot)] = uint(index);
-    }
+    if (level != kCandidate) appendRows(index, level);
+    if (!border) appendFarQuad(index);
 }
+#endif

@@ -17,18 +17,20 @@ bool reversedShadowDepth() { return light.shadowParams.z > 0.5; }
 float farDepth() { return reversedShadowDepth() ? 0.0 : 1.0; }
 
 // Grid line j in [0, cells] along an axis of `texels` texels: its clip coordinate and its position
-// in texel-centre space, s = i0 + f (texel i0's centre at s = i0). Lines 0 and `cells` lie on the
-// border (clamped to the outermost centres); interior line j at s = min((j - 1) stride,
-// texels - 1), stride = meshParams.z / meshParams.w. Integer arithmetic keeps s exact.
+// in texel-centre space, s = i0 + f (texel i0's centre at s = i0). Lines j < denominator and
+// `cells` lie on the border (clamped to the outermost centres); interior line j at
+// s = min((j - denominator) stride, texels - 1), stride = meshParams.z / meshParams.w =
+// numerator / denominator (backend.h: a half-texel grid's line 1 doubles line 0, so its even
+// lines are the texel centres). Integer arithmetic keeps s exact.
 void gridLine(int j, int cells, int texels, out float clip, out int i0, out float f) {
     int numerator = int(light.meshParams.z + 0.5), denominator = int(light.meshParams.w + 0.5);
-    if (j <= 0 || j >= cells) {
-        clip = j <= 0 ? -1.0 : 1.0;
-        i0 = j <= 0 ? 0 : texels - 1;
+    if (j < denominator || j >= cells) {
+        clip = j < denominator ? -1.0 : 1.0;
+        i0 = j < denominator ? 0 : texels - 1;
         f = 0.0;
         return;
     }
-    int n = min((j - 1) * numerator, (texels - 1) * denominator);
+    int n = min((j - denominator) * numerator, (texels - 1) * denominator);
     i0 = n / denominator;
     f = float(n - i0 * denominator) / float(denominator);
     clip = (float(i0) + f + 0.5) / float(texels) * 2.0 - 1.0;

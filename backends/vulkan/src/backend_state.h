@@ -142,7 +142,7 @@ struct Device : Common {
                    volumeVert = VK_NULL_HANDLE, volumeFrag = VK_NULL_HANDLE,
                    compositeFrag = VK_NULL_HANDLE, compositeOutputsFrag = VK_NULL_HANDLE,
                    classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
-                   classifyArrayComp = VK_NULL_HANDLE,
+                   classifyArrayComp = VK_NULL_HANDLE, refineComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
                    localScatteringFrag = VK_NULL_HANDLE, pointTableComp = VK_NULL_HANDLE;
@@ -150,8 +150,10 @@ struct Device : Common {
     VkShaderModule localFactorFrag[kLocalSolverSlots] = {}, localVolumeFrag[kLocalSolverSlots] = {};
     VkShaderModule falloffTableComp = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
-    VkPipeline classifyPipeline = VK_NULL_HANDLE;    // volume/light_volume.h
-    VkPipeline classifyArrayPipeline = VK_NULL_HANDLE; // the same, CascadedArray
+    // volume/light_volume.h: [1] with the twist rule (GpuLightConstants::meshRefine) compiled in.
+    VkPipeline classifyPipelines[2] = {};
+    VkPipeline classifyArrayPipelines[2] = {}; // the same, CascadedArray and Cube
+    VkPipeline refinePipeline = VK_NULL_HANDLE; // its refine pass (every layout)
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
     VkPipeline localFactorPipelines[kLocalSolverSlots] = {}; // lights/local.h, per LocalSolverSlot
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
@@ -168,7 +170,7 @@ struct Device : Common {
 struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
-    VkPipeline classify = VK_NULL_HANDLE, classifyArray = VK_NULL_HANDLE,
+    VkPipeline classify[2] = {}, classifyArray[2] = {}, refine = VK_NULL_HANDLE,
                lightFactor = VK_NULL_HANDLE, localFactor[kLocalSolverSlots] = {},
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE,
                pointTable = VK_NULL_HANDLE, falloffTable = VK_NULL_HANDLE;

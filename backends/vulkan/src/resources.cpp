@@ -19,6 +19,7 @@
 #include "fullscreen_vert.h"
 #include "light_volume_classify_array_comp.h"
 #include "light_volume_classify_comp.h"
+#include "light_volume_refine_comp.h"
 #include "local_factor_frag.h"
 #include "local_scattering_frag.h"
 #include "local_factor_table_frag.h"
@@ -320,6 +321,8 @@ Status createModules(Device& d) {
          "shadow_volume_mesh.vert (shadow-map array)", &d.volumeArrayVert},
         {light_volume_classify_array_comp, sizeof light_volume_classify_array_comp,
          "light_volume_classify.comp (shadow-map array)", &d.classifyArrayComp},
+        {light_volume_refine_comp, sizeof light_volume_refine_comp,
+         "light_volume_classify.comp (refine pass)", &d.refineComp},
         {directional_factor_frag, sizeof directional_factor_frag, "directional_factor.frag",
          &d.lightFactorFrag},
         {scene_distance_copy_frag, sizeof scene_distance_copy_frag, "scene_distance_copy.frag",
@@ -523,16 +526,26 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
 Status createDeviceObjects(Device& d) {
     if (Status s = createLayouts(d); s != Status::Ok) return s;
     if (Status s = createModules(d); s != Status::Ok) return s;
+    // The classification with the twist rule compiled in (constant_id 0, kTwistRule).
+    const VkBool32 twistRule = VK_TRUE;
+    const VkSpecializationMapEntry twistEntry{0, 0, sizeof twistRule};
+    const VkSpecializationInfo twist{1, &twistEntry, sizeof twistRule, &twistRule};
     const struct {
         VkShaderModule module;
         VkPipeline* pipeline;
         const char* name;
+        const VkSpecializationInfo* specialization;
     } computes[] = {
-        {d.classifyComp, &d.classifyPipeline, "tile classification pipeline"},
-        {d.classifyArrayComp, &d.classifyArrayPipeline,
-         "tile classification pipeline, shadow-map array"},
-        {d.pointTableComp, &d.pointTablePipeline, "point-light table pipeline"},
-        {d.falloffTableComp, &d.falloffTablePipeline, "falloff table pipeline"},
+        {d.classifyComp, &d.classifyPipelines[0], "tile classification pipeline", nullptr},
+        {d.classifyComp, &d.classifyPipelines[1], "tile classification pipeline, twist rule",
+         &twist},
+        {d.classifyArrayComp, &d.classifyArrayPipelines[0],
+         "tile classification pipeline, shadow-map array", nullptr},
+        {d.classifyArrayComp, &d.classifyArrayPipelines[1],
+         "tile classification pipeline, shadow-map array, twist rule", &twist},
+        {d.refineComp, &d.refinePipeline, "tile classification refine pipeline", nullptr},
+        {d.pointTableComp, &d.pointTablePipeline, "point-light table pipeline", nullptr},
+        {d.falloffTableComp, &d.falloffTablePipeline, "falloff table pipeline", nullptr},
     };
     for (const auto& c : computes) {
         VkComputePipelineCreateInfo classify{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -540,6 +553,7 @@ Status createDeviceObjects(Device& d) {
         classify.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
         classify.stage.module = c.module;
         classify.stage.pName = "main";
+        classify.stage.pSpecializationInfo = c.specialization;
         classify.layout = d.pipelineLayout;
         const VkResult r = d.vk.vkCreateComputePipelines(d.info.device, VK_NULL_HANDLE, 1,
                                                          &classify, d.info.allocator, c.pipeline);
@@ -593,15 +607,16 @@ void destroyDeviceObjects(Device& d) {
                 vk.vkDestroyPipeline(device, p.localVolumeFan[solver][slot], a);
             }
         }
-    for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipeline,
-                         d.classifyArrayPipeline,
+    for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipelines[0],
+                         d.classifyPipelines[1], d.classifyArrayPipelines[0],
+                         d.classifyArrayPipelines[1], d.refinePipeline,
                          d.lightFactorPipeline, d.localFactorPipelines[0],
                          d.localFactorPipelines[1], d.localFactorPipelines[2], d.temporalPipeline,
                          d.pointTablePipeline, d.falloffTablePipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
-                             d.volumeArrayVert, d.classifyArrayComp,
+                             d.volumeArrayVert, d.classifyArrayComp, d.refineComp,
                              d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag[0],
                              d.localFactorFrag[1], d.localFactorFrag[2], d.localScatteringFrag,
@@ -746,8 +761,11 @@ Status create(View& v, const BackendResourceDesc& desc) {
     ViewPipelines& p = v.pipelines;
     p.layout = d.pipelineLayout;
     p.accumulation = d.accumulation[sampleSlot(v.low.samples)];
-    p.classify = d.classifyPipeline;
-    p.classifyArray = d.classifyArrayPipeline;
+    for (uint32_t rule = 0; rule < 2; ++rule) {
+        p.classify[rule] = d.classifyPipelines[rule];
+        p.classifyArray[rule] = d.classifyArrayPipelines[rule];
+    }
+    p.refine = d.refinePipeline;
     p.lightFactor = d.lightFactorPipeline;
     for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver)
         p.localFactor[solver] = d.localFactorPipelines[solver];

@@ -7,7 +7,10 @@
 // adds or removes a whole F(t) at that pixel: L < 0 or L > F(d) by far more than rounding. The
 // frames mix every classification: the default town (flat ground and roofs, box silhouettes, the
 // tree's alpha-tested crown, the camera under the sunset sun inside the shadowed columns) at
-// targets that coarsen from nothing to nearly everything, at each tessellation quality.
+// targets that coarsen from nothing to nearly everything, at each tessellation quality, and on
+// the half-texel grid with its midpoints kept only where the twist is seen (twistTolerance), so
+// level-0 tiles meet level-1 and coarser ones, without a fill budget and with one the frame is
+// within (the refine pass keeps the candidates at level 0) and one it is over (all to level 1).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -70,22 +73,91 @@ TEST_CASE("the tiled light volume is closed at every level mix: 0 <= L <= F(d)",
         for (TessellationQuality q :
              {TessellationQuality::Low, TessellationQuality::Medium, TessellationQuality::High}) {
             for (float target : {0.0f, 1.0f, 4.0f, 16.0f, 64.0f}) {
-                frame.volume = VolumeDesc{};
-                frame.volume.tessellationQuality = q;
-                frame.volume.targetRayResolution = target;
-                // A loose flatness too at the coarsest target, so flat tiles (one quad) meet
-                // stitched fine tiles along many edges.
-                frame.volume.flatTolerance = target >= 64.0f ? 1e-3f : 1e-6f;
-                const test::Separated result = test::renderSeparated(renderer, frame);
-                const Bounds b = checkBounds(frame, result.inScatter);
-                INFO("tessellation " << int(q) << ", targetRayResolution " << target);
-                std::printf("tessellation %d, target %4.0f px: %u samples below 0, %u above F(d), "
-                            "worst %.2e of F(d)\n",
-                            int(q), double(target), b.belowZero, b.aboveLit, b.worst);
-                CHECK(b.belowZero == 0);
-                CHECK(b.aboveLit == 0);
+                for (float twist : {0.0f, 1e-2f, 1.0f})
+                for (float budget : {0.0f, 1e-3f, 1e6f}) {
+                    // No midpoints to leave out below High; no budget without a twist rule.
+                    if (twist > 0.0f && q != TessellationQuality::High) continue;
+                    if (budget > 0.0f && twist == 0.0f) continue;
+                    frame.volume = VolumeDesc{};
+                    frame.volume.tessellationQuality = q;
+                    frame.volume.targetRayResolution = target;
+                    frame.volume.twistTolerance = twist;
+                    frame.volume.twistFillBudget = budget;
+                    // A loose flatness too at the coarsest target, so flat tiles (one quad) meet
+                    // stitched fine tiles along many edges.
+                    frame.volume.flatTolerance = target >= 64.0f ? 1e-3f : 1e-6f;
+                    const test::Separated result = test::renderSeparated(renderer, frame);
+                    const Bounds b = checkBounds(frame, result.inScatter);
+                    INFO("tessellation " << int(q) << ", targetRayResolution " << target
+                                         << ", twistTolerance " << twist << ", twistFillBudget "
+                                         << budget);
+                    std::printf("tessellation %d, target %4.0f px, twist %.2f, budget %g: %u "
+                                "samples below 0, %u above F(d), worst %.2e of F(d)\n",
+                                int(q), double(target), double(twist), double(budget),
+                                b.belowZero, b.aboveLit, b.worst);
+                    CHECK(b.belowZero == 0);
+                    CHECK(b.aboveLit == 0);
+                }
             }
         }
+    }
+    gpu.finish();
+}
+
+// VolumeDesc::twistFillBudget decides the tiles the twist rule selects all together, from the
+// light's estimated fill (backend.h): a budget the frame is within draws exactly the mesh of no
+// budget, one it is over exactly the mesh of a rule that selects nothing (twistTolerance 1: every
+// tile on its texel centres). The two renders of one mesh differ only in the order the tiles were
+// appended, so in the rounding of their sums: fp32 terms of ~6e-8 of F(d) each, a few hundred
+// faces a ray, well under 1e-4 of F(d). The sun at the horizon's twisted box silhouettes make the
+// two meshes differ by far more (a few % of F(d) along the streaks), so a budget that did nothing,
+// or did the wrong thing, fails.
+TEST_CASE("the fill budget keeps or drops the twisted tiles' midpoints all together",
+          "[volume]") {
+    scene::Scene s;
+    std::string error;
+    INFO(error);
+    REQUIRE(scene::loadScene(TYNDALL_SCENES_DIR "/../cases/sun_at_horizon/scene.scene", &s,
+                             &error));
+    s.camera.width = 320;
+    s.camera.height = 180;
+    const scene::BakedScene baked = scene::bake(s);
+    test::Frame frame = test::bakedFrame(s, baked);
+
+    test::Gpu gpu;
+    {
+        test::Renderer renderer(gpu, s.camera.width, s.camera.height);
+        auto render = [&](float twist, float budget) {
+            frame.volume = VolumeDesc{};
+            frame.volume.tessellationQuality = TessellationQuality::High;
+            frame.volume.twistTolerance = twist;
+            frame.volume.twistFillBudget = budget;
+            return test::renderSeparated(renderer, frame).inScatter;
+        };
+        const image::Image unlimited = render(0.1f, 0.0f), within = render(0.1f, 1e6f),
+                           over = render(0.1f, 1e-3f), centres = render(1.0f, 0.0f);
+        // The largest difference of two renders, relative to the pixel's F(d).
+        auto largest = [&](const image::Image& a, const image::Image& b) {
+            double worst = 0.0;
+            for (uint32_t y = 0; y < frame.depth.height; ++y)
+                for (uint32_t x = 0; x < frame.depth.width; ++x) {
+                    const test::Ray ray = test::pixelRay(frame.viewer, frame.depth, x, y);
+                    const glm::dvec3 lit = test::directionalF(frame.medium, frame.light,
+                                                              ray.direction, ray.distance);
+                    for (uint32_t c = 0; c < 3; ++c)
+                        worst = std::max(worst, std::abs(double(a.at(x, y, c)) - b.at(x, y, c)) /
+                                                    std::max(lit[int(c)], 1e-9));
+                }
+            return worst;
+        };
+        const double keep = largest(unlimited, within), drop = largest(over, centres),
+                     apart = largest(unlimited, centres);
+        std::printf("within the budget vs none: %.2e of F(d); over it vs centres only: %.2e; "
+                    "the two meshes apart: %.2e\n",
+                    keep, drop, apart);
+        CHECK(keep <= 1e-4);
+        CHECK(drop <= 1e-4);
+        CHECK(apart > 1e-2);
     }
     gpu.finish();
 }

@@ -41,7 +41,10 @@ using TextureHandle = const void*;
 // spotParams, attenuation, elementPlane), PassKind::PointLightTable, PassDesc::bounds.
 // 7: the Fixed spot falloff's table (LightSolver::FalloffTable, localParams.w = 3),
 // PassKind::FalloffTable, BackendInterface::numericalNodeCost.
-constexpr uint32_t kBackendInterfaceVersion = 7;
+// 8: the half-texel grid's doubled border line and its midpoints only where the twist is seen,
+// within a fill budget (GpuLightConstants::meshRefine, VolumeDesc::twistTolerance,
+// twistFillBudget, kUnlimitedFillBudget); kMaxVolumeMeshCells 8193.
+constexpr uint32_t kBackendInterfaceVersion = 8;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and
@@ -131,10 +134,12 @@ enum class TimingStage : uint32_t { Begin, RenderVolume, FilterComposite };
 enum class VolumeMesh : uint32_t {
     None,
     // The grid. A (cellsU + 1) × (cellsV + 1) vertex grid over the shadow element in its clip
-    // space. Lines 0 and cellsU lie on the element's border (u = 0, 1); interior line j
-    // (1 <= j < cellsU) lies at texel-centre coordinate s = min((j - 1) · stride, texels - 1),
-    // stride = strideNumerator / strideDenominator texels (1/2, 1, 2, 4 ...), so with a whole stride
-    // every interior line is a texel centre (likewise for v). Each vertex sits at the canonical
+    // space. Lines j < strideDenominator and cellsU lie on the element's border (u = 0, 1);
+    // interior line j (strideDenominator <= j < cellsU) lies at texel-centre coordinate
+    // s = min((j - strideDenominator) · stride, texels - 1), stride = strideNumerator /
+    // strideDenominator texels (1/4, 1/2, 1, 2, 4 ...), so with a whole stride every interior line
+    // is a texel centre, and with 1/2 every even one (line 1 doubles line 0, a column of zero
+    // width, so that the levels >= 1 below keep to the centres; likewise for v). Each vertex sits at the canonical
     // (bilinear, edge-clamped) stored depth at its position plus the depth bias, clamped to the
     // far plane; with a whole stride N >= 2 and meshLod.z = 1, at the tent-filtered depth instead:
     // the separable weights (N - |k|) / N² over the texels i0 + k, |k| < N, edge-clamped, around
@@ -154,7 +159,27 @@ enum class VolumeMesh : uint32_t {
     //    are constant (its border band is edge-clamped, not planar);
     //  - otherwise the coarsest level whose cells still measure at most targetRayResolution
     //    pixels on screen (the bounding box of the tile's surface projected; level 0 when part of
-    //    it is behind the eye or targetRayResolution is 0).
+    //    it is behind the eye or targetRayResolution is 0);
+    //  - with light.meshRefine.x > 0 (VolumeDesc::twistTolerance; a half-texel grid), a tile
+    //    that would be drawn at level 0 is drawn at level 1 (its texel centres alone) unless
+    //    min(T / 4, S / (4 sin a)) > meshRefine.x · max(N, 0): T its largest cell twist
+    //    |r00 + r11 − r01 − r10| over the texel cells it interpolates, r a texel's depth as the
+    //    distance from the point at depth 0 on the tile's centre column (its clip rectangle's
+    //    centre) to the point at the texel's depth on it; S the larger distance from the centre
+    //    column's point to the points one texel along u and along v, at depths lo and hi (the
+    //    tile's least and greatest texel depth); N the least view depth dot(p − eye, viewAxis)
+    //    over the corners p of the tile's surface box (clip rectangle × [lo, hi]); a the least
+    //    angle between the light (the centre column, lo to hi) and the directions from the eye
+    //    to those corners and to the column's midpoint. A tile with T = 0 or lo = hi goes to
+    //    level 1. With meshRefine.y < kUnlimitedFillBudget (VolumeDesc::twistFillBudget), the
+    //    tiles that rule keeps at level 0 stay there only when the light's estimated fill is at
+    //    most meshRefine.y views, else they go to level 1: the fill is the sum over the tiles
+    //    drawn of the projected area, in views (NDC area / 4), of each tile's texel cells, each
+    //    cell as the two triangles on its four texel centres at their depths, the corners
+    //    clamped to the view's rectangle and cells with a corner at or behind the eye (clip
+    //    w <= 1e-6) left out; it is summed in units of 1/1024 view, at most 2^20 units a tile,
+    //    and a sum that overflows 32 bits counts as over any budget. (The Vulkan backend decides
+    //    it in a second dispatch, once every tile's share is summed.)
     // Where a tile meets a coarser (not culled) neighbour, its vertices on the shared edge snap
     // to the neighbour's vertices along it (rounding toward the tile's first line), so the
     // surface has no T-junctions and no cracks. The far plane is one quad per drawn tile (a fan
@@ -167,7 +192,10 @@ enum class VolumeMesh : uint32_t {
 
 constexpr uint32_t kVolumeTileCells = 16; // grid cells per tile side at level 0
 constexpr uint32_t kVolumeTileLevels = 5; // levels 0..4: cells of 1, 2, 4, 8, 16 grid cells
-constexpr uint32_t kMaxVolumeMeshCells = 8192; // grid cells per side at most (VolumeDesc cap)
+// Grid cells per side at most (VolumeDesc cap): a 4096² map's half-texel grid, 2 · 4095 + 3.
+constexpr uint32_t kMaxVolumeMeshCells = 8193;
+// GpuLightConstants::meshRefine.y without a fill budget (VolumeDesc::twistFillBudget 0).
+constexpr float kUnlimitedFillBudget = 3.0e38f;
 
 struct MeshPlan {
     VolumeMesh mesh = VolumeMesh::None;

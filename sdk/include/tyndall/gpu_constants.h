@@ -109,6 +109,10 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // space, hemisphere 1 the rest (the canonical split, docs/conventions.md); every other layout
     // (0, 0, 0, 1), all of space.
     TYNDALL_VEC4(elementPlane);
+    // Twisted tiles (VolumeMesh::TiledHeightfield): x = VolumeDesc::twistTolerance where it
+    // applies (a half-texel grid on a projective element; else 0: midpoints wherever the grid has
+    // them), y = VolumeDesc::twistFillBudget in views (kUnlimitedFillBudget for none), z, w = 0.
+    TYNDALL_VEC4(meshRefine);
 };
 
 // Filter and composite. GLSL: CompositeConstants composite.
@@ -137,7 +141,7 @@ TYNDALL_GPU_STRUCT(GpuCompositeConstants, CompositeConstants) {
 // the macros above, or a macro that expands wrongly, changes one of them.
 static_assert(sizeof(GpuViewConstants) == 368,
               "GpuViewConstants: std140 vec4 / mat4 members only");
-static_assert(sizeof(GpuLightConstants) == 336,
+static_assert(sizeof(GpuLightConstants) == 352,
               "GpuLightConstants: std140 vec4 / mat4 members only");
 static_assert(sizeof(GpuCompositeConstants) == 160,
               "GpuCompositeConstants: std140 vec4 / mat4 members only");

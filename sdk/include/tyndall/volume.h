@@ -24,16 +24,35 @@ struct VolumeDesc {
     // moving shadow boundaries by up to about that many pixels. 0 (the default: exact) keeps every
     // tile that is not flat at the density of tessellationQuality; the presets set it.
     float targetRayResolution = 0.0f;
-    // Upper bound on the grid's cells per side, [1, 8192] (at least 3 are drawn). When the
+    // Upper bound on the grid's cells per side, [1, 8193] (at least 3 are drawn). When the
     // tessellationQuality's grid would exceed it, the texel stride between grid lines doubles until
     // it fits, so the lines stay on texel centres.
-    uint32_t maxMeshResolution = 8192;
+    uint32_t maxMeshResolution = 8193;
     // Added to the stored shadow depth before comparing, shadow-map depth units, [0, 1).
     float depthBias = 0.0f;
     // A tile whose texels lie on one plane within this many shadow-depth units is drawn as one
     // quad, [0, 0.01]. The error it admits is a sliver of that thickness over the tile; 0 merges
     // only exactly planar tiles.
     float flatTolerance = 1e-6f;
+    // TessellationQuality::High's midpoints only where they are seen, [0, 1]; 0 (the default):
+    // everywhere. A cell drawn on its four texel centres alone departs from the canonical
+    // bilinear surface by up to a quarter of its twist (d00 + d11 - d01 - d10 along the light:
+    // an occluder's corner or a silhouette crossing the cell, which a low sun stretches across the
+    // map); across such a steep face that moves it sideways by about a quarter texel, a sliver a
+    // view ray nearly parallel to the light runs inside for a long way. A tile keeps its
+    // midpoints when that run, min(twist / 4, texel / (4 sin angle to the light)), exceeds
+    // twistTolerance times the tile's nearest view depth (backend.h); every other tile is drawn
+    // on its texel centres, as TessellationQuality::Medium draws it. With a half-texel grid only
+    // (TessellationQuality::High, not capped; not on dual-paraboloid elements).
+    float twistTolerance = 0.0f;
+    // With twistTolerance > 0: the light volume's estimated fill, in views (the area its surface
+    // covers on screen, summed over its layers: fragments per pixel), up to which the tiles that
+    // twistTolerance selects keep their midpoints; above it none of that light's do, [0, 1e6],
+    // 0 (the default): no limit. Refining every seen twist of a scene that is already mostly
+    // silhouettes (foliage at a low sun) adds fill where the frame can least afford it; a budget
+    // keeps the midpoints for the scenes whose volume is cheap (docs/benchmark.md). The switch is
+    // per light and per frame: a view whose fill crosses the budget changes those tiles at once.
+    float twistFillBudget = 0.0f;
     TessellationQuality tessellationQuality = TessellationQuality::Medium;
     // Where the grid's stride is 2 texels or more (TessellationQuality::Low, or a cap), place each
     // vertex at the tent-filtered stored depth over its stride (the talk's shadow-map pre-filter)

@@ -6,15 +6,17 @@ namespace tyndall::detail {
 
 GridAxis planGridAxis(uint32_t texels, uint32_t strideNumerator, uint32_t strideDenominator) {
     // Interior lines run from the first texel centre to the last (texels - 1 intervals), the last
-    // one clamped onto the last centre; the border bands add one cell each side. Three cells is
-    // the least that still reproduces a flat, tilted surface.
+    // one clamped onto the last centre; the border bands add one cell each side, and a half-texel
+    // grid one more of zero width (its line 1 on the border too, backend.h), which puts its even
+    // lines on the texel centres. Three cells is the least that still reproduces a flat, tilted
+    // surface.
     const uint32_t intervals = std::max<uint32_t>(texels, 2) - 1;
     GridAxis axis;
     axis.strideNumerator = strideNumerator;
     axis.strideDenominator = strideDenominator;
     const uint32_t interior =
         (intervals * strideDenominator + strideNumerator - 1) / strideNumerator;
-    axis.cells = std::max<uint32_t>(interior + 2, 3);
+    axis.cells = std::max<uint32_t>(interior + 1 + strideDenominator, 3);
     return axis;
 }
 
@@ -62,7 +64,10 @@ MeshPlan planElementVolume(const ShadowMapDesc& desc, uint32_t element, const Vo
 
 void gridLinePosition(const MeshPlan& plan, uint32_t line, uint32_t texels, uint32_t* numerator,
                       uint32_t* denominator) {
-    const uint64_t n = uint64_t(line - 1) * plan.strideNumerator;
+    // Lines before the first interior one lie on the border, at the first centre's coordinate.
+    const uint64_t n =
+        uint64_t(line > plan.strideDenominator ? line - plan.strideDenominator : 0) *
+        plan.strideNumerator;
     const uint64_t last = uint64_t(texels - 1) * plan.strideDenominator;
     *numerator = uint32_t(std::min(n, last));
     *denominator = plan.strideDenominator;

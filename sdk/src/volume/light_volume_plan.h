@@ -27,8 +27,9 @@ MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volu
 // lamp_fence_paraboloid at Ultra (0.024 %, 0.56 % at quarter texels).
 MeshPlan planElementVolume(const ShadowMapDesc& desc, uint32_t element, const VolumeDesc& volume);
 
-// Texel-centre coordinate of interior grid line j (1 <= j < cells) as numerator / denominator: the
-// lines of a whole stride are texel centres exactly.
+// Texel-centre coordinate of interior grid line j (strideDenominator <= j < cells) as numerator /
+// denominator (0 for the border lines before it): the lines of a whole stride are texel centres
+// exactly, a half-texel grid's even ones.
 void gridLinePosition(const MeshPlan& plan, uint32_t line, uint32_t texels, uint32_t* numerator,
                       uint32_t* denominator);
 

@@ -60,15 +60,27 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     pipelineBarrier(v.vk, cmd, &toClassify, 1, nullptr, 0);
 
+    const bool twistRule = pass.light && pass.light->meshRefine[0] > 0.0f;
+    const bool array = pass.shadowLayout == ShadowMapLayout::CascadedArray ||
+                       pass.shadowLayout == ShadowMapLayout::Cube;
     v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                           pass.shadowLayout == ShadowMapLayout::CascadedArray ||
-                                   pass.shadowLayout == ShadowMapLayout::Cube
-                               ? v.pipelines.classifyArray
-                               : v.pipelines.classify);
+                           (array ? v.pipelines.classifyArray : v.pipelines.classify)[twistRule]);
     pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass, nullptr, &shadowMap, false, true,
                     false);
     const uint32_t tiles = pass.mesh.tilesU * pass.mesh.tilesV;
     v.vk.vkCmdDispatch(cmd, (tiles + 63) / 64, 1, 1);
+
+    // Midpoints within a fill budget (backend.h): the first dispatch left the twisted tiles as
+    // candidates and summed the fill; the refine pass decides them from the whole light's sum.
+    if (twistRule && pass.light->meshRefine[1] < kUnlimitedFillBudget) {
+        const VkBufferMemoryBarrier2 toRefine = bufferBarrier(
+            v.volumeTiles, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        pipelineBarrier(v.vk, cmd, &toRefine, 1, nullptr, 0);
+        v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, v.pipelines.refine);
+        v.vk.vkCmdDispatch(cmd, (tiles + 63) / 64, 1, 1);
+    }
 
     const VkBufferMemoryBarrier2 toDraw =
         bufferBarrier(v.volumeTiles, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
