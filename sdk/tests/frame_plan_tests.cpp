@@ -223,3 +223,29 @@ TEST_CASE("the twist rule and its fill budget reach the light constants where th
     l = makeLightConstants(light, &shadow, 0, volume, Float3{});
     CHECK(l.meshRefine[0] == 0.0f);
 }
+
+TEST_CASE("a dual-paraboloid element under the twist rule gets the texel-centre quality's grid") {
+    // The rule cannot judge a paraboloid's tiles (meshRefine.x is 0 there), so High with the rule
+    // must not draw it at High's density everywhere: it gets Medium's grid (a paraboloid's cells
+    // are half as wide as its quality's: 1/2 texel), and without the rule High's (1/4).
+    ShadowMapDesc paraboloid;
+    paraboloid.layout = ShadowMapLayout::DualParaboloid;
+    paraboloid.elementCount = 2;
+    paraboloid.width = 256;
+    paraboloid.height = 128;
+    for (uint32_t i = 0; i < 2; ++i) {
+        paraboloid.elements[i].width = paraboloid.elements[i].height = 128;
+        paraboloid.elements[i].offsetX = 128 * i;
+    }
+    VolumeDesc volume;
+    volume.tessellationQuality = TessellationQuality::High;
+    CHECK(planElementVolume(paraboloid, 0, volume).strideDenominator == 4);
+    volume.twistTolerance = 0.1f;
+    const MeshPlan ruled = planElementVolume(paraboloid, 0, volume);
+    volume.twistTolerance = 0.0f;
+    volume.tessellationQuality = TessellationQuality::Medium;
+    const MeshPlan medium = planElementVolume(paraboloid, 0, volume);
+    CHECK(ruled.strideDenominator == 2);
+    CHECK(ruled.cellsU == medium.cellsU);
+    CHECK(ruled.cellsV == medium.cellsV);
+}

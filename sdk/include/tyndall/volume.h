@@ -43,7 +43,8 @@ struct VolumeDesc {
     // midpoints when that run, min(twist / 4, texel / (4 sin angle to the light)), exceeds
     // twistTolerance times the tile's nearest view depth (backend.h); every other tile is drawn
     // on its texel centres, as TessellationQuality::Medium draws it. With a half-texel grid only
-    // (TessellationQuality::High, not capped; not on dual-paraboloid elements).
+    // (TessellationQuality::High, not capped); a dual-paraboloid element, whose tiles the rule
+    // cannot judge, is then drawn with TessellationQuality::Medium's grid.
     float twistTolerance = 0.0f;
     // With twistTolerance > 0: the light volume's estimated fill, in views (the area its surface
     // covers on screen, summed over its layers: fragments per pixel), up to which the tiles that

@@ -58,8 +58,17 @@ MeshPlan planLightVolume(const ShadowMapElement& element, const VolumeDesc& volu
 }
 
 MeshPlan planElementVolume(const ShadowMapDesc& desc, uint32_t element, const VolumeDesc& volume) {
-    return plan(desc.elements[element], volume,
-                desc.layout == ShadowMapLayout::DualParaboloid ? 2 : 1);
+    const bool paraboloid = desc.layout == ShadowMapLayout::DualParaboloid;
+    // The twist rule cannot judge a paraboloid's tiles (its mapping is not projective, and its
+    // grid is already twice as fine), so where the rule is asked for, such an element gets the
+    // grid the rule leaves wherever no twist is seen: TessellationQuality::Medium's.
+    if (paraboloid && volume.twistTolerance > 0.0f &&
+        volume.tessellationQuality == TessellationQuality::High) {
+        VolumeDesc centres = volume;
+        centres.tessellationQuality = TessellationQuality::Medium;
+        return plan(desc.elements[element], centres, 2);
+    }
+    return plan(desc.elements[element], volume, paraboloid ? 2 : 1);
 }
 
 void gridLinePosition(const MeshPlan& plan, uint32_t line, uint32_t texels, uint32_t* numerator,
