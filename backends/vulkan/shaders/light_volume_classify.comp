@@ -106,6 +106,9 @@ float viewArea(vec4 a, vec4 b, vec4 c) {
     return 0.5 * abs(twice);
 }
 
+// Element clip (u, v, stored depth) to the view's clip space: a texel's position on screen.
+mat4 elementToViewClip() { return view.viewProjection * light.shadowInverseViewProjection; }
+
 // The twist and the fill of the texel cells of [u0, u1] × [v0, v1] (reach is 0 on a half-texel
 // grid), for a tile that is drawn and not flat.
 // Twist (VolumeDesc::twistTolerance): the largest |r00 + r11 - r10 - r01| over the cells, each
@@ -121,7 +124,7 @@ void twistAndFill(int u0, int u1, int v0, int v1, vec2 centre, out float twist, 
     vec4 columnStep = light.shadowInverseViewProjection[2];
     vec3 columnStart = columnOrigin.xyz / columnOrigin.w;
     // A texel's clip position, affine in (u, v, depth).
-    mat4 texelToClip = view.viewProjection * light.shadowInverseViewProjection;
+    mat4 texelToClip = elementToViewClip();
     vec2 texelStep = 2.0 / vec2(texels);
     vec4 rowStart = texelToClip * vec4((vec2(u0, v0) + 0.5) * texelStep - 1.0, 0.0, 1.0);
     vec4 stepU = texelToClip[0] * texelStep.x, stepV = texelToClip[1] * texelStep.y;
@@ -270,14 +273,15 @@ void main() {
     if (twistWanted && level != kCulled && (budgeted || level == 0u)) {
         if (planar) {
             // One quad: its two triangles on the corner texels.
-            mat4 texelToClip = view.viewProjection * light.shadowInverseViewProjection;
+            mat4 texelToClip = elementToViewClip();
             vec4 corner[4];
             for (int i = 0; i < 4; ++i) {
                 ivec2 t = ivec2((i & 1) != 0 ? u1 : u0, (i & 2) != 0 ? v1 : v0);
                 corner[i] = texelToClip * vec4((vec2(t) + 0.5) / vec2(texels) * 2.0 - 1.0,
                                                biasedTexel(t), 1.0);
             }
-            fill = viewArea(corner[0], corner[1], corner[3]) + viewArea(corner[0], corner[3], corner[2]);
+            fill = viewArea(corner[0], corner[1], corner[3]) +
+                   viewArea(corner[0], corner[3], corner[2]);
         } else {
             twistAndFill(u0, u1, v0, v1, centre, twist, fill);
         }
