@@ -54,15 +54,22 @@ Bounds checkBounds(const test::Frame& frame, const image::Image& inScatter) {
     return b;
 }
 
+// A scene file at a small test frame, 320 x 180.
+scene::Scene loadSmall(const char* path) {
+    scene::Scene s;
+    std::string error;
+    const bool loaded = scene::loadScene(path, &s, &error);
+    INFO(path << ": " << error);
+    REQUIRE(loaded);
+    s.camera.width = 320;
+    s.camera.height = 180;
+    return s;
+}
+
 } // namespace
 
 TEST_CASE("the tiled light volume is closed at every level mix: 0 <= L <= F(d)", "[volume]") {
-    scene::Scene s;
-    std::string error;
-    INFO(error);
-    REQUIRE(scene::loadScene(TYNDALL_SCENES_DIR "/default.scene", &s, &error));
-    s.camera.width = 320;
-    s.camera.height = 180;
+    const scene::Scene s = loadSmall(TYNDALL_SCENES_DIR "/default.scene");
     const scene::BakedScene baked = scene::bake(s);
 
     test::Frame frame = test::bakedFrame(s, baked);
@@ -114,13 +121,7 @@ TEST_CASE("the tiled light volume is closed at every level mix: 0 <= L <= F(d)",
 // or did the wrong thing, fails.
 TEST_CASE("the fill budget keeps or drops the twisted tiles' midpoints all together",
           "[volume]") {
-    scene::Scene s;
-    std::string error;
-    INFO(error);
-    REQUIRE(scene::loadScene(TYNDALL_SCENES_DIR "/../cases/sun_at_horizon/scene.scene", &s,
-                             &error));
-    s.camera.width = 320;
-    s.camera.height = 180;
+    const scene::Scene s = loadSmall(TYNDALL_SCENES_DIR "/../cases/sun_at_horizon/scene.scene");
     const scene::BakedScene baked = scene::bake(s);
     test::Frame frame = test::bakedFrame(s, baked);
 
