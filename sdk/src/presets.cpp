@@ -50,7 +50,8 @@ VolumeDesc presetVolume(Quality quality) {
     // (35 on sunset_woods, 84 on cascaded_woods), so High refines the box and building
     // silhouettes a low sun stretches across the map (sun_at_horizon's p99 at 1080p 4.6 % ->
     // 0.88 %) and leaves the foliage, where refining every leaf cost what Ultra does, on the
-    // texel centres (docs/benchmark.md "Midpoints within a fill budget"). Local
+    // texel centres (docs/benchmark.md, "High: midpoints where the twist is seen, within a fill
+    // budget"). Local
     // lights: the solver budget picks the point table where its derived bound allows (isotropic
     // 6.2e-3, Rayleigh 8.6e-3, Henyey-Greenstein g = 0.5 2.1e-2 of a whole ray: worst cases at
     // the table's corners), the panels set the numerical rule's cost elsewhere. Measured on the

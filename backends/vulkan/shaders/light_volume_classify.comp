@@ -307,12 +307,16 @@ void main() {
             for (int z = 0; z < 2; ++z) {
                 float depth = z == 0 ? lo : hi;
                 vec3 base = (z == 0 ? nearW : farW).xyz;
-                texel = max(texel, distance(elementToWorld(vec3(centre + vec2(texelClip.x, 0.0), depth), false).xyz, base));
-                texel = max(texel, distance(elementToWorld(vec3(centre + vec2(0.0, texelClip.y), depth), false).xyz, base));
+                for (int axis = 0; axis < 2; ++axis) {
+                    vec2 step = axis == 0 ? vec2(texelClip.x, 0.0) : vec2(0.0, texelClip.y);
+                    vec3 neighbour = elementToWorld(vec3(centre + step, depth), false).xyz;
+                    texel = max(texel, distance(neighbour, base));
+                }
             }
             float nearest = 3.0e38, sinAngle = 1.0;
             for (int i = 0; i < 9; ++i) {
-                vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x, (i & 2) != 0 ? clipMax.y : clipMin.y);
+                vec2 uv = vec2((i & 1) != 0 ? clipMax.x : clipMin.x,
+                               (i & 2) != 0 ? clipMax.y : clipMin.y);
                 vec4 world = i == 8 ? 0.5 * (nearW + farW)
                                     : elementToWorld(vec3(uv, (i & 4) != 0 ? hi : lo), false);
                 vec3 toPoint = world.xyz - view.eyePosition.xyz;

@@ -139,11 +139,12 @@ enum class VolumeMesh : uint32_t {
     // s = min((j - strideDenominator) · stride, texels - 1), stride = strideNumerator /
     // strideDenominator texels (1/4, 1/2, 1, 2, 4 ...), so with a whole stride every interior line
     // is a texel centre, and with 1/2 every even one (line 1 doubles line 0, a column of zero
-    // width, so that the levels >= 1 below keep to the centres; likewise for v). Each vertex sits at the canonical
-    // (bilinear, edge-clamped) stored depth at its position plus the depth bias, clamped to the
-    // far plane; with a whole stride N >= 2 and meshLod.z = 1, at the tent-filtered depth instead:
-    // the separable weights (N - |k|) / N² over the texels i0 + k, |k| < N, edge-clamped, around
-    // its centre i0 (a partition of unity over the lines, so the mean depth is kept).
+    // width, so that the levels >= 1 below keep to the centres; likewise for v). Each vertex sits
+    // at the canonical (bilinear, edge-clamped) stored depth at its position plus the depth bias,
+    // clamped to the far plane; with a whole stride N >= 2 and meshLod.z = 1, at the
+    // tent-filtered depth instead: the separable weights (N - |k|) / N² over the texels i0 + k,
+    // |k| < N, edge-clamped, around its centre i0 (a partition of unity over the lines, so the
+    // mean depth is kept).
     //
     // Tiles. The grid is cut into tiles of kVolumeTileCells × kVolumeTileCells cells (the last
     // row and column of tiles may be narrower), tilesU × tilesV of them. A per-light compute pass
@@ -171,15 +172,17 @@ enum class VolumeMesh : uint32_t {
     //    over the corners p of the tile's surface box (clip rectangle × [lo, hi]); a the least
     //    angle between the light (the centre column, lo to hi) and the directions from the eye
     //    to those corners and to the column's midpoint. A tile with T = 0 or lo = hi goes to
-    //    level 1. With meshRefine.y < kUnlimitedFillBudget (VolumeDesc::twistFillBudget), the
-    //    tiles that rule keeps at level 0 stay there only when the light's estimated fill is at
-    //    most meshRefine.y views, else they go to level 1: the fill is the sum over the tiles
-    //    drawn of the projected area, in views (NDC area / 4), of each tile's texel cells, each
-    //    cell as the two triangles on its four texel centres at their depths, the corners
-    //    clamped to the view's rectangle and cells with a corner at or behind the eye (clip
-    //    w <= 1e-6) left out; it is summed in units of 1/1024 view, at most 2^20 units a tile,
-    //    and a sum that overflows 32 bits counts as over any budget. (The Vulkan backend decides
-    //    it in a second dispatch, once every tile's share is summed.)
+    //    level 1, and so does every tile when meshRefine.x >= 0.99. With meshRefine.y <
+    //    kUnlimitedFillBudget (VolumeDesc::twistFillBudget), the tiles that rule keeps at level 0
+    //    stay there only when the light's estimated fill is at most meshRefine.y views, else they
+    //    go to level 1: the fill is the sum over the tiles drawn of the projected area, in views
+    //    (NDC area / 4), of each tile's texel cells, each cell as the two triangles on its four
+    //    texel centres at their depths (a flat tile: the two triangles on its corner texels),
+    //    each clipped to clip w >= 1e-6 (the part ahead of the eye) and its vertices then clamped
+    //    to the view's rectangle; it is summed in units of 1/1024 view, rounded to nearest per
+    //    tile, at most 2^20 units a tile, and a sum that overflows 32 bits counts as over any
+    //    budget. (The Vulkan backend decides it in a second dispatch, once every tile's share
+    //    is summed.)
     // Where a tile meets a coarser (not culled) neighbour, its vertices on the shared edge snap
     // to the neighbour's vertices along it (rounding toward the tile's first line), so the
     // surface has no T-junctions and no cracks. The far plane is one quad per drawn tile (a fan

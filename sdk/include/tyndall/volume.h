@@ -35,8 +35,9 @@ struct VolumeDesc {
     // only exactly planar tiles.
     float flatTolerance = 1e-6f;
     // TessellationQuality::High's midpoints only where they are seen, [0, 1]; 0 (the default):
-    // everywhere. A cell drawn on its four texel centres alone departs from the canonical
-    // bilinear surface by up to a quarter of its twist (d00 + d11 - d01 - d10 along the light:
+    // everywhere; 0.99 or more: nowhere (every tile on its texel centres). A cell drawn on its
+    // four texel centres alone departs from the canonical bilinear surface by up to a quarter of
+    // its twist (d00 + d11 - d01 - d10 along the light:
     // an occluder's corner or a silhouette crossing the cell, which a low sun stretches across the
     // map); across such a steep face that moves it sideways by about a quarter texel, a sliver a
     // view ray nearly parallel to the light runs inside for a long way. A tile keeps its
