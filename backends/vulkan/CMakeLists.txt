@@ -31,13 +31,14 @@ foreach(source ${shader_sources})
                      DEPENDS ${shader_includes} COMMENT "Compiling shader ${source}")
 endforeach()
 # Variants compiled with defines, "source|name|define...": the light volume's shaders for a
-# 2D-array shadow map (CascadedArray, Cube), the classification's refine pass (every layout:
+# 2D-array shadow map (CascadedArray, Cube), the classification's refine and gate passes (every layout:
 # it reads only the tile buffer), and the local lights' (src/lights/local.h), where the
 # point-table solver reads the table, the Fixed falloff's also its moment tables (and their own
 # compute pass fills them), and the numerical one reads neither, each a module of its own.
 foreach(variant "shadow_volume_mesh.vert|shadow_volume_mesh_array_vert|-DTYNDALL_SHADOW_ARRAY=1"
                 "light_volume_classify.comp|light_volume_classify_array_comp|-DTYNDALL_SHADOW_ARRAY=1"
                 "light_volume_classify.comp|light_volume_refine_comp|-DTYNDALL_REFINE_PASS=1"
+                "light_volume_classify.comp|light_volume_gate_comp|-DTYNDALL_GATE_PASS=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_table_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_numerical_frag|-DTYNDALL_LOCAL_LIGHT=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_falloff_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1|-DTYNDALL_FALLOFF_TABLE=1"

@@ -26,6 +26,7 @@ struct Context {
     detail::Diagnostics diagnostics;
     uint32_t lightCount = 0; // lights of this frame that recorded passes
     uint32_t accumulationWidth = 0, accumulationHeight = 0;
+    uint32_t fillFallbackFactor = 1; // ContextDesc::fillFallback as a factor (1: none)
     FrameState state = FrameState::Idle;
     GpuViewConstants view{};
     Float3 eye; // the viewer's, for rebasing each light into the camera-relative frame
@@ -158,6 +159,8 @@ Status createContext(const ContextDesc& desc, Context** outContext) {
     resources.accumulationHeight = context->accumulationHeight;
     resources.msaaSamples = desc.msaaSamples;
     resources.temporalHistory = desc.temporalFilter;
+    context->fillFallbackFactor = detail::downsampleFactor(desc.fillFallback);
+    resources.fillFallbackFactor = context->fillFallbackFactor;
     resources.separateOutputs = desc.separateOutputs;
     resources.maxLightsPerFrame = desc.maxLightsPerFrame;
     resources.allocator = desc.allocator;
@@ -399,9 +402,14 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         }
     }
 
+    // The fill bound in views of this frame's accumulation (VolumeDesc::fillBudget).
+    const float fillBound =
+        detail::fillBoundViews(volume.fillBudget, context->viewport,
+                               detail::downsampleFactor(context->desc.downsample));
     // ScatteringToSceneDepth shares the first element's constants (PassDesc::shadowElement 0).
     GpuLightConstants constants =
-        detail::makeLightConstants(light, shadowDesc, 0, volume, context->eye, solver);
+        detail::makeLightConstants(light, shadowDesc, 0, volume, context->eye, solver,
+                                   context->fillFallbackFactor, fillBound);
     if (elementCount > 0) detail::setShadowSplit(&constants, elements[0], context->viewAxis);
     pass.stage = TimingStage::RenderVolume;
     pass.view = &context->view;
@@ -420,7 +428,8 @@ Status renderVolume(Context* context, CommandList cmd, TextureHandle shadowMap,
         const detail::ShadowElement& e = elements[i];
         if (i > 0) {
             constants =
-                detail::makeLightConstants(light, shadowDesc, e.index, volume, context->eye, solver);
+                detail::makeLightConstants(light, shadowDesc, e.index, volume, context->eye, solver,
+                                           context->fillFallbackFactor, fillBound);
             detail::setShadowSplit(&constants, e, context->viewAxis);
         }
         // A cube face whose volume (its frustum, to the far plane) misses the view draws

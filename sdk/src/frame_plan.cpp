@@ -59,13 +59,21 @@ float orientation(const glm::dmat4& m) { return glm::determinant(m) >= 0.0 ? 1.0
 
 } // namespace
 
+float fillBoundViews(float fillBudget, const Viewport& viewport, uint32_t accumulationFactor) {
+    const double f = double(accumulationFactor);
+    const double pixels = (double(viewport.width) / f) * (double(viewport.height) / f);
+    if (!(fillBudget > 0.0f) || !(pixels > 0.0)) return 0.0f;
+    return float(double(fillBudget) * 1e6 / pixels);
+}
+
 float shadowOrientation(const Float4x4& inverseViewProjection) {
     return orientation(toGlm(inverseViewProjection));
 }
 
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
                                      uint32_t element, const VolumeDesc& volume, const Float3& eye,
-                                     LightSolver solver) {
+                                     LightSolver solver, uint32_t fillFallbackFactor,
+                                     float fillBoundViews) {
     GpuLightConstants c{};
     set(c.intensity, light.intensity.x, light.intensity.y, light.intensity.z, float(light.type));
     // An omni light has no axis: LightDesc::spot is ignored for it (unvalidated, any value), so
@@ -104,9 +112,12 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         // Only a half-texel grid has midpoints to leave out (backend.h).
         const bool halfTexel = plan.strideNumerator == 1 && plan.strideDenominator == 2 &&
                                shadowDesc->layout != ShadowMapLayout::DualParaboloid;
+        // The fill bound: directional lights, in a context with a fallback to draw into.
+        const bool bounded = light.type == LightType::Directional && fillFallbackFactor > 1 &&
+                             fillBoundViews > 0.0f;
         set(c.meshRefine, halfTexel ? volume.twistTolerance : 0.0f,
-            volume.twistFillBudget > 0.0f ? volume.twistFillBudget : kUnlimitedFillBudget, 0.0f,
-            0.0f);
+            volume.twistFillBudget > 0.0f ? volume.twistFillBudget : kUnlimitedFillBudget,
+            bounded ? fillBoundViews : kUnlimitedFillBudget, float(fillFallbackFactor));
     }
     set(c.shadowSplit, 0.0f, ShadowElement::kUnboundedSplit, 0.0f, 0.0f);
     set(c.elementPlane, 0.0f, 0.0f, 0.0f, 1.0f);

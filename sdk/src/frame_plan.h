@@ -20,9 +20,17 @@ GpuViewConstants makeViewConstants(const ViewerDesc& viewer, const MediumDesc& m
 // `element` indexes shadowDesc.elements; shadowDesc may be null (unshadowed light). `eye` is the
 // viewer's eye: positions and matrices come out in the camera-relative frame (backend.h).
 // `solver`: the local light's (localParams.w); directional lights take LightSolver::Analytic.
+// `fillFallbackFactor`: the context's fill fallback (1: none); `fillBoundViews`:
+// VolumeDesc::fillBudget as a fill in views of this frame's accumulation (fillBoundViews), 0 for
+// none; a directional light gets the bound in meshRefine.z only with both.
 GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc* shadowDesc,
                                      uint32_t element, const VolumeDesc& volume, const Float3& eye,
-                                     LightSolver solver = LightSolver::Analytic);
+                                     LightSolver solver = LightSolver::Analytic,
+                                     uint32_t fillFallbackFactor = 1, float fillBoundViews = 0.0f);
+
+// VolumeDesc::fillBudget (millions of fragments) as a fill in views: divided by the pixels of the
+// viewport at the accumulation's resolution (viewport / factor per side); 0 for no budget.
+float fillBoundViews(float fillBudget, const Viewport& viewport, uint32_t accumulationFactor);
 
 // The viewer's forward axis (the direction clip w grows in; unit), the same in world and in the
 // camera-relative frame.

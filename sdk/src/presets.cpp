@@ -5,7 +5,10 @@
 // (targetRayResolution) and flat tiles cut the second, the grid density (tessellationQuality) sets
 // the detail it can keep, and High's twist rule keeps the finer grid only where it is seen and
 // the frame can afford it. Ultra is the reference the others trade against: full resolution, a grid
-// line on every texel centre and midway, nothing coarsened. The temporal filter stays off in the
+// line on every texel centre and midway, nothing coarsened. No preset sets the fill bound
+// (VolumeDesc::fillBudget, ContextDesc::fillFallback) yet: it halves the foliage's cost at High
+// and Ultra at 1080p, but its reconstruction between the coarser rays is not yet safe at thin
+// silhouettes (docs/benchmark.md, "The fill fallback"). The temporal filter stays off in the
 // presets: it needs the engine's previous view-projection every frame (ViewerDesc), so turning
 // it on is the engine's decision; presetPostprocess sets the factor it then uses.
 #include "tyndall/presets.h"

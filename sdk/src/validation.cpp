@@ -125,6 +125,11 @@ void validate(Validator& v, const ContextDesc& d) {
         v.fail("ContextDesc.downsample", "is not a DownsampleMode");
     if (d.msaaSamples != 1 && d.msaaSamples != 2 && d.msaaSamples != 4 && d.msaaSamples != 8)
         v.fail("ContextDesc.msaaSamples", "= %u, must be 1, 2, 4 or 8", d.msaaSamples);
+    if (uint32_t(d.fillFallback) > uint32_t(DownsampleMode::Quarter))
+        v.fail("ContextDesc.fillFallback", "is not a DownsampleMode");
+    else if (d.fillFallback != DownsampleMode::Full && d.msaaSamples != 1)
+        v.fail("ContextDesc.fillFallback", "must be Full with msaaSamples = %u (the fallback is "
+               "single-sampled)", d.msaaSamples);
     if (d.maxLightsPerFrame < 1 || d.maxLightsPerFrame > 1024)
         v.fail("ContextDesc.maxLightsPerFrame", "= %u, must be in [1, 1024]",
                d.maxLightsPerFrame);
@@ -476,6 +481,7 @@ void validate(Validator& v, const VolumeDesc& d) {
     v.range("VolumeDesc.flatTolerance", d.flatTolerance, 0.0f, 0.01f, false, false);
     v.range("VolumeDesc.twistTolerance", d.twistTolerance, 0.0f, 1.0f, false, false);
     v.range("VolumeDesc.twistFillBudget", d.twistFillBudget, 0.0f, 1e6f, false, false);
+    v.range("VolumeDesc.fillBudget", d.fillBudget, 0.0f, 1e6f, false, false);
     if (uint32_t(d.tessellationQuality) > uint32_t(TessellationQuality::High))
         v.fail("VolumeDesc.tessellationQuality", "is not a TessellationQuality");
     v.range("VolumeDesc.solverErrorBudget", d.solverErrorBudget, 0.0f, 1.0f, true, false);

@@ -22,6 +22,16 @@ Float4x4 fromGlm(const glm::mat4& m) {
     return out;
 }
 
+// One 512² orthographic element (a sun's), 100 m across and 200 m deep.
+ShadowMapDesc orthographicShadow512() {
+    ShadowMapDesc shadow;
+    shadow.width = shadow.height = 512;
+    shadow.elements[0].width = shadow.elements[0].height = 512;
+    shadow.elements[0].viewProjection = fromGlm(glm::orthoRH_ZO(-50.0f, 50.0f, -50.0f, 50.0f,
+                                                                0.0f, 200.0f));
+    return shadow;
+}
+
 } // namespace
 
 TEST_CASE("view constants carry the inverse and the medium's extinction") {
@@ -198,11 +208,7 @@ TEST_CASE("singular and scale-free matrices are told apart") {
 TEST_CASE("the twist rule and its fill budget reach the light constants where the grid has midpoints") {
     // backend.h (GpuLightConstants::meshRefine): x = twistTolerance on a half-texel grid of a
     // projective element, else 0; y = twistFillBudget in views, kUnlimitedFillBudget for 0.
-    ShadowMapDesc shadow;
-    shadow.width = shadow.height = 512;
-    shadow.elements[0].width = shadow.elements[0].height = 512;
-    shadow.elements[0].viewProjection = fromGlm(glm::orthoRH_ZO(-50.0f, 50.0f, -50.0f, 50.0f,
-                                                                0.0f, 200.0f));
+    const ShadowMapDesc shadow = orthographicShadow512();
     LightDesc light;
     VolumeDesc volume;
     volume.tessellationQuality = TessellationQuality::High;
@@ -222,6 +228,40 @@ TEST_CASE("the twist rule and its fill budget reach the light constants where th
     volume.maxMeshResolution = 600;
     l = makeLightConstants(light, &shadow, 0, volume, Float3{});
     CHECK(l.meshRefine[0] == 0.0f);
+}
+
+TEST_CASE("the fill bound reaches a directional light's constants in views of the accumulation") {
+    // backend.h: meshRefine.z = the bound in views (kUnlimitedFillBudget for none), w = the
+    // fallback's factor; VolumeDesc::fillBudget is in millions of fragments, so the views are
+    // fillBudget · 1e6 over the viewport's pixels at the accumulation's resolution.
+    Viewport viewport;
+    viewport.width = 1920;
+    viewport.height = 1080;
+    CHECK(fillBoundViews(32.0f, viewport, 1) == Approx(32e6 / (1920.0 * 1080.0)));
+    CHECK(fillBoundViews(32.0f, viewport, 2) == Approx(32e6 / (960.0 * 540.0)));
+    CHECK(fillBoundViews(0.0f, viewport, 1) == 0.0f);
+    const ShadowMapDesc shadow = orthographicShadow512();
+    LightDesc light;
+    VolumeDesc volume;
+    GpuLightConstants l = makeLightConstants(light, &shadow, 0, volume, Float3{},
+                                             LightSolver::Analytic, 4, 15.0f);
+    CHECK(l.meshRefine[2] == 15.0f);
+    CHECK(l.meshRefine[3] == 4.0f);
+    // No fallback to draw into, or no bound: none.
+    l = makeLightConstants(light, &shadow, 0, volume, Float3{}, LightSolver::Analytic, 1, 15.0f);
+    CHECK(l.meshRefine[2] == kUnlimitedFillBudget);
+    CHECK(l.meshRefine[3] == 1.0f);
+    l = makeLightConstants(light, &shadow, 0, volume, Float3{}, LightSolver::Analytic, 4, 0.0f);
+    CHECK(l.meshRefine[2] == kUnlimitedFillBudget);
+    // A local light: none either (its volume has no fallback path).
+    LightDesc spot;
+    spot.type = LightType::Spot;
+    spot.local.zNear = 0.1f;
+    spot.local.zFar = 100.0f;
+    spot.spot.cosOuter = 0.5f;
+    spot.spot.direction = {0.0f, -1.0f, 0.0f};
+    l = makeLightConstants(spot, &shadow, 0, volume, Float3{}, LightSolver::Numerical, 4, 15.0f);
+    CHECK(l.meshRefine[2] == kUnlimitedFillBudget);
 }
 
 TEST_CASE("a dual-paraboloid element under the twist rule gets the texel-centre quality's grid") {

@@ -47,6 +47,10 @@ const char* kUsage = R"(usage: tyndall-bench [options]
   --cache DIR         ground-truth cache (default out/bench/cache)
   --json PATH         also write the figures as JSON
   --validation        enable the Vulkan validation layer and fail on any message
+  --fill-budget B     a fill bound for every preset: VolumeDesc::fillBudget = B (millions of
+                      fragments, > 0), with --fill-fallback half | quarter (default quarter) as
+                      ContextDesc::fillFallback (no preset sets one)
+  --fill-fallback M   the fill fallback's resolution with --fill-budget: half or quarter
   --peers M,M         also measure peer methods, march and/or froxel, at each setting of their
                       ladders, interleaved with the presets, and compare at equal error
   --march-steps N,N   the ray march's ladder (default 8,16,32,64,128,256,512,1024)
@@ -80,6 +84,10 @@ struct Options {
     std::string cache = "out/bench/cache";
     std::string json;
     bool validation = false;
+    // --fill-budget, --fill-fallback: a fill bound for every preset (0: the presets' own).
+    float fillBudget = 0.0f;
+    DownsampleMode fillFallback = DownsampleMode::Quarter;
+    bool fillFallbackGiven = false;
     std::vector<peers::PeerSetting> peerSettings; // --peers: every setting, ladder order
     bool qualityGiven = false, peersGiven = false, repeatGiven = false;
     // --sweep: the axes in the order given, their case and points.
@@ -207,6 +215,17 @@ int parseArgs(int argc, char** argv, Options* o) {
             o->json = v;
         } else if (arg == "--validation") {
             o->validation = true;
+        } else if (arg == "--fill-budget") {
+            char* end = nullptr;
+            const float b = value() ? std::strtof(v.c_str(), &end) : 0.0f;
+            if (v.empty() || !end || *end != 0 || !(b > 0.0f) || !(b <= 1e6f))
+                return usageError("--fill-budget takes millions of fragments in (0, 1e6]");
+            o->fillBudget = b;
+        } else if (arg == "--fill-fallback") {
+            if (!value() || (v != "half" && v != "quarter"))
+                return usageError("--fill-fallback takes half or quarter");
+            o->fillFallback = v == "half" ? DownsampleMode::Half : DownsampleMode::Quarter;
+            o->fillFallbackGiven = true;
         } else if (arg == "--peers") {
             if (!value() || v.empty()) return usageError("--peers needs march, froxel or both");
             o->peersGiven = true;
@@ -289,6 +308,8 @@ int parseArgs(int argc, char** argv, Options* o) {
     }
     if (o->storedSize && o->sizeGiven)
         return usageError("--size and --stored-size exclude each other");
+    if (o->fillFallbackGiven && !(o->fillBudget > 0.0f))
+        return usageError("--fill-fallback needs --fill-budget");
     if (!o->sweeps.empty()) {
         if (o->storedSize)
             return usageError("--sweep and --stored-size exclude each other (a sweep bakes its "
@@ -534,7 +555,9 @@ bool runCase(const Options& o, vk::headless::Device& device, const CaseInputs& c
         if (!vk::headless::createColorTarget(device, black, &images.targets[i], error))
             return false;
         presets.push_back(std::make_unique<PresetFrames>());
-        if (!presets.back()->create(device, o.qualities[i], w, h, error)) return false;
+        if (!presets.back()->create(device, o.qualities[i], w, h, error, o.fillFallback,
+                                    o.fillBudget))
+            return false;
     }
     ReferencePass reference;
     if (!reference.create(device, w, h, error) || !reference.setDepth(images.depth, error))
@@ -887,6 +910,11 @@ int main(int argc, char** argv) {
     std::printf("device: %s\n", run.device.c_str());
     std::printf("size: %s, %zu case(s), %zu preset(s), pipeline statistics %s\n", run.size.c_str(),
                 names.size(), o.qualities.size(), run.statistics ? "on" : "unavailable");
+    if (o.fillBudget > 0.0f)
+        std::printf("fill bound on every preset: %g million fragments, fallback at %s "
+                    "resolution\n",
+                    double(o.fillBudget),
+                    o.fillFallback == DownsampleMode::Half ? "half" : "quarter");
     std::fflush(stdout);
 
     if (!o.sweeps.empty()) {

@@ -30,7 +30,8 @@ void PresetFrames::onMessage(Severity severity, const char* text, void* user) {
 }
 
 bool PresetFrames::create(vk::headless::Device& device, Quality quality, uint32_t width,
-                          uint32_t height, std::string* error) {
+                          uint32_t height, std::string* error, DownsampleMode fillFallback,
+                          float fillBudget) {
     destroy();
     device_ = &device;
     quality_ = quality;
@@ -45,6 +46,7 @@ bool PresetFrames::create(vk::headless::Device& device, Quality quality, uint32_
         return fail(error, preset + "createBackend: " + toString(status) +
                                (messages_.empty() ? "" : ": " + messages_.back()));
     ContextDesc desc = presetContext(quality, width, height);
+    if (fillBudget > 0.0f) desc.fillFallback = fillFallback;
     desc.backend = backend_;
     desc.messageCallback = &PresetFrames::onMessage;
     desc.messageUserData = this;
@@ -56,6 +58,7 @@ bool PresetFrames::create(vk::headless::Device& device, Quality quality, uint32_
         return fail(error, text);
     }
     volume_ = presetVolume(quality);
+    if (fillBudget > 0.0f) volume_.fillBudget = fillBudget;
     postprocess_ = presetPostprocess(quality);
 
     const VkPhysicalDeviceFeatures2* enabled = info.enabledFeatures;

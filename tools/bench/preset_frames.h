@@ -54,9 +54,11 @@ class PresetFrames {
 
     // A backend and a context with presetContext(quality, width, height), the preset's volume and
     // postprocess descriptors, and the statistics query when the device enabled
-    // pipelineStatisticsQuery. `device` must outlive this object.
+    // pipelineStatisticsQuery. `device` must outlive this object. A fill bound (--fill-fallback,
+    // --fill-budget: ContextDesc::fillFallback, VolumeDesc::fillBudget) replaces the preset's.
     bool create(vk::headless::Device& device, Quality quality, uint32_t width, uint32_t height,
-                std::string* error);
+                std::string* error, DownsampleMode fillFallback = DownsampleMode::Full,
+                float fillBudget = 0.0f);
     // Waits for the device to be idle first (the context may be in use).
     void destroy();
 

@@ -294,6 +294,7 @@ td::VolumeDesc mutateVolume(Mutator& m, td::VolumeDesc v) {
     v.flatTolerance = m.real(v.flatTolerance);
     v.twistTolerance = m.real(v.twistTolerance);
     v.twistFillBudget = m.real(v.twistFillBudget);
+    v.fillBudget = m.real(v.fillBudget);
     v.tessellationQuality = m.enumeration(v.tessellationQuality);
     v.prefilterShadowMap = m.flag(v.prefilterShadowMap);
     v.solverErrorBudget = m.real(v.solverErrorBudget);
@@ -334,6 +335,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     desc.framebufferHeight = m.integer(desc.framebufferHeight);
     desc.downsample = m.enumeration(desc.downsample);
     desc.msaaSamples = m.integer(desc.msaaSamples);
+    desc.fillFallback = m.enumeration(desc.fillFallback);
     desc.temporalFilter = m.flag(desc.temporalFilter);
     desc.maxLightsPerFrame = m.integer(m.pick(1u, 4u));
     desc.separateOutputs = m.flag(desc.separateOutputs);

@@ -21,16 +21,35 @@
 #define TYNDALL_BINDING_LIGHT_INTEGRAL 11
 #define TYNDALL_BINDING_POINT_TABLE_STORE 12
 #define TYNDALL_BINDING_FALLOFF_TABLE 13
+#define TYNDALL_BINDING_FILL_FALLBACK 14
 
-// The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): the indirect draws
-// (VkDrawIndirectCommand) of the tiles of each level and of the far quads, then `data`: the level
-// of every tile, then one list of tile indices per draw.
+// The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): a header of
+// TYNDALL_TILE_HEADER_SLOTS indirect draws (VkDrawIndirectCommand), then `data`: the level of
+// every tile, then one list of tile indices per level and for the far quads. The header:
+//   0 .. 7  the mesh's draws into the accumulation: the tile rows of levels 0 .. 4, the far
+//           quads, the border walls, the border fans (TYNDALL_MESH_DRAWS of them);
+//   8 .. 15 the same draws into the fill fallback (VolumeDesc::fillBudget): all instance counts
+//           0 unless the light's fill is over its bound, when the gate pass moves them here;
+//   16      the light's control word: vertexCount = its estimated fill (1/1024 view units),
+//           instanceCount = 1 where that sum wrapped, firstVertex = the factor its volume's
+//           fragments multiply their pixel by to read the light factor (1, or the fallback's k);
+//   17, 18  the frame's composite draws (a full-screen triangle): 17 the composite without the
+//           fallback, 18 the one that adds it back; the gate pass of a light over its bound
+//           swaps their instance counts (1, 0) to (0, 1).
+// The backend resets 0 .. 16 before each light's classification and 17, 18 at
+// BeginAccumulation.
 struct DrawIndirect {
     uint vertexCount;
     uint instanceCount;
     uint firstVertex;
     uint firstInstance;
 };
+#define TYNDALL_MESH_DRAWS 8
+#define TYNDALL_FALLBACK_DRAWS 8
+#define TYNDALL_CONTROL_SLOT 16
+#define TYNDALL_COMPOSITE_SLOT 17
+#define TYNDALL_FALLBACK_COMPOSITE_SLOT 18
+#define TYNDALL_TILE_HEADER_SLOTS 19
 
 // Each shader declares only the bindings it reads (the backend pushes exactly those).
 #define TYNDALL_DECLARE_VIEW                                                                       \
@@ -58,12 +77,12 @@ struct DrawIndirect {
 #endif
 #define TYNDALL_DECLARE_VOLUME_TILES                                                               \
     layout(std430, set = 0, binding = TYNDALL_BINDING_VOLUME_TILES) buffer VolumeTiles {          \
-        DrawIndirect draws[8];                                                                     \
+        DrawIndirect draws[TYNDALL_TILE_HEADER_SLOTS];                                             \
         uint data[];                                                                               \
     } tiles;
 #define TYNDALL_DECLARE_VOLUME_TILES_READONLY                                                      \
     layout(std430, set = 0, binding = TYNDALL_BINDING_VOLUME_TILES) readonly buffer VolumeTiles { \
-        DrawIndirect draws[8];                                                                     \
+        DrawIndirect draws[TYNDALL_TILE_HEADER_SLOTS];                                             \
         uint data[];                                                                               \
     } tiles;
 // The light's per-pixel factor: directional K and d (backends/vulkan/src/lights/directional.h),
@@ -92,6 +111,10 @@ struct DrawIndirect {
 // The scene distance at accumulation resolution, for the temporal filter and the composite.
 #define TYNDALL_DECLARE_ACCUMULATION_DISTANCE                                                      \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION_DISTANCE) uniform sampler2D accumulationDistance;
+// The fill fallback (VolumeDesc::fillBudget): the volumes of the lights over their bound, at 1/k
+// of the accumulation's resolution, pixel (a, b) on the ray of accumulation pixel (k a, k b).
+#define TYNDALL_DECLARE_FILL_FALLBACK                                                              \
+    layout(set = 0, binding = TYNDALL_BINDING_FILL_FALLBACK) uniform sampler2D fillFallback;
 // The previous frame's temporal filter output: rgb = in-scattering, a = its scene distance.
 #define TYNDALL_DECLARE_HISTORY                                                                    \
     layout(set = 0, binding = TYNDALL_BINDING_HISTORY) uniform sampler2D history;

@@ -10,6 +10,9 @@
 // are drawn at level 1 or coarser, on the texel centres alone. The fill is known only once every
 // tile is classified, so such a tile is left as a candidate (kCandidate, not yet appended) and a
 // second dispatch of this shader compiled with TYNDALL_REFINE_PASS decides it.
+// With light.meshRefine.z below kUnlimitedFillBudget (VolumeDesc::fillBudget) a third dispatch,
+// compiled with TYNDALL_GATE_PASS, sends a light whose estimated fill is over that bound to the
+// fill fallback: it moves the light's draws to the fallback's slots (constants.glsl).
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
@@ -18,17 +21,26 @@ TYNDALL_DECLARE_VOLUME_TILES
 #include "light_volume_tiles.glsl"
 
 layout(local_size_x = 64) in;
-// The twist rule and its fill budget (light.meshRefine): compiled in only for the pipeline that
-// uses it (volume/light_volume.cpp), since a CPU rasterizer runs even a branch no lane takes.
-layout(constant_id = 0) const bool kTwistRule = false;
+// The fill rules: the twist rule with its fill budget and the fill bound (light.meshRefine).
+// Compiled in only for the pipeline that uses them (volume/light_volume.cpp), since a CPU
+// rasterizer runs even a branch no lane takes.
+layout(constant_id = 0) const bool kFillRules = false;
 
 // A tile waiting for the refine pass (tiles.data[index] between the two dispatches).
 const uint kCandidate = 0xfffffffeu;
 // The fill counter: the light's estimated fill in units of 1 / kFillUnits of the view, and a flag
 // set when the sum wrapped (the host's reset zeroes both).
 const float kFillUnits = 1024.0;
-#define FILL_SUM tiles.draws[7].vertexCount
-#define FILL_WRAPPED tiles.draws[7].instanceCount
+#define FILL_SUM tiles.draws[TYNDALL_CONTROL_SLOT].vertexCount
+#define FILL_WRAPPED tiles.draws[TYNDALL_CONTROL_SLOT].instanceCount
+
+// The fill bound (VolumeDesc::fillBudget, light.meshRefine.z): the light's volume goes to the
+// fallback, at 1/k of the accumulation's resolution (k = light.meshRefine.w), when its whole
+// estimated fill is over it. Read once every tile is summed.
+bool overFillBound() {
+    return light.meshRefine.z < 3.0e38 &&
+           (FILL_WRAPPED != 0u || float(FILL_SUM) > light.meshRefine.z * kFillUnits);
+}
 
 // Appends a drawn tile to its level's draw (kTileCells >> level rows) and an inner one to the far
 // quads'.
@@ -42,16 +54,35 @@ void appendFarQuad(int index) {
     tiles.data[tileTotal() * (1 + kTileLevels) + int(farSlot)] = uint(index);
 }
 
-#ifdef TYNDALL_REFINE_PASS
+#if defined(TYNDALL_REFINE_PASS)
 // The refine pass: every candidate keeps its midpoints (level 0) when the whole light's estimated
 // fill is within the budget, else goes to level 1. Its far quad was appended by the first pass.
+// The budget is in the pixels of the target the volume is drawn into: a light over its fill
+// bound is drawn at 1/k of the resolution, k² fewer fragments for the same fill.
 void main() {
     int index = int(gl_GlobalInvocationID.x);
     if (index >= tileTotal() || tiles.data[index] != kCandidate) return;
-    bool within = FILL_WRAPPED == 0u && float(FILL_SUM) <= light.meshRefine.y * kFillUnits;
+    float scale = overFillBound() ? light.meshRefine.w * light.meshRefine.w : 1.0;
+    bool within =
+        FILL_WRAPPED == 0u && float(FILL_SUM) <= light.meshRefine.y * scale * kFillUnits;
     uint level = within ? 0u : 1u;
     tiles.data[index] = level;
     appendRows(index, level);
+}
+#elif defined(TYNDALL_GATE_PASS)
+// The gate pass, one invocation (of a single group) after every append: a light over its fill
+// bound moves its draws to the fallback's slots, sets the factor its fragments scale their pixel
+// by, and switches the frame's composite to the one that adds the fallback back.
+void main() {
+    if (gl_GlobalInvocationID.x != 0u || !overFillBound()) return;
+    for (int i = 0; i < TYNDALL_MESH_DRAWS; ++i) {
+        tiles.draws[TYNDALL_MESH_DRAWS + i] = tiles.draws[i];
+        tiles.draws[i].instanceCount = 0u;
+    }
+    uint k = uint(light.meshRefine.w + 0.5);
+    tiles.draws[TYNDALL_CONTROL_SLOT].firstVertex = k;
+    tiles.draws[TYNDALL_COMPOSITE_SLOT].instanceCount = 0u;
+    tiles.draws[TYNDALL_FALLBACK_COMPOSITE_SLOT].instanceCount = 1u;
 }
 #else
 
@@ -265,12 +296,13 @@ void main() {
             }
         }
     }
-    // The twist and the fill, for the tiles drawn.
-    bool twistWanted = kTwistRule && light.meshRefine.x > 0.0;
+    // The twist and the fill, for the tiles drawn: the fill where a budget or the bound reads it.
+    bool twistWanted = kFillRules && light.meshRefine.x > 0.0;
     vec2 centre = 0.5 * (clipMin + clipMax);
     float twist = 0.0, fill = 0.0;
     bool budgeted = light.meshRefine.y < 3.0e38;
-    if (twistWanted && level != kCulled && (budgeted || level == 0u)) {
+    bool fillWanted = kFillRules && ((twistWanted && budgeted) || light.meshRefine.z < 3.0e38);
+    if (level != kCulled && (fillWanted || (twistWanted && level == 0u))) {
         if (planar) {
             // One quad: its two triangles on the corner texels.
             mat4 texelToClip = elementToViewClip();
@@ -295,7 +327,9 @@ void main() {
     // twistTolerance times its nearest view depth (the least over its surface box's corners, a
     // lower bound over the box, view depth being linear in it; a corner at or behind the eye keeps
     // them for any twist), a at the least over the box's corners and centre.
-    if (level == 0u && twistWanted) {
+    // A loop of at most one pass, not an if: a CPU rasterizer leaves a loop no lane needs, so a
+    // pipeline with the rules compiled in for the fill bound alone does not run this.
+    for (int once = 0; once < 1 && level == 0u && twistWanted; ++once) {
         bool seen = false;
         if (twist > 0.0 && hi > lo) {
             vec4 nearW = elementToWorld(vec3(centre, lo), false);
@@ -330,7 +364,7 @@ void main() {
         if (!seen) level = 1u;
         else if (budgeted) level = kCandidate; // the refine pass decides
     }
-    if (twistWanted && budgeted && level != kCulled) {
+    if (fillWanted && level != kCulled) {
         // Up to 2^20 units (1024 views) a tile; a sum that wraps is flagged (over any budget).
         uint units = uint(min(0.25 * fill * kFillUnits, 1048576.0) + 0.5);
         uint before = atomicAdd(FILL_SUM, units);

@@ -19,6 +19,13 @@
 // cascade. Single maps have a = 0, b = 3e38: F(min(t, d)) as before, and their pipelines skip the
 // slab (kSlab false: on a CPU rasterizer a uniform branch still runs both sides under a mask).
 //
+// The fill fallback (VolumeDesc::fillBudget): a light over its bound is drawn into a target at
+// 1/k of the accumulation's resolution, whose pixel (a, b) lies on the ray of accumulation pixel
+// (k a, k b) (the viewport is scaled and shifted, volume/light_volume.cpp); its fragments read
+// that pixel's factor, so they integrate exactly that pixel's ray. k comes with the facing sign:
+// |inFrontSign| (the vertex stage's copy of the light's control word, constants.glsl), 1 for a
+// light drawn into the accumulation.
+//
 // Local lights (compiled with TYNDALL_LOCAL_LIGHT, and TYNDALL_POINT_TABLE for the table solver,
 // TYNDALL_FALLOFF_TABLE too for the Fixed falloff's):
 // F(t) is the in-scattering over [a, clamp(t, a, e)], [a, e] the pixel's lit candidate interval
@@ -48,12 +55,12 @@ TYNDALL_DECLARE_LIGHT_INTEGRAL
 #endif
 
 layout(location = 0) centroid in vec3 inWorld; // centroid: see shadow_volume_mesh.vert
-layout(location = 1) flat in float inFrontSign;
+layout(location = 1) flat in float inFrontSign; // ± the fallback factor (1 or k)
 layout(location = 0) out vec4 outScattering;
 
 void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * int(abs(inFrontSign) + 0.5);
 #ifdef TYNDALL_LOCAL_LIGHT
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 factor = texelFetch(lightFactor, pixel, 0); // b, h, a, e
     vec3 v = viewRayThrough(accumulationSamplePosition(pixel));
     vec2 part = clipLinear(factor.zw, light.elementPlane.w, dot(light.elementPlane.xyz, v));
@@ -78,7 +85,7 @@ void main() {
 #else
     // K and the scene distance d in one fetch; the same K, d and transmittance integral as
     // ScatteringToSceneDepth's, so a face beyond the scene (tau = d) cancels its term exactly.
-    vec4 factor = texelFetch(lightFactor, ivec2(gl_FragCoord.xy), 0);
+    vec4 factor = texelFetch(lightFactor, pixel, 0);
     vec3 toFace = inWorld - view.eyePosition.xyz;
     float t = length(toFace);
     float d = factor.w;

@@ -55,7 +55,8 @@ layout(push_constant) uniform MeshPushConstants {
 // centroid: with MSAA accumulation a fragment covering only some samples takes its position
 // (and so t) on the triangle, not at a pixel centre outside it.
 layout(location = 0) centroid out vec3 outWorld;
-layout(location = 1) flat out float outFrontSign; // the strip's frontSign, see above
+layout(location = 1) flat out float outFrontSign; // the strip's frontSign, see above, times the
+                                                  // fallback factor (emit)
 
 uint tileLevel(ivec2 tile) { return tiles.data[tile.y * tileCount().x + tile.x]; }
 
@@ -114,7 +115,10 @@ ivec2 fanBoundary(int k, ivec2 first, ivec2 last, int step, bvec4 onBorder, out 
 // `cap`: the vertex closes the column (elementToWorld).
 void emit(vec3 clip, float stripSign, bool cap) {
     float flip = light.shadowParams.y * (reversedShadowDepth() ? -1.0 : 1.0);
-    outFrontSign = meshPush.eyeFacingIsFront * flip * stripSign;
+    // Times the factor the fragments scale their pixel by (shadow_volume_mesh.frag): 1, or the
+    // fill fallback's k for a light the gate pass sent there.
+    float scale = float(tiles.draws[TYNDALL_CONTROL_SLOT].firstVertex);
+    outFrontSign = meshPush.eyeFacingIsFront * flip * stripSign * scale;
     outWorld = elementToWorld(clip, cap).xyz;
     gl_Position = view.viewProjection * vec4(outWorld, 1.0);
 }

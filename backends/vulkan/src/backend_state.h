@@ -49,6 +49,7 @@ constexpr uint32_t kMaxFramesInFlight = 16;
 constexpr uint32_t kUpsampleQualities = 3; // UpsampleQuality: Point, Bilinear, Bilateral
 constexpr uint32_t kSampleCountSlots = 4;  // 1, 2, 4, 8 samples
 constexpr uint32_t kFactorSlots = 3;       // accumulation factor 1, 2, 4
+constexpr uint32_t kFallbackSlots = 3;     // fill fallback factor 1 (none), 2, 4
 
 enum class AccumulationState { Undefined, Accumulating, Readable };
 
@@ -143,6 +144,7 @@ struct Device : Common {
                    compositeFrag = VK_NULL_HANDLE, compositeOutputsFrag = VK_NULL_HANDLE,
                    classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
                    classifyArrayComp = VK_NULL_HANDLE, refineComp = VK_NULL_HANDLE,
+                   gateComp = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
                    localScatteringFrag = VK_NULL_HANDLE, pointTableComp = VK_NULL_HANDLE;
@@ -150,10 +152,12 @@ struct Device : Common {
     VkShaderModule localFactorFrag[kLocalSolverSlots] = {}, localVolumeFrag[kLocalSolverSlots] = {};
     VkShaderModule falloffTableComp = VK_NULL_HANDLE;
     // Created with the backend: they depend on no context's configuration.
-    // volume/light_volume.h: [1] with the twist rule (GpuLightConstants::meshRefine) compiled in.
+    // volume/light_volume.h: [1] with the fill rules (GpuLightConstants::meshRefine: the twist
+    // rule, its fill budget, the fill bound) compiled in.
     VkPipeline classifyPipelines[2] = {};
     VkPipeline classifyArrayPipelines[2] = {}; // the same, CascadedArray and Cube
     VkPipeline refinePipeline = VK_NULL_HANDLE; // its refine pass (every layout)
+    VkPipeline gatePipeline = VK_NULL_HANDLE;   // its gate pass (every layout)
     VkPipeline lightFactorPipeline = VK_NULL_HANDLE; // lights/directional.h
     VkPipeline localFactorPipelines[kLocalSolverSlots] = {}; // lights/local.h, per LocalSolverSlot
     VkPipeline temporalPipeline = VK_NULL_HANDLE;    // pipeline/temporal.cpp
@@ -162,8 +166,10 @@ struct Device : Common {
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
     AccumulationPipelines accumulation[kSampleCountSlots];
-    CompositePipelines composite[kMaxSceneTargetFormats][kFactorSlots];
-    CompositePipelines outputs[kFactorSlots]; // only for contexts with separate outputs
+    // [format][accumulation factor][fill fallback factor]: slot 0 has no fallback code, the others
+    // add the fallback of that factor back (composite.glsl, kFallbackFactor).
+    CompositePipelines composite[kMaxSceneTargetFormats][kFactorSlots][kFallbackSlots];
+    CompositePipelines outputs[kFactorSlots][kFallbackSlots]; // for contexts with separate outputs
 };
 
 // The handles a view records with, copied from its Device at createResources.
@@ -171,11 +177,16 @@ struct ViewPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     AccumulationPipelines accumulation;
     VkPipeline classify[2] = {}, classifyArray[2] = {}, refine = VK_NULL_HANDLE,
+               gate = VK_NULL_HANDLE,
                lightFactor = VK_NULL_HANDLE, localFactor[kLocalSolverSlots] = {},
                depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE,
                pointTable = VK_NULL_HANDLE, falloffTable = VK_NULL_HANDLE;
-    const CompositePipelines* composite = nullptr; // [InitInfo format index], this view's factor
-    const CompositePipelines* outputs = nullptr;   // this view's factor; null without outputs
+    // [InitInfo format index], this view's factor; the fallback's twins (null without a fill
+    // fallback) are drawn instead in a frame whose gate pass chose them (volume/light_volume.h).
+    const CompositePipelines* composite[kMaxSceneTargetFormats] = {};
+    const CompositePipelines* compositeFallback[kMaxSceneTargetFormats] = {};
+    const CompositePipelines* outputs = nullptr; // this view's factor; null without outputs
+    const CompositePipelines* outputsFallback = nullptr;
 };
 
 // The constant ring: framesInFlight slots of one host-visible, coherent buffer, each written by
@@ -205,8 +216,9 @@ struct ConstantRing {
     }
 };
 
-// accumulation, light factor and integral, 2 distances, MSAA, 2 histories, 2 outputs, point table
-constexpr uint32_t kMaxViewTargets = 13;
+// accumulation, light factor and integral, 2 distances, MSAA, 2 histories, 2 outputs, point table,
+// falloff table, fill fallback
+constexpr uint32_t kMaxViewTargets = 14;
 
 struct View : Common {
     Device* device = nullptr;

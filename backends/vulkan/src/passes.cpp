@@ -193,6 +193,7 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_CLEAR, all);
     v.vk.vkCmdEndRendering(cmd);
+    beginFillFallback(v, cmd);
     v.accumulationState = AccumulationState::Accumulating;
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -298,6 +299,13 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                   "mesh.tilesU, tilesV must be the cells / kVolumeTileCells, rounded up");
         c.require(m.strideNumerator >= 1 && m.strideDenominator >= 1,
                   "mesh.strideNumerator and strideDenominator must be >= 1");
+        if (pass.light)
+            c.require(!(pass.light->meshRefine[2] < kUnlimitedFillBudget) ||
+                          (v.low.fallbackFactor > 1 &&
+                           pass.light->meshRefine[3] == float(v.low.fallbackFactor)),
+                      "light.meshRefine.z (a fill bound) needs a fill fallback, and meshRefine.w "
+                      "its factor (BackendResourceDesc::fillFallbackFactor = %u)",
+                      v.low.fallbackFactor);
         if (pass.light && c.ok) {
             const float* p = pass.light->meshParams;
             const float* rect = pass.light->shadowRect;
@@ -391,11 +399,34 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
     if (mesh) {
-        drawLightVolume(v, cmd, pass.mesh, facing, fan);
+        drawLightVolume(v, cmd, 0, facing, fan);
     } else {
         v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }
     v.vk.vkCmdEndRendering(cmd);
+    // Under a fill bound the same draws again, into the fill fallback: the classification left
+    // one of the two sets empty (volume/light_volume.h).
+    if (mesh && fillBounded(v, pass)) {
+        const Target& fallback = v.low.fillFallback;
+        const VkImageMemoryBarrier2 blendFallback =
+            imageBarrier(fallback.image, VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAttachmentStage,
+                         kAttachmentAccess, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        pipelineBarrier(v.vk, cmd, nullptr, 0, &blendFallback, 1);
+        VkViewport fallbackView{};
+        VkRect2D fallbackRect{};
+        fallbackViewport(v, viewport, &fallbackView, &fallbackRect);
+        beginRendering(v, cmd, fallback.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_ATTACHMENT_LOAD_OP_LOAD, fallbackRect);
+        v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, true,
+                        true);
+        v.vk.vkCmdSetViewport(cmd, 0, 1, &fallbackView);
+        v.vk.vkCmdSetScissor(cmd, 0, 1, &fallbackRect);
+        drawLightVolume(v, cmd, kFallbackDraws, facing, fan);
+        v.vk.vkCmdEndRendering(cmd);
+    }
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
@@ -413,6 +444,7 @@ Status endAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     } else {
         recordResolve(v, cmd);
     }
+    endFillFallback(v, cmd);
     v.accumulationState = AccumulationState::Readable;
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -428,7 +460,7 @@ Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     const Texture* depth = checkDepthTexture(c, pass.sceneDepth, "sceneDepth");
     checkCovers(c, depth, "sceneDepth", pass.view);
     const auto* target = static_cast<const Texture*>(pass.sceneTarget);
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE, fallback = VK_NULL_HANDLE;
     if (c.require(target != nullptr, "sceneTarget must not be null")) {
         c.require(target->image && target->view, "sceneTarget: image and view must be set");
         c.require(target->layout == VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL ||
@@ -448,14 +480,19 @@ Status composite(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                   "sceneTarget.format (VkFormat %d) is not one of InitInfo::sceneTargetFormats",
                   int(target->format));
         c.require(quality < kUpsampleQualities, "composite.upsample.x is not an UpsampleQuality");
-        if (c.ok) pipeline = v.pipelines.composite[format].byQuality[quality];
+        if (c.ok) {
+            pipeline = v.pipelines.composite[format]->byQuality[quality];
+            if (v.pipelines.compositeFallback[format])
+                fallback = v.pipelines.compositeFallback[format]->byQuality[quality];
+        }
     }
     if (!c.ok) return Status::InvalidArgument;
 
     const LabelRegion region(v.vk, cmd, kLabelComposite, "Tyndall: composite");
     writeTimestamp(v, cmd, pass.timestampBefore);
     writeConstants(v, pass);
-    recordComposite(v, cmd, pass, pipeline, *target, *depth, viewportRect(v, *pass.view));
+    recordComposite(v, cmd, pass, {pipeline, fallback}, *target, *depth,
+                    viewportRect(v, *pass.view));
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }
@@ -478,8 +515,11 @@ Status writeOutputs(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
 
     writeTimestamp(v, cmd, pass.timestampBefore);
     writeConstants(v, pass);
-    recordOutputs(v, cmd, v.pipelines.outputs->byQuality[quality], *depth,
-                  viewportRect(v, *pass.view));
+    const CompositePipelines* fallback = v.pipelines.outputsFallback;
+    recordOutputs(v, cmd,
+                  {v.pipelines.outputs->byQuality[quality],
+                   fallback ? fallback->byQuality[quality] : VK_NULL_HANDLE},
+                  *depth, viewportRect(v, *pass.view));
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
 }

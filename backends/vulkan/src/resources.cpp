@@ -20,6 +20,7 @@
 #include "light_volume_classify_array_comp.h"
 #include "light_volume_classify_comp.h"
 #include "light_volume_refine_comp.h"
+#include "light_volume_gate_comp.h"
 #include "local_factor_frag.h"
 #include "local_scattering_frag.h"
 #include "local_factor_table_frag.h"
@@ -258,8 +259,8 @@ Status createLayouts(Device& d) {
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
     // tiles, 9 the light factor, 10 the point-light table (linear sampler), 11 a local light's
     // integral, 12 the point-light and falloff tables' storage view, 13 the falloff table (linear
-    // sampler).
-    constexpr uint32_t kBindings = 14;
+    // sampler), 14 the fill fallback.
+    constexpr uint32_t kBindings = 15;
     VkDescriptorSetLayoutBinding bindings[kBindings];
     for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
@@ -323,6 +324,8 @@ Status createModules(Device& d) {
          "light_volume_classify.comp (shadow-map array)", &d.classifyArrayComp},
         {light_volume_refine_comp, sizeof light_volume_refine_comp,
          "light_volume_classify.comp (refine pass)", &d.refineComp},
+        {light_volume_gate_comp, sizeof light_volume_gate_comp,
+         "light_volume_classify.comp (gate pass)", &d.gateComp},
         {directional_factor_frag, sizeof directional_factor_frag, "directional_factor.frag",
          &d.lightFactorFrag},
         {scene_distance_copy_frag, sizeof scene_distance_copy_frag, "scene_distance_copy.frag",
@@ -390,7 +393,8 @@ const char* formatName(VkFormat format) {
 
 // The pipelines a context of this sample count and factor (and with separate outputs or not)
 // records with, created once per device.
-Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor, bool outputs) {
+Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor,
+                       uint32_t fallback, bool outputs) {
     AccumulationPipelines& a = d.accumulation[sampleSlot(samples)];
     char what[96];
     std::snprintf(what, sizeof what, "scattering pipeline (%ux)", uint32_t(samples));
@@ -480,25 +484,31 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
             s != Status::Ok)
             return s;
     // composite.frag and composite_outputs.frag: constant_id 0 = the accumulation factor, 1 = the
-    // upsampling quality, so a CPU rasterizer that shades every branch under a mask runs only the
-    // chosen upsampling. Dual-source blending allows one attachment only, so the outputs' two
-    // attachments are a pipeline of their own.
+    // upsampling quality, 2 = the fill fallback's factor (0: none), so a CPU rasterizer that
+    // shades every branch under a mask runs only the chosen upsampling, and the fallback's
+    // reconstruction only in a frame that drew into it. Dual-source blending allows one
+    // attachment only, so the outputs' two attachments are a pipeline of their own.
     static const char* const kQualityNames[kUpsampleQualities] = {"point", "bilinear",
                                                                   "bilateral"};
     const auto byQuality = [&](CompositePipelines& c, VkShaderModule fragment, VkFormat format,
-                               Blend blend, uint32_t attachments, const char* kind) {
+                               Blend blend, uint32_t attachments, const char* kind,
+                               uint32_t k) {
         for (uint32_t q = 0; q < kUpsampleQualities; ++q) {
             if (c.byQuality[q]) continue;
-            const int32_t constants[2] = {int32_t(factor), int32_t(q)};
-            const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)},
-                                                         {1, sizeof(int32_t), sizeof(int32_t)}};
-            const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
+            const int32_t constants[3] = {int32_t(factor), int32_t(q), k > 1 ? int32_t(k) : 0};
+            const VkSpecializationMapEntry entries[3] = {
+                {0, 0, sizeof(int32_t)},
+                {1, sizeof(int32_t), sizeof(int32_t)},
+                {2, 2 * sizeof(int32_t), sizeof(int32_t)}};
+            const VkSpecializationInfo specialization{3, entries, sizeof constants, constants};
+            char fallbackName[32] = "";
+            if (k > 1) std::snprintf(fallbackName, sizeof fallbackName, ", fill fallback %u", k);
             if (const char* name = formatName(format))
-                std::snprintf(what, sizeof what, "%s pipeline (%s, factor %u, %s)", kind, name,
-                              factor, kQualityNames[q]);
+                std::snprintf(what, sizeof what, "%s pipeline (%s, factor %u, %s%s)", kind, name,
+                              factor, kQualityNames[q], fallbackName);
             else
-                std::snprintf(what, sizeof what, "%s pipeline (VkFormat %d, factor %u, %s)", kind,
-                              int(format), factor, kQualityNames[q]);
+                std::snprintf(what, sizeof what, "%s pipeline (VkFormat %d, factor %u, %s%s)",
+                              kind, int(format), factor, kQualityNames[q], fallbackName);
             if (Status s = createPipeline(d,
                                           {d.fullscreenVert, fragment, format, blend, false, kList,
                                            VK_SAMPLE_COUNT_1_BIT, &specialization, attachments},
@@ -508,16 +518,21 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
         }
         return Status::Ok;
     };
-    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f)
-        if (Status s = byQuality(d.composite[f][factorSlot(factor)], d.compositeFrag,
-                                 d.sceneTargetFormats[f], Blend::Composite, 1, "composite");
-            s != Status::Ok)
-            return s;
-    if (outputs)
-        if (Status s = byQuality(d.outputs[factorSlot(factor)], d.compositeOutputsFrag,
-                                 kOutputFormat, Blend::None, 2, "outputs");
-            s != Status::Ok)
-            return s;
+    const uint32_t fs = factorSlot(factor);
+    // Slot 0 (no fallback) always, the context's fallback factor's too (a no-op when it is 1).
+    for (uint32_t k : {1u, fallback}) {
+        const uint32_t ks = factorSlot(k);
+        for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f)
+            if (Status s = byQuality(d.composite[f][fs][ks], d.compositeFrag,
+                                     d.sceneTargetFormats[f], Blend::Composite, 1, "composite", k);
+                s != Status::Ok)
+                return s;
+        if (outputs)
+            if (Status s = byQuality(d.outputs[fs][ks], d.compositeOutputsFrag, kOutputFormat,
+                                     Blend::None, 2, "outputs", k);
+                s != Status::Ok)
+                return s;
+    }
     return Status::Ok;
 }
 
@@ -526,10 +541,10 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
 Status createDeviceObjects(Device& d) {
     if (Status s = createLayouts(d); s != Status::Ok) return s;
     if (Status s = createModules(d); s != Status::Ok) return s;
-    // The classification with the twist rule compiled in (constant_id 0, kTwistRule).
-    const VkBool32 twistRule = VK_TRUE;
-    const VkSpecializationMapEntry twistEntry{0, 0, sizeof twistRule};
-    const VkSpecializationInfo twist{1, &twistEntry, sizeof twistRule, &twistRule};
+    // The classification with the fill rules compiled in (constant_id 0, kFillRules).
+    const VkBool32 fillRules = VK_TRUE;
+    const VkSpecializationMapEntry rulesEntry{0, 0, sizeof fillRules};
+    const VkSpecializationInfo rules{1, &rulesEntry, sizeof fillRules, &fillRules};
     const struct {
         VkShaderModule module;
         VkPipeline* pipeline;
@@ -537,13 +552,14 @@ Status createDeviceObjects(Device& d) {
         const VkSpecializationInfo* specialization;
     } computes[] = {
         {d.classifyComp, &d.classifyPipelines[0], "tile classification pipeline", nullptr},
-        {d.classifyComp, &d.classifyPipelines[1], "tile classification pipeline, twist rule",
-         &twist},
+        {d.classifyComp, &d.classifyPipelines[1], "tile classification pipeline, fill rules",
+         &rules},
         {d.classifyArrayComp, &d.classifyArrayPipelines[0],
          "tile classification pipeline, shadow-map array", nullptr},
         {d.classifyArrayComp, &d.classifyArrayPipelines[1],
-         "tile classification pipeline, shadow-map array, twist rule", &twist},
+         "tile classification pipeline, shadow-map array, fill rules", &rules},
         {d.refineComp, &d.refinePipeline, "tile classification refine pipeline", nullptr},
+        {d.gateComp, &d.gatePipeline, "tile classification gate pipeline", nullptr},
         {d.pointTableComp, &d.pointTablePipeline, "point-light table pipeline", nullptr},
         {d.falloffTableComp, &d.falloffTablePipeline, "falloff table pipeline", nullptr},
     };
@@ -589,11 +605,13 @@ void destroyDeviceObjects(Device& d) {
     const VkDevice device = d.info.device;
     const VkAllocationCallbacks* a = d.info.allocator;
     // Vulkan's destroy calls ignore null handles.
-    for (auto& byFactor : d.composite)
+    for (auto& byFormat : d.composite)
+        for (auto& byFactor : byFormat)
+            for (CompositePipelines& c : byFactor)
+                for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
+    for (auto& byFactor : d.outputs)
         for (CompositePipelines& c : byFactor)
             for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
-    for (CompositePipelines& c : d.outputs)
-        for (VkPipeline p : c.byQuality) vk.vkDestroyPipeline(device, p, a);
     for (const AccumulationPipelines& p : d.accumulation)
         for (VkPipeline pipeline :
              {p.scattering, p.volume[0], p.volume[1], p.volume[2], p.volumeFan[0], p.volumeFan[1],
@@ -609,14 +627,14 @@ void destroyDeviceObjects(Device& d) {
         }
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipelines[0],
                          d.classifyPipelines[1], d.classifyArrayPipelines[0],
-                         d.classifyArrayPipelines[1], d.refinePipeline,
+                         d.classifyArrayPipelines[1], d.refinePipeline, d.gatePipeline,
                          d.lightFactorPipeline, d.localFactorPipelines[0],
                          d.localFactorPipelines[1], d.localFactorPipelines[2], d.temporalPipeline,
                          d.pointTablePipeline, d.falloffTablePipeline})
         vk.vkDestroyPipeline(device, p, a);
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
-                             d.volumeArrayVert, d.classifyArrayComp, d.refineComp,
+                             d.volumeArrayVert, d.classifyArrayComp, d.refineComp, d.gateComp,
                              d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag[0],
                              d.localFactorFrag[1], d.localFactorFrag[2], d.localScatteringFrag,
@@ -755,7 +773,8 @@ Status create(View& v, const BackendResourceDesc& desc) {
     v.framebufferHeight = desc.framebufferHeight;
 
     Device& d = *v.device;
-    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor, desc.separateOutputs);
+    if (Status s = ensurePipelines(d, v.low.samples, v.low.factor, v.low.fallbackFactor,
+                                   desc.separateOutputs);
         s != Status::Ok)
         return s;
     ViewPipelines& p = v.pipelines;
@@ -766,6 +785,7 @@ Status create(View& v, const BackendResourceDesc& desc) {
         p.classifyArray[rule] = d.classifyArrayPipelines[rule];
     }
     p.refine = d.refinePipeline;
+    p.gate = d.gatePipeline;
     p.lightFactor = d.lightFactorPipeline;
     for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver)
         p.localFactor[solver] = d.localFactorPipelines[solver];
@@ -773,8 +793,13 @@ Status create(View& v, const BackendResourceDesc& desc) {
     p.temporal = d.temporalPipeline;
     p.pointTable = d.pointTablePipeline;
     p.falloffTable = d.falloffTablePipeline;
-    p.composite = &d.composite[0][factorSlot(v.low.factor)];
-    p.outputs = desc.separateOutputs ? &d.outputs[factorSlot(v.low.factor)] : nullptr;
+    const uint32_t fs = factorSlot(v.low.factor), ks = factorSlot(v.low.fallbackFactor);
+    for (uint32_t f = 0; f < d.sceneTargetFormatCount; ++f) {
+        p.composite[f] = &d.composite[f][fs][0];
+        p.compositeFallback[f] = ks ? &d.composite[f][fs][ks] : nullptr;
+    }
+    p.outputs = desc.separateOutputs ? &d.outputs[fs][0] : nullptr;
+    p.outputsFallback = desc.separateOutputs && ks ? &d.outputs[fs][ks] : nullptr;
     v.compositeFormatCount = d.sceneTargetFormatCount;
 
     // The targets' images, then one allocation for all of them and their views.

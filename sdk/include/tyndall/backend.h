@@ -44,7 +44,9 @@ using TextureHandle = const void*;
 // 8: the half-texel grid's doubled border line and its midpoints only where the twist is seen,
 // within a fill budget (GpuLightConstants::meshRefine, VolumeDesc::twistTolerance,
 // twistFillBudget, kUnlimitedFillBudget); kMaxVolumeMeshCells 8193.
-constexpr uint32_t kBackendInterfaceVersion = 8;
+// 9: the fill fallback (BackendResourceDesc::fillFallbackFactor, GpuLightConstants::meshRefine.z
+// and w, VolumeDesc::fillBudget).
+constexpr uint32_t kBackendInterfaceVersion = 9;
 
 // ---- GPU constant blocks ------------------------------------------------------------------------
 // GpuViewConstants (per frame: viewer and medium), GpuLightConstants (per light) and
@@ -183,6 +185,19 @@ enum class VolumeMesh : uint32_t {
     //    tile, at most 2^20 units a tile, and a sum that overflows 32 bits counts as over any
     //    budget. (The Vulkan backend decides it in a second dispatch, once every tile's share
     //    is summed.)
+    //  - with light.meshRefine.z < kUnlimitedFillBudget (VolumeDesc::fillBudget, directional
+    //    lights of a context with a fill fallback), the same fill decides where the element's
+    //    faces go: over meshRefine.z views (or wrapped), into the fill fallback, a target of
+    //    ceil(accumulation size / k) pixels, k = meshRefine.w = fillFallbackFactor, whose pixel
+    //    (a, b) lies on the ray of accumulation pixel (k a, k b) and takes that pixel's K and d
+    //    (so its sum is exactly that pixel's volume term); within it, into the accumulation. The
+    //    element's ScatteringToSceneDepth term stays in the accumulation. A light over the bound
+    //    compares its fill with meshRefine.y · k² for its midpoints (the budget counts the
+    //    fragments of the target it is drawn into). The composite adds the fallback back in a
+    //    frame where any element went there: at each framebuffer pixel, the 2 × 2 fallback pixels
+    //    around it weighed bilinearly (their rays' positions) and by exp(−(Δd / (s d))²) as the
+    //    bilateral upsampling weighs them (the nearest in distance if all weigh ≤ 1e-4), L then
+    //    kept ≥ 0.
     // Where a tile meets a coarser (not culled) neighbour, its vertices on the shared edge snap
     // to the neighbour's vertices along it (rounding toward the tile's first line), so the
     // surface has no T-junctions and no cracks. The far plane is one quad per drawn tile (a fan
@@ -263,6 +278,10 @@ struct BackendResourceDesc {
     uint32_t accumulationWidth = 0, accumulationHeight = 0;
     uint32_t msaaSamples = 1;
     bool temporalHistory = false;
+    // The fill fallback's factor k (ContextDesc::fillFallback): 1 (none), 2 or 4, the fallback
+    // being ceil(accumulationWidth / k) × ceil(accumulationHeight / k); > 1 only with
+    // msaaSamples 1.
+    uint32_t fillFallbackFactor = 1;
     // The output textures WriteOutputs writes (ContextDesc::separateOutputs): in-scattering and
     // transmittance, framebufferWidth × framebufferHeight, RGBA, at least 16-bit float, readable
     // by the engine's shaders; handed out by getOutputs.

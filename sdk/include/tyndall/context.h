@@ -48,6 +48,15 @@ struct ContextDesc {
     // Accumulation samples: 1, 2, 4 or 8, of which the backend accepts those its device supports
     // for the accumulation format (Vulkan on lavapipe: 1 and 4); resolved before the composite.
     uint32_t msaaSamples = 1;
+    // The fill fallback (VolumeDesc::fillBudget): the resolution, relative to the accumulation's,
+    // at which a directional light whose light volume's estimated fill is over the frame's bound
+    // draws that volume: Full (the default) allocates nothing and keeps every light at the
+    // accumulation's resolution; Half or Quarter add one target of that size (RGBA32F), which the
+    // composite adds back in a frame that used it. Only with msaaSamples 1. The light's scene term
+    // stays at the accumulation's resolution, and the volume's pixels are that resolution's own
+    // rays, so what the coarser grid of rays loses is the shadowed part between them
+    // (docs/benchmark.md, "The fill fallback").
+    DownsampleMode fillFallback = DownsampleMode::Full;
     // The temporal filter of the accumulation (its own jitter, reprojection and history; see
     // ViewerDesc's temporal fields and PostprocessDesc::temporalFactor).
     bool temporalFilter = false;

@@ -109,9 +109,12 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // space, hemisphere 1 the rest (the canonical split, docs/conventions.md); every other layout
     // (0, 0, 0, 1), all of space.
     TYNDALL_VEC4(elementPlane);
-    // Twisted tiles (VolumeMesh::TiledHeightfield): x = VolumeDesc::twistTolerance where it
-    // applies (a half-texel grid on a projective element; else 0: midpoints wherever the grid has
-    // them), y = VolumeDesc::twistFillBudget in views (kUnlimitedFillBudget for none), z, w = 0.
+    // Twisted tiles and the fill bound (VolumeMesh::TiledHeightfield): x = VolumeDesc::
+    // twistTolerance where it applies (a half-texel grid on a projective element; else 0:
+    // midpoints wherever the grid has them), y = VolumeDesc::twistFillBudget in views
+    // (kUnlimitedFillBudget for none), z = VolumeDesc::fillBudget in views for a directional light
+    // of a context with a fill fallback (else kUnlimitedFillBudget), w = the fallback's factor k
+    // (BackendResourceDesc::fillFallbackFactor: 1, 2 or 4).
     TYNDALL_VEC4(meshRefine);
 };
 

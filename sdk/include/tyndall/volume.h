@@ -55,6 +55,22 @@ struct VolumeDesc {
     // keeps the midpoints for the scenes whose volume is cheap (docs/benchmark.md). The switch is
     // per light and per frame: a view whose fill crosses the budget changes those tiles at once.
     float twistFillBudget = 0.0f;
+    // The fill bound, in millions of fragments, [0, 1e6], 0 (the default): none. A directional
+    // light whose light volume's estimated fill (twistFillBudget's estimate, in views) times the
+    // pixels of the viewport at the accumulation's resolution is over it draws its volume at the
+    // resolution of ContextDesc::fillFallback instead. The exact method pays for every layer a
+    // view ray crosses, and a light behind dense foliage at a low sun is nearly all layers (about
+    // 15 covered layers a pixel against 1 to 2 elsewhere, docs/benchmark.md): the bound caps what
+    // such a light costs by giving up resolution where nothing else would help. In fragments,
+    // not views: a small frame's fill is cheap whatever its layers, and there the coarser rays
+    // would cost accuracy for nothing. Decided on the GPU per light (per shadow element) and per
+    // frame, with no read-back; a light over the bound compares its twistFillBudget with its fill
+    // at the fallback's resolution (fill / k², k the fallback's factor). Ignored by a context
+    // whose fillFallback is Full, and by local lights. No preset sets it: between its coarser
+    // rays the fallback reconstructs the shadowed part from the nearest rays on the same surface,
+    // and a silhouette thinner than its spacing has none (docs/benchmark.md, "The fill
+    // fallback"). With the temporal filter on, the fallback's part is not filtered.
+    float fillBudget = 0.0f;
     TessellationQuality tessellationQuality = TessellationQuality::Medium;
     // Where the grid's stride is 2 texels or more (TessellationQuality::Low, or a cap), place each
     // vertex at the tent-filtered stored depth over its stride (the talk's shadow-map pre-filter)

@@ -19,6 +19,11 @@ Descriptors compositeInputs(const View& v, const Texture& sceneDepth) {
     d.shaderRead(kBindingAccumulation,
                  low.filtered ? low.history[low.current].view : v.accumulationView);
     d.shaderRead(kBindingAccumulationDistance, low.accumulationDistanceTexture.view);
+    // The fill fallback (volume/light_volume.h), read by the composite that adds it back; without
+    // one the distance stands in for the binding no pipeline reads.
+    d.shaderRead(kBindingFillFallback, low.fillFallback.image
+                                           ? low.fillFallback.view
+                                           : low.accumulationDistanceTexture.view);
     return d;
 }
 
@@ -27,11 +32,11 @@ constexpr VkPipelineStageFlags2 kEngineReads =
 
 } // namespace
 
-void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc&, VkPipeline pipeline,
+void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc&, CompositeDraw draw,
                      const Texture& target, const Texture& sceneDepth,
                      const VkRect2D& viewportRect) {
-    drawFullscreen(v, cmd, target.view, target.layout, viewportRect, pipeline,
-                   compositeInputs(v, sceneDepth));
+    drawFullscreen(v, cmd, target.view, target.layout, viewportRect, draw.pipeline,
+                   compositeInputs(v, sceneDepth), draw.fallback);
     v.low.filtered = false;
 }
 
@@ -67,7 +72,7 @@ void destroyOutputs(View& v) {
     v.inScatterTexture = v.transmittanceTexture = Texture{};
 }
 
-void recordOutputs(View& v, VkCommandBuffer cmd, VkPipeline pipeline, const Texture& sceneDepth,
+void recordOutputs(View& v, VkCommandBuffer cmd, CompositeDraw draw, const Texture& sceneDepth,
                    const VkRect2D& viewportRect) {
     // The previous frame's contents are discarded (UNDEFINED: only the viewport's pixels are
     // written, the rest is left undefined) once the engine's shader reads of them are done.
@@ -82,8 +87,8 @@ void recordOutputs(View& v, VkCommandBuffer cmd, VkPipeline pipeline, const Text
     // No blending and every pixel of the area written: nothing to load.
     const VkImageView views[2] = {v.inScatter.view, v.transmittance.view};
     drawFullscreen(v, cmd, views, 2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_ATTACHMENT_LOAD_OP_DONT_CARE, viewportRect, pipeline,
-                   compositeInputs(v, sceneDepth));
+                   VK_ATTACHMENT_LOAD_OP_DONT_CARE, viewportRect, draw.pipeline,
+                   compositeInputs(v, sceneDepth), draw.fallback);
     for (uint32_t i = 0; i < 2; ++i)
         barriers[i] = imageBarrier(images[i], VK_IMAGE_ASPECT_COLOR_BIT, kColorOutput,
                                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,

@@ -57,6 +57,12 @@ struct LowResolution {
     VkImageLayout historyLayout[2] = {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_UNDEFINED};
     uint32_t current = 0;
     bool filtered = false; // this frame's TemporalFilter ran: Composite reads history[current]
+    // The fill fallback (BackendResourceDesc::fillFallbackFactor, volume/light_volume.h): the
+    // volumes of the lights over their fill bound, at 1/fallbackFactor of the accumulation's
+    // resolution; cleared at BeginAccumulation, read by the composite. No image when the factor
+    // is 1.
+    uint32_t fallbackFactor = 1;
+    Target fillFallback;
 };
 
 // createResources: checks the requested resolution and sample count against the device, then
@@ -87,9 +93,15 @@ void recordResolve(View& v, VkCommandBuffer cmd);
 // TemporalFilter (constants already uploaded): accumulation + history[previous] →
 // history[current], which the frame's Composite then reads.
 void recordTemporalFilter(View& v, VkCommandBuffer cmd, const PassDesc& pass);
+// The composite's pipeline and, with a fill fallback, its twin that adds the fallback back
+// (null without one): the frame draws one of them, as the gate passes chose
+// (volume/light_volume.h).
+struct CompositeDraw {
+    VkPipeline pipeline = VK_NULL_HANDLE, fallback = VK_NULL_HANDLE;
+};
 // Composite: the one full-screen pass (upsampling, transmittance, fog, dual-source blend) onto
-// the engine's target, with `pipeline` the target format's.
-void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc& pass, VkPipeline pipeline,
+// the engine's target, with the target format's pipelines.
+void recordComposite(View& v, VkCommandBuffer cmd, const PassDesc& pass, CompositeDraw draw,
                      const Texture& target, const Texture& sceneDepth,
                      const VkRect2D& viewportRect);
 
@@ -102,7 +114,7 @@ void destroyOutputs(View& v);
 // (the pipeline of `quality`), left in SHADER_READ_ONLY_OPTIMAL for the engine's fragment and
 // compute shaders. Reads what Composite reads, so it leaves the temporal filter's output in place
 // for the frame's Composite.
-void recordOutputs(View& v, VkCommandBuffer cmd, VkPipeline pipeline, const Texture& sceneDepth,
+void recordOutputs(View& v, VkCommandBuffer cmd, CompositeDraw draw, const Texture& sceneDepth,
                    const VkRect2D& viewportRect);
 
 } // namespace tyndall::vk::detail

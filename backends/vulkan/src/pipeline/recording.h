@@ -4,6 +4,7 @@
 
 #include "../backend_state.h"
 #include "../barriers.h"
+#include "../volume/light_volume.h"
 
 namespace tyndall::vk::detail {
 
@@ -75,6 +76,7 @@ constexpr uint32_t kBindingPointTable = 10;      // sampled, the linear sampler
 constexpr uint32_t kBindingLightIntegral = 11;   // a local light's integral (lights/local.h)
 constexpr uint32_t kBindingPointTableStore = 12; // storage image, its compute pass (and the falloff table's)
 constexpr uint32_t kBindingFalloffTable = 13;    // sampled, the linear sampler
+constexpr uint32_t kBindingFillFallback = 14;    // volume/light_volume.h
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kColorReadWrite =
@@ -98,11 +100,13 @@ inline VkImageMemoryBarrier2 attachmentToShaderRead(VkImage image) {
 }
 
 // One full-screen triangle (fullscreen.vert) into the `count` attachments `views` (<= 2) over
-// `area`, with `pipeline`, loading them with `load`.
+// `area`, with `pipeline`, loading them with `load`. With a `fallback` pipeline (the composite of
+// a context with a fill fallback), two indirect draws instead, the one of them the frame's gate
+// passes left an instance (volume/light_volume.h, kCompositeDraw and kFallbackCompositeDraw).
 inline void drawFullscreen(const View& v, VkCommandBuffer cmd, const VkImageView* views,
                            uint32_t count, VkImageLayout layout, VkAttachmentLoadOp load,
                            const VkRect2D& area, VkPipeline pipeline,
-                           const Descriptors& descriptors) {
+                           const Descriptors& descriptors, VkPipeline fallback = VK_NULL_HANDLE) {
     if (area.extent.width == 0 || area.extent.height == 0) return; // a view outside the target
     VkRenderingAttachmentInfo attachments[2];
     for (uint32_t i = 0; i < count && i < 2; ++i) {
@@ -125,7 +129,15 @@ inline void drawFullscreen(const View& v, VkCommandBuffer cmd, const VkImageView
                               0.0f,                     1.0f};
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &area);
-    v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    if (fallback) {
+        const VkDeviceSize stride = sizeof(VkDrawIndirectCommand);
+        v.vk.vkCmdDrawIndirect(cmd, v.volumeTiles, kCompositeDraw * stride, 1, uint32_t(stride));
+        v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fallback);
+        v.vk.vkCmdDrawIndirect(cmd, v.volumeTiles, kFallbackCompositeDraw * stride, 1,
+                               uint32_t(stride));
+    } else {
+        v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
     v.vk.vkCmdEndRendering(cmd);
 }
 
@@ -133,9 +145,9 @@ inline void drawFullscreen(const View& v, VkCommandBuffer cmd, const VkImageView
 // the engine's target, and LOAD keeps what lies outside the area and what the blend reads.
 inline void drawFullscreen(const View& v, VkCommandBuffer cmd, VkImageView view,
                            VkImageLayout layout, const VkRect2D& area, VkPipeline pipeline,
-                           const Descriptors& descriptors) {
+                           const Descriptors& descriptors, VkPipeline fallback = VK_NULL_HANDLE) {
     drawFullscreen(v, cmd, &view, 1, layout, VK_ATTACHMENT_LOAD_OP_LOAD, area, pipeline,
-                   descriptors);
+                   descriptors, fallback);
 }
 
 // The viewer's viewport, clamped to the context's maximum size (the accumulation has its size).

@@ -145,6 +145,15 @@ Status checkLowResolution(View& v, const BackendResourceDesc& desc) {
                  n, list);
         return Status::Unsupported;
     }
+    const uint32_t k = desc.fillFallbackFactor;
+    if ((k != 1 && k != 2 && k != 4) || (k > 1 && n != 1)) {
+        v.report(Severity::Error,
+                 "vulkan backend: fillFallbackFactor = %u must be 1, 2 or 4, and 1 with "
+                 "msaaSamples = %u",
+                 k, n);
+        return Status::InvalidArgument;
+    }
+    v.low.fallbackFactor = k;
     v.low.factor = factor;
     v.low.width = desc.accumulationWidth;
     v.low.height = desc.accumulationHeight;
@@ -167,6 +176,13 @@ Status createLowResolution(View& v) {
                                     "multisampled accumulation", &low.multisampled);
             s != Status::Ok)
             return s;
+    if (low.fallbackFactor > 1) {
+        const uint32_t k = low.fallbackFactor;
+        if (Status s = createTarget(v, (low.width + k - 1) / k, (low.height + k - 1) / k,
+                                    kAccumulationFormat, one, "fill fallback", &low.fillFallback);
+            s != Status::Ok)
+            return s;
+    }
     if (low.temporal)
         for (uint32_t i = 0; i < 2; ++i)
             if (Status s = createTarget(v, low.width, low.height, kAccumulationFormat, one,
@@ -187,8 +203,8 @@ void finishLowResolution(View& v) {
 
 void destroyLowResolution(View& v) {
     LowResolution& low = v.low;
-    for (Target* t : {&low.accumulationDistance, &low.multisampled,
-                      &low.history[0], &low.history[1]})
+    for (Target* t : {&low.accumulationDistance, &low.multisampled, &low.history[0],
+                      &low.history[1], &low.fillFallback})
         destroyTarget(v, *t);
     low = LowResolution{};
 }

@@ -12,7 +12,14 @@ namespace tyndall::vk::detail {
 // largest grid the core plans.
 constexpr uint32_t kMaxVolumeTilesPerSide =
     (kMaxVolumeMeshCells + kVolumeTileCells - 1) / kVolumeTileCells;
-constexpr VkDeviceSize kVolumeTileDraws = 8; // kVolumeTileLevels tile-row draws + far quads, padded
+// The header (constants.glsl): the mesh's draws into the accumulation, the same into the fill
+// fallback, the light's control word and the frame's two composite draws.
+constexpr uint32_t kMeshDraws = kVolumeTileLevels + 3; // tile rows, far quads, walls, fans
+constexpr uint32_t kFallbackDraws = kMeshDraws;        // the first fallback slot
+constexpr uint32_t kControlSlot = 2 * kMeshDraws;
+constexpr uint32_t kCompositeDraw = kControlSlot + 1;         // without the fallback
+constexpr uint32_t kFallbackCompositeDraw = kCompositeDraw + 1; // adding it back
+constexpr VkDeviceSize kVolumeTileDraws = kFallbackCompositeDraw + 1;
 constexpr VkDeviceSize kVolumeTilesBytes =
     kVolumeTileDraws * sizeof(VkDrawIndirectCommand) +
     sizeof(uint32_t) * VkDeviceSize(kMaxVolumeTilesPerSide) * kMaxVolumeTilesPerSide *
@@ -22,16 +29,33 @@ constexpr VkDeviceSize kVolumeTilesBytes =
 Status createLightVolume(View& v);
 void destroyLightVolume(View& v);
 
-// Outside rendering: resets the draws, classifies every tile of pass.mesh, and makes the result
-// visible to the indirect draws and the vertex stage. The shadow map and the constants must be
-// readable by the compute stage (the caller's barriers).
+// Outside rendering: resets the draws, classifies every tile of pass.mesh (and, under a fill
+// bound, moves the draws to the fallback's slots when the light is over it), and makes the
+// result visible to the indirect draws and the vertex stage. The shadow map and the constants
+// must be readable by the compute stage (the caller's barriers).
 void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
                          const Texture& shadowMap);
-// Inside rendering, with the accumulation attached and the pass's descriptors pushed for
-// graphics: the tiles of every level, the walls, the far quads and the border fans; the strip
-// pipeline of the pass's light and layout is bound already, `fanPipeline` is its triangle-list
-// twin.
-void drawLightVolume(View& v, VkCommandBuffer cmd, const MeshPlan& mesh, float eyeFacingIsFront,
+// Whether the pass's light is under a fill bound (GpuLightConstants::meshRefine.z), so that its
+// draws may have gone to the fill fallback.
+bool fillBounded(const View& v, const PassDesc& pass);
+// Inside rendering, with the pass's target attached (the accumulation for firstDraw 0, the fill
+// fallback for kFallbackDraws) and its descriptors pushed for graphics: the tiles of every level,
+// the far quads, the walls and the border fans, each an indirect draw whose instance count the
+// classification wrote; the strip pipeline of the pass's light and layout is bound already,
+// `fanPipeline` is its triangle-list twin.
+void drawLightVolume(View& v, VkCommandBuffer cmd, uint32_t firstDraw, float eyeFacingIsFront,
                      VkPipeline fanPipeline);
+
+// The fill fallback's frame (pipeline/low_resolution.h): at BeginAccumulation the frame's
+// composite draws are reset (the one without the fallback) and the fallback, if the context has
+// one, cleared; at EndAccumulation the draws are made readable as indirect commands and the
+// fallback by the composite's fragment stage.
+void beginFillFallback(View& v, VkCommandBuffer cmd);
+void endFillFallback(View& v, VkCommandBuffer cmd);
+// The fallback's viewport for the accumulation's `viewport`: scaled by 1/k and shifted so that
+// fallback pixel a's centre rasterizes accumulation pixel k a's (a + 0.5 = (k a + 0.5) / k + c,
+// c = (1 - 1/k) / 2); the scissor is the whole fallback.
+void fallbackViewport(const View& v, const VkViewport& viewport, VkViewport* out,
+                      VkRect2D* scissor);
 
 } // namespace tyndall::vk::detail
