@@ -39,6 +39,8 @@ foreach(variant "shadow_volume_mesh.vert|shadow_volume_mesh_array_vert|-DTYNDALL
                 "light_volume_classify.comp|light_volume_classify_array_comp|-DTYNDALL_SHADOW_ARRAY=1"
                 "light_volume_classify.comp|light_volume_refine_comp|-DTYNDALL_REFINE_PASS=1"
                 "light_volume_classify.comp|light_volume_gate_comp|-DTYNDALL_GATE_PASS=1"
+                "scattering_to_scene_depth.frag|scattering_negate_frag|-DTYNDALL_NEGATE=1"
+                "scattering_to_scene_depth.frag|scattering_fallback_frag|-DTYNDALL_FILL_FALLBACK=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_table_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_numerical_frag|-DTYNDALL_LOCAL_LIGHT=1"
                 "shadow_volume_mesh.frag|shadow_volume_mesh_falloff_frag|-DTYNDALL_LOCAL_LIGHT=1|-DTYNDALL_POINT_TABLE=1|-DTYNDALL_FALLOFF_TABLE=1"

@@ -5,10 +5,14 @@
 // (targetRayResolution) and flat tiles cut the second, the grid density (tessellationQuality) sets
 // the detail it can keep, and High's twist rule keeps the finer grid only where it is seen and
 // the frame can afford it. Ultra is the reference the others trade against: full resolution, a grid
-// line on every texel centre and midway, nothing coarsened. No preset sets the fill bound
-// (VolumeDesc::fillBudget, ContextDesc::fillFallback) yet: it halves the foliage's cost at High
-// and Ultra at 1080p, but its reconstruction between the coarser rays is not yet safe at thin
-// silhouettes (docs/benchmark.md, "The fill fallback"). The temporal filter stays off in the
+// line on every texel centre and midway, nothing coarsened up to a bound on one light's fill.
+// The full-resolution presets bound what one light's volume may cost (VolumeDesc::fillBudget,
+// 32 million fragments). At 1080p the foliage at a low sun is about 74; every other case of the
+// suite is at most about 5.4 at 1080p and 22 at 2160p, and the default town with its tree is 16
+// to 24 at 1080p. A light over it is accumulated at a quarter of the resolution at High and at
+// half at Ultra (ContextDesc::fillFallback): on the foliage at 1080p that halves High's time at
+// 64 % of its SMAPE, and Ultra's at 1.9 % against 1.1 % (within its bound of 2 %)
+// (docs/benchmark.md, "The fill fallback"). The temporal filter stays off in the
 // presets: it needs the engine's previous view-projection every frame (ViewerDesc), so turning
 // it on is the engine's decision; presetPostprocess sets the factor it then uses.
 #include "tyndall/presets.h"
@@ -32,8 +36,14 @@ ContextDesc presetContext(Quality quality, uint32_t framebufferWidth, uint32_t f
     switch (quality) {
     case Quality::Low: desc.downsample = DownsampleMode::Quarter; break;
     case Quality::Medium: desc.downsample = DownsampleMode::Half; break;
-    case Quality::High: desc.downsample = DownsampleMode::Full; break;
-    case Quality::Ultra: desc.downsample = DownsampleMode::Full; break;
+    case Quality::High:
+        desc.downsample = DownsampleMode::Full;
+        desc.fillFallback = DownsampleMode::Quarter;
+        break;
+    case Quality::Ultra:
+        desc.downsample = DownsampleMode::Full;
+        desc.fillFallback = DownsampleMode::Half;
+        break;
     }
     desc.msaaSamples = 1;
     desc.temporalFilter = false;
@@ -89,6 +99,7 @@ VolumeDesc presetVolume(Quality quality) {
         desc.flatTolerance = 1e-6f;
         desc.twistTolerance = 0.1f;
         desc.twistFillBudget = 8.0f;
+        desc.fillBudget = 32.0f;
         break;
     case Quality::Ultra:
         desc.solverErrorBudget = 2e-3f;
@@ -96,6 +107,7 @@ VolumeDesc presetVolume(Quality quality) {
         desc.tessellationQuality = TessellationQuality::High;
         desc.targetRayResolution = 0.0f;
         desc.flatTolerance = 1e-6f;
+        desc.fillBudget = 32.0f;
         break;
     }
     return desc;

@@ -725,4 +725,13 @@ TEST_CASE("presets trade mesh density, view-dependent coarsening and the local s
     // High leaves midpoints out, within a fill budget; the presets below it have none.
     CHECK(presetVolume(Quality::High).twistTolerance > 0.0f);
     CHECK(presetVolume(Quality::High).twistFillBudget > 0.0f);
+    // The full-resolution presets bound one light's fill, High falling back to the coarser
+    // resolution; a bound without a fallback would be ignored, so the two go together.
+    for (Quality q : order) {
+        const bool full = presetContext(q, 1920, 1080).downsample == DownsampleMode::Full;
+        CHECK((presetVolume(q).fillBudget > 0.0f) == full);
+        CHECK((presetContext(q, 1920, 1080).fillFallback != DownsampleMode::Full) == full);
+    }
+    CHECK(uint32_t(presetContext(Quality::High, 1920, 1080).fillFallback) >
+          uint32_t(presetContext(Quality::Ultra, 1920, 1080).fillFallback));
 }

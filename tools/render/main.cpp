@@ -35,6 +35,9 @@ const char* kUsage = R"(usage: tyndall-render [options]
   --repeat N          render N frames and print the median stage timings (default 1)
   --downsample M      accumulation resolution: full | half | quarter (default: the preset's)
   --msaa N            accumulation samples, e.g. 1 or 4 (default: the preset's)
+  --fill-budget B     VolumeDesc::fillBudget, millions of fragments (> 0; no preset sets one),
+                      with --fill-fallback half | quarter (default quarter), ContextDesc::fillFallback
+  --fill-fallback M   the fill fallback's resolution with --fill-budget
   --solver-budget B   VolumeDesc::solverErrorBudget, > 0 (default: the preset's): the error a
                       local light's solver may make, relative to its whole-ray in-scattering
   --upsample U        point | bilinear | bilateral (default: the preset's)
@@ -58,6 +61,8 @@ struct Options {
     uint32_t repeat = 1;
     int downsample = -1;  // DownsampleMode, -1: the preset's
     uint32_t msaa = 0;    // 0: the preset's
+    float fillBudget = 0.0f;                  // 0: the preset's (none)
+    int fillFallback = int(DownsampleMode::Quarter);
     double solverBudget = 0.0; // 0: the preset's
     int upsample = -1;    // UpsampleQuality, -1: the preset's
     float exposure = 0.0f;
@@ -142,6 +147,14 @@ int parseArgs(int argc, char** argv, Options* o) {
             if (!value(&v) || !(std::isfinite(o->solverBudget = std::strtod(v.c_str(), nullptr)) &&
                                 o->solverBudget > 0.0 && o->solverBudget <= 1e30))
                 return usageError("--solver-budget takes a positive number, e.g. 0.01");
+        } else if (arg == "--fill-budget") {
+            if (!value(&v) || !((o->fillBudget = std::strtof(v.c_str(), nullptr)) > 0.0f) ||
+                !(o->fillBudget <= 1e6f))
+                return usageError("--fill-budget takes millions of fragments in (0, 1e6]");
+        } else if (arg == "--fill-fallback") {
+            if (!value(&v) || (v != "half" && v != "quarter"))
+                return usageError("--fill-fallback takes half or quarter");
+            o->fillFallback = int(v == "half" ? DownsampleMode::Half : DownsampleMode::Quarter);
         } else if (arg == "--msaa") {
             if (!value(&v) || (o->msaa = uint32_t(std::strtoul(v.c_str(), nullptr, 10))) == 0)
                 return usageError("--msaa takes a sample count (1, 2, 4 or 8)");
@@ -241,11 +254,13 @@ bool renderQuality(vk::headless::Device& device, vk::headless::FrameInputs in, Q
     const uint32_t repeat = o.repeat;
     in.volume = presetVolume(quality);
     if (o.solverBudget > 0.0) in.volume.solverErrorBudget = float(o.solverBudget);
+    if (o.fillBudget > 0.0f) in.volume.fillBudget = o.fillBudget;
     in.postprocess = presetPostprocess(quality);
     if (o.upsample >= 0) in.postprocess.upsampleQuality = UpsampleQuality(o.upsample);
     ContextDesc desc = presetContext(quality, w, h);
     if (o.downsample >= 0) desc.downsample = DownsampleMode(o.downsample);
     if (o.msaa) desc.msaaSamples = o.msaa;
+    if (o.fillBudget > 0.0f) desc.fillFallback = DownsampleMode(o.fillFallback);
     vk::headless::FrameRenderer renderer;
     if (!renderer.create(device, desc, error)) return false;
     std::vector<double> begin, volume, composite, total, cpu;

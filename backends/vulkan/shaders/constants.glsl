@@ -22,6 +22,7 @@
 #define TYNDALL_BINDING_POINT_TABLE_STORE 12
 #define TYNDALL_BINDING_FALLOFF_TABLE 13
 #define TYNDALL_BINDING_FILL_FALLBACK 14
+#define TYNDALL_BINDING_FILL_FALLBACK_DISTANCE 15
 
 // The light volume's tile buffer (backends/vulkan/src/volume/light_volume.h): a header of
 // TYNDALL_TILE_HEADER_SLOTS indirect draws (VkDrawIndirectCommand), then `data`: the level of
@@ -33,10 +34,13 @@
 //   16      the light's control word: vertexCount = its estimated fill (1/1024 view units),
 //           instanceCount = 1 where that sum wrapped, firstVertex = the factor its volume's
 //           fragments multiply their pixel by to read the light factor (1, or the fallback's k);
-//   17, 18  the frame's composite draws (a full-screen triangle): 17 the composite without the
-//           fallback, 18 the one that adds it back; the gate pass of a light over its bound
-//           swaps their instance counts (1, 0) to (0, 1).
-// The backend resets 0 .. 16 before each light's classification and 17, 18 at
+//   17, 18  the light's scene term moved to the fallback (full-screen triangles, instance count
+//           0 unless over the bound): 17 minus its ScatteringToSceneDepth term in the
+//           accumulation, 18 the same term at the fallback's rays, into the fallback;
+//   19, 20  the frame's composite draws: 19 the composite without the fallback, 20 the one that
+//           adds it back; the gate pass of a light over its bound swaps their instance counts
+//           (1, 0) to (0, 1).
+// The backend resets 0 .. 18 before each light's classification and 19, 20 at
 // BeginAccumulation.
 struct DrawIndirect {
     uint vertexCount;
@@ -47,9 +51,11 @@ struct DrawIndirect {
 #define TYNDALL_MESH_DRAWS 8
 #define TYNDALL_FALLBACK_DRAWS 8
 #define TYNDALL_CONTROL_SLOT 16
-#define TYNDALL_COMPOSITE_SLOT 17
-#define TYNDALL_FALLBACK_COMPOSITE_SLOT 18
-#define TYNDALL_TILE_HEADER_SLOTS 19
+#define TYNDALL_NEGATE_SCENE_SLOT 17
+#define TYNDALL_FALLBACK_SCENE_SLOT 18
+#define TYNDALL_COMPOSITE_SLOT 19
+#define TYNDALL_FALLBACK_COMPOSITE_SLOT 20
+#define TYNDALL_TILE_HEADER_SLOTS 21
 
 // Each shader declares only the bindings it reads (the backend pushes exactly those).
 #define TYNDALL_DECLARE_VIEW                                                                       \
@@ -112,9 +118,14 @@ struct DrawIndirect {
 #define TYNDALL_DECLARE_ACCUMULATION_DISTANCE                                                      \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION_DISTANCE) uniform sampler2D accumulationDistance;
 // The fill fallback (VolumeDesc::fillBudget): the volumes of the lights over their bound, at 1/k
-// of the accumulation's resolution, pixel (a, b) on the ray of accumulation pixel (k a, k b).
+// of the accumulation's resolution, pixel (a, b) on the ray of accumulation pixel (k a, k b) up
+// to its distance: the nearest or the farthest scene distance of its block (R32F, metres, the
+// depth copy's checkerboard at the fallback's resolution).
 #define TYNDALL_DECLARE_FILL_FALLBACK                                                              \
     layout(set = 0, binding = TYNDALL_BINDING_FILL_FALLBACK) uniform sampler2D fillFallback;
+#define TYNDALL_DECLARE_FILL_FALLBACK_DISTANCE                                                     \
+    layout(set = 0, binding = TYNDALL_BINDING_FILL_FALLBACK_DISTANCE) uniform sampler2D          \
+        fillFallbackDistance;
 // The previous frame's temporal filter output: rgb = in-scattering, a = its scene distance.
 #define TYNDALL_DECLARE_HISTORY                                                                    \
     layout(set = 0, binding = TYNDALL_BINDING_HISTORY) uniform sampler2D history;

@@ -16,15 +16,18 @@
 // (which with nearest-only blocks had to reach up to two blocks away, across the shafts the
 // silhouette casts). A sample of the other surface drops out of the bilateral weights. (An
 // average would invent a distance belonging to neither surface.)
+// The fill fallback's distances (volume/light_volume.h) are the same pass at the fallback's
+// resolution: kFactor, its framebuffer pixels per fallback pixel (f k), replaces f.
 #include "constants.glsl"
 TYNDALL_DECLARE_VIEW
 layout(set = 0, binding = TYNDALL_BINDING_SCENE_DEPTH) uniform sampler2D engineDepth;
 #include "low_resolution.glsl"
 
 layout(location = 0) out float outDistance;
+layout(constant_id = 0) const int kFactor = 0; // 0: the accumulation's, view.accumulation.x
 
 void main() {
-    int f = int(view.accumulation.x + 0.5);
+    int f = kFactor > 0 ? kFactor : int(view.accumulation.x + 0.5);
     ivec2 first = ivec2(gl_FragCoord.xy) * f;
     ivec2 lo = ivec2(view.viewport.xy);
     ivec2 hi = ivec2(view.viewport.xy + view.viewport.zw) - 1;

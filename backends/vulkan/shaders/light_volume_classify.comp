@@ -72,7 +72,8 @@ void main() {
 #elif defined(TYNDALL_GATE_PASS)
 // The gate pass, one invocation (of a single group) after every append: a light over its fill
 // bound moves its draws to the fallback's slots, sets the factor its fragments scale their pixel
-// by, and switches the frame's composite to the one that adds the fallback back.
+// by, moves its scene term there too (minus it in the accumulation, plus it at the fallback's
+// rays), and switches the frame's composite to the one that adds the fallback back.
 void main() {
     if (gl_GlobalInvocationID.x != 0u || !overFillBound()) return;
     for (int i = 0; i < TYNDALL_MESH_DRAWS; ++i) {
@@ -81,6 +82,8 @@ void main() {
     }
     uint k = uint(light.meshRefine.w + 0.5);
     tiles.draws[TYNDALL_CONTROL_SLOT].firstVertex = k;
+    tiles.draws[TYNDALL_NEGATE_SCENE_SLOT].instanceCount = 1u;
+    tiles.draws[TYNDALL_FALLBACK_SCENE_SLOT].instanceCount = 1u;
     tiles.draws[TYNDALL_COMPOSITE_SLOT].instanceCount = 0u;
     tiles.draws[TYNDALL_FALLBACK_COMPOSITE_SLOT].instanceCount = 1u;
 }

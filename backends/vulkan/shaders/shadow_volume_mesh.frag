@@ -20,11 +20,14 @@
 // slab (kSlab false: on a CPU rasterizer a uniform branch still runs both sides under a mask).
 //
 // The fill fallback (VolumeDesc::fillBudget): a light over its bound is drawn into a target at
-// 1/k of the accumulation's resolution, whose pixel (a, b) lies on the ray of accumulation pixel
-// (k a, k b) (the viewport is scaled and shifted, volume/light_volume.cpp); its fragments read
-// that pixel's factor, so they integrate exactly that pixel's ray. k comes with the facing sign:
-// |inFrontSign| (the vertex stage's copy of the light's control word, constants.glsl), 1 for a
-// light drawn into the accumulation.
+// 1/k of the accumulation's resolution (the viewport scaled, volume/light_volume.cpp), whose
+// pixel (a, b) is the ray through the centre of its k x k block of accumulation pixels; its
+// fragments read K at the block's centre pixel (k a + k / 2; K is the light's factor along the
+// ray's direction, smooth over the block) and the fallback's own distance (kFallback: the
+// block's nearest or farthest scene distance, as the downsampled depth copy picks them, so that
+// a thin occluder keeps rays of its own). k comes with the facing sign: |inFrontSign| (the
+// vertex stage's copy of the light's control word, constants.glsl), 1 for a light drawn into the
+// accumulation.
 //
 // Local lights (compiled with TYNDALL_LOCAL_LIGHT, and TYNDALL_POINT_TABLE for the table solver,
 // TYNDALL_FALLOFF_TABLE too for the Fixed falloff's):
@@ -36,9 +39,14 @@
 #include "constants.glsl"
 // Cascades (the CascadedAtlas and CascadedArray pipelines, resources.cpp): confine to the slab.
 layout(constant_id = 0) const bool kSlab = false;
+// The fallback's pipelines (directional lights): d from the fallback's distance.
+layout(constant_id = 1) const bool kFallback = false;
 TYNDALL_DECLARE_VIEW
 TYNDALL_DECLARE_LIGHT
 TYNDALL_DECLARE_LIGHT_FACTOR
+#ifndef TYNDALL_LOCAL_LIGHT
+TYNDALL_DECLARE_FILL_FALLBACK_DISTANCE
+#endif
 #ifdef TYNDALL_POINT_TABLE
 TYNDALL_DECLARE_POINT_TABLE
 #endif
@@ -59,7 +67,8 @@ layout(location = 1) flat in float inFrontSign; // ± the fallback factor (1 or 
 layout(location = 0) out vec4 outScattering;
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy) * int(abs(inFrontSign) + 0.5);
+    int scale = int(abs(inFrontSign) + 0.5);
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * scale + scale / 2;
 #ifdef TYNDALL_LOCAL_LIGHT
     vec4 factor = texelFetch(lightFactor, pixel, 0); // b, h, a, e
     vec3 v = viewRayThrough(accumulationSamplePosition(pixel));
@@ -88,7 +97,7 @@ void main() {
     vec4 factor = texelFetch(lightFactor, pixel, 0);
     vec3 toFace = inWorld - view.eyePosition.xyz;
     float t = length(toFace);
-    float d = factor.w;
+    float d = kFallback ? texelFetch(fillFallbackDistance, ivec2(gl_FragCoord.xy), 0).r : factor.w;
     float sign = gl_FrontFacing == (inFrontSign > 0.0) ? 1.0 : -1.0;
     vec3 sigmaT = view.extinction.rgb;
     vec3 integral;

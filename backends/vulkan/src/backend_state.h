@@ -86,6 +86,13 @@ struct AccumulationPipelines {
     // lists (the border tiles' far fans).
     VkPipeline volume[3] = {};
     VkPipeline volumeFan[3] = {};
+    // Their twins for the fill fallback (kFallback: the fallback's own distance), single-sampled
+    // only; created for contexts with a fallback.
+    VkPipeline volumeFallback[3] = {};
+    VkPipeline volumeFanFallback[3] = {};
+    // A light's scene term moved to the fallback: minus it in the accumulation, and at the
+    // fallback's rays in the fallback (scattering_to_scene_depth.frag's variants).
+    VkPipeline scatteringNegate = VK_NULL_HANDLE, scatteringFallback = VK_NULL_HANDLE;
     // Local lights (lights/local.h): ScatteringToSceneDepth, and per LocalSolverSlot the light
     // volume per LocalVolumeSlot (strips and fans, as above).
     VkPipeline localScattering = VK_NULL_HANDLE;
@@ -144,7 +151,8 @@ struct Device : Common {
                    compositeFrag = VK_NULL_HANDLE, compositeOutputsFrag = VK_NULL_HANDLE,
                    classifyComp = VK_NULL_HANDLE, volumeArrayVert = VK_NULL_HANDLE,
                    classifyArrayComp = VK_NULL_HANDLE, refineComp = VK_NULL_HANDLE,
-                   gateComp = VK_NULL_HANDLE,
+                   gateComp = VK_NULL_HANDLE, scatteringNegateFrag = VK_NULL_HANDLE,
+                   scatteringFallbackFrag = VK_NULL_HANDLE,
                    lightFactorFrag = VK_NULL_HANDLE, depthCopyFrag = VK_NULL_HANDLE,
                    distanceDownsampleFrag = VK_NULL_HANDLE, temporalFrag = VK_NULL_HANDLE,
                    localScatteringFrag = VK_NULL_HANDLE, pointTableComp = VK_NULL_HANDLE;
@@ -165,6 +173,8 @@ struct Device : Common {
     VkPipeline falloffTablePipeline = VK_NULL_HANDLE; // the same, the Fixed falloff's moments
     // Created by the first context that needs them, kept until destroyBackend.
     VkPipeline depthCopyPipelines[2] = {};           // [0] the plain copy, [1] the block minimum
+    // The fill fallback's distances: the block copy at f k = 2, 4, 8, 16 framebuffer pixels.
+    VkPipeline fallbackDistancePipelines[4] = {};
     AccumulationPipelines accumulation[kSampleCountSlots];
     // [format][accumulation factor][fill fallback factor]: slot 0 has no fallback code, the others
     // add the fallback of that factor back (composite.glsl, kFallbackFactor).
@@ -179,7 +189,8 @@ struct ViewPipelines {
     VkPipeline classify[2] = {}, classifyArray[2] = {}, refine = VK_NULL_HANDLE,
                gate = VK_NULL_HANDLE,
                lightFactor = VK_NULL_HANDLE, localFactor[kLocalSolverSlots] = {},
-               depthCopy = VK_NULL_HANDLE, temporal = VK_NULL_HANDLE,
+               depthCopy = VK_NULL_HANDLE, fallbackDistance = VK_NULL_HANDLE,
+               temporal = VK_NULL_HANDLE,
                pointTable = VK_NULL_HANDLE, falloffTable = VK_NULL_HANDLE;
     // [InitInfo format index], this view's factor; the fallback's twins (null without a fill
     // fallback) are drawn instead in a frame whose gate pass chose them (volume/light_volume.h).
@@ -217,8 +228,8 @@ struct ConstantRing {
 };
 
 // accumulation, light factor and integral, 2 distances, MSAA, 2 histories, 2 outputs, point table,
-// falloff table, fill fallback
-constexpr uint32_t kMaxViewTargets = 14;
+// falloff table, fill fallback and its distance
+constexpr uint32_t kMaxViewTargets = 15;
 
 struct View : Common {
     Device* device = nullptr;

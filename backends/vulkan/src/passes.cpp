@@ -193,7 +193,7 @@ Status beginAccumulation(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
     beginRendering(v, cmd, accumulationRenderView(v), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_ATTACHMENT_LOAD_OP_CLEAR, all);
     v.vk.vkCmdEndRendering(cmd);
-    beginFillFallback(v, cmd);
+    beginFillFallback(v, cmd, *depth, viewportRect(v, *pass.view));
     v.accumulationState = AccumulationState::Accumulating;
     writeTimestamp(v, cmd, pass.timestampAfter);
     return Status::Ok;
@@ -306,6 +306,9 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                       "light.meshRefine.z (a fill bound) needs a fill fallback, and meshRefine.w "
                       "its factor (BackendResourceDesc::fillFallbackFactor = %u)",
                       v.low.fallbackFactor);
+        if (pass.light && pass.light->meshRefine[2] < kUnlimitedFillBudget)
+            c.require(!isLocalLight(*pass.light), "a local light takes no fill bound "
+                                                  "(light.meshRefine.z)");
         if (pass.light && c.ok) {
             const float* p = pass.light->meshParams;
             const float* rect = pass.light->shadowRect;
@@ -398,15 +401,25 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
                     local && mesh && solver == LocalSolverSlot::FalloffTable);
     v.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     v.vk.vkCmdSetScissor(cmd, 0, 1, &rect);
+    const bool bounded = mesh && fillBounded(v, pass);
+    const VkDeviceSize drawBytes = sizeof(VkDrawIndirectCommand);
     if (mesh) {
         drawLightVolume(v, cmd, 0, facing, fan);
+        // Under a fill bound, minus the scene term a light over it added here (no instance
+        // otherwise; the descriptors pushed for the mesh serve it).
+        if (bounded) {
+            v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                                   pipelines.scatteringNegate);
+            v.vk.vkCmdDrawIndirect(cmd, v.volumeTiles, kNegateSceneDraw * drawBytes, 1,
+                                   uint32_t(drawBytes));
+        }
     } else {
         v.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
     }
     v.vk.vkCmdEndRendering(cmd);
     // Under a fill bound the same draws again, into the fill fallback: the classification left
     // one of the two sets empty (volume/light_volume.h).
-    if (mesh && fillBounded(v, pass)) {
+    if (bounded) {
         const Target& fallback = v.low.fillFallback;
         const VkImageMemoryBarrier2 blendFallback =
             imageBarrier(fallback.image, VK_IMAGE_ASPECT_COLOR_BIT, kAttachmentStage,
@@ -419,12 +432,21 @@ Status accumulate(View& v, VkCommandBuffer cmd, const PassDesc& pass) {
         fallbackViewport(v, viewport, &fallbackView, &fallbackRect);
         beginRendering(v, cmd, fallback.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                        VK_ATTACHMENT_LOAD_OP_LOAD, fallbackRect);
-        v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        // The twins that read the fallback's own distance (directional lights only: the core
+        // bounds no other).
+        const uint32_t variant = uint32_t(volumeVariant(pass.shadowLayout));
+        v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                               pipelines.volumeFallback[variant]);
         pushDescriptors(v, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass, depth, shadow, false, true,
                         true);
         v.vk.vkCmdSetViewport(cmd, 0, 1, &fallbackView);
         v.vk.vkCmdSetScissor(cmd, 0, 1, &fallbackRect);
-        drawLightVolume(v, cmd, kFallbackDraws, facing, fan);
+        drawLightVolume(v, cmd, kFallbackDraws, facing, pipelines.volumeFanFallback[variant]);
+        // And the scene term at the fallback's rays, so that each of its pixels holds its ray's
+        // lit part.
+        v.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.scatteringFallback);
+        v.vk.vkCmdDrawIndirect(cmd, v.volumeTiles, kFallbackSceneDraw * drawBytes, 1,
+                               uint32_t(drawBytes));
         v.vk.vkCmdEndRendering(cmd);
     }
     writeTimestamp(v, cmd, pass.timestampAfter);
@@ -580,6 +602,13 @@ void pushDescriptors(const View& v, VkCommandBuffer cmd, VkPipelineBindPoint bin
     if (pointTable) d.shaderRead(kBindingPointTable, v.pointTable.view);
     if (falloffTable) d.shaderRead(kBindingFalloffTable, v.falloffTable.view);
     if (lightIntegral) d.shaderRead(kBindingLightIntegral, v.lightIntegral.view);
+    // The mesh passes' fragment stage declares the fill fallback's distance (a directional light's
+    // twins read it; the others do not, but every pipeline of that module uses the binding): the
+    // accumulation's distance stands in without a fallback.
+    if (volumeTiles && lightFactor)
+        d.shaderRead(kBindingFillFallbackDistance,
+                     v.low.fillFallbackDistance.image ? v.low.fillFallbackDistance.view
+                                                      : v.low.accumulationDistanceTexture.view);
     if (volumeTiles)
         d.buffer(v.volumeTiles, kBindingVolumeTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 0,
                  VK_WHOLE_SIZE);

@@ -21,6 +21,8 @@
 #include "light_volume_classify_comp.h"
 #include "light_volume_refine_comp.h"
 #include "light_volume_gate_comp.h"
+#include "scattering_fallback_frag.h"
+#include "scattering_negate_frag.h"
 #include "local_factor_frag.h"
 #include "local_scattering_frag.h"
 #include "local_factor_table_frag.h"
@@ -259,8 +261,8 @@ Status createLayouts(Device& d) {
     // Bindings as in constants.glsl: 0-2 constant blocks, 3-7 textures, 8 the light volume's
     // tiles, 9 the light factor, 10 the point-light table (linear sampler), 11 a local light's
     // integral, 12 the point-light and falloff tables' storage view, 13 the falloff table (linear
-    // sampler), 14 the fill fallback.
-    constexpr uint32_t kBindings = 15;
+    // sampler), 14 the fill fallback, 15 its distance.
+    constexpr uint32_t kBindings = 16;
     VkDescriptorSetLayoutBinding bindings[kBindings];
     for (uint32_t i = 0; i < kBindings; ++i) {
         bindings[i] = {};
@@ -326,6 +328,10 @@ Status createModules(Device& d) {
          "light_volume_classify.comp (refine pass)", &d.refineComp},
         {light_volume_gate_comp, sizeof light_volume_gate_comp,
          "light_volume_classify.comp (gate pass)", &d.gateComp},
+        {scattering_negate_frag, sizeof scattering_negate_frag,
+         "scattering_to_scene_depth.frag (negated)", &d.scatteringNegateFrag},
+        {scattering_fallback_frag, sizeof scattering_fallback_frag,
+         "scattering_to_scene_depth.frag (fill fallback)", &d.scatteringFallbackFrag},
         {directional_factor_frag, sizeof directional_factor_frag, "directional_factor.frag",
          &d.lightFactorFrag},
         {scene_distance_copy_frag, sizeof scene_distance_copy_frag, "scene_distance_copy.frag",
@@ -404,12 +410,33 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       what, &a.scattering);
             s != Status::Ok)
             return s;
+    if (fallback > 1 && samples == VK_SAMPLE_COUNT_1_BIT) {
+        const struct {
+            VkShaderModule fragment;
+            VkPipeline* pipeline;
+            const char* name;
+        } scene[] = {{d.scatteringNegateFrag, &a.scatteringNegate, "scattering pipeline (negated)"},
+                     {d.scatteringFallbackFrag, &a.scatteringFallback,
+                      "scattering pipeline (fill fallback)"}};
+        for (const auto& p : scene)
+            if (!*p.pipeline)
+                if (Status s = createPipeline(d, {d.fullscreenVert, p.fragment, kAccumulationFormat,
+                                                  Blend::Additive, false, kList, samples},
+                                              p.name, p.pipeline);
+                    s != Status::Ok)
+                    return s;
+    }
     // shadow_volume_mesh.frag: constant_id 0 = the cascade slab (VolumeVariant).
     static const char* const kVariantNames[3] = {"", ", cascades", ", cascades, shadow-map array"};
     for (uint32_t variant = 0; variant < 3; ++variant) {
         const VkBool32 slab = variant != uint32_t(VolumeVariant::Single);
         const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
         const VkSpecializationInfo specialization{1, &entry, sizeof slab, &slab};
+        // constant_id 1 = kFallback: the fill fallback's twins.
+        const VkBool32 twinConstants[2] = {slab, VK_TRUE};
+        const VkSpecializationMapEntry twinEntries[2] = {{0, 0, sizeof(VkBool32)},
+                                                         {1, sizeof(VkBool32), sizeof(VkBool32)}};
+        const VkSpecializationInfo twin{2, twinEntries, sizeof twinConstants, twinConstants};
         const VkShaderModule vertex =
             variant == uint32_t(VolumeVariant::CascadedArray) ? d.volumeArrayVert : d.volumeVert;
         std::snprintf(what, sizeof what, "light-volume strip pipeline (%ux%s)", uint32_t(samples),
@@ -432,6 +459,28 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                           what, &a.volumeFan[variant]);
                 s != Status::Ok)
                 return s;
+        if (fallback > 1 && samples == VK_SAMPLE_COUNT_1_BIT) {
+            std::snprintf(what, sizeof what, "light-volume strip pipeline (fill fallback%s)",
+                          kVariantNames[variant]);
+            if (!a.volumeFallback[variant])
+                if (Status s = createPipeline(d,
+                                              {vertex, d.volumeFrag, kAccumulationFormat,
+                                               Blend::Additive, true,
+                                               VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP, samples,
+                                               &twin},
+                                              what, &a.volumeFallback[variant]);
+                    s != Status::Ok)
+                    return s;
+            std::snprintf(what, sizeof what, "light-volume fan pipeline (fill fallback%s)",
+                          kVariantNames[variant]);
+            if (!a.volumeFanFallback[variant])
+                if (Status s = createPipeline(d,
+                                              {vertex, d.volumeFrag, kAccumulationFormat,
+                                               Blend::Additive, true, kList, samples, &twin},
+                                              what, &a.volumeFanFallback[variant]);
+                    s != Status::Ok)
+                    return s;
+        }
     }
     // Local lights (lights/local.h): ScatteringToSceneDepth, the volume per solver and
     // shadow-map view type.
@@ -483,6 +532,23 @@ Status ensurePipelines(Device& d, VkSampleCountFlagBits samples, uint32_t factor
                                       &d.depthCopyPipelines[blocks]);
             s != Status::Ok)
             return s;
+    // The fill fallback's distances: the block copy at f k (distance_downsample.frag, kFactor).
+    if (fallback > 1) {
+        const int32_t blockFactor = int32_t(factor * fallback);
+        const uint32_t slot = blockFactor == 2 ? 0 : blockFactor == 4 ? 1 : blockFactor == 8 ? 2 : 3;
+        const VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
+        const VkSpecializationInfo specialization{1, &entry, sizeof blockFactor, &blockFactor};
+        std::snprintf(what, sizeof what, "fill fallback distance pipeline (%d x %d blocks)",
+                      blockFactor, blockFactor);
+        if (!d.fallbackDistancePipelines[slot])
+            if (Status s = createPipeline(d,
+                                          {d.fullscreenVert, d.distanceDownsampleFrag,
+                                           kDistanceFormat, Blend::None, false, kList,
+                                           VK_SAMPLE_COUNT_1_BIT, &specialization},
+                                          what, &d.fallbackDistancePipelines[slot]);
+                s != Status::Ok)
+                return s;
+    }
     // composite.frag and composite_outputs.frag: constant_id 0 = the accumulation factor, 1 = the
     // upsampling quality, 2 = the fill fallback's factor (0: none), so a CPU rasterizer that
     // shades every branch under a mask runs only the chosen upsampling, and the fallback's
@@ -615,7 +681,9 @@ void destroyDeviceObjects(Device& d) {
     for (const AccumulationPipelines& p : d.accumulation)
         for (VkPipeline pipeline :
              {p.scattering, p.volume[0], p.volume[1], p.volume[2], p.volumeFan[0], p.volumeFan[1],
-              p.volumeFan[2]})
+              p.volumeFan[2], p.volumeFallback[0], p.volumeFallback[1], p.volumeFallback[2],
+              p.volumeFanFallback[0], p.volumeFanFallback[1], p.volumeFanFallback[2],
+              p.scatteringNegate, p.scatteringFallback})
             vk.vkDestroyPipeline(device, pipeline, a);
     for (const AccumulationPipelines& p : d.accumulation)
         for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver) {
@@ -625,6 +693,7 @@ void destroyDeviceObjects(Device& d) {
                 vk.vkDestroyPipeline(device, p.localVolumeFan[solver][slot], a);
             }
         }
+    for (VkPipeline p : d.fallbackDistancePipelines) vk.vkDestroyPipeline(device, p, a);
     for (VkPipeline p : {d.depthCopyPipelines[0], d.depthCopyPipelines[1], d.classifyPipelines[0],
                          d.classifyPipelines[1], d.classifyArrayPipelines[0],
                          d.classifyArrayPipelines[1], d.refinePipeline, d.gatePipeline,
@@ -635,6 +704,7 @@ void destroyDeviceObjects(Device& d) {
     for (VkShaderModule m : {d.fullscreenVert, d.scatteringFrag, d.volumeVert, d.volumeFrag,
                              d.compositeFrag, d.compositeOutputsFrag, d.classifyComp,
                              d.volumeArrayVert, d.classifyArrayComp, d.refineComp, d.gateComp,
+                             d.scatteringNegateFrag, d.scatteringFallbackFrag,
                              d.lightFactorFrag, d.depthCopyFrag,
                              d.distanceDownsampleFrag, d.temporalFrag, d.localFactorFrag[0],
                              d.localFactorFrag[1], d.localFactorFrag[2], d.localScatteringFrag,
@@ -790,6 +860,13 @@ Status create(View& v, const BackendResourceDesc& desc) {
     for (uint32_t solver = 0; solver < kLocalSolverSlots; ++solver)
         p.localFactor[solver] = d.localFactorPipelines[solver];
     p.depthCopy = d.depthCopyPipelines[v.low.factor > 1];
+    if (v.low.fallbackFactor > 1) {
+        const uint32_t blockFactor = v.low.factor * v.low.fallbackFactor;
+        p.fallbackDistance = d.fallbackDistancePipelines[blockFactor == 2   ? 0
+                                                         : blockFactor == 4 ? 1
+                                                         : blockFactor == 8 ? 2
+                                                                            : 3];
+    }
     p.temporal = d.temporalPipeline;
     p.pointTable = d.pointTablePipeline;
     p.falloffTable = d.falloffTablePipeline;

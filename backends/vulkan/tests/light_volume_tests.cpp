@@ -163,63 +163,78 @@ TEST_CASE("the fill budget keeps or drops the twisted tiles' midpoints all toget
     gpu.finish();
 }
 
-// VolumeDesc::fillBudget (backend.h): a light over the bound draws its volume into the fill
-// fallback, whose pixel (a, b) integrates exactly the ray of accumulation pixel (k a, k b) (its
-// faces read that pixel's factor), and the composite takes that value as it is at that pixel.
-// So over the bound the in-scattering at every pixel (k a, k b) equals the frame drawn without a
-// bound up to the rounding of its sums: the scene term and the faces summed in two targets
-// instead of one, fp32 terms of ~6e-8 of F(d), a few hundred a ray, well under 1e-4 of F(d). A
-// bound the frame is within draws the same mesh into the accumulation: the same frame up to the
-// order the tiles were appended in, the same rounding bound (as the fill budget's test). Between the
-// samples the shadowed part is reconstructed from the coarser rays, so the frame differs there
-// (by far more than rounding at the boxes' shadow edges: a bound that did nothing fails), and it
-// stays within 0 <= L <= F(d): the fallback holds only shadowed parts (<= 0), and L is kept >= 0.
-TEST_CASE("over the fill bound a light's volume goes to the fallback, exact at its sample pixels",
-          "[volume]") {
+// VolumeDesc::fillBudget (backend.h): a light over the bound has its volume and its scene term
+// drawn into the fill fallback at 1/k of the accumulation's resolution, on the rays and the
+// distances a context accumulating at that resolution uses (the depth copy's block checkerboard),
+// minus its scene term in the accumulation, and the composite upsamples the fallback as it
+// upsamples a downsampled accumulation. So, for one light in a medium whose K is the same for
+// every ray (isotropic: the factor K = σs p E does not depend on the direction, which the
+// fallback reads at its block's centre pixel), the frame over the bound is the frame of a context
+// with downsample = fillFallback, up to the rounding of its sums (the scene term's +F - F in the
+// accumulation, and the fallback's terms summed in another order: fp32 terms of ~6e-8 of F(d),
+// a few hundred a ray, well under 1e-4 of F(d)). A bound the frame is within draws the same mesh
+// into the accumulation: the same frame up to the order the tiles were appended in, the same
+// bound (as the fill budget's test). The frame over the bound differs from the one within it by
+// far more than rounding at the boxes' shadow edges (a bound that did nothing fails), and no pixel
+// is below 0.
+TEST_CASE("over the fill bound a light is drawn as a downsampled context draws it", "[volume]") {
     const scene::Scene s = loadSmall(TYNDALL_SCENES_DIR "/../cases/camera_in_light/scene.scene");
     const scene::BakedScene baked = scene::bake(s);
     test::Frame frame = test::bakedFrame(s, baked);
+    frame.medium.phaseTermCount = 1;
+    frame.medium.phaseTerms[0].function = PhaseFunction::Isotropic;
 
     test::Gpu gpu;
     for (DownsampleMode mode : {DownsampleMode::Half, DownsampleMode::Quarter}) {
-        const uint32_t k = mode == DownsampleMode::Half ? 2 : 4;
         ContextDesc desc;
         desc.framebufferWidth = s.camera.width;
         desc.framebufferHeight = s.camera.height;
-        desc.fillFallback = mode;
-        test::Renderer renderer(gpu, desc);
-        auto render = [&](float budget) {
+        auto render = [&](test::Renderer& renderer, float budget) {
             frame.volume = VolumeDesc{};
             frame.volume.tessellationQuality = TessellationQuality::High;
             frame.volume.fillBudget = budget; // millions of fragments
             return test::renderSeparated(renderer, frame).inScatter;
         };
-        const image::Image none = render(0.0f), within = render(1e6f), over = render(1e-6f);
-        double same = 0.0, samples = 0.0, between = 0.0;
+        image::Image none, within, over, downsampled;
+        {
+            desc.fillFallback = mode;
+            test::Renderer renderer(gpu, desc);
+            none = render(renderer, 0.0f);
+            within = render(renderer, 1e6f);
+            over = render(renderer, 1e-6f);
+        }
+        {
+            desc.fillFallback = DownsampleMode::Full;
+            desc.downsample = mode;
+            test::Renderer renderer(gpu, desc);
+            downsampled = render(renderer, 0.0f);
+        }
+        double same = 0.0, asDownsampled = 0.0, apart = 0.0;
+        uint32_t negative = 0;
         for (uint32_t y = 0; y < frame.depth.height; ++y)
             for (uint32_t x = 0; x < frame.depth.width; ++x) {
                 const test::Ray ray = test::pixelRay(frame.viewer, frame.depth, x, y);
                 const glm::dvec3 lit =
                     test::directionalF(frame.medium, frame.light, ray.direction, ray.distance);
                 for (uint32_t c = 0; c < 3; ++c) {
-                    const double F = std::max(lit[int(c)], 1e-9);
+                    const double F = std::max(lit[int(c)], 1e-9), o = over.at(x, y, c);
                     same = std::max(same,
                                     std::abs(double(within.at(x, y, c)) - none.at(x, y, c)) / F);
-                    const double d = std::abs(double(over.at(x, y, c)) - none.at(x, y, c)) / F;
-                    double& worst = x % k == 0 && y % k == 0 ? samples : between;
-                    worst = std::max(worst, d);
+                    asDownsampled =
+                        std::max(asDownsampled, std::abs(o - downsampled.at(x, y, c)) / F);
+                    apart = std::max(apart, std::abs(o - none.at(x, y, c)) / F);
+                    if (o < 0.0) ++negative;
                 }
             }
-        const Bounds b = checkBounds(frame, over);
-        INFO("fallback factor " << k);
-        std::printf("fill fallback 1/%u: within the bound vs none %.2e of F(d); over it, at the "
-                    "sample pixels %.2e, between them %.2e; %u samples below 0, %u above F(d)\n",
-                    k, same, samples, between, b.belowZero, b.aboveLit);
+        INFO("fill fallback " << int(mode));
+        std::printf("fill fallback %s: within the bound vs none %.2e of F(d); over it vs a context "
+                    "downsampled alike %.2e, vs none %.2e; %u samples below 0\n",
+                    mode == DownsampleMode::Half ? "half" : "quarter", same, asDownsampled, apart,
+                    negative);
         CHECK(same <= 1e-4);
-        CHECK(samples <= 1e-4);
-        CHECK(between > 1e-3);
-        CHECK(b.belowZero == 0);
-        CHECK(b.aboveLit == 0);
+        CHECK(asDownsampled <= 1e-4);
+        CHECK(apart > 1e-3);
+        CHECK(negative == 0);
     }
     gpu.finish();
 }

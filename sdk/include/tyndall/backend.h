@@ -188,16 +188,17 @@ enum class VolumeMesh : uint32_t {
     //  - with light.meshRefine.z < kUnlimitedFillBudget (VolumeDesc::fillBudget, directional
     //    lights of a context with a fill fallback), the same fill decides where the element's
     //    faces go: over meshRefine.z views (or wrapped), into the fill fallback, a target of
-    //    ceil(accumulation size / k) pixels, k = meshRefine.w = fillFallbackFactor, whose pixel
-    //    (a, b) lies on the ray of accumulation pixel (k a, k b) and takes that pixel's K and d
-    //    (so its sum is exactly that pixel's volume term); within it, into the accumulation. The
-    //    element's ScatteringToSceneDepth term stays in the accumulation. A light over the bound
-    //    compares its fill with meshRefine.y · k² for its midpoints (the budget counts the
-    //    fragments of the target it is drawn into). The composite adds the fallback back in a
-    //    frame where any element went there: at each framebuffer pixel, the 2 × 2 fallback pixels
-    //    around it weighed bilinearly (their rays' positions) and by exp(−(Δd / (s d))²) as the
-    //    bilateral upsampling weighs them (the nearest in distance if all weigh ≤ 1e-4), L then
-    //    kept ≥ 0.
+    //    ceil(accumulation size / k) pixels, k = meshRefine.w = fillFallbackFactor, accumulated
+    //    as a context at 1/k of the accumulation's resolution accumulates: pixel (a, b) is the ray
+    //    through the centre of its k × k block of accumulation pixels, up to the block's nearest
+    //    (a + b even) or farthest (odd) scene distance, with the K of the block's centre pixel
+    //    (k a + k / 2); within it, into the accumulation. Over it, the element's scene term moves
+    //    to the fallback too: +F(d) at the fallback's rays there, −F(d) in the accumulation to
+    //    cancel its ScatteringToSceneDepth term, so each fallback pixel holds its ray's lit part.
+    //    A light over the bound compares its fill with meshRefine.y · k² for its midpoints (the
+    //    budget counts the fragments of the target it is drawn into). The composite adds the
+    //    fallback back in a frame where any element went there, upsampled as a downsampled
+    //    accumulation is (bilateral, f k framebuffer pixels a sample), L then kept ≥ 0.
     // Where a tile meets a coarser (not culled) neighbour, its vertices on the shared edge snap
     // to the neighbour's vertices along it (rounding toward the tile's first line), so the
     // surface has no T-junctions and no cracks. The far plane is one quad per drawn tile (a fan

@@ -52,10 +52,9 @@ struct ContextDesc {
     // at which a directional light whose light volume's estimated fill is over the frame's bound
     // draws that volume: Full (the default) allocates nothing and keeps every light at the
     // accumulation's resolution; Half or Quarter add one target of that size (RGBA32F), which the
-    // composite adds back in a frame that used it. Only with msaaSamples 1. The light's scene term
-    // stays at the accumulation's resolution, and the volume's pixels are that resolution's own
-    // rays, so what the coarser grid of rays loses is the shadowed part between them
-    // (docs/benchmark.md, "The fill fallback").
+    // composite adds back in a frame that used it, upsampled as a downsampled accumulation is.
+    // Only with msaaSamples 1 (docs/benchmark.md, "The fill fallback"). High: Quarter; Ultra:
+    // Half.
     DownsampleMode fillFallback = DownsampleMode::Full;
     // The temporal filter of the accumulation (its own jitter, reprojection and history; see
     // ViewerDesc's temporal fields and PostprocessDesc::temporalFactor).

@@ -66,10 +66,12 @@ struct VolumeDesc {
     // would cost accuracy for nothing. Decided on the GPU per light (per shadow element) and per
     // frame, with no read-back; a light over the bound compares its twistFillBudget with its fill
     // at the fallback's resolution (fill / k², k the fallback's factor). Ignored by a context
-    // whose fillFallback is Full, and by local lights. No preset sets it: between its coarser
-    // rays the fallback reconstructs the shadowed part from the nearest rays on the same surface,
-    // and a silhouette thinner than its spacing has none (docs/benchmark.md, "The fill
-    // fallback"). With the temporal filter on, the fallback's part is not filtered.
+    // whose fillFallback is Full, and by local lights. Over the bound, that light is accumulated
+    // as a context at the fallback's resolution accumulates it (its scene term moves with its
+    // volume), so it gets that resolution's accuracy: measured at 1080p, High's quarter fallback
+    // forced onto sunset_town reads 0.29 % / 9.0 % (SMAPE / p99), as Low does
+    // (docs/benchmark.md, "The fill fallback"). With the temporal filter on, the fallback's part
+    // is not filtered. High and Ultra set 32 million fragments.
     float fillBudget = 0.0f;
     TessellationQuality tessellationQuality = TessellationQuality::Medium;
     // Where the grid's stride is 2 texels or more (TessellationQuality::Low, or a cap), place each

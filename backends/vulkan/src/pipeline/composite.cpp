@@ -21,9 +21,11 @@ Descriptors compositeInputs(const View& v, const Texture& sceneDepth) {
     d.shaderRead(kBindingAccumulationDistance, low.accumulationDistanceTexture.view);
     // The fill fallback (volume/light_volume.h), read by the composite that adds it back; without
     // one the distance stands in for the binding no pipeline reads.
-    d.shaderRead(kBindingFillFallback, low.fillFallback.image
-                                           ? low.fillFallback.view
-                                           : low.accumulationDistanceTexture.view);
+    const bool fallback = low.fillFallback.image != VK_NULL_HANDLE;
+    d.shaderRead(kBindingFillFallback,
+                 fallback ? low.fillFallback.view : low.accumulationDistanceTexture.view);
+    d.shaderRead(kBindingFillFallbackDistance, fallback ? low.fillFallbackDistance.view
+                                                        : low.accumulationDistanceTexture.view);
     return d;
 }
 

@@ -63,6 +63,9 @@ struct LowResolution {
     // is 1.
     uint32_t fallbackFactor = 1;
     Target fillFallback;
+    // Its distances (R32F): per fallback pixel the nearest or farthest scene distance of its
+    // block, the depth copy's checkerboard; written at BeginAccumulation.
+    Target fillFallbackDistance;
 };
 
 // createResources: checks the requested resolution and sample count against the device, then

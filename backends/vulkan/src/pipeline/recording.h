@@ -77,6 +77,7 @@ constexpr uint32_t kBindingLightIntegral = 11;   // a local light's integral (li
 constexpr uint32_t kBindingPointTableStore = 12; // storage image, its compute pass (and the falloff table's)
 constexpr uint32_t kBindingFalloffTable = 13;    // sampled, the linear sampler
 constexpr uint32_t kBindingFillFallback = 14;    // volume/light_volume.h
+constexpr uint32_t kBindingFillFallbackDistance = 15;
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kColorReadWrite =

@@ -182,6 +182,11 @@ Status createLowResolution(View& v) {
                                     kAccumulationFormat, one, "fill fallback", &low.fillFallback);
             s != Status::Ok)
             return s;
+        if (Status s = createTarget(v, (low.width + k - 1) / k, (low.height + k - 1) / k,
+                                    kDistanceFormat, one, "fill fallback distance",
+                                    &low.fillFallbackDistance);
+            s != Status::Ok)
+            return s;
     }
     if (low.temporal)
         for (uint32_t i = 0; i < 2; ++i)
@@ -204,7 +209,7 @@ void finishLowResolution(View& v) {
 void destroyLowResolution(View& v) {
     LowResolution& low = v.low;
     for (Target* t : {&low.accumulationDistance, &low.multisampled, &low.history[0],
-                      &low.history[1], &low.fillFallback})
+                      &low.history[1], &low.fillFallback, &low.fillFallbackDistance})
         destroyTarget(v, *t);
     low = LowResolution{};
 }

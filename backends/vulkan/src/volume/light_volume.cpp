@@ -1,5 +1,7 @@
 #include "light_volume.h"
 
+#include <algorithm>
+
 #include "../pipeline/recording.h"
 
 namespace tyndall::vk::detail {
@@ -54,14 +56,15 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
     const VkBufferMemoryBarrier2 toReset = bufferBarrier(
         v.volumeTiles,
         VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
-            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
         VK_ACCESS_2_TRANSFER_WRITE_BIT);
     pipelineBarrier(v.vk, cmd, &toReset, 1, nullptr, 0);
 
     // Every slot but the frame's: the accumulation's draws, the fallback's (all empty until the
-    // gate pass moves them) and the control word (fill 0, pixel factor 1).
-    VkDrawIndirectCommand draws[kControlSlot + 1] = {};
+    // gate pass moves them), the control word (fill 0, pixel factor 1) and the scene term's move
+    // (empty unless the gate pass fills it).
+    VkDrawIndirectCommand draws[kFallbackSceneDraw + 1] = {};
     for (uint32_t level = 0; level < kVolumeTileLevels; ++level)
         draws[level].vertexCount = 2 * ((kVolumeTileCells >> level) + 1); // one row's strip
     draws[kFarQuadDraw].vertexCount = 4;
@@ -71,6 +74,7 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
     // A fan over at most 4 kVolumeTileCells boundary vertices (a tile alone on its row and column).
     draws[kFansDraw] = {3 * 4 * kVolumeTileCells, borderEdges, 0, 0};
     draws[kControlSlot].firstVertex = 1;
+    draws[kNegateSceneDraw] = draws[kFallbackSceneDraw] = {3, 0, 0, 0}; // full-screen triangles
     v.vk.vkCmdUpdateBuffer(cmd, v.volumeTiles, 0, sizeof draws, draws);
 
     const VkBufferMemoryBarrier2 toClassify =
@@ -106,10 +110,12 @@ void classifyLightVolume(View& v, VkCommandBuffer cmd, const PassDesc& pass,
         v.vk.vkCmdDispatch(cmd, 1, 1, 1);
     }
 
+    // The draws, the vertex stage, and the fallback's scene term's fragments (its factor k).
     const VkBufferMemoryBarrier2 toDraw =
         bufferBarrier(v.volumeTiles, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     pipelineBarrier(v.vk, cmd, &toDraw, 1, nullptr, 0);
 }
@@ -138,7 +144,8 @@ void drawLightVolume(View& v, VkCommandBuffer cmd, uint32_t firstDraw, float fac
     draw(kFansDraw);
 }
 
-void beginFillFallback(View& v, VkCommandBuffer cmd) {
+void beginFillFallback(View& v, VkCommandBuffer cmd, const Texture& depth,
+                       const VkRect2D& viewportRect) {
     // The previous frame's composite read its draws.
     const VkBufferMemoryBarrier2 toReset =
         bufferBarrier(v.volumeTiles, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, 0,
@@ -148,6 +155,26 @@ void beginFillFallback(View& v, VkCommandBuffer cmd) {
     v.vk.vkCmdUpdateBuffer(cmd, v.volumeTiles, kCompositeDraw * kDrawBytes, sizeof draws, draws);
     const Target& fallback = v.low.fillFallback;
     if (!fallback.image) return;
+    // Its distances: the depth copy's block pass at f k framebuffer pixels a fallback pixel, over
+    // the fallback pixels whose blocks meet the view.
+    const Target& distance = v.low.fillFallbackDistance;
+    const VkImageMemoryBarrier2 discard = discardToAttachment(distance.image);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &discard, 1);
+    const uint32_t f = v.low.factor * v.low.fallbackFactor;
+    const uint32_t x0 = uint32_t(viewportRect.offset.x) / f, y0 = uint32_t(viewportRect.offset.y) / f;
+    const uint32_t x1 = std::min((uint32_t(viewportRect.offset.x) + viewportRect.extent.width +
+                                  f - 1) / f, distance.width);
+    const uint32_t y1 = std::min((uint32_t(viewportRect.offset.y) + viewportRect.extent.height +
+                                  f - 1) / f, distance.height);
+    const VkRect2D blocks{{int32_t(x0), int32_t(y0)}, {x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0}};
+    Descriptors copy;
+    copy.view(v);
+    copy.image(kBindingSceneDepth, depth.view, depth.layout);
+    drawFullscreen(v, cmd, distance.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, blocks,
+                   v.pipelines.fallbackDistance, copy);
+    const VkImageMemoryBarrier2 readable = attachmentToShaderRead(distance.image);
+    pipelineBarrier(v.vk, cmd, nullptr, 0, &readable, 1);
+
     const VkImageMemoryBarrier2 toClear = discardToAttachment(fallback.image);
     pipelineBarrier(v.vk, cmd, nullptr, 0, &toClear, 1);
     VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -179,9 +206,9 @@ void endFillFallback(View& v, VkCommandBuffer cmd) {
 
 void fallbackViewport(const View& v, const VkViewport& viewport, VkViewport* out,
                       VkRect2D* scissor) {
-    const float k = float(v.low.fallbackFactor), shift = 0.5f - 0.5f / k;
-    *out = {viewport.x / k + shift, viewport.y / k + shift, viewport.width / k,
-            viewport.height / k, viewport.minDepth, viewport.maxDepth};
+    const float k = float(v.low.fallbackFactor);
+    *out = {viewport.x / k, viewport.y / k, viewport.width / k, viewport.height / k,
+            viewport.minDepth, viewport.maxDepth};
     *scissor = {{0, 0}, {v.low.fillFallback.width, v.low.fillFallback.height}};
 }
 

@@ -17,7 +17,9 @@ constexpr uint32_t kMaxVolumeTilesPerSide =
 constexpr uint32_t kMeshDraws = kVolumeTileLevels + 3; // tile rows, far quads, walls, fans
 constexpr uint32_t kFallbackDraws = kMeshDraws;        // the first fallback slot
 constexpr uint32_t kControlSlot = 2 * kMeshDraws;
-constexpr uint32_t kCompositeDraw = kControlSlot + 1;         // without the fallback
+constexpr uint32_t kNegateSceneDraw = kControlSlot + 1;   // minus the scene term, accumulation
+constexpr uint32_t kFallbackSceneDraw = kControlSlot + 2; // the scene term at the fallback's rays
+constexpr uint32_t kCompositeDraw = kFallbackSceneDraw + 1;   // without the fallback
 constexpr uint32_t kFallbackCompositeDraw = kCompositeDraw + 1; // adding it back
 constexpr VkDeviceSize kVolumeTileDraws = kFallbackCompositeDraw + 1;
 constexpr VkDeviceSize kVolumeTilesBytes =
@@ -50,11 +52,13 @@ void drawLightVolume(View& v, VkCommandBuffer cmd, uint32_t firstDraw, float eye
 // composite draws are reset (the one without the fallback) and the fallback, if the context has
 // one, cleared; at EndAccumulation the draws are made readable as indirect commands and the
 // fallback by the composite's fragment stage.
-void beginFillFallback(View& v, VkCommandBuffer cmd);
+// `depth` and `viewportRect` as for the depth copy: the fallback's distances are its block copy.
+void beginFillFallback(View& v, VkCommandBuffer cmd, const Texture& depth,
+                       const VkRect2D& viewportRect);
 void endFillFallback(View& v, VkCommandBuffer cmd);
-// The fallback's viewport for the accumulation's `viewport`: scaled by 1/k and shifted so that
-// fallback pixel a's centre rasterizes accumulation pixel k a's (a + 0.5 = (k a + 0.5) / k + c,
-// c = (1 - 1/k) / 2); the scissor is the whole fallback.
+// The fallback's viewport for the accumulation's `viewport`: scaled by 1/k, so that fallback
+// pixel a's centre rasterizes the centre of accumulation pixels k a ... k a + k - 1; the scissor
+// is the whole fallback.
 void fallbackViewport(const View& v, const VkViewport& viewport, VkViewport* out,
                       VkRect2D* scissor);
 
