@@ -96,13 +96,11 @@ vec3 upsample(ivec2 pixel, float d) {
 // The fill fallback's part of L at framebuffer pixel `pixel` of distance d: the lit parts of the
 // lights drawn into it, at 1/k of the accumulation's resolution, upsampled as a downsampled
 // accumulation is (bilateralUpsample, f k framebuffer pixels a sample) with the fallback's own
-// distances, over the fallback pixels whose block lies in the view.
+// distances, over the fallback pixels whose ray lies strictly inside the view (tapRangeAt).
 vec3 fallbackSum(ivec2 pixel, float d, int k) {
     ivec2 lo, hi;
-    accumulationTapRange(lo, hi);
-    ivec2 tapLo = (lo + k - 1) / k, tapHi = max(hi / k, tapLo);
-    return bilateralUpsample(fillFallback, fillFallbackDistance, kFactor * k, tapLo, tapHi, pixel,
-                             d);
+    tapRangeAt(view.viewport, 1.0 / float(kFactor * k), lo, hi);
+    return bilateralUpsample(fillFallback, fillFallbackDistance, kFactor * k, lo, hi, pixel, d);
 }
 
 // The two factors of framebuffer pixel `pixel`.

@@ -117,10 +117,10 @@ struct DrawIndirect {
 // The scene distance at accumulation resolution, for the temporal filter and the composite.
 #define TYNDALL_DECLARE_ACCUMULATION_DISTANCE                                                      \
     layout(set = 0, binding = TYNDALL_BINDING_ACCUMULATION_DISTANCE) uniform sampler2D accumulationDistance;
-// The fill fallback (VolumeDesc::fillBudget): the volumes of the lights over their bound, at 1/k
-// of the accumulation's resolution, pixel (a, b) on the ray of accumulation pixel (k a, k b) up
-// to its distance: the nearest or the farthest scene distance of its block (R32F, metres, the
-// depth copy's checkerboard at the fallback's resolution).
+// The fill fallback (VolumeDesc::fillBudget): the lights over their bound (volume and scene term:
+// each pixel's lit part), at 1/k of the accumulation's resolution, pixel (a, b) on the ray through
+// the centre of its k x k block up to its distance, the block's nearest or farthest scene
+// distance (R32F, metres: the depth copy's checkerboard at the fallback's resolution).
 #define TYNDALL_DECLARE_FILL_FALLBACK                                                              \
     layout(set = 0, binding = TYNDALL_BINDING_FILL_FALLBACK) uniform sampler2D fillFallback;
 #define TYNDALL_DECLARE_FILL_FALLBACK_DISTANCE                                                     \

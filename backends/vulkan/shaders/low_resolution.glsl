@@ -1,14 +1,20 @@
 // Shared by the temporal filter and the composite (needs TYNDALL_DECLARE_VIEW).
 
-// The accumulation pixels whose (unjittered) sample lies strictly inside `viewport`: a partial
-// block at the far edge of a view whose size is not a multiple of f has its sample on or beyond
-// the edge, where the accumulation passes rasterize nothing; reads clamp to this range instead.
-void tapRange(vec4 viewport, out ivec2 lo, out ivec2 hi) {
-    vec2 first = viewport.xy * view.accumulation.y;
-    vec2 last = (viewport.xy + viewport.zw) * view.accumulation.y;
+// The samples, of a target whose sample i sits at framebuffer position (i + 0.5) / invFactor,
+// that lie strictly inside `viewport`: a partial block at the far edge of a view whose size is
+// not a multiple of the factor has its sample on or beyond the edge, where the passes rasterize
+// nothing; reads clamp to this range instead.
+void tapRangeAt(vec4 viewport, float invFactor, out ivec2 lo, out ivec2 hi) {
+    vec2 first = viewport.xy * invFactor;
+    vec2 last = (viewport.xy + viewport.zw) * invFactor;
     lo = ivec2(floor(first - 0.5)) + 1;
     hi = ivec2(ceil(last - 0.5)) - 1;
     hi = max(hi, lo);
+}
+
+// The accumulation pixels whose (unjittered) sample lies strictly inside `viewport`.
+void tapRange(vec4 viewport, out ivec2 lo, out ivec2 hi) {
+    tapRangeAt(viewport, view.accumulation.y, lo, hi);
 }
 
 // This frame's range.

@@ -177,15 +177,18 @@ TEST_CASE("the fill budget keeps or drops the twisted tiles' midpoints all toget
 // bound (as the fill budget's test). The frame over the bound differs from the one within it by
 // far more than rounding at the boxes' shadow edges (a bound that did nothing fails), and no pixel
 // is below 0.
+// Also at a size no block divides (322 x 183), where the last row and column of blocks are
+// partial and their samples' rays lie on or beyond the view's edge.
 TEST_CASE("over the fill bound a light is drawn as a downsampled context draws it", "[volume]") {
-    const scene::Scene s = loadSmall(TYNDALL_SCENES_DIR "/../cases/camera_in_light/scene.scene");
-    const scene::BakedScene baked = scene::bake(s);
-    test::Frame frame = test::bakedFrame(s, baked);
-    frame.medium.phaseTermCount = 1;
-    frame.medium.phaseTerms[0].function = PhaseFunction::Isotropic;
-
     test::Gpu gpu;
+    for (uint32_t size : {0u, 1u})
     for (DownsampleMode mode : {DownsampleMode::Half, DownsampleMode::Quarter}) {
+        scene::Scene s = loadSmall(TYNDALL_SCENES_DIR "/../cases/camera_in_light/scene.scene");
+        if (size == 1) s.camera.width = 322, s.camera.height = 183;
+        const scene::BakedScene baked = scene::bake(s);
+        test::Frame frame = test::bakedFrame(s, baked);
+        frame.medium.phaseTermCount = 1;
+        frame.medium.phaseTerms[0].function = PhaseFunction::Isotropic;
         ContextDesc desc;
         desc.framebufferWidth = s.camera.width;
         desc.framebufferHeight = s.camera.height;
@@ -226,11 +229,11 @@ TEST_CASE("over the fill bound a light is drawn as a downsampled context draws i
                     if (o < 0.0) ++negative;
                 }
             }
-        INFO("fill fallback " << int(mode));
-        std::printf("fill fallback %s: within the bound vs none %.2e of F(d); over it vs a context "
-                    "downsampled alike %.2e, vs none %.2e; %u samples below 0\n",
-                    mode == DownsampleMode::Half ? "half" : "quarter", same, asDownsampled, apart,
-                    negative);
+        INFO("fill fallback " << int(mode) << ", " << s.camera.width << " x " << s.camera.height);
+        std::printf("fill fallback %s, %u x %u: within the bound vs none %.2e of F(d); over it "
+                    "vs a context downsampled alike %.2e, vs none %.2e; %u samples below 0\n",
+                    mode == DownsampleMode::Half ? "half" : "quarter", s.camera.width,
+                    s.camera.height, same, asDownsampled, apart, negative);
         CHECK(same <= 1e-4);
         CHECK(asDownsampled <= 1e-4);
         CHECK(apart > 1e-3);

@@ -58,9 +58,9 @@ struct LowResolution {
     uint32_t current = 0;
     bool filtered = false; // this frame's TemporalFilter ran: Composite reads history[current]
     // The fill fallback (BackendResourceDesc::fillFallbackFactor, volume/light_volume.h): the
-    // volumes of the lights over their fill bound, at 1/fallbackFactor of the accumulation's
-    // resolution; cleared at BeginAccumulation, read by the composite. No image when the factor
-    // is 1.
+    // lights over their fill bound (volume and scene term), at 1/fallbackFactor of the
+    // accumulation's resolution; cleared at BeginAccumulation, read by the composite. No image
+    // when the factor is 1.
     uint32_t fallbackFactor = 1;
     Target fillFallback;
     // Its distances (R32F): per fallback pixel the nearest or farthest scene distance of its
