@@ -112,9 +112,12 @@ GpuLightConstants makeLightConstants(const LightDesc& light, const ShadowMapDesc
         // Only a half-texel grid has midpoints to leave out (backend.h).
         const bool halfTexel = plan.strideNumerator == 1 && plan.strideDenominator == 2 &&
                                shadowDesc->layout != ShadowMapLayout::DualParaboloid;
-        // The fill bound: directional lights, in a context with a fallback to draw into.
+        // The fill bound: directional lights with one shadow element, in a context with a
+        // fallback to draw into. Not cascades: the bound is decided per element, one pass after
+        // another, while the scene term it moves belongs to the whole light, so an element over
+        // the bound could not take it along without the others.
         const bool bounded = light.type == LightType::Directional && fillFallbackFactor > 1 &&
-                             fillBoundViews > 0.0f;
+                             fillBoundViews > 0.0f && shadowDesc->layout == ShadowMapLayout::Single;
         set(c.meshRefine, halfTexel ? volume.twistTolerance : 0.0f,
             volume.twistFillBudget > 0.0f ? volume.twistFillBudget : kUnlimitedFillBudget,
             bounded ? fillBoundViews : kUnlimitedFillBudget, float(fillFallbackFactor));

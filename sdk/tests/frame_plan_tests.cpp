@@ -253,6 +253,12 @@ TEST_CASE("the fill bound reaches a directional light's constants in views of th
     CHECK(l.meshRefine[3] == 1.0f);
     l = makeLightConstants(light, &shadow, 0, volume, Float3{}, LightSolver::Analytic, 4, 0.0f);
     CHECK(l.meshRefine[2] == kUnlimitedFillBudget);
+    // Cascades: none (the scene term the bound moves is the whole light's, the decision each
+    // element's).
+    ShadowMapDesc cascades = shadow;
+    cascades.layout = ShadowMapLayout::CascadedAtlas;
+    l = makeLightConstants(light, &cascades, 0, volume, Float3{}, LightSolver::Analytic, 4, 15.0f);
+    CHECK(l.meshRefine[2] == kUnlimitedFillBudget);
     // A local light: none either (its volume has no fallback path).
     LightDesc spot;
     spot.type = LightType::Spot;

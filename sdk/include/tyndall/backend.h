@@ -186,8 +186,9 @@ enum class VolumeMesh : uint32_t {
     //    budget. (The Vulkan backend decides it in a second dispatch, once every tile's share
     //    is summed.)
     //  - with light.meshRefine.z < kUnlimitedFillBudget (VolumeDesc::fillBudget, directional
-    //    lights of a context with a fill fallback), the same fill decides where the element's
-    //    faces go: over meshRefine.z views (or wrapped), into the fill fallback, a target of
+    //    lights with a Single map, of a context with a fill fallback; the core sets it for no
+    //    cascade, whose scene term belongs to all its elements), the same fill decides where the
+    //    element's faces go: over meshRefine.z views (or wrapped), into the fill fallback, a target of
     //    ceil(accumulation size / k) pixels, k = meshRefine.w = fillFallbackFactor, accumulated
     //    as a context at 1/k of the accumulation's resolution accumulates: pixel (a, b) is the ray
     //    through the centre of its k × k block of accumulation pixels, up to the block's nearest

@@ -113,7 +113,8 @@ TYNDALL_GPU_STRUCT(GpuLightConstants, LightConstants) {
     // twistTolerance where it applies (a half-texel grid on a projective element; else 0:
     // midpoints wherever the grid has them), y = VolumeDesc::twistFillBudget in views
     // (kUnlimitedFillBudget for none), z = VolumeDesc::fillBudget in views for a directional light
-    // of a context with a fill fallback (else kUnlimitedFillBudget), w = the fallback's factor k
+    // with a Single shadow map in a context with a fill fallback (else kUnlimitedFillBudget), w =
+    // the fallback's factor k
     // (BackendResourceDesc::fillFallbackFactor: 1, 2 or 4).
     TYNDALL_VEC4(meshRefine);
 };

@@ -63,10 +63,12 @@ struct VolumeDesc {
     // 15 covered layers a pixel against 1 to 2 elsewhere, docs/benchmark.md): the bound caps what
     // such a light costs by giving up resolution where nothing else would help. In fragments,
     // not views: a small frame's fill is cheap whatever its layers, and there the coarser rays
-    // would cost accuracy for nothing. Decided on the GPU per light (per shadow element) and per
-    // frame, with no read-back; a light over the bound compares its twistFillBudget with its fill
+    // would cost accuracy for nothing. Decided on the GPU per light and per frame, with no
+    // read-back; a light over the bound compares its twistFillBudget with its fill
     // at the fallback's resolution (fill / k², k the fallback's factor). Ignored by a context
-    // whose fillFallback is Full, and by local lights. Over the bound, that light is accumulated
+    // whose fillFallback is Full, by local lights, and by cascaded shadow maps (the bound is
+    // decided per shadow element, and the scene term it moves is the whole light's). Over the
+    // bound, that light is accumulated
     // as a context at the fallback's resolution accumulates it (its scene term moves with its
     // volume), so it gets that resolution's accuracy: measured at 1080p, High's quarter fallback
     // forced onto sunset_town reads 0.29 % / 9.0 % (SMAPE / p99), as Low does
