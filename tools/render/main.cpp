@@ -260,6 +260,12 @@ bool renderQuality(vk::headless::Device& device, vk::headless::FrameInputs in, Q
     ContextDesc desc = presetContext(quality, w, h);
     if (o.downsample >= 0) desc.downsample = DownsampleMode(o.downsample);
     if (o.msaa) desc.msaaSamples = o.msaa;
+    // The fill fallback is single-sampled: with --msaa > 1 the preset's bound is dropped (an
+    // explicit --fill-budget keeps it, and createContext then says why it cannot be).
+    if (desc.msaaSamples > 1 && !(o.fillBudget > 0.0f)) {
+        desc.fillFallback = DownsampleMode::Full;
+        in.volume.fillBudget = 0.0f;
+    }
     if (o.fillBudget > 0.0f) desc.fillFallback = DownsampleMode(o.fillFallback);
     vk::headless::FrameRenderer renderer;
     if (!renderer.create(device, desc, error)) return false;
